@@ -1,0 +1,40 @@
+// Per-wheel motor calibration of the MBot Classic: polarities and the linear PWM-vs-speed fit.
+// Core library: no ROS headers.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace mbot_firmware_bridge {
+
+/// Index of a wheel in every two-element array of this package (as in mbot_msgs/WheelState).
+enum Wheel : int { kLeft = 0, kRight = 1 };
+
+/// Calibration of one wheel. Speeds are wheel angular velocities in rad/s and duties are PWM
+/// duty cycles in [-1, 1], both positive when the wheel drives the robot forward.
+struct WheelCalibration {
+  /// Sign from our forward duty to the duty sent to the firmware (folds in the mirrored motor).
+  int motor_polarity = 1;
+  /// Sign from the firmware's encoder counts to our forward counts.
+  int encoder_polarity = 1;
+  double slope_pos = 0.068;       ///< duty per rad/s when turning forward
+  double intercept_pos = 0.050;   ///< duty at the start of forward motion (>= 0)
+  double slope_neg = 0.064;       ///< duty per rad/s when turning backward
+  double intercept_neg = -0.065;  ///< duty at the start of backward motion (<= 0)
+
+  /// Feedforward duty for wheel speed `w` [rad/s]: slope * w + intercept on w's side, 0 at 0.
+  double feedforward(double w) const;
+  /// Wheel speed [rad/s] the fit predicts for `duty` (inverse of feedforward; 0 in the dead-band).
+  double speedForDuty(double duty) const;
+  /// True when the values are usable (polarities +-1, slopes > 0, intercept signs as the
+  /// firmware requires); otherwise false and `why` names the offending value.
+  bool valid(std::string* why = nullptr) const;
+};
+
+/// Calibration of both wheels (index with Wheel).
+using RobotCalibration = std::array<WheelCalibration, 2>;
+
+/// True when both wheels are valid; `why` names the wheel and the value otherwise.
+bool calibrationValid(const RobotCalibration& cal, std::string* why = nullptr);
+
+}  // namespace mbot_firmware_bridge

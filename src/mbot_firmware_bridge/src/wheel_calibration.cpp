@@ -1,0 +1,53 @@
+#include "mbot_firmware_bridge/wheel_calibration.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace mbot_firmware_bridge {
+
+double WheelCalibration::feedforward(double w) const {
+  if (w > 0.0) return slope_pos * w + intercept_pos;
+  if (w < 0.0) return slope_neg * w + intercept_neg;
+  return 0.0;
+}
+
+double WheelCalibration::speedForDuty(double duty) const {
+  if (duty > intercept_pos) return (duty - intercept_pos) / slope_pos;
+  if (duty < intercept_neg) return (duty - intercept_neg) / slope_neg;
+  return 0.0;
+}
+
+bool WheelCalibration::valid(std::string* why) const {
+  std::ostringstream msg;
+  if (motor_polarity != 1 && motor_polarity != -1) {
+    msg << "motor_polarity must be 1 or -1, got " << motor_polarity;
+  } else if (encoder_polarity != 1 && encoder_polarity != -1) {
+    msg << "encoder_polarity must be 1 or -1, got " << encoder_polarity;
+  } else if (!(std::isfinite(slope_pos) && slope_pos > 0.0)) {
+    msg << "slope_pos must be > 0, got " << slope_pos;
+  } else if (!(std::isfinite(slope_neg) && slope_neg > 0.0)) {
+    msg << "slope_neg must be > 0, got " << slope_neg;
+  } else if (!(std::isfinite(intercept_pos) && intercept_pos >= 0.0 && intercept_pos < 1.0)) {
+    msg << "intercept_pos must be in [0, 1), got " << intercept_pos;
+  } else if (!(std::isfinite(intercept_neg) && intercept_neg <= 0.0 && intercept_neg > -1.0)) {
+    msg << "intercept_neg must be in (-1, 0], got " << intercept_neg;
+  } else {
+    return true;
+  }
+  if (why) *why = msg.str();
+  return false;
+}
+
+bool calibrationValid(const RobotCalibration& cal, std::string* why) {
+  static const char* kNames[2] = {"left", "right"};
+  for (int i = 0; i < 2; ++i) {
+    std::string w;
+    if (!cal[i].valid(&w)) {
+      if (why) *why = std::string(kNames[i]) + " wheel: " + w;
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace mbot_firmware_bridge

@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.10)
+project(mbot_msgs)
+
+find_package(catkin REQUIRED COMPONENTS
+  actionlib_msgs
+  geometry_msgs
+  message_generation
+  std_msgs
+)
+
+add_message_files(FILES
+  AprilTagDetection.msg
+  AprilTagDetectionArray.msg
+  Cone.msg
+  ConeArray.msg
+  ExplorationStatus.msg
+  ForkliftState.msg
+  WheelPwm.msg
+  WheelState.msg
+)
+add_service_files(FILES ResetOdometry.srv)
+add_action_files(FILES Forklift.action)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
+
+catkin_package(CATKIN_DEPENDS actionlib_msgs geometry_msgs message_runtime std_msgs)

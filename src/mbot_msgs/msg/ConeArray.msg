@@ -1,0 +1,3 @@
+# Cones known so far (topic `cones`).
+Header header               # frame_id is `map`
+Cone[] cones
