@@ -17,7 +17,7 @@ find_package(catkin REQUIRED COMPONENTS
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS geometry_msgs mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_ros
 )
 
@@ -32,7 +32,15 @@ add_library(${PROJECT_NAME}_core
 )
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core
+# ROS glue shared by this package's nodes and the simulator.
+add_library(${PROJECT_NAME}_ros
+  src/ros_params.cpp
+)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
