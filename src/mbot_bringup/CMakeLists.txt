@@ -1,0 +1,24 @@
+cmake_minimum_required(VERSION 3.10)
+project(mbot_bringup)
+
+find_package(catkin REQUIRED COMPONENTS roslaunch)
+catkin_python_setup()
+catkin_package()
+
+catkin_install_python(PROGRAMS
+  scripts/drive_square
+  scripts/static_tf
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY launch urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  roslaunch_add_file_check(launch/description.launch)
+  roslaunch_add_file_check(launch/odometry.launch)
+  roslaunch_add_file_check(launch/sim.launch)
+  roslaunch_add_file_check(launch/robot.launch)
+  roslaunch_add_file_check(launch/square.launch)
+  catkin_install_python(PROGRAMS test/square_result_check.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/square_gyrodometry.test)
+endif()

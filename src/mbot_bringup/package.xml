@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>mbot_bringup</name>
+  <version>0.1.0</version>
+  <description>Launch files, robot description (URDF), rviz configurations and mission scripts of the MBot workspace.</description>
+  <maintainer email="mbot@example.org">MBot workspace team</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>roslaunch</build_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>mbot_firmware_bridge</exec_depend>
+  <exec_depend>mbot_sim</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-yaml</test_depend>
+</package>
