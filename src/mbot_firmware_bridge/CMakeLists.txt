@@ -27,6 +27,7 @@ set(OWN_WARNINGS -Wall -Wextra -Werror)
 
 # Core library: no ROS.
 add_library(${PROJECT_NAME}_core
+  src/diff_drive_odometry.cpp
   src/wheel_calibration.cpp
   src/wheel_controller.cpp
 )
@@ -40,17 +41,32 @@ target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIE
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+add_executable(odometry_node src/odometry_node.cpp src/odometry_ros.cpp)
+target_link_libraries(odometry_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(odometry_node ${catkin_EXPORTED_TARGETS})
+target_compile_options(odometry_node PRIVATE ${OWN_WARNINGS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros odometry_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
+    test/test_diff_drive_odometry.cpp
     test/test_wheel_controller.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
+
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
+  catkin_install_python(PROGRAMS
+    test/test_odometry_node.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/odometry.test)
 endif()

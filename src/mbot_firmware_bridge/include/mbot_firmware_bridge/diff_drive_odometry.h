@@ -1,0 +1,146 @@
+// Odometry of a differential-drive robot from wheel encoders, optionally fused with a gyro
+// (gyrodometry, Borenstein & Feng 1996). Core library: no ROS headers.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace mbot_firmware_bridge {
+
+struct DiffDriveOdometryOptions {
+  double wheel_radius = 0.04185;  ///< [m]
+  double track = 0.1557;          ///< distance between the wheels' contact points [m]
+  int ticks_per_rev = 3744;       ///< encoder counts per wheel revolution (48 x 78)
+  bool use_gyro = true;           ///< gyrodometry; false: encoders only
+  /// Gyrodometry: integrate the gyro's heading change in a step when |gyro rate - encoder
+  /// rate| exceeds this [rad/s]; otherwise the encoders'.
+  double gyro_threshold = 0.125;
+  bool estimate_gyro_bias = true;  ///< estimate the gyro bias while standing still
+  double initial_gyro_bias = 0.0;  ///< bias before (or without) estimation [rad/s]
+  /// Standing still = both wheels' delta_ticks 0 for at least this long [s].
+  double bias_still_time = 0.5;
+  /// Gyro samples with |rate| above this are not used for the bias (robot picked up) [rad/s].
+  double bias_max_rate = 0.1;
+  /// The running mean weighs at most this many samples (then it forgets the oldest
+  /// exponentially, so a drifting bias is followed) [samples].
+  int bias_window = 2000;
+  /// Variance of each wheel's travelled distance per metre it travels [m^2/m].
+  double wheel_variance_per_meter = 1e-4;
+  /// Variance of the gyro's heading change per second of integration [rad^2/s].
+  double gyro_variance_rate = 1e-5;
+
+  /// False (with the reason, naming the value and its allowed range) when a value is invalid.
+  bool valid(std::string* why = nullptr) const;
+};
+
+struct Pose2D {
+  double x = 0.0;      ///< [m]
+  double y = 0.0;      ///< [m]
+  double theta = 0.0;  ///< [rad], wrapped to (-pi, pi]
+};
+
+/// Covariance of (x, y, theta) or of (v, w), row-major.
+using Covariance3 = std::array<double, 9>;
+using Covariance2 = std::array<double, 4>;
+
+/// What one odometry step did.
+struct OdometryStepResult {
+  bool accepted = false;  ///< false: dt <= 0 or not finite; the pose is unchanged
+  bool used_gyro = false;  ///< the heading change came from the gyro
+  bool gyro_valid = false;  ///< the gyro rate was finite and used for the comparison
+  double distance = 0.0;   ///< distance travelled along the arc [m]
+  double dtheta = 0.0;     ///< heading change [rad]
+  double encoder_rate = 0.0;  ///< encoders' yaw rate [rad/s]
+  double gyro_rate = 0.0;     ///< bias-corrected gyro yaw rate [rad/s] (0 when invalid)
+};
+
+/// Integrates (left, right) encoder increments over exact circular arcs.
+class DiffDriveOdometry {
+ public:
+  explicit DiffDriveOdometry(const DiffDriveOdometryOptions& opts = DiffDriveOdometryOptions());
+
+  /// One step: forward-positive count increments of the left and right wheel over `dt`
+  /// seconds, and the mean gyro yaw rate [rad/s, counter-clockwise positive] over the same
+  /// interval (NaN when there is none: the encoders' heading is used).
+  OdometryStepResult update(int64_t delta_left, int64_t delta_right, double dt,
+                            double gyro_z = std::numeric_limits<double>::quiet_NaN());
+
+  /// Sets the pose and clears its covariance (the bias estimate is kept).
+  void reset(const Pose2D& pose = Pose2D());
+
+  const Pose2D& pose() const { return pose_; }
+  const Covariance3& poseCovariance() const { return pose_cov_; }
+  double linearVelocity() const { return v_; }    ///< of the last accepted step [m/s]
+  double angularVelocity() const { return w_; }   ///< of the last accepted step [rad/s]
+  const Covariance2& twistCovariance() const { return twist_cov_; }  ///< of (v, w)
+  double gyroBias() const { return bias_; }         ///< current bias estimate [rad/s]
+  int64_t biasSamples() const { return bias_samples_; }  ///< samples in the bias estimate
+  bool standingStill() const { return still_time_ >= opts_.bias_still_time; }
+  const DiffDriveOdometryOptions& options() const { return opts_; }
+
+  /// Metres travelled by a wheel for `ticks` counts.
+  double ticksToMeters(double ticks) const;
+
+  /// Advances `pose` along a circular arc of length `distance` with heading change `dtheta`
+  /// (a straight segment when dtheta -> 0). Exact for a constant-curvature step.
+  static Pose2D integrateArc(const Pose2D& pose, double distance, double dtheta);
+
+ private:
+  void updateBias(int64_t delta_left, int64_t delta_right, double dt, double gyro_z);
+
+  DiffDriveOdometryOptions opts_;
+  Pose2D pose_;
+  Covariance3 pose_cov_{};
+  Covariance2 twist_cov_{};
+  double v_ = 0.0;
+  double w_ = 0.0;
+  double bias_ = 0.0;
+  int64_t bias_samples_ = 0;
+  double still_time_ = 0.0;
+};
+
+/// One wheel-state sample as the firmware or the simulator reports it (forward-positive).
+struct WheelSample {
+  double stamp = 0.0;  ///< [s]
+  std::array<int64_t, 2> ticks{{0, 0}};        ///< cumulative counts
+  std::array<int64_t, 2> delta_ticks{{0, 0}};  ///< counts since the previous sample
+  double delta_time = 0.0;                     ///< time since the previous sample [s]
+};
+
+/// Checks a stream of WheelSamples for dropped, out-of-order and malformed samples and says
+/// which increments to integrate.
+class WheelSampleChecker {
+ public:
+  enum class Status {
+    kOk,            ///< integrate delta_ticks over delta_time
+    kRecoveredDrop, ///< samples were lost: integrate the cumulative difference over the gap
+    kCounterReset,  ///< cumulative counts jumped implausibly (encoder reset): delta_ticks used
+    kOutOfOrder,    ///< stamp not after the previous one: skip
+    kBadDeltaTime,  ///< delta_time <= 0 or not finite: skip
+  };
+  struct Result {
+    Status status = Status::kOk;
+    std::array<int64_t, 2> delta{{0, 0}};  ///< increments to integrate
+    double dt = 0.0;                       ///< over this interval [s]
+    bool integrate() const { return status != Status::kOutOfOrder && status != Status::kBadDeltaTime; }
+  };
+
+  /// `max_ticks_per_second`: above this per wheel a cumulative jump is a counter reset.
+  explicit WheelSampleChecker(double max_ticks_per_second = 3744.0 * 10.0)
+      : max_rate_(max_ticks_per_second) {}
+  Result check(const WheelSample& s);
+  void reset() { has_prev_ = false; }
+  static const char* name(Status s);
+
+ private:
+  double max_rate_;
+  bool has_prev_ = false;
+  WheelSample prev_;
+};
+
+/// Wraps an angle to (-pi, pi].
+double wrapAngle(double a);
+
+}  // namespace mbot_firmware_bridge

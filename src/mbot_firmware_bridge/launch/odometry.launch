@@ -1,0 +1,22 @@
+<launch>
+  <!-- Odometry / gyrodometry from wheel_state (+ imu). Run twice side by side for a
+       comparison, e.g. node_name:=odometry_encoders use_gyro:=false odom_topic:=odom_encoders
+       publish_tf:=false reset_service:=reset_odometry_encoders. -->
+  <arg name="node_name" default="odometry"/>
+  <arg name="use_gyro" default="true"/>
+  <arg name="odom_topic" default="odom"/>
+  <arg name="publish_tf" default="true"/>
+  <arg name="reset_service" default="reset_odometry"/>
+  <arg name="wheel_state_topic" default="wheel_state"/>
+  <arg name="imu_topic" default="imu"/>
+
+  <node pkg="mbot_firmware_bridge" type="odometry_node" name="$(arg node_name)" output="screen">
+    <rosparam command="load" file="$(find mbot_firmware_bridge)/config/odometry.yaml"/>
+    <param name="use_gyro" value="$(arg use_gyro)"/>
+    <param name="publish_tf" value="$(arg publish_tf)"/>
+    <remap from="odom" to="$(arg odom_topic)"/>
+    <remap from="reset_odometry" to="$(arg reset_service)"/>
+    <remap from="wheel_state" to="$(arg wheel_state_topic)"/>
+    <remap from="imu" to="$(arg imu_topic)"/>
+  </node>
+</launch>

@@ -1,0 +1,178 @@
+#include "odometry_ros.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+
+#include <cmath>
+
+namespace mbot_firmware_bridge {
+namespace {
+
+// Variance given to the axes a planar robot does not move in (z, roll, pitch; vy, vz, wx, wy).
+constexpr double kPlanarVariance = 1e-6;
+
+void setYaw(double yaw, geometry_msgs::Quaternion* q) {
+  q->x = 0.0;
+  q->y = 0.0;
+  q->z = std::sin(0.5 * yaw);
+  q->w = std::cos(0.5 * yaw);
+}
+
+}  // namespace
+
+OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  pnh_.param("wheel_radius", opts_.wheel_radius, opts_.wheel_radius);
+  pnh_.param("track", opts_.track, opts_.track);
+  pnh_.param("ticks_per_rev", opts_.ticks_per_rev, opts_.ticks_per_rev);
+  pnh_.param("use_gyro", opts_.use_gyro, opts_.use_gyro);
+  pnh_.param("gyro_threshold", opts_.gyro_threshold, opts_.gyro_threshold);
+  pnh_.param("estimate_gyro_bias", opts_.estimate_gyro_bias, opts_.estimate_gyro_bias);
+  pnh_.param("initial_gyro_bias", opts_.initial_gyro_bias, opts_.initial_gyro_bias);
+  pnh_.param("bias_still_time", opts_.bias_still_time, opts_.bias_still_time);
+  pnh_.param("bias_max_rate", opts_.bias_max_rate, opts_.bias_max_rate);
+  pnh_.param("bias_window", opts_.bias_window, opts_.bias_window);
+  pnh_.param("wheel_variance_per_meter", opts_.wheel_variance_per_meter,
+             opts_.wheel_variance_per_meter);
+  pnh_.param("gyro_variance_rate", opts_.gyro_variance_rate, opts_.gyro_variance_rate);
+  pnh_.param("odom_frame", odom_frame_, odom_frame_);
+  pnh_.param("base_frame", base_frame_, base_frame_);
+  pnh_.param("publish_tf", publish_tf_, publish_tf_);
+  double max_wheel_speed = 60.0;
+  pnh_.param("max_wheel_speed", max_wheel_speed, max_wheel_speed);
+
+  std::string why;
+  if (!opts_.valid(&why)) {
+    ROS_FATAL("odometry: invalid parameter ~%s", why.c_str());
+    return;
+  }
+  if (!(max_wheel_speed > 0.0)) {
+    ROS_FATAL("odometry: invalid parameter ~max_wheel_speed: must be > 0 rad/s, got %g",
+              max_wheel_speed);
+    return;
+  }
+  if (odom_frame_.empty() || base_frame_.empty() || odom_frame_ == base_frame_) {
+    ROS_FATAL("odometry: ~odom_frame ('%s') and ~base_frame ('%s') must be non-empty and differ",
+              odom_frame_.c_str(), base_frame_.c_str());
+    return;
+  }
+  checker_ = WheelSampleChecker(max_wheel_speed / (2.0 * M_PI) * opts_.ticks_per_rev);
+  odo_ = std::make_unique<DiffDriveOdometry>(opts_);
+
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
+  if (publish_tf_) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  wheel_sub_ = nh_.subscribe("wheel_state", 100, &OdometryRos::onWheelState, this,
+                             ros::TransportHints().tcpNoDelay());
+  if (opts_.use_gyro) {
+    imu_sub_ = nh_.subscribe("imu", 200, &OdometryRos::onImu, this,
+                             ros::TransportHints().tcpNoDelay());
+  }
+  reset_srv_ = nh_.advertiseService("reset_odometry", &OdometryRos::onReset, this);
+  ok_ = true;
+  ROS_INFO("odometry: %s, wheel radius %.5f m, track %.4f m, %d ticks/rev, threshold %.3f rad/s, "
+           "%s -> %s%s, publishing %s",
+           opts_.use_gyro ? "gyrodometry" : "encoders only", opts_.wheel_radius, opts_.track,
+           opts_.ticks_per_rev, opts_.gyro_threshold, odom_frame_.c_str(), base_frame_.c_str(),
+           publish_tf_ ? " (tf)" : " (no tf)", odom_pub_.getTopic().c_str());
+}
+
+void OdometryRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+  const double gz = msg->angular_velocity.z;
+  if (!std::isfinite(gz)) {
+    ++gyro_nan_;
+    ROS_WARN_THROTTLE(5.0, "odometry: imu angular_velocity.z is not finite (%ld such samples); "
+                           "ignored", static_cast<long>(gyro_nan_));
+    return;
+  }
+  gyro_sum_ += gz;
+  ++gyro_count_;
+}
+
+void OdometryRos::onWheelState(const mbot_msgs::WheelState::ConstPtr& msg) {
+  WheelSample s;
+  const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+  s.stamp = stamp.toSec();
+  for (int i = 0; i < 2; ++i) {
+    s.ticks[i] = msg->ticks[i];
+    s.delta_ticks[i] = msg->delta_ticks[i];
+  }
+  s.delta_time = msg->delta_time;
+  const WheelSampleChecker::Result chk = checker_.check(s);
+
+  const double gyro = gyro_count_ > 0 ? gyro_sum_ / gyro_count_
+                                      : std::numeric_limits<double>::quiet_NaN();
+  gyro_sum_ = 0.0;
+  gyro_count_ = 0;
+
+  if (chk.status != WheelSampleChecker::Status::kOk) {
+    ROS_WARN_THROTTLE(2.0, "odometry: wheel_state at %.3f: %s%s", s.stamp,
+                      WheelSampleChecker::name(chk.status),
+                      chk.integrate() ? "" : "; sample skipped");
+  }
+  if (!chk.integrate()) return;
+  if (opts_.use_gyro && !std::isfinite(gyro)) {
+    ROS_WARN_THROTTLE(5.0, "odometry: no valid imu sample since the previous wheel_state; "
+                           "using the encoders' heading");
+  }
+  const OdometryStepResult r = odo_->update(chk.delta[0], chk.delta[1], chk.dt, gyro);
+  if (!r.accepted) return;
+  ++steps_;
+  if (r.used_gyro) ++gyro_steps_;
+  ROS_INFO_THROTTLE(30.0, "odometry: %ld steps, %.1f%% with the gyro's heading; gyro bias %.5f "
+                          "rad/s from %ld still samples",
+                    static_cast<long>(steps_), 100.0 * gyro_steps_ / steps_, odo_->gyroBias(),
+                    static_cast<long>(odo_->biasSamples()));
+  publish(stamp);
+}
+
+void OdometryRos::publish(const ros::Time& stamp) {
+  const Pose2D& p = odo_->pose();
+  nav_msgs::Odometry o;
+  o.header.stamp = stamp;
+  o.header.frame_id = odom_frame_;
+  o.child_frame_id = base_frame_;
+  o.pose.pose.position.x = p.x;
+  o.pose.pose.position.y = p.y;
+  setYaw(p.theta, &o.pose.pose.orientation);
+  const Covariance3& c = odo_->poseCovariance();
+  const int idx[3] = {0, 1, 5};  // x, y, yaw in the 6x6 (x y z roll pitch yaw)
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) o.pose.covariance[6 * idx[i] + idx[j]] = c[3 * i + j];
+  o.pose.covariance[6 * 2 + 2] = o.pose.covariance[6 * 3 + 3] = o.pose.covariance[6 * 4 + 4] =
+      kPlanarVariance;
+  o.twist.twist.linear.x = odo_->linearVelocity();
+  o.twist.twist.angular.z = odo_->angularVelocity();
+  const Covariance2& t = odo_->twistCovariance();
+  o.twist.covariance[0] = t[0];
+  o.twist.covariance[5] = t[1];
+  o.twist.covariance[30] = t[2];
+  o.twist.covariance[35] = t[3];
+  for (int k : {1, 2, 3, 4}) o.twist.covariance[6 * k + k] = kPlanarVariance;
+  odom_pub_.publish(o);
+
+  if (tf_) {
+    geometry_msgs::TransformStamped tf;
+    tf.header = o.header;
+    tf.child_frame_id = base_frame_;
+    tf.transform.translation.x = p.x;
+    tf.transform.translation.y = p.y;
+    tf.transform.rotation = o.pose.pose.orientation;
+    tf_->sendTransform(tf);
+  }
+}
+
+bool OdometryRos::onReset(mbot_msgs::ResetOdometry::Request& req,
+                          mbot_msgs::ResetOdometry::Response& res) {
+  if (!std::isfinite(req.x) || !std::isfinite(req.y) || !std::isfinite(req.theta)) {
+    res.success = false;
+    res.message = "x, y and theta must be finite";
+    ROS_WARN("odometry: reset_odometry rejected: %s", res.message.c_str());
+    return true;
+  }
+  odo_->reset({req.x, req.y, req.theta});
+  res.success = true;
+  res.message = "odometry pose set";
+  ROS_INFO("odometry: pose reset to (%.3f, %.3f, %.3f)", req.x, req.y, req.theta);
+  return true;
+}
+
+}  // namespace mbot_firmware_bridge
