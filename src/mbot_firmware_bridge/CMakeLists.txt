@@ -28,6 +28,7 @@ set(OWN_WARNINGS -Wall -Wextra -Werror)
 # Core library: no ROS.
 add_library(${PROJECT_NAME}_core
   src/diff_drive_odometry.cpp
+  src/serial_protocol.cpp
   src/wheel_calibration.cpp
   src/wheel_controller.cpp
 )
@@ -57,6 +58,7 @@ install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_diff_drive_odometry.cpp
+    test/test_serial_protocol.cpp
     test/test_wheel_controller.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
