@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.10)
+project(mbot_sim)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  geometry_msgs
+  mbot_firmware_bridge
+  mbot_msgs
+  nav_msgs
+  rosgraph_msgs
+  roscpp
+  sensor_msgs
+  std_msgs
+)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS geometry_msgs mbot_firmware_bridge mbot_msgs nav_msgs rosgraph_msgs roscpp sensor_msgs std_msgs
+  DEPENDS YAML_CPP
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
+
+set(OWN_WARNINGS -Wall -Wextra -Werror)
+
+# The firmware bridge's ROS-free core (wheel calibration, wheel controller): the simulator's
+# core links only this one, never the ROS glue.
+set(FIRMWARE_CORE_LIBRARIES "")
+foreach(lib ${mbot_firmware_bridge_LIBRARIES})
+  if(lib MATCHES "mbot_firmware_bridge_core")
+    list(APPEND FIRMWARE_CORE_LIBRARIES ${lib})
+  endif()
+endforeach()
+
+# Core library: no ROS.
+add_library(${PROJECT_NAME}_core
+  src/world.cpp
+  src/motor_model.cpp
+  src/diff_drive.cpp
+  src/imu_model.cpp
+  src/lidar_model.cpp
+  src/simulator.cpp
+)
+target_link_libraries(${PROJECT_NAME}_core ${FIRMWARE_CORE_LIBRARIES} ${YAML_CPP_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
+target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
+
+# Node: ROS glue + main.
+add_executable(${PROJECT_NAME}_node
+  src/msg_conversion.cpp
+  src/sim_ros.cpp
+  src/sim_node.cpp
+)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
+target_compile_options(${PROJECT_NAME}_node PRIVATE ${OWN_WARNINGS})
+
+# Benchmark (not a test): simulated seconds per wall second, core only.
+add_executable(bench_sim bench/bench_sim.cpp)
+target_link_libraries(bench_sim ${PROJECT_NAME}_core)
+target_compile_options(bench_sim PRIVATE ${OWN_WARNINGS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_node bench_sim
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+
+  catkin_add_gtest(test_${PROJECT_NAME}
+    test/test_world.cpp
+    test/test_models.cpp
+    test/test_simulator.cpp
+  )
+  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
+  target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
+  target_compile_definitions(test_${PROJECT_NAME} PRIVATE
+    MBOT_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+
+  catkin_install_python(PROGRAMS test/sim_drive_tester.py test/config_check.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/sim_drive.test)
+  add_rostest(test/sim_configs.test)
+  roslaunch_add_file_check(launch)
+endif()

@@ -1,0 +1,23 @@
+// Conversions between the simulator core's samples and ROS messages (ROS glue).
+#pragma once
+
+#include <mbot_msgs/WheelState.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/time.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/LaserScan.h>
+
+#include <string>
+
+#include "mbot_sim/simulator.h"
+
+namespace mbot_sim {
+
+ros::Time toRosTime(double t);
+mbot_msgs::WheelState toMsg(const WheelStateSample& s);
+sensor_msgs::Imu toMsg(const ImuSample& s, const std::string& frame);
+sensor_msgs::LaserScan toMsg(const LidarScan& s, const std::string& frame);
+nav_msgs::Odometry toMsg(const GroundTruthSample& s, const std::string& frame,
+                         const std::string& child_frame);
+
+}  // namespace mbot_sim

@@ -1,0 +1,499 @@
+#include "mbot_sim/world.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace mbot_sim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Squared distance transform of one line (Felzenszwalb & Huttenlocher 2012):
+// d[q] = min_p (q - p)^2 + f[p], in O(n) with the lower envelope of parabolas.
+void distanceTransform1d(const std::vector<double>& f, int n, std::vector<double>* d,
+                         std::vector<int>* v, std::vector<double>* z) {
+  int k = 0;
+  (*v)[0] = 0;
+  (*z)[0] = -kInf;
+  (*z)[1] = kInf;
+  for (int q = 1; q < n; ++q) {
+    double s;
+    while (true) {
+      const int p = (*v)[k];
+      s = ((f[q] + static_cast<double>(q) * q) - (f[p] + static_cast<double>(p) * p)) / (2.0 * (q - p));
+      if (s <= (*z)[k]) {
+        --k;  // z[0] is -inf, so k never goes below 0
+      } else {
+        break;
+      }
+    }
+    ++k;
+    (*v)[k] = q;
+    (*z)[k] = s;
+    (*z)[k + 1] = kInf;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while ((*z)[k + 1] < q) ++k;
+    const int p = (*v)[k];
+    (*d)[q] = static_cast<double>(q - p) * (q - p) + f[p];
+  }
+}
+
+std::string dirName(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+
+// Reads the next header token of a PNM file, skipping whitespace and comments.
+bool nextPnmToken(std::istream& in, std::string* tok) {
+  tok->clear();
+  int c;
+  while ((c = in.get()) != EOF) {
+    if (c == '#') {
+      while ((c = in.get()) != EOF && c != '\n') {
+      }
+    } else if (!std::isspace(c)) {
+      break;
+    }
+  }
+  if (c == EOF) return false;
+  tok->push_back(static_cast<char>(c));
+  while ((c = in.peek()) != EOF && !std::isspace(c) && c != '#') tok->push_back(static_cast<char>(in.get()));
+  return true;
+}
+
+bool parsePositiveInt(const std::string& s, long* out) {
+  if (s.empty() || s.size() > 9) return false;
+  for (char ch : s) if (!std::isdigit(static_cast<unsigned char>(ch))) return false;
+  *out = std::stol(s);
+  return *out > 0;
+}
+
+struct PgmImage {
+  int width = 0;
+  int height = 0;
+  int maxval = 255;
+  std::vector<int> pixels;  // row-major, row 0 at the top
+};
+
+PgmImage readPgm(const std::string& path, const std::string& yaml_path) {
+  const std::string ctx = "map file '" + yaml_path + "': image '" + path + "': ";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw WorldError(ctx + "cannot open the file");
+  std::string magic, ws, hs, ms;
+  if (!nextPnmToken(in, &magic) || (magic != "P5" && magic != "P2")) {
+    throw WorldError(ctx + "not a PGM image (expected magic P5 or P2)");
+  }
+  long w = 0, h = 0, m = 0;
+  if (!nextPnmToken(in, &ws) || !nextPnmToken(in, &hs) || !nextPnmToken(in, &ms) ||
+      !parsePositiveInt(ws, &w) || !parsePositiveInt(hs, &h) || !parsePositiveInt(ms, &m) ||
+      m > 65535 || w * h > 400000000L) {
+    throw WorldError(ctx + "bad PGM header (width, height, maxval)");
+  }
+  PgmImage img;
+  img.width = static_cast<int>(w);
+  img.height = static_cast<int>(h);
+  img.maxval = static_cast<int>(m);
+  const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
+  img.pixels.resize(n);
+  if (magic == "P5") {
+    in.get();  // the single whitespace after maxval
+    const size_t bpp = m < 256 ? 1 : 2;
+    std::vector<unsigned char> buf(n * bpp);
+    in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+    if (static_cast<size_t>(in.gcount()) != buf.size()) {
+      std::ostringstream msg;
+      msg << ctx << "truncated pixel data (" << in.gcount() << " of " << buf.size() << " bytes)";
+      throw WorldError(msg.str());
+    }
+    for (size_t i = 0; i < n; ++i) {
+      img.pixels[i] = bpp == 1 ? buf[i] : (buf[2 * i] << 8) | buf[2 * i + 1];
+    }
+  } else {
+    std::string tok;
+    for (size_t i = 0; i < n; ++i) {
+      long v = -1;
+      if (!nextPnmToken(in, &tok) || !(parsePositiveInt(tok, &v) || tok == "0")) {
+        throw WorldError(ctx + "truncated or bad ASCII pixel data");
+      }
+      if (tok == "0") v = 0;
+      img.pixels[i] = static_cast<int>(v);
+    }
+  }
+  for (int v : img.pixels) {
+    if (v > img.maxval) throw WorldError(ctx + "pixel value above maxval");
+  }
+  return img;
+}
+
+template <typename T>
+T yamlValue(const YAML::Node& root, const std::string& key, const std::string& file) {
+  const YAML::Node node = root[key];
+  if (!node) throw WorldError("map file '" + file + "': missing key '" + key + "'");
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    throw WorldError("map file '" + file + "': key '" + key + "' has the wrong type");
+  }
+}
+
+// Grid covering [xmin, xmax] x [ymin, ymax] whose cell centres lie on multiples of `res`, so
+// walls centred on lines at multiples of the resolution rasterise symmetrically.
+GridWorld boundedGrid(double xmin, double ymin, double xmax, double ymax, double res) {
+  const double ox = std::floor(xmin / res) * res - 0.5 * res;
+  const double oy = std::floor(ymin / res) * res - 0.5 * res;
+  const int w = static_cast<int>(std::ceil((xmax - ox) / res)) + 1;
+  const int h = static_cast<int>(std::ceil((ymax - oy) / res)) + 1;
+  return GridWorld(w, h, res, ox, oy);
+}
+
+// Regular polygon with `n` corners of circumradius `r` around (cx, cy), first corner at `phase`.
+std::vector<std::pair<double, double>> regularPolygon(double cx, double cy, double r, int n,
+                                                      double phase) {
+  std::vector<std::pair<double, double>> p;
+  for (int i = 0; i < n; ++i) {
+    const double a = phase + 2.0 * M_PI * i / n;
+    p.emplace_back(cx + r * std::cos(a), cy + r * std::sin(a));
+  }
+  return p;
+}
+
+GridWorld makeEmpty(double res) {
+  GridWorld g = boundedGrid(-1.7, -1.7, 2.7, 2.7, res);
+  const double lo = -1.5, hi = 2.5, t = 0.05;
+  g.addWall(lo, lo, hi, lo, t);
+  g.addWall(hi, lo, hi, hi, t);
+  g.addWall(hi, hi, lo, hi, t);
+  g.addWall(lo, hi, lo, lo, t);
+  return g;
+}
+
+GridWorld makeConvex(double res) {
+  GridWorld g = boundedGrid(-2.3, -2.3, 3.3, 3.3, res);
+  // Octagonal room around (0.5, 0.5), flat sides 2.5 m from the centre.
+  const double r = 2.5 / std::cos(M_PI / 8.0);
+  const auto room = regularPolygon(0.5, 0.5, r, 8, M_PI / 8.0);
+  for (size_t i = 0; i < room.size(); ++i) {
+    const auto& a = room[i];
+    const auto& b = room[(i + 1) % room.size()];
+    g.addWall(a.first, a.second, b.first, b.second, 0.05);
+  }
+  g.fillConvexPolygon({{2.0, -0.2}, {2.6, 0.5}, {2.0, 1.2}});                   // triangle
+  g.fillConvexPolygon({{-0.2, -1.3}, {1.2, -1.3}, {1.2, -0.9}, {-0.2, -0.9}});  // rectangle
+  g.fillConvexPolygon(regularPolygon(2.0, 2.1, 0.4, 5, 0.3));                   // pentagon
+  g.fillConvexPolygon(regularPolygon(-1.0, 1.7, 0.35, 6, 0.0));                 // hexagon
+  g.fillConvexPolygon(regularPolygon(-1.0, -0.7, 0.35, 4, 0.0));                // diamond
+  return g;
+}
+
+GridWorld makeMaze(double res) {
+  // 5 x 5 cells of 0.6 m; cell (c, r) has its centre at (0.6 c, 0.6 (r - 2)).
+  constexpr int kN = 5;
+  const double pitch = 0.6, x0 = -0.3, y0 = -1.5, t = 0.05;
+  GridWorld g = boundedGrid(x0 - 0.2, y0 - 0.2, x0 + kN * pitch + 0.2, y0 + kN * pitch + 0.2, res);
+  // east[c][r]: wall between (c, r) and (c + 1, r); north[c][r]: between (c, r) and (c, r + 1).
+  bool east[kN][kN], north[kN][kN], seen[kN][kN];
+  for (int c = 0; c < kN; ++c) {
+    for (int r = 0; r < kN; ++r) east[c][r] = north[c][r] = true, seen[c][r] = false;
+  }
+  // Depth-first spanning tree with a fixed generator (raw mt19937 output is fully specified,
+  // so every platform builds the same maze).
+  std::vector<std::pair<int, int>> stack{{0, 2}};
+  seen[0][2] = true;
+  uint32_t state = 20240611u;
+  auto next = [&state]() {
+    state = state * 1664525u + 1013904223u;  // Numerical Recipes LCG: deterministic everywhere
+    return state >> 8;
+  };
+  while (!stack.empty()) {
+    const auto [c, r] = stack.back();
+    std::vector<int> dirs;
+    if (c + 1 < kN && !seen[c + 1][r]) dirs.push_back(0);
+    if (c > 0 && !seen[c - 1][r]) dirs.push_back(1);
+    if (r + 1 < kN && !seen[c][r + 1]) dirs.push_back(2);
+    if (r > 0 && !seen[c][r - 1]) dirs.push_back(3);
+    if (dirs.empty()) {
+      stack.pop_back();
+      continue;
+    }
+    const int d = dirs[next() % dirs.size()];
+    int nc = c, nr = r;
+    if (d == 0) east[c][r] = false, nc = c + 1;
+    if (d == 1) east[c - 1][r] = false, nc = c - 1;
+    if (d == 2) north[c][r] = false, nr = r + 1;
+    if (d == 3) north[c][r - 1] = false, nr = r - 1;
+    seen[nc][nr] = true;
+    stack.emplace_back(nc, nr);
+  }
+  // A few loops, as in the BotLab mazes.
+  east[1][1] = false;
+  north[2][2] = false;
+  east[3][3] = false;
+  const double x1 = x0 + kN * pitch, y1 = y0 + kN * pitch;
+  g.addWall(x0, y0, x1, y0, t);
+  g.addWall(x1, y0, x1, y1, t);
+  g.addWall(x1, y1, x0, y1, t);
+  g.addWall(x0, y1, x0, y0, t);
+  for (int c = 0; c < kN; ++c) {
+    for (int r = 0; r < kN; ++r) {
+      const double xl = x0 + c * pitch, yl = y0 + r * pitch;
+      if (c + 1 < kN && east[c][r]) g.addWall(xl + pitch, yl, xl + pitch, yl + pitch, t);
+      if (r + 1 < kN && north[c][r]) g.addWall(xl, yl + pitch, xl + pitch, yl + pitch, t);
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+GridWorld::GridWorld(int width, int height, double resolution, double origin_x, double origin_y)
+    : width_(width), height_(height), resolution_(resolution), origin_x_(origin_x),
+      origin_y_(origin_y) {
+  if (width <= 0 || height <= 0 || !(resolution > 0.0) || !std::isfinite(origin_x) ||
+      !std::isfinite(origin_y)) {
+    throw WorldError("grid world: width, height and resolution must be > 0");
+  }
+  cells_.assign(static_cast<size_t>(width) * height, 0);
+}
+
+void GridWorld::setOccupied(int cx, int cy, bool occ) {
+  if (!inside(cx, cy)) return;
+  cells_[static_cast<size_t>(cy) * width_ + cx] = occ ? 1 : 0;
+  dist_valid_ = false;
+}
+
+bool GridWorld::worldToCell(double x, double y, int* cx, int* cy) const {
+  const double gx = (x - origin_x_) / resolution_;
+  const double gy = (y - origin_y_) / resolution_;
+  if (!(gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_)) return false;
+  *cx = static_cast<int>(gx);
+  *cy = static_cast<int>(gy);
+  return true;
+}
+
+std::pair<double, double> GridWorld::cellCentre(int cx, int cy) const {
+  return {origin_x_ + (cx + 0.5) * resolution_, origin_y_ + (cy + 0.5) * resolution_};
+}
+
+size_t GridWorld::occupiedCount() const {
+  return static_cast<size_t>(std::count(cells_.begin(), cells_.end(), 1));
+}
+
+double GridWorld::castRay(double x, double y, double angle, double max_range) const {
+  if (width_ == 0) return kInf;
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  // Ray in grid units: p(t) = g + d t, t in cells (the direction is a unit vector).
+  double gx = (x - origin_x_) / resolution_;
+  double gy = (y - origin_y_) / resolution_;
+  const double t_max_cells = max_range / resolution_;
+  // Clip to the grid's box (slab method) when starting outside.
+  double t0 = 0.0, t1 = kInf;
+  const double lo[2] = {0.0, 0.0}, hi[2] = {static_cast<double>(width_), static_cast<double>(height_)};
+  const double p[2] = {gx, gy}, d[2] = {dx, dy};
+  for (int a = 0; a < 2; ++a) {
+    if (d[a] == 0.0) {
+      if (p[a] < lo[a] || p[a] >= hi[a]) return kInf;
+    } else {
+      double ta = (lo[a] - p[a]) / d[a], tb = (hi[a] - p[a]) / d[a];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+  }
+  if (t0 > t1 || t0 > t_max_cells) return kInf;
+  const double sx = gx + dx * t0, sy = gy + dy * t0;
+  int ix = std::min(std::max(static_cast<int>(std::floor(sx)), 0), width_ - 1);
+  int iy = std::min(std::max(static_cast<int>(std::floor(sy)), 0), height_ - 1);
+  const int step_x = dx > 0.0 ? 1 : -1;
+  const int step_y = dy > 0.0 ? 1 : -1;
+  const double delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
+  const double delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
+  double next_x = dx != 0.0 ? ((ix + (dx > 0.0 ? 1 : 0)) - gx) / dx : kInf;
+  double next_y = dy != 0.0 ? ((iy + (dy > 0.0 ? 1 : 0)) - gy) / dy : kInf;
+  double t = t0;
+  const uint8_t* cells = cells_.data();
+  while (true) {
+    if (cells[static_cast<size_t>(iy) * width_ + ix]) {
+      return t > t_max_cells ? kInf : t * resolution_;
+    }
+    if (next_x < next_y) {
+      t = next_x;
+      next_x += delta_x;
+      ix += step_x;
+      if (ix < 0 || ix >= width_) return kInf;
+    } else {
+      t = next_y;
+      next_y += delta_y;
+      iy += step_y;
+      if (iy < 0 || iy >= height_) return kInf;
+    }
+    if (t > t_max_cells) return kInf;
+  }
+}
+
+void GridWorld::updateDistanceField() const {
+  const double big = 1e12;  // "no occupied cell": finite so the envelope arithmetic stays exact
+  const size_t n = static_cast<size_t>(width_) * height_;
+  dist2_.assign(n, big);
+  for (size_t i = 0; i < n; ++i) if (cells_[i]) dist2_[i] = 0.0;
+  const int m = std::max(width_, height_);
+  std::vector<double> f(m), d(m), z(m + 1);
+  std::vector<int> v(m);
+  for (int x = 0; x < width_; ++x) {  // columns
+    for (int y = 0; y < height_; ++y) f[y] = dist2_[static_cast<size_t>(y) * width_ + x];
+    distanceTransform1d(f, height_, &d, &v, &z);
+    for (int y = 0; y < height_; ++y) dist2_[static_cast<size_t>(y) * width_ + x] = d[y];
+  }
+  for (int y = 0; y < height_; ++y) {  // rows
+    for (int x = 0; x < width_; ++x) f[x] = dist2_[static_cast<size_t>(y) * width_ + x];
+    distanceTransform1d(f, width_, &d, &v, &z);
+    for (int x = 0; x < width_; ++x) dist2_[static_cast<size_t>(y) * width_ + x] = d[x];
+  }
+  dist_valid_ = true;
+}
+
+double GridWorld::clearance(double x, double y) const {
+  int cx, cy;
+  if (!worldToCell(x, y, &cx, &cy)) return kInf;
+  if (!dist_valid_) updateDistanceField();
+  const double d2 = dist2_[static_cast<size_t>(cy) * width_ + cx];
+  if (d2 >= 1e11) return kInf;
+  return std::sqrt(d2) * resolution_;
+}
+
+void GridWorld::fillConvexPolygon(const std::vector<std::pair<double, double>>& poly) {
+  if (poly.size() < 3 || width_ == 0) return;
+  double xmin = kInf, ymin = kInf, xmax = -kInf, ymax = -kInf, area2 = 0.0;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const auto& a = poly[i];
+    const auto& b = poly[(i + 1) % poly.size()];
+    xmin = std::min(xmin, a.first), xmax = std::max(xmax, a.first);
+    ymin = std::min(ymin, a.second), ymax = std::max(ymax, a.second);
+    area2 += a.first * b.second - b.first * a.second;
+  }
+  const double sign = area2 >= 0.0 ? 1.0 : -1.0;
+  const int cx0 = std::max(0, static_cast<int>(std::floor((xmin - origin_x_) / resolution_)));
+  const int cy0 = std::max(0, static_cast<int>(std::floor((ymin - origin_y_) / resolution_)));
+  const int cx1 = std::min(width_ - 1, static_cast<int>(std::floor((xmax - origin_x_) / resolution_)));
+  const int cy1 = std::min(height_ - 1, static_cast<int>(std::floor((ymax - origin_y_) / resolution_)));
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      const auto [px, py] = cellCentre(cx, cy);
+      bool in = true;
+      for (size_t i = 0; i < poly.size() && in; ++i) {
+        const auto& a = poly[i];
+        const auto& b = poly[(i + 1) % poly.size()];
+        const double cross = (b.first - a.first) * (py - a.second) - (b.second - a.second) * (px - a.first);
+        in = sign * cross >= -1e-12;
+      }
+      if (in) setOccupied(cx, cy, true);
+    }
+  }
+}
+
+void GridWorld::addWall(double x1, double y1, double x2, double y2, double thickness) {
+  const double len = std::hypot(x2 - x1, y2 - y1);
+  if (!(len > 0.0)) return;
+  const double ux = (x2 - x1) / len, uy = (y2 - y1) / len;  // along
+  const double h = 0.5 * thickness;
+  const double nx = -uy * h, ny = ux * h;  // half-thickness normal
+  const double ax = x1 - ux * h, ay = y1 - uy * h, bx = x2 + ux * h, by = y2 + uy * h;
+  fillConvexPolygon({{ax + nx, ay + ny}, {ax - nx, ay - ny}, {bx - nx, by - ny}, {bx + nx, by + ny}});
+}
+
+GridWorld loadMapYaml(const std::string& yaml_path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml_path);
+  } catch (const YAML::BadFile&) {
+    throw WorldError("map file '" + yaml_path + "': cannot open the file");
+  } catch (const YAML::Exception& e) {
+    throw WorldError("map file '" + yaml_path + "': not valid YAML (" + e.msg + ")");
+  }
+  if (!root.IsMap()) throw WorldError("map file '" + yaml_path + "': expected a YAML mapping");
+  const std::string image = yamlValue<std::string>(root, "image", yaml_path);
+  const double res = yamlValue<double>(root, "resolution", yaml_path);
+  if (!(res > 0.0) || !std::isfinite(res)) {
+    throw WorldError("map file '" + yaml_path + "': key 'resolution' must be > 0");
+  }
+  const std::vector<double> origin = yamlValue<std::vector<double>>(root, "origin", yaml_path);
+  if (origin.size() != 3 || !std::isfinite(origin[0]) || !std::isfinite(origin[1])) {
+    throw WorldError("map file '" + yaml_path + "': key 'origin' must be [x, y, yaw]");
+  }
+  if (std::abs(origin[2]) > 1e-9) {
+    throw WorldError("map file '" + yaml_path + "': key 'origin': a non-zero yaw is not supported");
+  }
+  bool negate = false;
+  if (root["negate"]) {
+    try {
+      negate = root["negate"].as<int>() != 0;
+    } catch (const YAML::Exception&) {
+      negate = yamlValue<bool>(root, "negate", yaml_path);
+    }
+  }
+  const double occ_th = root["occupied_thresh"] ? yamlValue<double>(root, "occupied_thresh", yaml_path) : 0.65;
+  const double free_th = root["free_thresh"] ? yamlValue<double>(root, "free_thresh", yaml_path) : 0.196;
+  if (!(occ_th > 0.0 && occ_th <= 1.0)) {
+    throw WorldError("map file '" + yaml_path + "': key 'occupied_thresh' must be in (0, 1]");
+  }
+  if (!(free_th >= 0.0 && free_th <= occ_th)) {
+    throw WorldError("map file '" + yaml_path + "': key 'free_thresh' must be in [0, occupied_thresh]");
+  }
+  if (root["mode"]) {
+    const std::string mode = yamlValue<std::string>(root, "mode", yaml_path);
+    if (mode != "trinary" && mode != "scale") {
+      throw WorldError("map file '" + yaml_path + "': key 'mode': only trinary and scale are supported");
+    }
+  }
+  const std::string image_path = (!image.empty() && image[0] == '/') ? image : dirName(yaml_path) + "/" + image;
+  const PgmImage img = readPgm(image_path, yaml_path);
+  GridWorld g(img.width, img.height, res, origin[0], origin[1]);
+  for (int row = 0; row < img.height; ++row) {
+    for (int col = 0; col < img.width; ++col) {
+      const double v = static_cast<double>(img.pixels[static_cast<size_t>(row) * img.width + col]) / img.maxval;
+      const double p = negate ? v : 1.0 - v;
+      if (p > occ_th) g.setOccupied(col, img.height - 1 - row, true);
+    }
+  }
+  g.setName(yaml_path);
+  return g;
+}
+
+std::vector<std::string> builtinWorldNames() { return {"empty", "convex", "maze"}; }
+
+GridWorld makeBuiltinWorld(const std::string& name, double resolution) {
+  if (!(resolution >= 0.005 && resolution <= 0.1)) {
+    std::ostringstream msg;
+    msg << "built-in world '" << name << "': resolution must be in [0.005, 0.1] m, got " << resolution;
+    throw WorldError(msg.str());
+  }
+  GridWorld g;
+  if (name == "empty") {
+    g = makeEmpty(resolution);
+  } else if (name == "convex") {
+    g = makeConvex(resolution);
+  } else if (name == "maze") {
+    g = makeMaze(resolution);
+  } else {
+    throw WorldError("unknown built-in world '" + name + "' (expected empty, convex or maze)");
+  }
+  g.setName(name);
+  return g;
+}
+
+GridWorld makeWorld(const std::string& spec, double resolution) {
+  for (const auto& n : builtinWorldNames()) {
+    if (spec == n) return makeBuiltinWorld(spec, resolution);
+  }
+  return loadMapYaml(spec);
+}
+
+}  // namespace mbot_sim
