@@ -15,6 +15,8 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_ros
 )
 
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
@@ -28,6 +30,8 @@ set(OWN_WARNINGS -Wall -Wextra -Werror)
 # Core library: no ROS.
 add_library(${PROJECT_NAME}_core
   src/diff_drive_odometry.cpp
+  src/firmware_conversions.cpp
+  src/serial_port.cpp
   src/serial_protocol.cpp
   src/wheel_calibration.cpp
   src/wheel_controller.cpp
@@ -47,7 +51,12 @@ target_link_libraries(odometry_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(odometry_node ${catkin_EXPORTED_TARGETS})
 target_compile_options(odometry_node PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros odometry_node
+add_executable(mbot_bridge_node src/bridge_node.cpp src/bridge_ros.cpp)
+target_link_libraries(mbot_bridge_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(mbot_bridge_node ${catkin_EXPORTED_TARGETS})
+target_compile_options(mbot_bridge_node PRIVATE ${OWN_WARNINGS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros odometry_node mbot_bridge_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -68,7 +77,10 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
   catkin_install_python(PROGRAMS
-    test/test_odometry_node.py
+    test/odometry_node_tester.py
+    test/bridge_tester.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/odometry.test)
+  add_rostest(test/bridge.test)
+  add_rostest(test/bridge_host.test)
 endif()

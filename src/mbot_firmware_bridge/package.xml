@@ -16,6 +16,7 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>tf2_msgs</test_depend>

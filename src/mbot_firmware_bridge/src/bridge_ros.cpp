@@ -1,0 +1,402 @@
+#include "bridge_ros.h"
+
+#include <mbot_msgs/WheelState.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/Imu.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "mbot_firmware_bridge/ros_params.h"
+
+namespace mbot_firmware_bridge {
+
+bool BridgeOptions::valid(std::string* why) const {
+  std::ostringstream m;
+  if (port.empty()) m << "port must be a device path";
+  else if (baud <= 0) m << "baud must be > 0, got " << baud;
+  else if (!(reconnect_period > 0.0)) m << "reconnect_period must be > 0 s, got " << reconnect_period;
+  else if (!(read_rate >= 10.0 && read_rate <= 5000.0)) m << "read_rate must be in [10, 5000] Hz, got " << read_rate;
+  else if (control_mode != "firmware" && control_mode != "host")
+    m << "control_mode must be 'firmware' or 'host', got '" << control_mode << "'";
+  else if (!(cmd_timeout > 0.0)) m << "cmd_timeout must be > 0 s, got " << cmd_timeout;
+  else if (!(limits.max_linear > 0.0 && std::isfinite(limits.max_linear)))
+    m << "max_linear must be > 0 m/s, got " << limits.max_linear;
+  else if (!(limits.max_angular > 0.0 && std::isfinite(limits.max_angular)))
+    m << "max_angular must be > 0 rad/s, got " << limits.max_angular;
+  else if (!(timesync_rate >= 2.0 && timesync_rate <= 1000.0))
+    m << "timesync_rate must be in [2, 1000] Hz (the firmware's watchdog is 1 s), got " << timesync_rate;
+  else if (imu_frame.empty() || odom_frame.empty() || base_frame.empty()) m << "frame names must not be empty";
+  else if (!(gyro_variance >= 0.0) || !(accel_variance >= 0.0) || !(orientation_variance >= 0.0))
+    m << "gyro_variance, accel_variance and orientation_variance must be >= 0";
+  else if (ticks_per_rev <= 0) m << "ticks_per_rev must be > 0, got " << ticks_per_rev;
+  else if (!(stats_period > 0.0)) m << "stats_period must be > 0 s, got " << stats_period;
+  else return true;
+  *why = m.str();
+  return false;
+}
+
+BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  BridgeOptions& o = opts_;
+  pnh_.param("port", o.port, o.port);
+  pnh_.param("baud", o.baud, o.baud);
+  pnh_.param("reconnect_period", o.reconnect_period, o.reconnect_period);
+  pnh_.param("read_rate", o.read_rate, o.read_rate);
+  pnh_.param("control_mode", o.control_mode, o.control_mode);
+  pnh_.param("cmd_timeout", o.cmd_timeout, o.cmd_timeout);
+  pnh_.param("max_linear", o.limits.max_linear, o.limits.max_linear);
+  pnh_.param("max_angular", o.limits.max_angular, o.limits.max_angular);
+  pnh_.param("timesync_rate", o.timesync_rate, o.timesync_rate);
+  pnh_.param("imu_frame", o.imu_frame, o.imu_frame);
+  pnh_.param("odom_frame", o.odom_frame, o.odom_frame);
+  pnh_.param("base_frame", o.base_frame, o.base_frame);
+  pnh_.param("gyro_variance", o.gyro_variance, o.gyro_variance);
+  pnh_.param("accel_variance", o.accel_variance, o.accel_variance);
+  pnh_.param("orientation_variance", o.orientation_variance, o.orientation_variance);
+  pnh_.param("ticks_per_rev", o.ticks_per_rev, o.ticks_per_rev);
+  pnh_.param("stats_period", o.stats_period, o.stats_period);
+  std::string why;
+  if (!o.valid(&why)) {
+    ROS_FATAL("mbot_bridge: invalid parameter ~%s", why.c_str());
+    return;
+  }
+  if (!readCalibration(pnh_, "calibration", &cal_, &why)) {
+    ROS_FATAL("mbot_bridge: %s", why.c_str());
+    return;
+  }
+  WheelControllerOptions copts;
+  if (!readControllerOptions(pnh_, "controller", &copts, &why)) {
+    ROS_FATAL("mbot_bridge: %s", why.c_str());
+    return;
+  }
+  host_mode_ = o.control_mode == "host";
+  controller_ = std::make_unique<WheelController>(copts, cal_);
+
+  wheel_pub_ = nh_.advertise<mbot_msgs::WheelState>("wheel_state", 50);
+  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 50);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("firmware_odom", 20);
+  cmd_sub_ = nh_.subscribe("cmd_vel", 10, &BridgeRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
+  pwm_sub_ = nh_.subscribe("motor_pwm_cmd", 10, &BridgeRos::onMotorPwm, this,
+                           ros::TransportHints().tcpNoDelay());
+  reset_odom_srv_ = nh_.advertiseService("reset_odometry", &BridgeRos::onResetOdometry, this);
+  reset_enc_srv_ = nh_.advertiseService("reset_encoders", &BridgeRos::onResetEncoders, this);
+
+  read_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / o.read_rate), &BridgeRos::onReadTimer, this);
+  reconnect_timer_ = nh_.createWallTimer(ros::WallDuration(o.reconnect_period),
+                                         &BridgeRos::onReconnectTimer, this);
+  timesync_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / o.timesync_rate),
+                                        &BridgeRos::onTimesyncTimer, this);
+  watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(0.01), &BridgeRos::onWatchdogTimer, this);
+  stats_timer_ = nh_.createWallTimer(ros::WallDuration(o.stats_period), &BridgeRos::onStatsTimer, this);
+  ok_ = true;
+  ROS_INFO("mbot_bridge: port %s, control mode %s, cmd_timeout %.2f s, limits %.2f m/s %.2f rad/s, "
+           "polarities motor [%d, %d] encoder [%d, %d]",
+           o.port.c_str(), o.control_mode.c_str(), o.cmd_timeout, o.limits.max_linear,
+           o.limits.max_angular, cal_[kLeft].motor_polarity, cal_[kRight].motor_polarity,
+           cal_[kLeft].encoder_polarity, cal_[kRight].encoder_polarity);
+  tryConnect();
+}
+
+int64_t BridgeRos::utimeNow() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+template <typename T>
+bool BridgeRos::send(serial::Topic topic, const T& msg) {
+  if (!port_.isOpen()) return false;
+  std::string why;
+  if (!port_.write(serial::encode(topic, msg), &why)) {
+    disconnect("write failed: " + why);
+    return false;
+  }
+  return true;
+}
+
+void BridgeRos::tryConnect() {
+  std::string why;
+  if (!port_.open(opts_.port, opts_.baud, &why)) {
+    if (why != last_connect_error_) ROS_WARN("mbot_bridge: cannot open %s (%s); retrying every %.1f s",
+                                             opts_.port.c_str(), why.c_str(), opts_.reconnect_period);
+    last_connect_error_ = why;
+    return;
+  }
+  last_connect_error_.clear();
+  decoder_.reset();
+  have_motor_vel_ = have_motor_pwm_ = false;
+  ROS_INFO("mbot_bridge: connected to %s", opts_.port.c_str());
+  serial::Timestamp t;
+  t.utime = utimeNow();
+  send(serial::Topic::kTimesync, t);
+  sendStop();
+}
+
+void BridgeRos::disconnect(const std::string& why) {
+  if (!port_.isOpen()) return;
+  port_.close();
+  decoder_.reset();
+  ROS_WARN("mbot_bridge: lost %s (%s); reconnecting every %.1f s", opts_.port.c_str(), why.c_str(),
+           opts_.reconnect_period);
+}
+
+void BridgeRos::onReconnectTimer(const ros::WallTimerEvent&) {
+  if (port_.isOpen()) {
+    if (!port_.stillPresent()) disconnect("device vanished");
+    return;
+  }
+  tryConnect();
+}
+
+void BridgeRos::onTimesyncTimer(const ros::WallTimerEvent&) {
+  serial::Timestamp t;
+  t.utime = utimeNow();
+  send(serial::Topic::kTimesync, t);
+}
+
+void BridgeRos::onReadTimer(const ros::WallTimerEvent&) {
+  if (!port_.isOpen()) return;
+  uint8_t buf[4096];
+  std::vector<serial::Packet> packets;
+  for (int i = 0; i < 16; ++i) {  // at most 64 KiB per tick
+    std::string why;
+    const ssize_t n = port_.read(buf, sizeof(buf), &why);
+    if (n < 0) {
+      disconnect(why);
+      break;
+    }
+    if (n == 0) break;
+    decoder_.feed(buf, static_cast<size_t>(n), &packets);
+  }
+  for (const serial::Packet& p : packets) handle(p);
+}
+
+void BridgeRos::handle(const serial::Packet& p) {
+  using serial::Topic;
+  switch (static_cast<Topic>(p.topic)) {
+    case Topic::kEncoders: {
+      serial::Encoders e;
+      if (serial::parse(p.payload, &e)) handleEncoders(e);
+      break;
+    }
+    case Topic::kImu: {
+      serial::Imu m;
+      if (serial::parse(p.payload, &m)) handleImu(m);
+      break;
+    }
+    case Topic::kMotorVel:
+      have_motor_vel_ = serial::parse(p.payload, &motor_vel_);
+      break;
+    case Topic::kMotorPwm:
+      have_motor_pwm_ = serial::parse(p.payload, &motor_pwm_);
+      break;
+    case Topic::kVel:
+      serial::parse(p.payload, &vel_);
+      break;
+    case Topic::kOdometry: {
+      serial::Pose2D pose;
+      if (serial::parse(p.payload, &pose)) publishFirmwareOdom(pose);
+      break;
+    }
+    case Topic::kAnalogIn:
+      break;  // battery/ADC readings: not used
+    default:
+      ROS_WARN_THROTTLE(5.0, "mbot_bridge: ignoring host->firmware topic %s received from the firmware",
+                        serial::topicName(p.topic));
+  }
+}
+
+void BridgeRos::handleEncoders(const serial::Encoders& e) {
+  const WheelTelemetry t = toWheelTelemetry(e, have_motor_vel_ ? &motor_vel_ : nullptr,
+                                            have_motor_pwm_ ? &motor_pwm_ : nullptr, cal_);
+  if (host_mode_ && drive_ == Drive::kTwist && !stopped_) {
+    if (t.delta_time > 0.0) {
+      const std::array<double, 2> measured{{wheelSpeed(t.delta_ticks[0], t.delta_time, opts_.ticks_per_rev),
+                                            wheelSpeed(t.delta_ticks[1], t.delta_time, opts_.ticks_per_rev)}};
+      const auto duty = controller_->update(target_v_, target_w_, measured, gyro_z_, t.delta_time);
+      command_velocity_ = controller_->wheelTargets();
+      send(serial::Topic::kMotorPwmCmd, toMotorPwmCommand(duty, cal_, utimeNow()));
+    } else {
+      ROS_WARN_THROTTLE(5.0, "mbot_bridge: ENCODERS with delta_time_us %d <= 0; control step skipped",
+                        e.delta_time_us);
+    }
+  }
+  mbot_msgs::WheelState w;
+  w.header.stamp = ros::Time::now();
+  for (int i = 0; i < 2; ++i) {
+    w.ticks[i] = t.ticks[i];
+    w.delta_ticks[i] = static_cast<int32_t>(t.delta_ticks[i]);
+    w.velocity[i] = static_cast<float>(t.velocity[i]);
+    w.command_velocity[i] = static_cast<float>(command_velocity_[i]);
+    w.pwm[i] = static_cast<float>(t.pwm[i]);
+  }
+  w.delta_time = static_cast<float>(t.delta_time);
+  wheel_pub_.publish(w);
+}
+
+void BridgeRos::handleImu(const serial::Imu& m) {
+  bool finite = true;
+  for (int i = 0; i < 3; ++i) finite = finite && std::isfinite(m.gyro[i]) && std::isfinite(m.accel[i]);
+  if (!finite) {
+    ++invalid_payloads_;
+    ROS_WARN_THROTTLE(5.0, "mbot_bridge: IMU frame with non-finite gyro/accel dropped (%lu so far)",
+                      static_cast<unsigned long>(invalid_payloads_));
+    return;
+  }
+  gyro_z_ = m.gyro[2];
+  sensor_msgs::Imu imu;
+  imu.header.stamp = ros::Time::now();
+  imu.header.frame_id = opts_.imu_frame;
+  // angles_quat is [w, x, y, z].
+  const double qw = m.angles_quat[0], qx = m.angles_quat[1], qy = m.angles_quat[2], qz = m.angles_quat[3];
+  const double norm = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
+  if (std::isfinite(norm) && norm > 0.5 && norm < 1.5) {
+    imu.orientation.w = qw / norm;
+    imu.orientation.x = qx / norm;
+    imu.orientation.y = qy / norm;
+    imu.orientation.z = qz / norm;
+    for (int i = 0; i < 3; ++i) imu.orientation_covariance[4 * i] = opts_.orientation_variance;
+  } else {
+    imu.orientation.w = 1.0;
+    imu.orientation_covariance[0] = -1.0;  // REP 145: no orientation estimate
+  }
+  imu.angular_velocity.x = m.gyro[0];
+  imu.angular_velocity.y = m.gyro[1];
+  imu.angular_velocity.z = m.gyro[2];
+  imu.linear_acceleration.x = m.accel[0];
+  imu.linear_acceleration.y = m.accel[1];
+  imu.linear_acceleration.z = m.accel[2];
+  for (int i = 0; i < 3; ++i) {
+    imu.angular_velocity_covariance[4 * i] = opts_.gyro_variance;
+    imu.linear_acceleration_covariance[4 * i] = opts_.accel_variance;
+  }
+  imu_pub_.publish(imu);
+}
+
+void BridgeRos::publishFirmwareOdom(const serial::Pose2D& p) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
+    ++invalid_payloads_;
+    ROS_WARN_THROTTLE(5.0, "mbot_bridge: ODOMETRY frame with non-finite pose dropped");
+    return;
+  }
+  nav_msgs::Odometry o;
+  o.header.stamp = ros::Time::now();
+  o.header.frame_id = opts_.odom_frame;
+  o.child_frame_id = opts_.base_frame;
+  o.pose.pose.position.x = p.x;
+  o.pose.pose.position.y = p.y;
+  o.pose.pose.orientation.z = std::sin(0.5 * p.theta);
+  o.pose.pose.orientation.w = std::cos(0.5 * p.theta);
+  o.twist.twist.linear.x = std::isfinite(vel_.vx) ? vel_.vx : 0.0;
+  o.twist.twist.angular.z = std::isfinite(vel_.wz) ? vel_.wz : 0.0;
+  // The firmware reports no uncertainty: a fixed, documented guess.
+  for (int i = 0; i < 6; ++i) {
+    o.pose.covariance[7 * i] = 1e-3;
+    o.twist.covariance[7 * i] = 1e-3;
+  }
+  odom_pub_.publish(o);
+}
+
+void BridgeRos::sendStop() {
+  target_v_ = target_w_ = 0.0;
+  command_velocity_ = {{0.0, 0.0}};
+  controller_->reset();
+  if (!host_mode_ && drive_ != Drive::kPwm) {
+    serial::Twist2D z;
+    z.utime = utimeNow();
+    send(serial::Topic::kVelCmd, z);
+  } else {
+    send(serial::Topic::kMotorPwmCmd, toMotorPwmCommand({{0.0, 0.0}}, cal_, utimeNow()));
+  }
+}
+
+void BridgeRos::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
+  double v, w;
+  if (!limitTwist(msg->linear.x, msg->angular.z, opts_.limits, &v, &w)) {
+    ROS_WARN_THROTTLE(2.0, "mbot_bridge: cmd_vel with NaN/Inf (linear.x %g, angular.z %g) rejected",
+                      msg->linear.x, msg->angular.z);
+    return;
+  }
+  if (v != msg->linear.x || w != msg->angular.z) {
+    ROS_WARN_THROTTLE(5.0, "mbot_bridge: cmd_vel (%.3f, %.3f) clamped to (%.3f, %.3f)",
+                      msg->linear.x, msg->angular.z, v, w);
+  }
+  if (drive_ != Drive::kTwist) controller_->reset();
+  drive_ = Drive::kTwist;
+  stopped_ = false;
+  last_cmd_ = ros::SteadyTime::now();
+  target_v_ = v;
+  target_w_ = w;
+  if (!host_mode_) {
+    command_velocity_ = controller_->wheelSpeedsForTwist(v, w);
+    serial::Twist2D t;
+    t.utime = utimeNow();
+    t.vx = static_cast<float>(v);
+    t.wz = static_cast<float>(w);
+    send(serial::Topic::kVelCmd, t);
+  }
+}
+
+void BridgeRos::onMotorPwm(const mbot_msgs::WheelPwm::ConstPtr& msg) {
+  if (!std::isfinite(msg->pwm[0]) || !std::isfinite(msg->pwm[1])) {
+    ROS_WARN_THROTTLE(2.0, "mbot_bridge: motor_pwm_cmd with NaN/Inf rejected");
+    return;
+  }
+  drive_ = Drive::kPwm;
+  stopped_ = false;
+  last_cmd_ = ros::SteadyTime::now();
+  command_velocity_ = {{0.0, 0.0}};
+  send(serial::Topic::kMotorPwmCmd, toMotorPwmCommand({{msg->pwm[0], msg->pwm[1]}}, cal_, utimeNow()));
+}
+
+void BridgeRos::onWatchdogTimer(const ros::WallTimerEvent&) {
+  if (drive_ == Drive::kIdle || stopped_) return;
+  const double age = (ros::SteadyTime::now() - last_cmd_).toSec();
+  if (age > opts_.cmd_timeout) {
+    ROS_WARN_THROTTLE(5.0, "mbot_bridge: last %s is %.2f s old (> ~cmd_timeout %.2f s): stopping",
+                      drive_ == Drive::kPwm ? "motor_pwm_cmd" : "cmd_vel", age, opts_.cmd_timeout);
+    sendStop();
+    stopped_ = true;
+  }
+}
+
+bool BridgeRos::onResetOdometry(mbot_msgs::ResetOdometry::Request& req,
+                                mbot_msgs::ResetOdometry::Response& res) {
+  if (!std::isfinite(req.x) || !std::isfinite(req.y) || !std::isfinite(req.theta)) {
+    res.success = false;
+    res.message = "x, y and theta must be finite";
+    return true;
+  }
+  serial::Pose2D p;
+  p.utime = utimeNow();
+  p.x = static_cast<float>(req.x);
+  p.y = static_cast<float>(req.y);
+  p.theta = static_cast<float>(req.theta);
+  res.success = send(serial::Topic::kOdometryReset, p);
+  res.message = res.success ? "ODOMETRY_RESET sent" : "not connected to " + opts_.port;
+  return true;
+}
+
+bool BridgeRos::onResetEncoders(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  serial::Encoders e;
+  e.utime = utimeNow();
+  res.success = send(serial::Topic::kEncodersReset, e);
+  res.message = res.success ? "ENCODERS_RESET sent" : "not connected to " + opts_.port;
+  return true;
+}
+
+void BridgeRos::onStatsTimer(const ros::WallTimerEvent&) {
+  const serial::DecoderStats& s = decoder_.stats();
+  if (s.frames == last_reported_frames_ && s.rejected() == last_reported_rejections_) return;
+  if (s.rejected() > last_reported_rejections_) {
+    ROS_WARN("mbot_bridge: serial stats: %s; invalid payloads %lu", s.summary().c_str(),
+             static_cast<unsigned long>(invalid_payloads_));
+  } else {
+    ROS_INFO("mbot_bridge: serial stats: %s; invalid payloads %lu", s.summary().c_str(),
+             static_cast<unsigned long>(invalid_payloads_));
+  }
+  last_reported_frames_ = s.frames;
+  last_reported_rejections_ = s.rejected();
+}
+
+}  // namespace mbot_firmware_bridge

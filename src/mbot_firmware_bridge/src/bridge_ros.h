@@ -1,0 +1,106 @@
+// ROS glue of mbot_bridge_node: the serial link to the MBot Classic's Pico firmware.
+#pragma once
+
+#include <geometry_msgs/Twist.h>
+#include <mbot_msgs/ResetOdometry.h>
+#include <mbot_msgs/WheelPwm.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "mbot_firmware_bridge/firmware_conversions.h"
+#include "mbot_firmware_bridge/serial_port.h"
+#include "mbot_firmware_bridge/serial_protocol.h"
+#include "mbot_firmware_bridge/wheel_controller.h"
+
+namespace mbot_firmware_bridge {
+
+struct BridgeOptions {
+  std::string port = "/dev/mbot_lcm";
+  int baud = 115200;
+  double reconnect_period = 1.0;  ///< [s]
+  double read_rate = 500.0;       ///< [Hz]
+  std::string control_mode = "firmware";  ///< "firmware" (VEL_CMD) or "host" (MOTOR_PWM_CMD)
+  double cmd_timeout = 0.5;       ///< [s]
+  TwistLimits limits;
+  double timesync_rate = 10.0;    ///< [Hz]
+  std::string imu_frame = "imu_link";
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  double gyro_variance = 1e-5;         ///< [(rad/s)^2]
+  double accel_variance = 1e-3;        ///< [(m/s^2)^2]
+  double orientation_variance = 1e-3;  ///< [rad^2]
+  int ticks_per_rev = 3744;
+  double stats_period = 10.0;     ///< [s]
+  bool valid(std::string* why) const;
+};
+
+class BridgeRos {
+ public:
+  BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  bool ok() const { return ok_; }
+
+ private:
+  enum class Drive { kIdle, kTwist, kPwm };
+
+  void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
+  void onMotorPwm(const mbot_msgs::WheelPwm::ConstPtr& msg);
+  bool onResetOdometry(mbot_msgs::ResetOdometry::Request& req,
+                       mbot_msgs::ResetOdometry::Response& res);
+  bool onResetEncoders(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+
+  void onReadTimer(const ros::WallTimerEvent&);
+  void onReconnectTimer(const ros::WallTimerEvent&);
+  void onTimesyncTimer(const ros::WallTimerEvent&);
+  void onWatchdogTimer(const ros::WallTimerEvent&);
+  void onStatsTimer(const ros::WallTimerEvent&);
+
+  void handle(const serial::Packet& p);
+  void handleEncoders(const serial::Encoders& e);
+  void handleImu(const serial::Imu& m);
+  void publishFirmwareOdom(const serial::Pose2D& p);
+
+  template <typename T>
+  bool send(serial::Topic topic, const T& msg);
+  void sendStop();
+  void tryConnect();
+  void disconnect(const std::string& why);
+  static int64_t utimeNow();
+
+  ros::NodeHandle nh_, pnh_;
+  bool ok_ = false;
+  BridgeOptions opts_;
+  RobotCalibration cal_;
+  std::unique_ptr<WheelController> controller_;
+  bool host_mode_ = false;
+
+  SerialPort port_;
+  serial::FrameDecoder decoder_;
+  uint64_t last_reported_rejections_ = 0, last_reported_frames_ = 0;
+  uint64_t invalid_payloads_ = 0;
+  std::string last_connect_error_;
+
+  // Latest telemetry.
+  serial::MotorVel motor_vel_;
+  serial::MotorPwm motor_pwm_;
+  serial::Twist2D vel_;
+  bool have_motor_vel_ = false, have_motor_pwm_ = false;
+  double gyro_z_ = 0.0;
+
+  // Commands.
+  Drive drive_ = Drive::kIdle;
+  bool stopped_ = true;
+  ros::SteadyTime last_cmd_;
+  double target_v_ = 0.0, target_w_ = 0.0;
+  std::array<double, 2> command_velocity_{{0.0, 0.0}};
+
+  ros::Publisher wheel_pub_, imu_pub_, odom_pub_;
+  ros::Subscriber cmd_sub_, pwm_sub_;
+  ros::ServiceServer reset_odom_srv_, reset_enc_srv_;
+  ros::WallTimer read_timer_, reconnect_timer_, timesync_timer_, watchdog_timer_, stats_timer_;
+};
+
+}  // namespace mbot_firmware_bridge
