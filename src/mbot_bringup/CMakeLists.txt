@@ -7,6 +7,7 @@ catkin_package()
 
 catkin_install_python(PROGRAMS
   scripts/drive_square
+  scripts/drive_waypoints
   scripts/static_tf
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )

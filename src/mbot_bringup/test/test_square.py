@@ -75,3 +75,20 @@ def test_odometry_error_aligns_start_poses():
     pos, head = odometry_error((0.0, 0.0, 0.0), (1.0, 0.0, math.pi / 2 + 0.1), gt_start, gt_end)
     assert head == pytest.approx(0.1, abs=1e-12)
     assert pos == pytest.approx(0.0, abs=1e-12)
+
+
+def test_parse_waypoints():
+    from mbot_bringup.square import parse_waypoints
+    assert parse_waypoints([[0, 1], [2.5, -1]]) == [(0.0, 1.0), (2.5, -1.0)]
+    for bad in ([], [[1]], [[1, "a"]], [[float("nan"), 0]], "1,2", [[1, 2, 3]]):
+        with pytest.raises(ValueError):
+            parse_waypoints(bad)
+
+
+def test_drives_arbitrary_waypoints():
+    wps = [(0.5, 0.0), (0.5, 0.6), (1.5, 0.6), (1.5, -0.4)]
+    d = SquareDriver(wps, final_heading=math.pi / 2)
+    (x, y, th), path, _ = simulate(d)
+    assert d.done
+    assert math.hypot(x - 1.5, y + 0.4) < 0.01
+    assert abs(wrap(th - math.pi / 2)) < 0.02

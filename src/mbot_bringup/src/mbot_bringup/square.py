@@ -128,3 +128,21 @@ def odometry_error(odom_start, odom_end, gt_start, gt_end):
     aligned = compose(gt_start, compose(inverse(odom_start), odom_end))
     dx, dy = aligned[0] - gt_end[0], aligned[1] - gt_end[1]
     return math.hypot(dx, dy), wrap(aligned[2] - gt_end[2])
+
+
+def parse_waypoints(value):
+    """[[x, y], ...] (numbers) -> list of (x, y) tuples; ValueError on anything else."""
+    if not isinstance(value, (list, tuple)) or not value:
+        raise ValueError("expected a non-empty list of [x, y] pairs")
+    out = []
+    for i, p in enumerate(value):
+        if not isinstance(p, (list, tuple)) or len(p) != 2:
+            raise ValueError("waypoint %d is not an [x, y] pair: %r" % (i, p))
+        try:
+            x, y = float(p[0]), float(p[1])
+        except (TypeError, ValueError):
+            raise ValueError("waypoint %d has a non-numeric coordinate: %r" % (i, p)) from None
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise ValueError("waypoint %d is not finite: %r" % (i, p))
+        out.append((x, y))
+    return out
