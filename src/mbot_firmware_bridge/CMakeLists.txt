@@ -34,6 +34,7 @@ add_library(${PROJECT_NAME}_core
   src/serial_port.cpp
   src/serial_protocol.cpp
   src/wheel_calibration.cpp
+  src/wheel_calibration_fit.cpp
   src/wheel_controller.cpp
 )
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
@@ -56,7 +57,7 @@ target_link_libraries(mbot_bridge_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core 
 add_dependencies(mbot_bridge_node ${catkin_EXPORTED_TARGETS})
 target_compile_options(mbot_bridge_node PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros odometry_node mbot_bridge_node
+install(TARGETS mbot_bridge_node ${PROJECT_NAME}_core ${PROJECT_NAME}_ros odometry_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -67,7 +68,9 @@ install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_diff_drive_odometry.cpp
+    test/test_firmware_conversions.cpp
     test/test_serial_protocol.cpp
+    test/test_wheel_calibration_fit.cpp
     test/test_wheel_controller.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
