@@ -1,0 +1,79 @@
+# Parameters of mbot_sim_node (private namespace). Every value below is the default.
+# The virtual firmware's calibration is loaded separately into ~calibration (see
+# launch/sim_core.launch); the controller gains into ~controller use the bridge's defaults.
+
+# --- world and time ---
+world: maze                # built-in world (empty | convex | maze) or the path of a map_server YAML
+resolution: 0.01           # built-in world grid resolution [m], 0.005..0.1
+seed: 1                    # seed of every noise generator (same seed + same commands = same output)
+speedup: 1.0               # simulated seconds per wall second; 0 = as fast as the CPU allows
+clock_rate: 200.0          # /clock publications per simulated second [Hz]
+physics_rate: 1000.0       # largest integration step is 1/physics_rate [Hz], 100..100000
+firmware_rate: 220.0       # virtual firmware loop and wheel_state rate [Hz]
+ground_truth_rate: 50.0    # ground_truth/odom rate [Hz]
+start_x: 0.0               # start pose in map [m]
+start_y: 0.0               # [m]
+start_yaw: 0.0             # [rad]
+map_frame: map             # frame of ground_truth/odom
+base_frame: base_link      # child frame of ground_truth/odom
+laser_frame: laser         # frame of scan
+imu_frame: imu_link        # frame of imu
+
+# --- virtual firmware command handling ---
+cmd_timeout: 0.5           # stop when the last cmd_vel / motor_pwm_cmd is older [s]
+max_linear: 1.0            # |cmd_vel linear.x| clamp [m/s]
+max_angular: 8.0           # |cmd_vel angular.z| clamp [rad/s]
+
+# --- the true motors (what calibration should find; the report's calibration is 5-8 % off) ---
+motor_truth:
+  slope_pos: [0.072, 0.060]        # duty per rad/s forward [left, right]
+  intercept_pos: [0.054, 0.052]    # duty where forward motion starts [left, right]
+  slope_neg: [0.061, 0.074]        # duty per rad/s backward [left, right]
+  intercept_neg: [-0.060, -0.052]  # duty where backward motion starts [left, right]
+  time_constant: 0.05              # first-order lag of the wheel speed [s]
+  speed_noise: 0.05                # std dev of the wheel speed noise while driven [rad/s]
+  motor_wiring: [1, 1]             # firmware duty sign -> physical forward duty [+-1]
+  encoder_wiring: [1, 1]           # physical forward counts -> firmware counts [+-1]
+
+# --- the true body ---
+kinematics_truth:
+  wheel_radius: [0.04185, 0.04205925]  # true wheel radii [m] (right +0.5 % of nominal 0.04185)
+  track: 0.160371                      # effective track [m] (+3 % of nominal 0.1557)
+ticks_per_rev: 3744                    # encoder counts per wheel revolution (48 x 78)
+
+# --- wheel slip (fraction of the wheel's surface speed lost) ---
+slip:
+  base: 0.01                 # always [fraction]
+  accel_threshold: 1.0       # surface acceleration where extra slip starts [m/s^2]
+  accel_gain: 0.04           # extra slip per m/s^2 above the threshold [s^2/m]
+  turn_scrub: 0.01           # extra slip per rad/s of yaw rate [s/rad]
+  noise: 0.005               # std dev of the random slip [fraction]
+  noise_time_constant: 0.2   # correlation time of the random slip [s]
+  max: 0.8                   # upper bound [fraction]
+
+collision:
+  enabled: true              # the robot stops at walls (ground_truth/collision, warning)
+  robot_radius: 0.1          # collision radius [m]
+
+# --- IMU (imu_link, aligned with base_link) ---
+imu:
+  rate: 200.0                # [Hz]
+  gyro_bias: 0.004           # constant z gyro bias at start [rad/s]
+  gyro_bias_walk: 0.0002     # bias random walk [rad/s/sqrt(s)]
+  gyro_noise: 0.003          # white noise per sample, each axis [rad/s]
+  accel_noise: 0.03          # white noise per sample, each axis [m/s^2]
+  gravity: 9.80665           # [m/s^2]
+  provide_orientation: true  # false: orientation_covariance[0] = -1
+
+# --- lidar (RPLidar A1-like) ---
+lidar:
+  enabled: true              # publish scan
+  beams: 360                 # beams per revolution
+  rate: 8.0                  # revolutions per second [Hz]
+  range_min: 0.15            # closer returns are -Inf [m]
+  range_max: 12.0            # no return within it is +Inf [m]
+  range_noise: 0.01          # std dev of the range noise [m]
+  dropout_probability: 0.02  # chance a beam has no return, reported as +Inf (REP 117)
+  x: 0.0                     # laser position on base_link [m] (URDF: 0, 0)
+  y: 0.0                     # [m]
+  yaw: 0.0                   # laser yaw on base_link [rad]
