@@ -57,7 +57,12 @@ target_link_libraries(mbot_bridge_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core 
 add_dependencies(mbot_bridge_node ${catkin_EXPORTED_TARGETS})
 target_compile_options(mbot_bridge_node PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS mbot_bridge_node ${PROJECT_NAME}_core ${PROJECT_NAME}_ros odometry_node
+add_executable(calibrate_wheels src/calibrate_wheels_node.cpp src/calibrate_wheels_ros.cpp)
+target_link_libraries(calibrate_wheels ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(calibrate_wheels ${catkin_EXPORTED_TARGETS})
+target_compile_options(calibrate_wheels PRIVATE ${OWN_WARNINGS})
+
+install(TARGETS calibrate_wheels mbot_bridge_node ${PROJECT_NAME}_core ${PROJECT_NAME}_ros odometry_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -82,8 +87,14 @@ if(CATKIN_ENABLE_TESTING)
   catkin_install_python(PROGRAMS
     test/odometry_node_tester.py
     test/bridge_tester.py
+    test/calibration_tester.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/odometry.test)
   add_rostest(test/bridge.test)
   add_rostest(test/bridge_host.test)
+  # Runs calibrate_wheels against mbot_sim (which depends on this package, so it cannot be a
+  # declared dependency); registered only when mbot_sim is part of the build.
+  if(NOT CATKIN_WHITELIST_PACKAGES OR "mbot_sim" IN_LIST CATKIN_WHITELIST_PACKAGES)
+    add_rostest(test/calibration_sim.test)
+  endif()
 endif()

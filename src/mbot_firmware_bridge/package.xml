@@ -17,6 +17,7 @@
   <depend>tf2_ros</depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>python3-yaml</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>tf2_msgs</test_depend>
