@@ -9,8 +9,8 @@ find_package(catkin REQUIRED COMPONENTS
   mbot_firmware_bridge
   mbot_msgs
   nav_msgs
-  rosgraph_msgs
   roscpp
+  rosgraph_msgs
   sensor_msgs
   std_msgs
 )
@@ -20,8 +20,7 @@ pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_firmware_bridge mbot_msgs nav_msgs rosgraph_msgs roscpp sensor_msgs std_msgs
-  DEPENDS YAML_CPP
+  CATKIN_DEPENDS geometry_msgs mbot_firmware_bridge mbot_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
@@ -39,12 +38,12 @@ endforeach()
 
 # Core library: no ROS.
 add_library(${PROJECT_NAME}_core
-  src/world.cpp
-  src/motor_model.cpp
   src/diff_drive.cpp
   src/imu_model.cpp
   src/lidar_model.cpp
+  src/motor_model.cpp
   src/simulator.cpp
+  src/world.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${FIRMWARE_CORE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
@@ -53,8 +52,8 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 # Node: ROS glue + main.
 add_executable(${PROJECT_NAME}_node
   src/msg_conversion.cpp
-  src/sim_ros.cpp
   src/sim_node.cpp
+  src/sim_ros.cpp
 )
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
@@ -65,14 +64,14 @@ add_executable(bench_sim bench/bench_sim.cpp)
 target_link_libraries(bench_sim ${PROJECT_NAME}_core)
 target_compile_options(bench_sim PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_node bench_sim
+install(TARGETS bench_sim ${PROJECT_NAME}_core ${PROJECT_NAME}_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
+install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

@@ -11,4 +11,8 @@ if [ -z "$bin" ]; then
   echo "bench_sim not found: build the workspace and source devel/setup.bash" >&2
   exit 1
 fi
-exec taskset -c 0 "$bin" "${1:-60}"
+# One core: pin to CPU 0 when taskset is available (the benchmark is single-threaded anyway).
+if command -v taskset >/dev/null 2>&1 && taskset -c 0 true 2>/dev/null; then
+  exec taskset -c 0 "$bin" "${1:-60}"
+fi
+exec "$bin" "${1:-60}"

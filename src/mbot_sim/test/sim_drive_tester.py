@@ -56,21 +56,26 @@ class SimDriveTest(unittest.TestCase):
         return min(self.truth, key=lambda m: abs(m.header.stamp.to_sec() - t))
 
     def test_drive(self):
+        # Each motion is followed by a stop, and measured once the robot stands still (the
+        # motor lag's deficit at the start is made up by coasting at the end).
         t0 = rospy.Time.now().to_sec()
         p0 = self.truth_at(t0).pose.pose
         self.command(0.2, 0.0, 5.0)
+        self.command(0.0, 0.0, 1.0)
         t1 = rospy.Time.now().to_sec()
         p1 = self.truth_at(t1).pose.pose
         dist = math.hypot(p1.position.x - p0.position.x, p1.position.y - p0.position.y)
+        rospy.loginfo("straight: %.4f m for 1 m", dist)
         self.assertAlmostEqual(dist, 1.0, delta=0.05, msg="straight: %.3f m for 1 m" % dist)
         self.assertLess(abs(wrap(yaw_of(p1.orientation) - yaw_of(p0.orientation))), 0.05)
 
-        # A NaN command is ignored: the node keeps running and the robot keeps its command.
+        # A NaN command is ignored: the node keeps running.
         bad = Twist()
         bad.linear.x = float("nan")
         self.pub.publish(bad)
 
         self.command(0.0, 1.0, 3.0)
+        self.command(0.0, 0.0, 1.0)
         t2 = rospy.Time.now().to_sec()
         turned = 0.0
         prev = None
@@ -82,16 +87,16 @@ class SimDriveTest(unittest.TestCase):
             if prev is not None:
                 turned += wrap(y - prev)
             prev = y
+        rospy.loginfo("spin: %.4f rad for 3 rad", turned)
         self.assertAlmostEqual(turned, 3.0, delta=0.15, msg="spin: %.3f rad for 3 rad" % turned)
         p2 = self.truth_at(t2).pose.pose
         self.assertLess(math.hypot(p2.position.x - p1.position.x, p2.position.y - p1.position.y), 0.05)
 
-        # Stop, then check the node is still alive and /clock advances.
-        self.command(0.0, 0.0, 0.5)
+        # The node is still alive and /clock advances.
         n_clock = len(self.clock)
         rospy.sleep(1.0)
         self.assertGreater(len(self.clock), n_clock, "/clock stopped")
-        self.assertGreater(self.clock[-1] - self.clock[0], 9.0)
+        self.assertGreater(self.clock[-1] - self.clock[0], 10.0)
         self.assertTrue(all(b >= a for a, b in zip(self.clock, self.clock[1:])), "/clock went back")
 
         # Scans: RPLidar-like shape, +Inf dropouts (REP 117), stamped at the first beam.

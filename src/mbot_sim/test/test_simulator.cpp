@@ -43,8 +43,10 @@ TEST(Simulator, StraightDriveMatchesTheCommandAndSlips) {
   Simulator sim(o, makeBuiltinWorld("empty", 0.01));
   SimOutputs out;
   drive(&sim, 0.2, 0.0, 5.0, &out);
+  drive(&sim, 0.0, 0.0, 1.0, &out);  // measured standing still
   const double dist = std::hypot(sim.pose().x, sim.pose().y);
   EXPECT_NEAR(dist, 1.0, 0.05);          // 5 % of the commanded 1 m
+  std::printf("straight 1 m: drove %.4f m\n", dist);
   EXPECT_NEAR(sim.pose().yaw, 0.0, 0.05);
   // With the report's calibration (5-8 % off the true motors) the feedforward is wrong and the
   // report's small integral gain corrects it slowly: the robot curves much more.
@@ -54,7 +56,6 @@ TEST(Simulator, StraightDriveMatchesTheCommandAndSlips) {
   EXPECT_GT(std::abs(miscal.pose().yaw), 3.0 * std::abs(sim.pose().yaw) + 0.05);
   std::printf("straight 1 m: heading %.4f rad calibrated, %.4f rad with the report's calibration\n",
               sim.pose().yaw, miscal.pose().yaw);
-  EXPECT_NEAR(sim.forwardSpeed(), 0.2, 0.02);
   // Encoders see the wheels' rotation, not the ground motion: with slip and the true radii,
   // nominal-radius encoder odometry overestimates the distance a little.
   const auto ticks = sim.reportedTicks();
@@ -63,16 +64,17 @@ TEST(Simulator, StraightDriveMatchesTheCommandAndSlips) {
   EXPECT_LT(enc, sim.pose().x * 1.10);
   // Wheel state: velocity from the encoder deltas, at the firmware rate.
   ASSERT_GT(out.wheel_states.size(), 1000u);
-  EXPECT_NEAR(out.wheel_states.size() / 5.0, 220.0, 1.0);
+  EXPECT_NEAR(out.wheel_states.size() / 6.0, 220.0, 1.0);
   for (const auto& s : out.wheel_states) {
     for (int i = 0; i < 2; ++i) {
       ASSERT_NEAR(s.velocity[i], s.delta_ticks[i] * 2.0 * M_PI / 3744.0 / s.delta_time, 1e-9);
     }
   }
-  const auto& last = out.wheel_states.back();
-  EXPECT_NEAR(last.command_velocity[0], 0.2 / 0.04185, 0.5);
-  EXPECT_GT(last.pwm[0], 0.3);
-  EXPECT_EQ(last.ticks[0], ticks[0]);
+  const auto& cruise = out.wheel_states[4 * 220];  // t = 4 s
+  EXPECT_NEAR(cruise.command_velocity[0], 0.2 / 0.04185, 0.5);
+  EXPECT_NEAR(0.5 * (cruise.velocity[0] + cruise.velocity[1]) * 0.04185, 0.2, 0.03);
+  EXPECT_GT(cruise.pwm[0], 0.3);
+  EXPECT_EQ(out.wheel_states.back().ticks[0], ticks[0]);
 }
 
 TEST(Simulator, SpinInPlaceMatchesTheCommand) {
@@ -80,6 +82,7 @@ TEST(Simulator, SpinInPlaceMatchesTheCommand) {
   Simulator sim(o, makeBuiltinWorld("empty", 0.01));
   SimOutputs out;
   drive(&sim, 0.0, 1.0, 3.0, &out);
+  drive(&sim, 0.0, 0.0, 1.0, &out);
   // Heading turned by 3 rad (wrapped) within 5 %; the robot stays on the spot.
   double turned = 0.0;
   double prev = 0.0;
@@ -88,6 +91,7 @@ TEST(Simulator, SpinInPlaceMatchesTheCommand) {
     prev = g.pose.yaw;
   }
   EXPECT_NEAR(turned, 3.0, 0.15);
+  std::printf("spin 3 rad: turned %.4f rad\n", turned);
   EXPECT_LT(std::hypot(sim.pose().x, sim.pose().y), 0.03);
   // With the effective track 3 % wider than nominal, encoders overestimate the turn.
   double enc_turn = 0.0;
