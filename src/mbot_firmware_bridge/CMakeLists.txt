@@ -62,13 +62,19 @@ target_link_libraries(calibrate_wheels ${PROJECT_NAME}_ros ${PROJECT_NAME}_core 
 add_dependencies(calibrate_wheels ${catkin_EXPORTED_TARGETS})
 target_compile_options(calibrate_wheels PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS calibrate_wheels mbot_bridge_node ${PROJECT_NAME}_core ${PROJECT_NAME}_ros odometry_node
+# Benchmark (bench/run_bench.sh runs it; not a test).
+add_executable(bench_core bench/bench_core.cpp)
+target_link_libraries(bench_core ${PROJECT_NAME}_core)
+target_compile_options(bench_core PRIVATE ${OWN_WARNINGS})
+
+install(TARGETS bench_core calibrate_wheels mbot_bridge_node ${PROJECT_NAME}_core ${PROJECT_NAME}_ros odometry_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
@@ -86,9 +92,11 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch)
   catkin_install_python(PROGRAMS
     test/odometry_node_tester.py
+    test/bad_params_tester.py
     test/bridge_tester.py
     test/calibration_tester.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/bad_params.test)
   add_rostest(test/odometry.test)
   add_rostest(test/bridge.test)
   add_rostest(test/bridge_host.test)
