@@ -18,6 +18,7 @@ map_frame: map             # frame of ground_truth/odom
 base_frame: base_link      # child frame of ground_truth/odom
 laser_frame: laser         # frame of scan
 imu_frame: imu_link        # frame of imu
+publish_world_map: true    # publish the world on ground_truth/map (latched nav_msgs/OccupancyGrid)
 
 # --- virtual firmware command handling ---
 cmd_timeout: 0.5           # stop when the last cmd_vel / motor_pwm_cmd is older [s]

@@ -92,4 +92,22 @@ nav_msgs::Odometry toMsg(const GroundTruthSample& s, const std::string& frame,
   return m;
 }
 
+nav_msgs::OccupancyGrid toMsg(const GridWorld& world, const std::string& frame) {
+  nav_msgs::OccupancyGrid m;
+  m.header.frame_id = frame;
+  m.info.resolution = static_cast<float>(world.resolution());
+  m.info.width = static_cast<uint32_t>(world.width());
+  m.info.height = static_cast<uint32_t>(world.height());
+  m.info.origin.position.x = world.originX();
+  m.info.origin.position.y = world.originY();
+  m.info.origin.orientation.w = 1.0;
+  m.data.resize(static_cast<size_t>(world.width()) * world.height());
+  for (int cy = 0; cy < world.height(); ++cy) {
+    for (int cx = 0; cx < world.width(); ++cx) {
+      m.data[static_cast<size_t>(cy) * world.width() + cx] = world.occupied(cx, cy) ? 100 : 0;
+    }
+  }
+  return m;
+}
+
 }  // namespace mbot_sim

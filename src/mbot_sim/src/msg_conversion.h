@@ -2,6 +2,7 @@
 #pragma once
 
 #include <mbot_msgs/WheelState.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
 #include <sensor_msgs/Imu.h>
@@ -19,5 +20,7 @@ sensor_msgs::Imu toMsg(const ImuSample& s, const std::string& frame);
 sensor_msgs::LaserScan toMsg(const LidarScan& s, const std::string& frame);
 nav_msgs::Odometry toMsg(const GroundTruthSample& s, const std::string& frame,
                          const std::string& child_frame);
+/// The world as an occupancy grid: 100 where occupied, 0 elsewhere (the world has no unknown).
+nav_msgs::OccupancyGrid toMsg(const GridWorld& world, const std::string& frame);
 
 }  // namespace mbot_sim

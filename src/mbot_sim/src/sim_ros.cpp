@@ -45,6 +45,7 @@ bool readSimParameters(const ros::NodeHandle& pnh, SimulatorOptions* o, SimNodeO
   pnh.param("base_frame", n->base_frame, n->base_frame);
   pnh.param("laser_frame", n->laser_frame, n->laser_frame);
   pnh.param("imu_frame", n->imu_frame, n->imu_frame);
+  pnh.param("publish_world_map", n->publish_world_map, n->publish_world_map);
   if (!(std::isfinite(n->speedup) && n->speedup >= 0.0 && n->speedup <= 10000.0)) {
     *why = "parameter '~speedup' must be in [0, 10000] (0 = as fast as possible)";
     return false;
@@ -181,6 +182,14 @@ bool SimNode::init() {
   std_msgs::Bool b;
   b.data = false;
   collision_pub_.publish(b);
+  if (node_opts_.publish_world_map) {
+    // The world itself, for rviz and for scoring maps against it (latched, published once).
+    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("ground_truth/map", 1, true);
+    nav_msgs::OccupancyGrid map = toMsg(sim_->world(), node_opts_.map_frame);
+    map.header.stamp = toRosTime(0.0);
+    map.info.map_load_time = map.header.stamp;
+    map_pub_.publish(map);
+  }
   ROS_INFO_STREAM("mbot_sim: seed " << opts.seed << ", speedup "
                   << (node_opts_.speedup > 0.0 ? std::to_string(node_opts_.speedup) : "max")
                   << ", start (" << opts.start.x << ", " << opts.start.y << ", " << opts.start.yaw << ")");

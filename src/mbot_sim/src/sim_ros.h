@@ -24,6 +24,7 @@ struct SimNodeOptions {
   std::string base_frame = "base_link";
   std::string laser_frame = "laser";
   std::string imu_frame = "imu_link";
+  bool publish_world_map = true;  ///< latched `ground_truth/map` (the world as an OccupancyGrid)
 };
 
 /// Fills `opts` and `node` from private parameters; false with the parameter, its value and
@@ -49,7 +50,7 @@ class SimNode {
   ros::CallbackQueue queue_;
   SimNodeOptions node_opts_;
   std::unique_ptr<Simulator> sim_;
-  ros::Publisher wheel_pub_, imu_pub_, scan_pub_, truth_pub_, collision_pub_, clock_pub_;
+  ros::Publisher wheel_pub_, imu_pub_, scan_pub_, truth_pub_, collision_pub_, clock_pub_, map_pub_;
   ros::Subscriber cmd_sub_, pwm_sub_;
   bool was_collided_ = false;
 };

@@ -132,6 +132,30 @@ class SimDriveTest(unittest.TestCase):
         self.assertEqual(self.truth[-1].child_frame_id, "base_link")
 
 
+    def test_world_map(self):
+        # The empty world: a 4 x 4 m arena whose border is occupied and whose start is free.
+        from nav_msgs.msg import OccupancyGrid
+        m = rospy.wait_for_message("ground_truth/map", OccupancyGrid, timeout=20.0)
+        self.assertEqual(m.header.frame_id, "map")
+        self.assertAlmostEqual(m.info.resolution, 0.01, places=6)
+        w, h = m.info.width, m.info.height
+        self.assertEqual(len(m.data), w * h)
+        self.assertGreaterEqual(w * m.info.resolution, 4.0)
+        self.assertGreaterEqual(h * m.info.resolution, 4.0)
+        self.assertEqual(set(m.data), {0, 100})
+
+        def cell(x, y):
+            cx = int((x - m.info.origin.position.x) / m.info.resolution)
+            cy = int((y - m.info.origin.position.y) / m.info.resolution)
+            return m.data[cy * w + cx]
+        self.assertEqual(cell(0.0, 0.0), 0, "start pose must be free")
+        # Walk from the start to the right: a wall must be met before the grid ends.
+        x = 0.0
+        while x < m.info.origin.position.x + w * m.info.resolution - 0.011 and cell(x, 0.0) == 0:
+            x += 0.01
+        self.assertEqual(cell(x, 0.0), 100, "no wall to the right of the start")
+
+
 if __name__ == "__main__":
     rospy.init_node("sim_drive_tester")
     rostest.rosrun("mbot_sim", "sim_drive", SimDriveTest)
