@@ -5,6 +5,7 @@ track: 0.1557                # distance between the wheels [m], default 0.1557, 
 ticks_per_rev: 3744          # encoder counts per wheel revolution (48 x 78) [counts], default 3744, > 0
 # Gyrodometry (Borenstein & Feng 1996)
 use_gyro: true               # fuse the imu gyro; false = encoders only [bool], default true
+gyro_timeout: 0.1            # a step without a new imu sample reuses the latest one if younger than this [s], default 0.1, >= 0
 gyro_threshold: 0.125        # use the gyro's heading change when |gyro - encoder yaw rate| exceeds this [rad/s], default 0.125, >= 0
 # Gyro bias, estimated while standing still (both wheels' delta_ticks 0)
 estimate_gyro_bias: true     # estimate the bias [bool], default true

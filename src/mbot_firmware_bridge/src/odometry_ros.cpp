@@ -39,6 +39,7 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   pnh_.param("publish_tf", publish_tf_, publish_tf_);
   double max_wheel_speed = 60.0;
   pnh_.param("max_wheel_speed", max_wheel_speed, max_wheel_speed);
+  pnh_.param("gyro_timeout", gyro_timeout_, gyro_timeout_);
 
   std::string why;
   if (!opts_.valid(&why)) {
@@ -48,6 +49,10 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   if (!(max_wheel_speed > 0.0)) {
     ROS_FATAL("odometry: invalid parameter ~max_wheel_speed: must be > 0 rad/s, got %g",
               max_wheel_speed);
+    return;
+  }
+  if (!(gyro_timeout_ >= 0.0)) {
+    ROS_FATAL("odometry: invalid parameter ~gyro_timeout: must be >= 0 s, got %g", gyro_timeout_);
     return;
   }
   if (odom_frame_.empty() || base_frame_.empty() || odom_frame_ == base_frame_) {
@@ -85,6 +90,9 @@ void OdometryRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   }
   gyro_sum_ += gz;
   ++gyro_count_;
+  last_gyro_ = gz;
+  last_gyro_time_ = ros::Time::now();
+  have_gyro_ = true;
 }
 
 void OdometryRos::onWheelState(const mbot_msgs::WheelState::ConstPtr& msg) {
@@ -98,8 +106,12 @@ void OdometryRos::onWheelState(const mbot_msgs::WheelState::ConstPtr& msg) {
   s.delta_time = msg->delta_time;
   const WheelSampleChecker::Result chk = checker_.check(s);
 
-  const double gyro = gyro_count_ > 0 ? gyro_sum_ / gyro_count_
-                                      : std::numeric_limits<double>::quiet_NaN();
+  double gyro = std::numeric_limits<double>::quiet_NaN();
+  if (gyro_count_ > 0) {
+    gyro = gyro_sum_ / gyro_count_;
+  } else if (have_gyro_ && (ros::Time::now() - last_gyro_time_).toSec() <= gyro_timeout_) {
+    gyro = last_gyro_;  // no new imu sample in this (short) interval: hold the latest
+  }
   gyro_sum_ = 0.0;
   gyro_count_ = 0;
 
@@ -110,8 +122,8 @@ void OdometryRos::onWheelState(const mbot_msgs::WheelState::ConstPtr& msg) {
   }
   if (!chk.integrate()) return;
   if (opts_.use_gyro && !std::isfinite(gyro)) {
-    ROS_WARN_THROTTLE(5.0, "odometry: no valid imu sample since the previous wheel_state; "
-                           "using the encoders' heading");
+    ROS_WARN_THROTTLE(5.0, "odometry: no valid imu sample within ~gyro_timeout (%.3f s); "
+                           "using the encoders' heading", gyro_timeout_);
   }
   const OdometryStepResult r = odo_->update(chk.delta[0], chk.delta[1], chk.dt, gyro);
   if (!r.accepted) return;

@@ -40,6 +40,12 @@ class OdometryRos {
   double gyro_sum_ = 0.0;
   int gyro_count_ = 0;
   int64_t gyro_nan_ = 0;
+  // The latest valid gyro sample, reused for a step without a new one while it is younger
+  // than gyro_timeout_ (imu and wheel_state rates differ).
+  double last_gyro_ = 0.0;
+  ros::Time last_gyro_time_;
+  bool have_gyro_ = false;
+  double gyro_timeout_ = 0.1;
 
   int64_t steps_ = 0, gyro_steps_ = 0;
 

@@ -118,8 +118,9 @@ class OdometryNodeTest(unittest.TestCase):
         """Encoders say straight, the gyro says 0.5 rad/s: gyrodometry turns, encoders don't."""
         self.reset()
         n0, e0 = self.gyro.count(), self.enc.count()
-        for _ in range(100):
-            self.send(20, 20, 0.5)
+        for i in range(100):
+            # Every third step has no new imu sample: the latest one is held.
+            self.send(20, 20, 0.5, imu_count=0 if i % 3 == 2 else 2)
         self.wait_for(self.gyro, n0 + 100)
         self.wait_for(self.enc, e0 + 100)
         dist = 100 * 20 * M_PER_TICK
@@ -155,7 +156,9 @@ class OdometryNodeTest(unittest.TestCase):
         """NaN gyro, delta_time <= 0, out-of-order and dropped samples: handled, node alive."""
         self.reset()
         n0, e0 = self.gyro.count(), self.enc.count()
-        # NaN gyro with a real turn in the encoders: encoders' heading is used.
+        # NaN gyro with a real turn in the encoders: encoders' heading is used (after
+        # ~gyro_timeout, so no earlier valid sample is held).
+        rospy.sleep(0.3)
         for _ in range(50):
             self.send(10, 14, float('nan'))
         self.wait_for(self.gyro, n0 + 50)
