@@ -1,0 +1,81 @@
+// Laser scan insertion into an OccupancyGrid (log-odds update along each beam) and per-beam
+// motion de-skew. Core library: no ROS.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mbot_mapping/occupancy_grid.h"
+#include "mbot_mapping/pose.h"
+#include "mbot_mapping/ray_traversal.h"
+
+namespace mbot_mapping {
+
+/// The fields of a sensor_msgs/LaserScan that mapping uses (ROS-free copy).
+struct LaserScanData {
+  double stamp = 0.0;            ///< time of the first beam [s]
+  double angle_min = 0.0;        ///< angle of the first beam in the laser frame [rad]
+  double angle_increment = 0.0;  ///< [rad]
+  double time_increment = 0.0;   ///< time between beams [s]; 0 = all at once
+  double scan_time = 0.0;        ///< time between scans [s]
+  double range_min = 0.0;        ///< [m]
+  double range_max = 0.0;        ///< [m]
+  std::vector<float> ranges;     ///< [m]; NaN, +-Inf as in REP 117
+  /// Time of beam i [s].
+  double beamTime(size_t i) const { return stamp + static_cast<double>(i) * time_increment; }
+  /// Time of the last beam [s].
+  double endTime() const { return ranges.empty() ? stamp : beamTime(ranges.size() - 1); }
+};
+
+struct ScanInserterOptions {
+  int hit_odds = 3;        ///< log-odds added to the cell where a beam ends, [1, 127]
+  int miss_odds = 1;       ///< log-odds removed from each cell a beam passes, [0, 127]
+  double max_range = 5.5;  ///< usable range [m], > 0: longer beams clear up to it, no hit
+  bool inf_clears = true;  ///< +Inf (no return, REP 117) clears free space up to max_range
+  RayMethod ray_method = RayMethod::kBresenham;
+  double step_cells = 0.5;  ///< step of the divide-and-step traversal [cells], (0, 10]
+  bool valid(std::string* why) const;
+};
+
+/// What happened to the beams of one scan.
+struct InsertStats {
+  size_t beams = 0;             ///< beams in the scan
+  size_t hits = 0;              ///< beams that ended on an obstacle within max_range
+  size_t cleared_long = 0;      ///< finite beams beyond max_range: cleared up to it, no hit
+  size_t cleared_inf = 0;       ///< +Inf beams that cleared up to max_range
+  size_t dropped_nan = 0;       ///< NaN beams (dropped)
+  size_t dropped_invalid = 0;   ///< -Inf, +Inf when not clearing, finite outside [range_min, range_max], bad pose
+  size_t clipped = 0;           ///< beams that left a fixed-size grid (updated up to the edge)
+  InsertStats& operator+=(const InsertStats& o);
+};
+
+class ScanInserter {
+ public:
+  /// Throws std::invalid_argument when the options are invalid.
+  explicit ScanInserter(const ScanInserterOptions& opts = ScanInserterOptions());
+  const ScanInserterOptions& options() const { return opts_; }
+
+  /// Inserts a scan taken from one sensor pose (map frame) for every beam.
+  InsertStats insert(const LaserScanData& scan, const Pose2D& sensor_pose, OccupancyGrid* grid) const;
+  /// Inserts a scan with one sensor pose per beam (`beam_poses.size()` must equal the beam
+  /// count; otherwise throws std::invalid_argument).
+  InsertStats insert(const LaserScanData& scan, const std::vector<Pose2D>& beam_poses, OccupancyGrid* grid) const;
+
+ private:
+  template <typename PoseOf>
+  InsertStats insertImpl(const LaserScanData& scan, PoseOf pose_of, OccupancyGrid* grid) const;
+
+  ScanInserterOptions opts_;
+  std::unique_ptr<RayTraversal> traversal_;
+  mutable std::vector<Cell> ray_;
+};
+
+/// Per-beam de-skew: the sensor pose of each beam, from the robot (base) poses at the times of
+/// the first and last beam, interpolated at each beam's own time (stamp + i * time_increment),
+/// then composed with the base-to-laser mounting pose. With one beam or time_increment == 0
+/// every beam gets the start pose.
+std::vector<Pose2D> deskewBeamPoses(const LaserScanData& scan, const Pose2D& base_at_start,
+                                    const Pose2D& base_at_end, const Pose2D& base_to_laser);
+
+}  // namespace mbot_mapping

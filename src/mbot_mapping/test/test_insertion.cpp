@@ -1,0 +1,250 @@
+// Scan insertion (hit/miss odds, max range, REP 117 Inf/NaN, changing beam counts, growth)
+// and per-beam de-skew.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "mbot_mapping/scan_inserter.h"
+
+using namespace mbot_mapping;
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+LaserScanData oneBeam(float r, double angle = 0.0) {
+  LaserScanData s;
+  s.angle_min = angle;
+  s.angle_increment = 0.0;
+  s.range_min = 0.15;
+  s.range_max = 12.0;
+  s.ranges = {r};
+  return s;
+}
+
+OccupancyGrid fixedGrid() { return OccupancyGrid(400, 400, 0.05, -10.0, -10.0); }
+
+int8_t atWorld(const OccupancyGrid& g, double x, double y) {
+  int cx, cy;
+  g.worldToCell(x, y, &cx, &cy);
+  return g.at(cx, cy);
+}
+
+}  // namespace
+
+TEST(ScanInserter, HitMarksEndAndClearsAlongTheBeam) {
+  ScanInserterOptions o;
+  o.hit_odds = 5;
+  o.miss_odds = 2;
+  ScanInserter ins(o);
+  OccupancyGrid g = fixedGrid();
+  const Pose2D p{0.025, 0.025, 0.0};  // centre of cell (200, 200)
+  const InsertStats st = ins.insert(oneBeam(2.0f), p, &g);
+  EXPECT_EQ(st.hits, 1u);
+  // Ends at x = 2.025: cell 240. Cells 200..239 are cleared once, cell 240 gets +5.
+  for (int cx = 200; cx < 240; ++cx) EXPECT_EQ(g.at(cx, 200), -2) << cx;
+  EXPECT_EQ(g.at(240, 200), 5);
+  EXPECT_EQ(g.at(241, 200), 0);
+  EXPECT_EQ(g.at(199, 200), 0);
+  EXPECT_EQ(g.count(CellClass::kOccupied), 1u);
+  EXPECT_EQ(g.count(CellClass::kFree), 40u);
+}
+
+TEST(ScanInserter, RepeatedScansSaturate) {
+  ScanInserter ins;
+  OccupancyGrid g = fixedGrid();
+  for (int i = 0; i < 100; ++i) ins.insert(oneBeam(1.0f), Pose2D{0.025, 0.025, 0.0}, &g);
+  EXPECT_EQ(atWorld(g, 1.03, 0.03), 127);
+  EXPECT_EQ(atWorld(g, 0.5, 0.03), -100);  // miss_odds 1 x 100
+  for (int i = 0; i < 100; ++i) ins.insert(oneBeam(1.0f), Pose2D{0.025, 0.025, 0.0}, &g);
+  EXPECT_EQ(atWorld(g, 1.03, 0.03), 127);
+  EXPECT_EQ(atWorld(g, 0.5, 0.03), -127);
+}
+
+TEST(ScanInserter, BeyondMaxRangeClearsUpToItWithoutHit) {
+  ScanInserter ins;  // max_range 5.5
+  OccupancyGrid g = fixedGrid();
+  const InsertStats st = ins.insert(oneBeam(8.0f), Pose2D{0.025, 0.025, 0.0}, &g);
+  EXPECT_EQ(st.hits, 0u);
+  EXPECT_EQ(st.cleared_long, 1u);
+  EXPECT_EQ(g.count(CellClass::kOccupied), 0u);
+  EXPECT_LT(atWorld(g, 5.4, 0.03), 0);
+  EXPECT_EQ(atWorld(g, 5.6, 0.03), 0);
+  EXPECT_EQ(atWorld(g, 8.03, 0.03), 0);
+}
+
+TEST(ScanInserter, InfClearsWhenConfiguredAndNaNIsDropped) {
+  OccupancyGrid g = fixedGrid();
+  ScanInserter clears;  // inf_clears = true
+  InsertStats st = clears.insert(oneBeam(kInf), Pose2D{0.025, 0.025, 0.0}, &g);
+  EXPECT_EQ(st.cleared_inf, 1u);
+  EXPECT_EQ(st.hits, 0u);
+  EXPECT_LT(atWorld(g, 5.4, 0.03), 0);
+  EXPECT_EQ(atWorld(g, 5.6, 0.03), 0);
+  EXPECT_EQ(g.count(CellClass::kOccupied), 0u);
+
+  ScanInserterOptions o;
+  o.inf_clears = false;
+  ScanInserter keeps(o);
+  OccupancyGrid g2 = fixedGrid();
+  st = keeps.insert(oneBeam(kInf), Pose2D{0.025, 0.025, 0.0}, &g2);
+  EXPECT_EQ(st.dropped_invalid, 1u);
+  EXPECT_EQ(g2.count(CellClass::kUnknown), g2.cells().size());
+
+  st = clears.insert(oneBeam(kNaN), Pose2D{0.025, 0.025, 0.0}, &g2);
+  EXPECT_EQ(st.dropped_nan, 1u);
+  st = clears.insert(oneBeam(-kInf), Pose2D{0.025, 0.025, 0.0}, &g2);  // too close (REP 117)
+  EXPECT_EQ(st.dropped_invalid, 1u);
+  st = clears.insert(oneBeam(0.05f), Pose2D{0.025, 0.025, 0.0}, &g2);  // below range_min
+  EXPECT_EQ(st.dropped_invalid, 1u);
+  st = clears.insert(oneBeam(13.0f), Pose2D{0.025, 0.025, 0.0}, &g2);  // above range_max
+  EXPECT_EQ(st.dropped_invalid, 1u);
+  EXPECT_EQ(g2.count(CellClass::kUnknown), g2.cells().size());
+  // A NaN pose drops the beam instead of writing garbage.
+  st = clears.insert(oneBeam(1.0f), Pose2D{kNaN, 0.0, 0.0}, &g2);
+  EXPECT_EQ(st.dropped_invalid, 1u);
+  EXPECT_EQ(g2.count(CellClass::kUnknown), g2.cells().size());
+}
+
+TEST(ScanInserter, ChangingBeamCountsAndMixedBeams) {
+  ScanInserter ins;
+  OccupancyGrid g = fixedGrid();
+  for (int n : {360, 721, 17, 1, 0, 360}) {
+    LaserScanData s;
+    s.angle_min = -M_PI;
+    s.angle_increment = n > 0 ? 2.0 * M_PI / n : 0.0;
+    s.range_min = 0.15;
+    s.range_max = 12.0;
+    s.ranges.assign(static_cast<size_t>(n), 2.0f);
+    for (int i = 0; i < n; i += 7) s.ranges[static_cast<size_t>(i)] = kNaN;
+    const InsertStats st = ins.insert(s, Pose2D{0.0, 0.0, 0.0}, &g);
+    EXPECT_EQ(st.beams, static_cast<size_t>(n));
+    EXPECT_EQ(st.dropped_nan, static_cast<size_t>((n + 6) / 7));
+    EXPECT_EQ(st.hits + st.dropped_nan, static_cast<size_t>(n));
+  }
+  // A ring of radius 2 m: occupied cells lie at 2 m (within a cell), free inside.
+  size_t ring = 0;
+  for (int cy = 0; cy < g.height(); ++cy) {
+    for (int cx = 0; cx < g.width(); ++cx) {
+      if (g.cellClass(cx, cy) != CellClass::kOccupied) continue;
+      const double r = std::hypot(g.cellCentreX(cx), g.cellCentreY(cy));
+      EXPECT_NEAR(r, 2.0, 0.08);
+      ++ring;
+    }
+  }
+  EXPECT_GT(ring, 150u);
+  EXPECT_LT(atWorld(g, 1.0, 0.5), 0);
+  std::vector<Pose2D> wrong(3);
+  LaserScanData s = oneBeam(1.0f);
+  EXPECT_THROW(ins.insert(s, wrong, &g), std::invalid_argument);
+}
+
+TEST(ScanInserter, GrowingGridFollowsTheScan) {
+  OccupancyGridOptions go;
+  go.width = 20;
+  go.height = 20;
+  go.origin_x = -0.5;
+  go.origin_y = -0.5;
+  OccupancyGrid g(go);
+  ScanInserter ins;
+  const InsertStats st = ins.insert(oneBeam(4.0f, M_PI / 2), Pose2D{0.0, 0.0, 0.0}, &g);
+  EXPECT_EQ(st.hits, 1u);
+  EXPECT_EQ(st.clipped, 0u);
+  EXPECT_GT(atWorld(g, 0.01, 4.01), 0);
+  // A fixed grid clips instead: cells up to the edge are cleared, the hit outside is lost.
+  OccupancyGrid f(20, 20, 0.05, -0.5, -0.5);
+  const InsertStats sf = ins.insert(oneBeam(4.0f, M_PI / 2), Pose2D{0.0, 0.0, 0.0}, &f);
+  EXPECT_EQ(sf.hits, 0u);
+  EXPECT_EQ(sf.clipped, 1u);
+  EXPECT_EQ(f.count(CellClass::kOccupied), 0u);
+  EXPECT_EQ(f.count(CellClass::kFree), 10u);  // cells y = 0 .. 0.45 in column x = 0
+}
+
+TEST(ScanInserter, InvalidOptions) {
+  ScanInserterOptions o;
+  o.hit_odds = 0;
+  EXPECT_THROW(ScanInserter{o}, std::invalid_argument);
+  o = ScanInserterOptions();
+  o.max_range = -1.0;
+  std::string why;
+  EXPECT_FALSE(o.valid(&why));
+  EXPECT_NE(why.find("max_range"), std::string::npos);
+  o = ScanInserterOptions();
+  o.miss_odds = 200;
+  EXPECT_THROW(ScanInserter{o}, std::invalid_argument);
+}
+
+TEST(Deskew, InterpolatesEachBeamAtItsOwnTime) {
+  LaserScanData s;
+  s.stamp = 10.0;
+  s.time_increment = 0.025;
+  s.ranges.assign(5, 1.0f);  // beams at 10.0, 10.025, ..., 10.1
+  const Pose2D a{0.0, 0.0, 0.0}, b{0.4, -0.2, M_PI / 2};
+  const auto p = deskewBeamPoses(s, a, b, Pose2D{});
+  ASSERT_EQ(p.size(), 5u);
+  for (int i = 0; i < 5; ++i) {
+    const double f = i / 4.0;
+    EXPECT_NEAR(p[i].x, 0.4 * f, 1e-12);
+    EXPECT_NEAR(p[i].y, -0.2 * f, 1e-12);
+    EXPECT_NEAR(p[i].theta, M_PI / 2 * f, 1e-12);
+  }
+  // The mounting offset is applied after the interpolation.
+  const auto q = deskewBeamPoses(s, a, b, Pose2D{0.1, 0.0, 0.0});
+  EXPECT_NEAR(q[4].x, 0.4, 1e-12);
+  EXPECT_NEAR(q[4].y, -0.2 + 0.1, 1e-12);
+  EXPECT_NEAR(q[0].x, 0.1, 1e-12);
+  // Heading interpolates along the shorter arc across +-pi.
+  const auto w = deskewBeamPoses(s, Pose2D{0, 0, 3.0}, Pose2D{0, 0, -3.0}, Pose2D{});
+  EXPECT_NEAR(std::abs(w[2].theta), M_PI, 1e-9);
+  EXPECT_NEAR(w[1].theta, 3.0 + (2 * M_PI - 6.0) / 4.0, 1e-9);
+  // No timing: every beam gets the start pose.
+  s.time_increment = 0.0;
+  const auto z = deskewBeamPoses(s, a, b, Pose2D{});
+  EXPECT_NEAR(z[4].theta, 0.0, 1e-12);
+}
+
+// A robot spinning at 2 rad/s scans a wall at x = 2 with a 0.5 s revolution. With per-beam
+// poses every hit lands in the wall's cell column; with the start pose for every beam the wall
+// is smeared over many columns.
+TEST(Deskew, SpinningRobotWallStaysStraight) {
+  const int n = 360;
+  LaserScanData s;
+  s.stamp = 0.0;
+  s.angle_min = -M_PI;
+  s.angle_increment = 2 * M_PI / n;
+  s.time_increment = 0.5 / n;
+  s.range_min = 0.15;
+  s.range_max = 12.0;
+  const double w = 2.0;
+  std::vector<Pose2D> truth(n);
+  s.ranges.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double t = s.beamTime(i);
+    truth[i] = Pose2D{0.0, 0.0, w * t};
+    const double a = truth[i].theta + s.angle_min + i * s.angle_increment;
+    const double c = std::cos(a);
+    s.ranges[i] = c > 0.35 ? static_cast<float>(2.0 / c) : kInf;  // only the wall within ~70 deg
+  }
+  ScanInserterOptions o;
+  o.inf_clears = false;
+  ScanInserter ins(o);
+  const Pose2D start = truth.front(), end = truth.back();
+  OccupancyGrid a(200, 200, 0.05, -5.0, -5.0), b(200, 200, 0.05, -5.0, -5.0);
+  ins.insert(s, deskewBeamPoses(s, start, end, Pose2D{}), &a);
+  ins.insert(s, start, &b);
+  auto wallFraction = [](const OccupancyGrid& g) {
+    size_t in = 0, all = 0;
+    for (int cy = 0; cy < g.height(); ++cy) {
+      for (int cx = 0; cx < g.width(); ++cx) {
+        if (g.cellClass(cx, cy) != CellClass::kOccupied) continue;
+        ++all;
+        in += std::abs(g.cellCentreX(cx) - 2.0) < 0.05;
+      }
+    }
+    return all ? static_cast<double>(in) / all : 0.0;
+  };
+  EXPECT_GT(wallFraction(a), 0.99);
+  EXPECT_LT(wallFraction(b), 0.5);
+}
