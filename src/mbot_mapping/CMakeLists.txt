@@ -40,19 +40,57 @@ add_library(${PROJECT_NAME}_core
   src/scan_inserter.cpp
   src/map_compare.cpp
   src/map_io.cpp
+  src/mapper.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core
+# ROS glue shared by the nodes and the offline tools.
+add_library(${PROJECT_NAME}_ros
+  src/msg_conversion.cpp
+  src/bag_scans.cpp
+)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})
+
+# Nodes: <node>_ros.cpp (glue) + <node>_node.cpp (main).
+add_executable(map_server src/map_server_ros.cpp src/map_server_node.cpp)
+add_executable(map_saver src/map_saver_ros.cpp src/map_saver_node.cpp)
+add_executable(mapping_node src/mapping_ros.cpp src/mapping_node.cpp)
+# Offline tools (no roscore).
+add_executable(map_from_bag src/map_from_bag.cpp)
+add_executable(compare_maps src/compare_maps.cpp)
+add_executable(convert_map src/convert_map.cpp)
+set(ROS_EXECUTABLES map_server map_saver mapping_node map_from_bag compare_maps convert_map)
+foreach(t ${ROS_EXECUTABLES})
+  target_link_libraries(${t} ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+  add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
+  target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
+endforeach()
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${ROS_EXECUTABLES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/ground_truth_localization DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/record_maze_bag.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  find_package(mbot_sim REQUIRED)
+
+  # Test helper: the simulator's world as a map file (ground truth for the map tests).
+  add_executable(export_sim_world test/export_sim_world.cpp)
+  target_include_directories(export_sim_world PRIVATE ${mbot_sim_INCLUDE_DIRS})
+  target_link_libraries(export_sim_world ${PROJECT_NAME}_core ${mbot_sim_LIBRARIES})
+  add_dependencies(export_sim_world ${catkin_EXPORTED_TARGETS})
+  target_compile_options(export_sim_world PRIVATE ${OWN_WARNINGS})
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_grid.cpp
     test/test_traversal.cpp

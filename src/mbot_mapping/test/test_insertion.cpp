@@ -77,7 +77,9 @@ TEST(ScanInserter, BeyondMaxRangeClearsUpToItWithoutHit) {
 
 TEST(ScanInserter, InfClearsWhenConfiguredAndNaNIsDropped) {
   OccupancyGrid g = fixedGrid();
-  ScanInserter clears;  // inf_clears = true
+  ScanInserterOptions co;
+  co.inf_clears = true;
+  ScanInserter clears(co);
   InsertStats st = clears.insert(oneBeam(kInf), Pose2D{0.025, 0.025, 0.0}, &g);
   EXPECT_EQ(st.cleared_inf, 1u);
   EXPECT_EQ(st.hits, 0u);
@@ -85,9 +87,8 @@ TEST(ScanInserter, InfClearsWhenConfiguredAndNaNIsDropped) {
   EXPECT_EQ(atWorld(g, 5.6, 0.03), 0);
   EXPECT_EQ(g.count(CellClass::kOccupied), 0u);
 
-  ScanInserterOptions o;
-  o.inf_clears = false;
-  ScanInserter keeps(o);
+  ScanInserter keeps;  // default: +Inf does not clear
+  EXPECT_FALSE(keeps.options().inf_clears);
   OccupancyGrid g2 = fixedGrid();
   st = keeps.insert(oneBeam(kInf), Pose2D{0.025, 0.025, 0.0}, &g2);
   EXPECT_EQ(st.dropped_invalid, 1u);

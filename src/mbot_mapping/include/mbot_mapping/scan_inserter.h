@@ -32,7 +32,10 @@ struct ScanInserterOptions {
   int hit_odds = 3;        ///< log-odds added to the cell where a beam ends, [1, 127]
   int miss_odds = 1;       ///< log-odds removed from each cell a beam passes, [0, 127]
   double max_range = 5.5;  ///< usable range [m], > 0: longer beams clear up to it, no hit
-  bool inf_clears = true;  ///< +Inf (no return, REP 117) clears free space up to max_range
+  /// +Inf (no return, REP 117) clears free space up to max_range. Off by default: the RPLidar
+  /// and the simulator report dropouts as +Inf even with a wall in range, which would clear
+  /// cells behind walls.
+  bool inf_clears = false;
   RayMethod ray_method = RayMethod::kBresenham;
   double step_cells = 0.5;  ///< step of the divide-and-step traversal [cells], (0, 10]
   bool valid(std::string* why) const;

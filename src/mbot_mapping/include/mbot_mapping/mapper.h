@@ -1,0 +1,44 @@
+// The mapping loop without ROS: a grid plus a scan inserter, fed with scans and the robot's
+// poses at each scan's first and last beam. Used by mapping_node and the offline tools.
+#pragma once
+
+#include <string>
+
+#include "mbot_mapping/occupancy_grid.h"
+#include "mbot_mapping/pose.h"
+#include "mbot_mapping/scan_inserter.h"
+
+namespace mbot_mapping {
+
+struct MapperOptions {
+  OccupancyGridOptions grid;
+  ScanInserterOptions insert;
+  /// true: each beam from its own interpolated pose; false: every beam from the pose at the
+  /// scan's stamp (first beam), as a mapper without de-skew would do.
+  bool deskew = true;
+  bool valid(std::string* why) const;
+};
+
+class Mapper {
+ public:
+  /// Throws std::invalid_argument when the options are invalid.
+  explicit Mapper(const MapperOptions& opts);
+  /// Inserts one scan; `base_at_start` / `base_at_end` are the base_link poses in the map frame
+  /// at the scan's first and last beam, `base_to_laser` the laser's mounting pose.
+  InsertStats addScan(const LaserScanData& scan, const Pose2D& base_at_start, const Pose2D& base_at_end,
+                      const Pose2D& base_to_laser);
+  const OccupancyGrid& grid() const { return grid_; }
+  const MapperOptions& options() const { return opts_; }
+  size_t scanCount() const { return scans_; }
+  const InsertStats& totals() const { return totals_; }
+
+ private:
+  MapperOptions opts_;
+  OccupancyGrid grid_;
+  ScanInserter inserter_;
+  size_t scans_ = 0;
+  InsertStats totals_;
+  std::vector<Pose2D> beam_poses_;
+};
+
+}  // namespace mbot_mapping

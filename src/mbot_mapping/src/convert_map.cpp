@@ -1,0 +1,34 @@
+// convert_map IN OUT [--mode trinary|scale|raw] [--occupied-thresh 0.65] [--free-thresh 0.196]:
+// any map file format to any other, chosen by extension (.yaml/.yml map_server, .map BotLab).
+#include <cstdio>
+
+#include "mbot_mapping/map_io.h"
+#include "tool_args.h"
+
+using namespace mbot_mapping;
+
+int main(int argc, char** argv) {
+  try {
+    ToolArgs a(argc, argv);
+    MapServerSaveOptions so;
+    const std::string mode = a.take("--mode", "trinary");
+    if (!parseMapMode(mode, &so.mode)) throw std::invalid_argument("--mode: expected trinary, scale or raw");
+    so.occupied_thresh = a.takeNumber("--occupied-thresh", so.occupied_thresh);
+    so.free_thresh = a.takeNumber("--free-thresh", so.free_thresh);
+    const auto pos = a.positional();
+    if (pos.size() != 2) {
+      std::fprintf(stderr, "usage: convert_map IN OUT [--mode trinary|scale|raw] [--occupied-thresh T] [--free-thresh T]\n");
+      return 1;
+    }
+    double yaw = 0.0;
+    const OccupancyGrid g = loadAnyMap(pos[0], &yaw);
+    saveAnyMap(g, pos[1], yaw, so);
+    std::printf("convert_map: %s -> %s: %d x %d cells at %g m, %zu occupied, %zu free, %zu unknown\n", pos[0].c_str(),
+                pos[1].c_str(), g.width(), g.height(), g.resolution(), g.count(CellClass::kOccupied),
+                g.count(CellClass::kFree), g.count(CellClass::kUnknown));
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "convert_map: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,33 @@
+// map_server: loads a map file and serves it (latched `map`, `map_metadata`, `static_map`).
+#pragma once
+
+#include <nav_msgs/GetMap.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+
+#include <string>
+
+namespace mbot_mapping {
+
+struct MapServerNodeOptions {
+  std::string map_file;          ///< .yaml (map_server) or .map (BotLab); required
+  std::string frame_id = "map";  ///< frame of the published map
+};
+
+class MapServerNode {
+ public:
+  MapServerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  /// Reads the parameters and the file; false (after ROS_FATAL naming the problem) on error.
+  bool init();
+
+ private:
+  bool onGetMap(nav_msgs::GetMap::Request& req, nav_msgs::GetMap::Response& res);
+
+  ros::NodeHandle nh_, pnh_;
+  MapServerNodeOptions opts_;
+  nav_msgs::OccupancyGrid msg_;
+  ros::Publisher map_pub_, meta_pub_;
+  ros::ServiceServer service_;
+};
+
+}  // namespace mbot_mapping
