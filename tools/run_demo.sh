@@ -28,14 +28,19 @@ roslaunch -p "$port" mbot_bringup square.launch rviz:=true speedup:="${SPEEDUP:-
   laps:="${LAPS:-4}" world:="${WORLD:-empty}" > "$out/demo.log" 2>&1 &
 launch_pid=$!
 
+# Screenshot every 2 s while the drive runs; keep the last one that shows something (rviz
+# closes when the drive ends), and take one more as soon as the result is printed.
+shot() {
+  [ -n "$xvfb_pid" ] || return 0
+  xwd -root -display "$DISPLAY" 2>/dev/null | convert xwd:- "$out/.shot.png" 2>/dev/null || return 0
+  mean=$(convert "$out/.shot.png" -format "%[fx:mean]" info: 2>/dev/null || echo 0)
+  if awk "BEGIN{exit !($mean > 0.02)}"; then mv -f "$out/.shot.png" "$out/rviz_square.png"; shots=$((shots + 1)); fi
+}
 shots=0
 while kill -0 "$launch_pid" 2>/dev/null; do
-  sleep 3
-  if [ -n "$xvfb_pid" ] && xwd -root -display "$DISPLAY" 2>/dev/null | convert xwd:- "$out/.shot.png" 2>/dev/null; then
-    mv -f "$out/.shot.png" "$out/rviz_square.png"
-    shots=$((shots + 1))
-  fi
-  grep -q "Final odometry error" "$out/demo.log" 2>/dev/null && break
+  if grep -q "Final odometry error" "$out/demo.log" 2>/dev/null; then shot; break; fi
+  sleep 2
+  shot
 done
 wait "$launch_pid"
 rc=$?

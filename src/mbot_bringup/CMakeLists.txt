@@ -11,12 +11,11 @@ catkin_install_python(PROGRAMS
   scripts/static_tf
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
-install(DIRECTORY launch urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch rviz urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   roslaunch_add_file_check(launch/description.launch)
-  roslaunch_add_file_check(launch/odometry.launch)
   roslaunch_add_file_check(launch/sim.launch)
   roslaunch_add_file_check(launch/robot.launch)
   roslaunch_add_file_check(launch/square.launch)

@@ -9,14 +9,15 @@
   <arg name="use_gyro" default="true"/>
   <arg name="rviz" default="false"/>
 
-  <node pkg="mbot_firmware_bridge" type="mbot_bridge_node" name="mbot_bridge" output="screen" respawn="true">
-    <rosparam command="load" file="$(find mbot_firmware_bridge)/config/bridge.yaml"/>
-    <rosparam command="load" file="$(arg calibration)" ns="calibration"/>
-    <param name="port" value="$(arg port)"/>
-    <param name="control_mode" value="$(arg control_mode)"/>
-  </node>
+  <!-- The bridge's firmware-odometry reset is renamed reset_firmware_odometry: the odometry
+       node owns reset_odometry. -->
+  <include file="$(find mbot_firmware_bridge)/launch/bridge.launch">
+    <arg name="port" value="$(arg port)"/>
+    <arg name="control_mode" value="$(arg control_mode)"/>
+    <arg name="calibration" value="$(arg calibration)"/>
+  </include>
   <include file="$(find mbot_bringup)/launch/description.launch"/>
-  <include file="$(find mbot_bringup)/launch/odometry.launch">
+  <include file="$(find mbot_firmware_bridge)/launch/odometry.launch">
     <arg name="use_gyro" value="$(arg use_gyro)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find mbot_bringup)/rviz/robot.rviz"/>

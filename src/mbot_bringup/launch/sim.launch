@@ -22,7 +22,7 @@
     <arg name="calibration" value="$(arg calibration)"/>
   </include>
   <include file="$(find mbot_bringup)/launch/description.launch"/>
-  <include file="$(find mbot_bringup)/launch/odometry.launch">
+  <include file="$(find mbot_firmware_bridge)/launch/odometry.launch">
     <arg name="use_gyro" value="$(arg use_gyro)"/>
   </include>
 

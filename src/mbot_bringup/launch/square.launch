@@ -16,16 +16,18 @@
     <arg name="speedup" value="$(arg speedup)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
-  <include file="$(find mbot_bringup)/launch/odometry.launch">
+  <include file="$(find mbot_firmware_bridge)/launch/odometry.launch">
     <arg name="use_gyro" value="false"/>
     <arg name="odom_topic" value="odom_encoders"/>
     <arg name="publish_tf" value="false"/>
-    <arg name="name" value="odometry_encoders"/>
+    <arg name="node_name" value="odometry_encoders"/>
+    <arg name="reset_service" value="reset_odometry_encoders"/>
   </include>
   <node pkg="mbot_bringup" type="drive_square" name="drive_square" output="screen" required="true">
     <param name="laps" value="$(arg laps)"/>
     <param name="side" value="$(arg side)"/>
     <param name="pose_topic" value="odom"/>
+    <param name="linger" value="4.0"/>
     <rosparam param="compare_topics">[odom_encoders, odom]</rosparam>
   </node>
 </launch>

@@ -7,6 +7,7 @@ ticks_per_rev: 3744          # encoder counts per wheel revolution (48 x 78) [co
 use_gyro: true               # fuse the imu gyro; false = encoders only [bool], default true
 gyro_timeout: 0.1            # a step without a new imu sample reuses the latest one if younger than this [s], default 0.1, >= 0
 gyro_threshold: 0.125        # use the gyro's heading change when |gyro - encoder yaw rate| exceeds this [rad/s], default 0.125, >= 0
+comparison_window: 0.05      # the two yaw rates are compared as means over this much recent time (0 = per step, as in the paper) [s], default 0.05, 0..1
 # Gyro bias, estimated while standing still (both wheels' delta_ticks 0)
 estimate_gyro_bias: true     # estimate the bias [bool], default true
 initial_gyro_bias: 0.0       # bias before the first estimate [rad/s], default 0.0, [-1, 1]

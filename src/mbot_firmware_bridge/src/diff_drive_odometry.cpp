@@ -44,6 +44,8 @@ bool DiffDriveOdometryOptions::valid(std::string* why) const {
     msg << "ticks_per_rev must be > 0, got " << ticks_per_rev;
   } else if (!(gyro_threshold >= 0.0)) {
     msg << "gyro_threshold must be >= 0 rad/s, got " << gyro_threshold;
+  } else if (!(comparison_window >= 0.0 && comparison_window <= 1.0)) {
+    msg << "comparison_window must be in [0, 1] s, got " << comparison_window;
   } else if (!std::isfinite(initial_gyro_bias) || std::abs(initial_gyro_bias) > 1.0) {
     msg << "initial_gyro_bias must be in [-1, 1] rad/s, got " << initial_gyro_bias;
   } else if (!(bias_still_time >= 0.0)) {
@@ -82,10 +84,32 @@ Pose2D DiffDriveOdometry::integrateArc(const Pose2D& p, double distance, double 
   return out;
 }
 
+std::pair<double, double> DiffDriveOdometry::windowRates(double dt, double enc, double gyro) {
+  window_.push_back({dt, enc, gyro});
+  window_dt_ += dt;
+  window_enc_ += enc;
+  window_gyro_ += gyro;
+  // Keep the newest steps that span the window (at least the current one).
+  while (window_.size() > 1 && window_dt_ - window_.front().dt >= opts_.comparison_window) {
+    window_dt_ -= window_.front().dt;
+    window_enc_ -= window_.front().enc;
+    window_gyro_ -= window_.front().gyro;
+    window_.pop_front();
+  }
+  if (window_.size() == 1) {  // no drift of the running sums
+    window_dt_ = dt;
+    window_enc_ = enc;
+    window_gyro_ = gyro;
+  }
+  return {window_enc_ / window_dt_, window_gyro_ / window_dt_};
+}
+
 void DiffDriveOdometry::reset(const Pose2D& pose) {
   pose_ = pose;
   pose_.theta = wrapAngle(pose.theta);
   pose_cov_.fill(0.0);
+  window_.clear();
+  window_dt_ = window_enc_ = window_gyro_ = 0.0;
   v_ = w_ = 0.0;
   twist_cov_.fill(0.0);
 }
@@ -119,7 +143,8 @@ OdometryStepResult DiffDriveOdometry::update(int64_t dl, int64_t dr, double dt, 
   double dtheta = dtheta_enc;
   if (r.gyro_valid) {
     r.gyro_rate = gyro_z - bias_;
-    if (std::abs(r.gyro_rate - r.encoder_rate) > opts_.gyro_threshold) {
+    const auto rates = windowRates(dt, dtheta_enc, r.gyro_rate * dt);
+    if (std::abs(rates.second - rates.first) > opts_.gyro_threshold) {
       r.used_gyro = true;
       dtheta = r.gyro_rate * dt;
     }

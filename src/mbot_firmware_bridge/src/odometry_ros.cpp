@@ -26,6 +26,7 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   pnh_.param("ticks_per_rev", opts_.ticks_per_rev, opts_.ticks_per_rev);
   pnh_.param("use_gyro", opts_.use_gyro, opts_.use_gyro);
   pnh_.param("gyro_threshold", opts_.gyro_threshold, opts_.gyro_threshold);
+  pnh_.param("comparison_window", opts_.comparison_window, opts_.comparison_window);
   pnh_.param("estimate_gyro_bias", opts_.estimate_gyro_bias, opts_.estimate_gyro_bias);
   pnh_.param("initial_gyro_bias", opts_.initial_gyro_bias, opts_.initial_gyro_bias);
   pnh_.param("bias_still_time", opts_.bias_still_time, opts_.bias_still_time);

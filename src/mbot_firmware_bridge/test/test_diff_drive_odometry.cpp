@@ -154,15 +154,49 @@ TEST(Gyrodometry, ThresholdBoundary) {
   DiffDriveOdometryOptions o;
   o.estimate_gyro_bias = false;
   o.gyro_threshold = 0.2;
+  o.comparison_window = 0.0;  // per step, as in the paper
   DiffDriveOdometry odo(o);
   EXPECT_FALSE(odo.update(0, 0, 0.01, 0.19).used_gyro);
   EXPECT_TRUE(odo.update(0, 0, 0.01, 0.21).used_gyro);
   EXPECT_TRUE(odo.update(0, 0, 0.01, -0.21).used_gyro);
 }
 
+// A turn in place at 220 Hz whose wheels slip: the encoders report 10% more yaw rate than the
+// gyro (0.15 rad/s apart, above the threshold), but each step's encoder rate is quantised to
+// ~0.1 rad/s. Compared over a window the gyro is used throughout; per step only part of the time.
+TEST(Gyrodometry, ComparisonWindowIgnoresQuantisationNoise) {
+  auto run = [](double window, double* gyro_fraction) {
+    DiffDriveOdometryOptions o;
+    o.estimate_gyro_bias = false;
+    o.comparison_window = window;
+    DiffDriveOdometry odo(o);
+    const double dt = 1.0 / 220.0, true_rate = 1.5, enc_rate = 1.65;
+    const double wheel_ticks_per_s = enc_rate * 0.5 * 0.1557 / metersPerTick();
+    double acc = 0.0;
+    int64_t emitted = 0, gyro_steps = 0;
+    const int steps = 440;  // 2 s: 3 rad
+    for (int i = 0; i < steps; ++i) {
+      acc += wheel_ticks_per_s * dt;
+      const int64_t d = static_cast<int64_t>(std::floor(acc)) - emitted;
+      emitted += d;
+      gyro_steps += odo.update(-d, d, dt, true_rate).used_gyro ? 1 : 0;
+    }
+    *gyro_fraction = static_cast<double>(gyro_steps) / steps;
+    return std::abs(wrapAngle(odo.pose().theta - true_rate * steps * dt));
+  };
+  double frac_window = 0, frac_step = 0;
+  const double err_window = run(0.05, &frac_window);
+  const double err_step = run(0.0, &frac_step);
+  EXPECT_GT(frac_window, 0.97);
+  EXPECT_LT(err_window, 0.01);                      // encoder-only would be off by 0.3 rad
+  EXPECT_LT(frac_step, 0.9);                        // the per-step choice follows the noise
+  EXPECT_GT(err_step, 3.0 * err_window);
+}
+
 TEST(GyroBias, EstimatedWhileStandingStill) {
   DiffDriveOdometryOptions o;
   o.bias_still_time = 0.5;
+  o.comparison_window = 0.0;  // per-step choice, so the first moving step already uses the gyro
   DiffDriveOdometry odo(o);
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 0.005);

@@ -47,7 +47,7 @@ slip:
   base: 0.01                 # always [fraction]
   accel_threshold: 1.0       # surface acceleration where extra slip starts [m/s^2]
   accel_gain: 0.04           # extra slip per m/s^2 above the threshold [s^2/m]
-  turn_scrub: 0.01           # extra slip per rad/s of yaw rate [s/rad]
+  turn_scrub: 0.04           # extra slip per rad/s of yaw rate [s/rad]
   noise: 0.005               # std dev of the random slip [fraction]
   noise_time_constant: 0.2   # correlation time of the random slip [s]
   max: 0.8                   # upper bound [fraction]

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <string>
 
@@ -17,6 +18,10 @@ struct DiffDriveOdometryOptions {
   /// Gyrodometry: integrate the gyro's heading change in a step when |gyro rate - encoder
   /// rate| exceeds this [rad/s]; otherwise the encoders'.
   double gyro_threshold = 0.125;
+  /// The two rates are compared as means over the last `comparison_window` seconds of steps
+  /// (0: per step, as in the paper). At 220 Hz one encoder count is ~0.1 rad/s of yaw rate in
+  /// a single step, so a per-step comparison is decided by quantisation noise [s].
+  double comparison_window = 0.05;
   bool estimate_gyro_bias = true;  ///< estimate the gyro bias while standing still
   double initial_gyro_bias = 0.0;  ///< bias before (or without) estimation [rad/s]
   /// Standing still = both wheels' delta_ticks 0 for at least this long [s].
@@ -89,6 +94,14 @@ class DiffDriveOdometry {
 
  private:
   void updateBias(int64_t delta_left, int64_t delta_right, double dt, double gyro_z);
+  /// Adds a step to the comparison window; returns the mean (encoder, gyro) yaw rates over it.
+  std::pair<double, double> windowRates(double dt, double dtheta_enc, double dtheta_gyro);
+
+  struct WindowStep {
+    double dt, enc, gyro;  ///< step length [s] and heading changes [rad]
+  };
+  std::deque<WindowStep> window_;
+  double window_dt_ = 0.0, window_enc_ = 0.0, window_gyro_ = 0.0;
 
   DiffDriveOdometryOptions opts_;
   Pose2D pose_;

@@ -29,7 +29,7 @@ struct SlipOptions {
   double base = 0.01;             ///< always present [fraction]
   double accel_threshold = 1.0;   ///< surface acceleration that starts extra slip [m/s^2]
   double accel_gain = 0.04;       ///< extra slip per m/s^2 above the threshold [fraction s^2/m]
-  double turn_scrub = 0.01;       ///< extra slip per rad/s of yaw rate [fraction s/rad]
+  double turn_scrub = 0.04;       ///< extra slip per rad/s of yaw rate [fraction s/rad]
   double noise = 0.005;           ///< std dev of the random slip [fraction]
   double noise_time_constant = 0.2;  ///< correlation time of the random slip [s]
   double max = 0.8;               ///< upper bound on the slip [fraction]
