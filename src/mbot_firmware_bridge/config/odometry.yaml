@@ -6,6 +6,7 @@ ticks_per_rev: 3744          # encoder counts per wheel revolution (48 x 78) [co
 # Gyrodometry (Borenstein & Feng 1996)
 use_gyro: true               # fuse the imu gyro; false = encoders only [bool], default true
 gyro_timeout: 0.1            # a step without a new imu sample reuses the latest one if younger than this [s], default 0.1, >= 0
+gyro_max_latency: 0.05       # a wheel_state waits at most this long (wall time) for the imu to cover its interval [s], default 0.05, 0..1
 gyro_threshold: 0.125        # use the gyro's heading change when |gyro - encoder yaw rate| exceeds this [rad/s], default 0.125, >= 0
 comparison_window: 0.05      # the two yaw rates are compared as means over this much recent time (0 = per step, as in the paper) [s], default 0.05, 0..1
 # Gyro bias, estimated while standing still (both wheels' delta_ticks 0)

@@ -242,4 +242,34 @@ const char* WheelSampleChecker::name(Status s) {
   return "unknown";
 }
 
+bool GyroBuffer::add(double stamp, double rate) {
+  if (!std::isfinite(stamp) || stamp < covered_) return false;
+  covered_ = stamp;
+  if (std::isfinite(rate)) samples_.emplace_back(stamp, rate);
+  while (!samples_.empty() && samples_.front().first < covered_ - keep_) samples_.pop_front();
+  return true;
+}
+
+double GyroBuffer::mean(double t0, double t1, double hold) const {
+  double sum = 0.0;
+  int n = 0;
+  const std::pair<double, double>* latest = nullptr;
+  for (const auto& s : samples_) {
+    if (s.first > t1) break;
+    if (s.first > t0) {
+      sum += s.second;
+      ++n;
+    }
+    latest = &s;
+  }
+  if (n > 0) return sum / n;
+  if (latest && t1 - latest->first <= hold) return latest->second;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+void GyroBuffer::clear() {
+  samples_.clear();
+  covered_ = -std::numeric_limits<double>::infinity();
+}
+
 }  // namespace mbot_firmware_bridge

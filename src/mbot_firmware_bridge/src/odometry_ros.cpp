@@ -3,6 +3,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace mbot_firmware_bridge {
@@ -41,6 +42,7 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   double max_wheel_speed = 60.0;
   pnh_.param("max_wheel_speed", max_wheel_speed, max_wheel_speed);
   pnh_.param("gyro_timeout", gyro_timeout_, gyro_timeout_);
+  pnh_.param("gyro_max_latency", gyro_max_latency_, gyro_max_latency_);
 
   std::string why;
   if (!opts_.valid(&why)) {
@@ -50,6 +52,11 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   if (!(max_wheel_speed > 0.0)) {
     ROS_FATAL("odometry: invalid parameter ~max_wheel_speed: must be > 0 rad/s, got %g",
               max_wheel_speed);
+    return;
+  }
+  if (!(gyro_max_latency_ >= 0.0 && gyro_max_latency_ <= 1.0)) {
+    ROS_FATAL("odometry: invalid parameter ~gyro_max_latency: must be in [0, 1] s, got %g",
+              gyro_max_latency_);
     return;
   }
   if (!(gyro_timeout_ >= 0.0)) {
@@ -66,13 +73,16 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
 
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
   if (publish_tf_) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
-  wheel_sub_ = nh_.subscribe("wheel_state", 100, &OdometryRos::onWheelState, this,
+  wheel_sub_ = nh_.subscribe("wheel_state", 500, &OdometryRos::onWheelState, this,
                              ros::TransportHints().tcpNoDelay());
   if (opts_.use_gyro) {
-    imu_sub_ = nh_.subscribe("imu", 200, &OdometryRos::onImu, this,
+    imu_sub_ = nh_.subscribe("imu", 500, &OdometryRos::onImu, this,
                              ros::TransportHints().tcpNoDelay());
   }
   reset_srv_ = nh_.advertiseService("reset_odometry", &OdometryRos::onReset, this);
+  // Flushes the last wheel samples when the messages stop (nothing else would trigger it).
+  flush_timer_ = nh_.createWallTimer(ros::WallDuration(std::max(gyro_max_latency_, 0.01)),
+                                     [this](const ros::WallTimerEvent&) { processPending(); });
   ok_ = true;
   ROS_INFO("odometry: %s, wheel radius %.5f m, track %.4f m, %d ticks/rev, threshold %.3f rad/s, "
            "%s -> %s%s, publishing %s",
@@ -87,13 +97,16 @@ void OdometryRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
     ++gyro_nan_;
     ROS_WARN_THROTTLE(5.0, "odometry: imu angular_velocity.z is not finite (%ld such samples); "
                            "ignored", static_cast<long>(gyro_nan_));
-    return;
   }
-  gyro_sum_ += gz;
-  ++gyro_count_;
-  last_gyro_ = gz;
-  last_gyro_time_ = ros::Time::now();
-  have_gyro_ = true;
+  const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+  if (stamp.toSec() < gyro_.covered() - kTimeJump) restartAfterTimeJump("imu", stamp);
+  if (!gyro_.add(stamp.toSec(), gz)) {
+    ++gyro_late_;
+    ROS_WARN_THROTTLE(5.0, "odometry: imu sample at %.3f is older than the newest (%.3f); "
+                           "ignored (%ld such samples)",
+                      stamp.toSec(), gyro_.covered(), static_cast<long>(gyro_late_));
+  }
+  processPending();
 }
 
 void OdometryRos::onWheelState(const mbot_msgs::WheelState::ConstPtr& msg) {
@@ -105,36 +118,60 @@ void OdometryRos::onWheelState(const mbot_msgs::WheelState::ConstPtr& msg) {
     s.delta_ticks[i] = msg->delta_ticks[i];
   }
   s.delta_time = msg->delta_time;
+  if (s.stamp < last_wheel_stamp_ - kTimeJump) restartAfterTimeJump("wheel_state", stamp);
+  last_wheel_stamp_ = std::max(last_wheel_stamp_, s.stamp);
   const WheelSampleChecker::Result chk = checker_.check(s);
-
-  double gyro = std::numeric_limits<double>::quiet_NaN();
-  if (gyro_count_ > 0) {
-    gyro = gyro_sum_ / gyro_count_;
-  } else if (have_gyro_ && (ros::Time::now() - last_gyro_time_).toSec() <= gyro_timeout_) {
-    gyro = last_gyro_;  // no new imu sample in this (short) interval: hold the latest
-  }
-  gyro_sum_ = 0.0;
-  gyro_count_ = 0;
-
   if (chk.status != WheelSampleChecker::Status::kOk) {
     ROS_WARN_THROTTLE(2.0, "odometry: wheel_state at %.3f: %s%s", s.stamp,
                       WheelSampleChecker::name(chk.status),
                       chk.integrate() ? "" : "; sample skipped");
   }
   if (!chk.integrate()) return;
-  if (opts_.use_gyro && !std::isfinite(gyro)) {
-    ROS_WARN_THROTTLE(5.0, "odometry: no valid imu sample within ~gyro_timeout (%.3f s); "
-                           "using the encoders' heading", gyro_timeout_);
+  pending_.push_back({stamp, chk, ros::WallTime::now()});
+  processPending();
+}
+
+void OdometryRos::restartAfterTimeJump(const char* topic, const ros::Time& stamp) {
+  ROS_WARN("odometry: %s stamp %.3f is more than %.1f s before the newest; time jumped back "
+           "(a bag looping?): restarting the odometry at the origin",
+           topic, stamp.toSec(), kTimeJump);
+  checker_.reset();
+  gyro_.clear();
+  pending_.clear();
+  odo_->reset();
+  last_wheel_stamp_ = -std::numeric_limits<double>::infinity();
+}
+
+void OdometryRos::processPending() {
+  // Wall time: in a simulation faster than real time a bound in sim time would be too short.
+  const ros::WallTime now = ros::WallTime::now();
+  while (!pending_.empty()) {
+    const PendingStep& p = pending_.front();
+    const double t = p.stamp.toSec();
+    // Wait for the imu to cover this step's interval, but not longer than the latency bound
+    // (a silent imu must not stop the odometry).
+    const bool waited_enough = (now - p.arrived).toSec() > gyro_max_latency_ ||
+                               pending_.size() > 64;
+    if (opts_.use_gyro && gyro_.covered() < t && !waited_enough) break;
+    const double gyro = opts_.use_gyro ? gyro_.mean(t - p.chk.dt, t, gyro_timeout_)
+                                       : std::numeric_limits<double>::quiet_NaN();
+    if (opts_.use_gyro && !std::isfinite(gyro)) {
+      ROS_WARN_THROTTLE(5.0, "odometry: no valid imu sample within ~gyro_timeout (%.3f s) of "
+                             "the wheel_state at %.3f; using the encoders' heading",
+                        gyro_timeout_, t);
+    }
+    const OdometryStepResult r = odo_->update(p.chk.delta[0], p.chk.delta[1], p.chk.dt, gyro);
+    const ros::Time stamp = p.stamp;
+    pending_.pop_front();
+    if (!r.accepted) continue;
+    ++steps_;
+    if (r.used_gyro) ++gyro_steps_;
+    ROS_INFO_THROTTLE(30.0, "odometry: %ld steps, %.1f%% with the gyro's heading; gyro bias "
+                            "%.5f rad/s from %ld still samples",
+                      static_cast<long>(steps_), 100.0 * gyro_steps_ / steps_, odo_->gyroBias(),
+                      static_cast<long>(odo_->biasSamples()));
+    publish(stamp);
   }
-  const OdometryStepResult r = odo_->update(chk.delta[0], chk.delta[1], chk.dt, gyro);
-  if (!r.accepted) return;
-  ++steps_;
-  if (r.used_gyro) ++gyro_steps_;
-  ROS_INFO_THROTTLE(30.0, "odometry: %ld steps, %.1f%% with the gyro's heading; gyro bias %.5f "
-                          "rad/s from %ld still samples",
-                    static_cast<long>(steps_), 100.0 * gyro_steps_ / steps_, odo_->gyroBias(),
-                    static_cast<long>(odo_->biasSamples()));
-  publish(stamp);
 }
 
 void OdometryRos::publish(const ros::Time& stamp) {
@@ -181,6 +218,7 @@ bool OdometryRos::onReset(mbot_msgs::ResetOdometry::Request& req,
     ROS_WARN("odometry: reset_odometry rejected: %s", res.message.c_str());
     return true;
   }
+  pending_.clear();  // motion before the reset is not applied after it
   odo_->reset({req.x, req.y, req.theta});
   res.success = true;
   res.message = "odometry pose set";

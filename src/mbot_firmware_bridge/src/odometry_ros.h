@@ -7,6 +7,8 @@
 #include <sensor_msgs/Imu.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <deque>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -36,22 +38,33 @@ class OdometryRos {
   std::string base_frame_ = "base_link";
   bool publish_tf_ = true;
 
-  // Gyro samples since the previous wheel_state.
-  double gyro_sum_ = 0.0;
-  int gyro_count_ = 0;
-  int64_t gyro_nan_ = 0;
-  // The latest valid gyro sample, reused for a step without a new one while it is younger
-  // than gyro_timeout_ (imu and wheel_state rates differ).
-  double last_gyro_ = 0.0;
-  ros::Time last_gyro_time_;
-  bool have_gyro_ = false;
+  /// Integrates the pending wheel samples whose interval the imu has covered (or that waited
+  /// longer than gyro_max_latency_), in stamp order.
+  void processPending();
+  /// A stamp more than kTimeJump before the newest: clear every buffer and restart.
+  void restartAfterTimeJump(const char* topic, const ros::Time& stamp);
+  static constexpr double kTimeJump = 1.0;  ///< [s]
+  double last_wheel_stamp_ = -std::numeric_limits<double>::infinity();
+
+  // Gyro samples by stamp; each wheel_state step takes the mean over its own interval, or
+  // holds the latest sample while it is younger than gyro_timeout_ (the rates differ).
+  GyroBuffer gyro_;
+  int64_t gyro_nan_ = 0, gyro_late_ = 0;
   double gyro_timeout_ = 0.1;
+  double gyro_max_latency_ = 0.05;
+  struct PendingStep {
+    ros::Time stamp;
+    WheelSampleChecker::Result chk;
+    ros::WallTime arrived;  ///< when the message was received
+  };
+  std::deque<PendingStep> pending_;
 
   int64_t steps_ = 0, gyro_steps_ = 0;
 
   ros::Subscriber wheel_sub_, imu_sub_;
   ros::Publisher odom_pub_;
   ros::ServiceServer reset_srv_;
+  ros::WallTimer flush_timer_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };
 

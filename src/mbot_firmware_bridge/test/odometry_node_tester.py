@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest of odometry_node: two instances (gyrodometry + tf, encoders only) on the same
 wheel_state/imu stream; slip, bad input (NaN gyro, delta_time <= 0, out-of-order, dropped
-samples), the reset service and the shipped config."""
+samples), imu arriving after its wheel_state, a time jump back, the reset service and the
+shipped config."""
 import math
 import threading
 import unittest
@@ -72,13 +73,16 @@ class OdometryNodeTest(unittest.TestCase):
     def send(self, dl, dr, gyro, dt=0.01, stamp_step=None, publish=True, imu_count=2):
         """Sends `imu_count` imu samples then one wheel_state of (dl, dr) ticks over dt."""
         cls = type(self)
-        for _ in range(imu_count):
+        step = dt if stamp_step is None else stamp_step
+        for k in range(imu_count):
+            # Stamped inside the coming wheel_state interval, as a real imu would be.
             imu = Imu()
             imu.header.frame_id = 'imu_link'
+            imu.header.stamp = rospy.Time.from_sec(cls.stamp + step * (k + 1) / imu_count)
             imu.angular_velocity.z = gyro
             self.imu_pub.publish(imu)
         rospy.sleep(0.002)
-        cls.stamp += dt if stamp_step is None else stamp_step
+        cls.stamp += step
         cls.ticks = [cls.ticks[0] + dl, cls.ticks[1] + dr]
         if not publish:
             return
@@ -158,7 +162,7 @@ class OdometryNodeTest(unittest.TestCase):
         n0, e0 = self.gyro.count(), self.enc.count()
         # NaN gyro with a real turn in the encoders: encoders' heading is used (after
         # ~gyro_timeout, so no earlier valid sample is held).
-        rospy.sleep(0.3)
+        type(self).stamp += 0.3
         for _ in range(50):
             self.send(10, 14, float('nan'))
         self.wait_for(self.gyro, n0 + 50)
@@ -210,6 +214,48 @@ class OdometryNodeTest(unittest.TestCase):
         self.assertLess(self.enc.last().pose.covariance[0], 1e-6)
         res = rospy.ServiceProxy('reset_odometry', ResetOdometry)(float('nan'), 0, 0)
         self.assertFalse(res.success)
+
+    def test_5_imu_after_wheel_state(self):
+        """The imu samples of a step arrive after its wheel_state: still paired by stamp."""
+        self.reset()
+        n0 = self.gyro.count()
+        cls = type(self)
+        # A different rate in every step, so pairing a step with its neighbour's samples shows.
+        for i in range(40):
+            t0 = cls.stamp
+            cls.stamp += 0.01
+            cls.ticks = [cls.ticks[0] + 20, cls.ticks[1] + 20]
+            w = WheelState()
+            w.header.stamp = rospy.Time.from_sec(cls.stamp)
+            w.ticks = list(cls.ticks)
+            w.delta_ticks = [20, 20]
+            w.delta_time = 0.01
+            self.wheel_pub.publish(w)
+            rospy.sleep(0.003)
+            for k in (1, 2):
+                imu = Imu()
+                imu.header.stamp = rospy.Time.from_sec(t0 + 0.005 * k)
+                imu.angular_velocity.z = 0.5 + 0.05 * i
+                self.imu_pub.publish(imu)
+            rospy.sleep(0.003)
+        self.wait_for(self.gyro, n0 + 40)
+        expected = sum(0.01 * (0.5 + 0.05 * i) for i in range(40))  # 0.59 rad
+        # Pairing by arrival (each step with the previous step's samples) would give ~0.57.
+        self.assertAlmostEqual(self.pose(self.gyro)[2], expected, delta=0.004)
+
+    def test_6_time_jump_back_restarts(self):
+        """A wheel_state 5 s in the past (a bag looping): the odometry restarts at the origin."""
+        self.reset(1.0, 1.0, 1.0)
+        for _ in range(3):
+            self.send(20, 20, 0.0)
+        e0 = self.enc.count()
+        type(self).stamp -= 5.0
+        self.send(20, 20, 0.0)
+        self.wait_for(self.enc, e0 + 1)
+        x, y, th = self.pose(self.enc)
+        self.assertAlmostEqual(x, 20 * M_PER_TICK, delta=1e-6)
+        self.assertAlmostEqual(y, 0.0, delta=1e-6)
+        self.assertAlmostEqual(th, 0.0, delta=1e-6)
 
 
 if __name__ == '__main__':

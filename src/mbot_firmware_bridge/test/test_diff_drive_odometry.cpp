@@ -332,3 +332,26 @@ TEST(WheelSampleChecker, OkDropOutOfOrderBadDtReset) {
   EXPECT_EQ(r.status, S::kCounterReset);
   EXPECT_EQ(r.delta[0], 5);
 }
+
+TEST(GyroBuffer, MeanOverTheStepsOwnInterval) {
+  mbot_firmware_bridge::GyroBuffer b(1.0);
+  EXPECT_TRUE(std::isnan(b.mean(0.0, 1.0, 0.1)));  // empty
+  for (int i = 1; i <= 10; ++i) EXPECT_TRUE(b.add(0.005 * i, i < 6 ? 1.0 : 3.0));
+  EXPECT_DOUBLE_EQ(b.covered(), 0.05);
+  EXPECT_DOUBLE_EQ(b.mean(0.0, 0.025, 0.1), 1.0);    // samples 1..5
+  EXPECT_DOUBLE_EQ(b.mean(0.025, 0.05, 0.1), 3.0);   // samples 6..10
+  EXPECT_DOUBLE_EQ(b.mean(0.02, 0.03, 0.1), 2.0);    // samples 5 and 6
+  // No sample inside the interval: hold the latest before it while it is young enough.
+  EXPECT_DOUBLE_EQ(b.mean(0.05, 0.1, 0.1), 3.0);
+  EXPECT_TRUE(std::isnan(b.mean(0.2, 0.3, 0.1)));
+  // Out-of-order samples are refused; a non-finite one advances coverage only.
+  EXPECT_FALSE(b.add(0.01, 5.0));
+  EXPECT_TRUE(b.add(0.06, kNaN));
+  EXPECT_DOUBLE_EQ(b.covered(), 0.06);
+  EXPECT_DOUBLE_EQ(b.mean(0.05, 0.06, 0.1), 3.0);  // the NaN sample was not stored
+  // Old samples are forgotten after `keep`.
+  EXPECT_TRUE(b.add(2.0, 0.5));
+  EXPECT_TRUE(std::isnan(b.mean(0.0, 0.05, 0.1)));
+  b.clear();
+  EXPECT_TRUE(b.add(0.0, 1.0));  // after clear, earlier stamps are accepted again
+}

@@ -171,8 +171,8 @@ bool SimNode::init() {
     ros::shutdown();
     return false;
   }
-  wheel_pub_ = nh_.advertise<mbot_msgs::WheelState>("wheel_state", 50);
-  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 50);
+  wheel_pub_ = nh_.advertise<mbot_msgs::WheelState>("wheel_state", 1000);
+  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 1000);
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 5);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odom", 20);
   collision_pub_ = nh_.advertise<std_msgs::Bool>("ground_truth/collision", 5, true);

@@ -7,6 +7,7 @@
 #include <deque>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace mbot_firmware_bridge {
 
@@ -151,6 +152,28 @@ class WheelSampleChecker {
   double max_rate_;
   bool has_prev_ = false;
   WheelSample prev_;
+};
+
+/// Recent gyro yaw-rate samples by stamp, so each odometry step gets the gyro of its own time
+/// interval whatever order the imu and wheel messages arrive in.
+class GyroBuffer {
+ public:
+  /// `keep`: samples older than the newest stamp minus this are dropped [s].
+  explicit GyroBuffer(double keep = 1.0) : keep_(keep) {}
+  /// Records that the imu reported at `stamp` (advances covered() even when `rate` is not
+  /// finite) and stores a finite rate. False when `stamp` is before the newest one (ignored).
+  bool add(double stamp, double rate);
+  /// The newest stamp the imu reported (-inf before the first).
+  double covered() const { return covered_; }
+  /// Mean rate of the samples with stamps in (t0, t1]; when there is none, the latest sample
+  /// at or before t1 if it is at most `hold` seconds older than t1; NaN otherwise.
+  double mean(double t0, double t1, double hold) const;
+  void clear();
+
+ private:
+  double keep_;
+  double covered_ = -std::numeric_limits<double>::infinity();
+  std::deque<std::pair<double, double>> samples_;  ///< (stamp, rate), stamps increasing
 };
 
 /// Wraps an angle to (-pi, pi].
