@@ -63,20 +63,34 @@ add_executable(mapping_node src/mapping_ros.cpp src/mapping_node.cpp)
 add_executable(map_from_bag src/map_from_bag.cpp)
 add_executable(compare_maps src/compare_maps.cpp)
 add_executable(convert_map src/convert_map.cpp)
-set(ROS_EXECUTABLES map_server map_saver mapping_node map_from_bag compare_maps convert_map)
+# MRPT cross-check tools (MRPT 2.5 + mrpt-ros1bridge).
+add_library(${PROJECT_NAME}_mrpt src/mrpt_grid.cpp)
+target_link_libraries(${PROJECT_NAME}_mrpt ${PROJECT_NAME}_ros ${PROJECT_NAME}_core mrpt::maps mrpt::obs mrpt::ros1bridge ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_mrpt ${catkin_EXPORTED_TARGETS})
+target_compile_options(${PROJECT_NAME}_mrpt PRIVATE ${OWN_WARNINGS})
+add_executable(mrpt_crosscheck src/mrpt_crosscheck.cpp)
+target_link_libraries(mrpt_crosscheck ${PROJECT_NAME}_mrpt)
+# Benchmark (not a test).
+add_executable(bench_insertion bench/bench_insertion.cpp)
+target_include_directories(bench_insertion PRIVATE src)
+target_link_libraries(bench_insertion ${PROJECT_NAME}_mrpt)
+add_dependencies(bench_insertion ${catkin_EXPORTED_TARGETS})
+target_compile_options(bench_insertion PRIVATE ${OWN_WARNINGS})
+set(ROS_EXECUTABLES mrpt_crosscheck map_server map_saver mapping_node map_from_bag compare_maps convert_map)
 foreach(t ${ROS_EXECUTABLES})
   target_link_libraries(${t} ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
   add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
 endforeach()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${ROS_EXECUTABLES}
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_mrpt ${ROS_EXECUTABLES} bench_insertion
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 catkin_install_python(PROGRAMS scripts/ground_truth_localization DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/record_maze_bag.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 

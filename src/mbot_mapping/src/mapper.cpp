@@ -12,8 +12,7 @@ InsertStats Mapper::addScan(const LaserScanData& scan, const Pose2D& base_at_sta
                             const Pose2D& base_to_laser) {
   InsertStats st;
   if (opts_.deskew) {
-    beam_poses_ = deskewBeamPoses(scan, base_at_start, base_at_end, base_to_laser);
-    st = inserter_.insert(scan, beam_poses_, &grid_);
+    st = inserter_.insertDeskewed(scan, base_at_start, base_at_end, base_to_laser, &grid_);
   } else {
     st = inserter_.insert(scan, compose(base_at_start, base_to_laser), &grid_);
   }

@@ -249,3 +249,63 @@ TEST(Deskew, SpinningRobotWallStaysStraight) {
   EXPECT_GT(wallFraction(a), 0.99);
   EXPECT_LT(wallFraction(b), 0.5);
 }
+
+namespace {
+LaserScanData randomScan(unsigned seed, size_t n) {
+  LaserScanData s;
+  s.stamp = 5.0;
+  s.angle_min = -M_PI;
+  s.angle_increment = 2 * M_PI / n;
+  s.time_increment = 0.125 / n;
+  s.range_min = 0.15;
+  s.range_max = 12.0;
+  unsigned x = seed;
+  for (size_t i = 0; i < n; ++i) {
+    x = x * 1664525u + 1013904223u;
+    s.ranges.push_back(0.2f + 7.0f * static_cast<float>(x >> 8) / 16777216.0f);
+  }
+  return s;
+}
+}  // namespace
+
+// The fast path (one sine/cosine per scan, raw-memory Bresenham) gives exactly the grid of the
+// general path (a pose per beam from deskewBeamPoses, traversal object, bounds-checked adds).
+TEST(ScanInserter, DeskewedFastPathEqualsPerBeamPoses) {
+  ScanInserter ins;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const LaserScanData s = randomScan(seed, 360);
+    const Pose2D a{0.3, -0.2, 2.9}, b{0.45, -0.1, -2.8}, laser{0.05, -0.02, 0.1};
+    OccupancyGrid g1(400, 400, 0.05, -10, -10), g2(400, 400, 0.05, -10, -10);
+    const InsertStats s1 = ins.insertDeskewed(s, a, b, laser, &g1);
+    const InsertStats s2 = ins.insert(s, deskewBeamPoses(s, a, b, laser), &g2);
+    EXPECT_EQ(s1.hits, s2.hits);
+    EXPECT_EQ(g1.cells(), g2.cells());
+    EXPECT_GT(g1.count(CellClass::kOccupied), 200u);
+  }
+}
+
+TEST(ScanInserter, RawBresenhamEqualsTraversalObject) {
+  ScanInserter ins;
+  const LaserScanData s = randomScan(7, 200);
+  const Pose2D p{0.013, 0.027, 0.4};
+  OccupancyGrid fast(400, 400, 0.05, -10, -10);
+  ins.insert(s, p, &fast);
+  // Reference: the same rays through BresenhamTraversal and OccupancyGrid::add.
+  OccupancyGrid ref(400, 400, 0.05, -10, -10);
+  BresenhamTraversal bres;
+  std::vector<Cell> ray;
+  for (size_t i = 0; i < s.ranges.size(); ++i) {
+    const double ang = p.theta + s.angle_min + i * s.angle_increment;
+    const double r = std::min<double>(s.ranges[i], 5.5);
+    bres.traverse(ref.toGridX(p.x), ref.toGridY(p.y), ref.toGridX(p.x + r * std::cos(ang)),
+                  ref.toGridY(p.y + r * std::sin(ang)), &ray);
+    for (size_t k = 0; k + 1 < ray.size(); ++k) ref.add(ray[k].x, ray[k].y, -1);
+    ref.add(ray.back().x, ray.back().y, s.ranges[i] > 5.5 ? -1 : 3);
+  }
+  size_t differ = 0;
+  for (size_t k = 0; k < ref.cells().size(); ++k) differ += ref.cells()[k] != fast.cells()[k];
+  // Beam angles from a cos/sin table vs cos(theta + a) may put an end point on the other side
+  // of a cell boundary in rare cases; allow at most 2 of the ~8000 touched cells.
+  EXPECT_LE(differ, 2u);
+  EXPECT_GT(fast.count(CellClass::kOccupied), 100u);
+}

@@ -38,7 +38,6 @@ class Mapper {
   ScanInserter inserter_;
   size_t scans_ = 0;
   InsertStats totals_;
-  std::vector<Pose2D> beam_poses_;
 };
 
 }  // namespace mbot_mapping

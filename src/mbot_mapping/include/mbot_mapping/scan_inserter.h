@@ -64,14 +64,31 @@ class ScanInserter {
   /// Inserts a scan with one sensor pose per beam (`beam_poses.size()` must equal the beam
   /// count; otherwise throws std::invalid_argument).
   InsertStats insert(const LaserScanData& scan, const std::vector<Pose2D>& beam_poses, OccupancyGrid* grid) const;
+  /// The same as insert(scan, deskewBeamPoses(scan, base_at_start, base_at_end, base_to_laser))
+  /// without building the pose vector and with one sine/cosine per scan instead of one per beam.
+  InsertStats insertDeskewed(const LaserScanData& scan, const Pose2D& base_at_start, const Pose2D& base_at_end,
+                             const Pose2D& base_to_laser, OccupancyGrid* grid) const;
 
  private:
-  template <typename PoseOf>
-  InsertStats insertImpl(const LaserScanData& scan, PoseOf pose_of, OccupancyGrid* grid) const;
+  /// Sensor origin and heading (cosine, sine) of one beam.
+  struct BeamOrigin {
+    double x, y, c, s;
+  };
+  template <typename OriginOf>
+  InsertStats insertImpl(const LaserScanData& scan, OriginOf origin_of, OccupancyGrid* grid) const;
+  void updateAngleTable(const LaserScanData& scan) const;
 
   ScanInserterOptions opts_;
   std::unique_ptr<RayTraversal> traversal_;
   mutable std::vector<Cell> ray_;
+  struct Beam {
+    int use;  // 0 drop, 1 hit, 2 clear
+    double x0, y0, x1, y1;
+  };
+  mutable std::vector<Beam> beams_;
+  mutable std::vector<double> cos_, sin_;  ///< beam angles in the laser frame
+  mutable size_t table_n_ = 0;
+  mutable double table_min_ = 0.0, table_inc_ = 0.0;
 };
 
 /// Per-beam de-skew: the sensor pose of each beam, from the robot (base) poses at the times of

@@ -1,0 +1,97 @@
+// mrpt_crosscheck --bag B.bag [--pose-topic /ground_truth/odom | --pose-tf map] [--scan-topic /scan]
+//                 [--world W.yaml] [--save-prefix P] [mapping options, see tool_args.h]
+// Builds our grid and an MRPT COccupancyGridMap2D from the same scans and poses (every beam
+// from the pose at the scan's stamp, since MRPT takes one pose per scan), converts MRPT's grid
+// with mrpt-ros1bridge and prints their agreement as one JSON line; with --world also each
+// map against the world map, and our de-skewed map against it.
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/poses/CPose3D.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "bag_scans.h"
+#include "mbot_mapping/map_compare.h"
+#include "mbot_mapping/map_io.h"
+#include "mbot_mapping/mapper.h"
+#include "mrpt_grid.h"
+#include "tool_args.h"
+
+using namespace mbot_mapping;
+
+int main(int argc, char** argv) {
+  try {
+    ToolArgs a(argc, argv);
+    if (a.flag("--help") || argc < 2) {
+      std::cout << "usage: mrpt_crosscheck --bag B.bag [--pose-topic /ground_truth/odom | --pose-tf map]\n"
+                   "       [--scan-topic /scan] [--world W.yaml] [--save-prefix P] [--resolution 0.05] ...\n";
+      return argc < 2 ? 1 : 0;
+    }
+    BagScanOptions bo;
+    bo.bag = a.take("--bag");
+    bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
+    bo.pose_topic = a.take("--pose-topic", bo.pose_topic);
+    bo.pose_tf_frame = a.take("--pose-tf");
+    bo.base_frame = a.take("--base-frame", bo.base_frame);
+    const std::string world_path = a.take("--world");
+    const std::string save_prefix = a.take("--save-prefix");
+    const double k = a.takeNumber("--mrpt-logodds-per-unit", 0.2);
+    MapperOptions mo = a.mapperOptions();
+    if (!a.positional().empty()) throw std::invalid_argument("unexpected argument " + a.positional().front());
+    if (bo.bag.empty()) throw std::invalid_argument("--bag is required");
+
+    const BagScans data = readBagScans(bo, [](double f) { std::fprintf(stderr, "\rreading bag %5.1f %%", 100.0 * f); });
+    std::fprintf(stderr, "\n");
+    MapperOptions skewed = mo;
+    skewed.deskew = false;
+    MapperOptions deskewed = mo;
+    deskewed.deskew = true;
+    Mapper ours(skewed), ours_deskewed(deskewed);
+    mrpt::maps::COccupancyGridMap2D mrpt_grid;
+    configureMrptGrid(ours.grid(), mo.insert, &mrpt_grid, k);
+    mrpt::obs::CObservation2DRangeScan obs;
+    double t_ours = 0.0, t_mrpt = 0.0;
+    for (size_t i = 0; i < data.scans.size(); ++i) {
+      const auto& s = data.scans[i];
+      const auto t0 = std::chrono::steady_clock::now();
+      ours.addScan(s.scan, s.base_start, s.base_end, data.base_to_laser);
+      const auto t1 = std::chrono::steady_clock::now();
+      toMrptScan(s.scan, data.base_to_laser, &obs);
+      mrpt_grid.insertObservation(obs, mrpt::poses::CPose3D(s.base_start.x, s.base_start.y, 0.0, s.base_start.theta, 0.0, 0.0));
+      const auto t2 = std::chrono::steady_clock::now();
+      ours_deskewed.addScan(s.scan, s.base_start, s.base_end, data.base_to_laser);
+      t_ours += std::chrono::duration<double>(t1 - t0).count();
+      t_mrpt += std::chrono::duration<double>(t2 - t1).count();
+      if (i % 50 == 0 || i + 1 == data.scans.size()) std::fprintf(stderr, "\rscan %zu / %zu", i + 1, data.scans.size());
+    }
+    std::fprintf(stderr, "\n");
+    const OccupancyGrid mrpt_ours = fromMrptGrid(mrpt_grid);
+    if (!save_prefix.empty()) {
+      saveAnyMap(ours.grid(), save_prefix + "_ours.yaml");
+      saveAnyMap(mrpt_ours, save_prefix + "_mrpt.yaml");
+      saveAnyMap(ours_deskewed.grid(), save_prefix + "_ours_deskewed.yaml");
+    }
+    std::fprintf(stderr,
+                 "mrpt_crosscheck: %zu scans (%zu without pose); insertion %.1f us/scan ours, %.1f us/scan MRPT; "
+                 "MRPT grid %u x %u at %.3f m\n",
+                 data.scans.size(), data.scans_without_pose, 1e6 * t_ours / std::max<size_t>(1, data.scans.size()),
+                 1e6 * t_mrpt / std::max<size_t>(1, data.scans.size()), mrpt_grid.getSizeX(), mrpt_grid.getSizeY(),
+                 mrpt_grid.getResolution());
+    std::string json = "{\"scans\": " + std::to_string(data.scans.size()) +
+                       ", \"ours_vs_mrpt\": " + toJson(compareMaps(ours.grid(), mrpt_ours));
+    if (!world_path.empty()) {
+      const OccupancyGrid world = loadAnyMap(world_path);
+      json += ", \"ours_vs_world\": " + toJson(compareMaps(ours.grid(), world));
+      json += ", \"mrpt_vs_world\": " + toJson(compareMaps(mrpt_ours, world));
+      json += ", \"ours_deskewed_vs_world\": " + toJson(compareMaps(ours_deskewed.grid(), world));
+    }
+    json += "}";
+    std::printf("%s\n", json.c_str());
+    return data.scans.empty() ? 2 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mrpt_crosscheck: error: %s\n", e.what());
+    return 1;
+  }
+}
