@@ -8,6 +8,7 @@ catkin_package()
 catkin_install_python(PROGRAMS
   scripts/drive_square
   scripts/drive_waypoints
+  scripts/ground_truth_localization
   scripts/static_tf
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
@@ -19,6 +20,10 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/sim.launch)
   roslaunch_add_file_check(launch/robot.launch)
   roslaunch_add_file_check(launch/square.launch)
-  catkin_install_python(PROGRAMS test/square_result_check.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  catkin_install_python(PROGRAMS
+    test/ground_truth_localization_check.py
+    test/square_result_check.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/ground_truth_localization.test)
   add_rostest(test/square_gyrodometry.test)
 endif()

@@ -8,8 +8,9 @@
   <arg name="seed" default="0"/>
   <arg name="calibration" default="$(find mbot_firmware_bridge)/config/calibration_default.yaml"/>
   <arg name="use_gyro" default="true"/>         <!-- gyrodometry for `odom` -->
-  <!-- none: no localization yet, so map -> odom is the identity (the robot starts at the world
-       origin, where odom starts); later stages replace this with localization or SLAM. -->
+  <!-- none: map -> odom is the identity (the robot starts at the world origin, where odom
+       starts); ground_truth: map -> odom from the simulator's ground truth, so map -> base_link
+       is the true pose (for testing planning and control without localization). -->
   <arg name="localization" default="none"/>
   <arg name="rviz_config" default="$(find mbot_bringup)/rviz/sim.rviz"/>
 
@@ -29,6 +30,9 @@
   <node if="$(eval localization == 'none')" pkg="mbot_bringup" type="static_tf" name="map_odom_identity">
     <rosparam param="transforms">[{parent: map, child: odom, x: 0.0, y: 0.0, z: 0.0, yaw: 0.0}]</rosparam>
   </node>
+
+  <node if="$(eval localization == 'ground_truth')" pkg="mbot_bringup" type="ground_truth_localization"
+        name="ground_truth_localization"/>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>
