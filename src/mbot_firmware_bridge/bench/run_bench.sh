@@ -6,5 +6,4 @@ if [ -z "$bin" ] || [ ! -x "$bin" ]; then
   echo "bench_core not built (build the workspace first)" >&2
   exit 1
 fi
-echo "== mbot_firmware_bridge"
 "$bin"
