@@ -32,7 +32,9 @@
   </node>
 
   <node if="$(eval localization == 'ground_truth')" pkg="mbot_bringup" type="ground_truth_localization"
-        name="ground_truth_localization"/>
+        name="ground_truth_localization">
+    <rosparam command="load" file="$(find mbot_bringup)/config/ground_truth_localization.yaml"/>
+  </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>

@@ -24,6 +24,7 @@
     <arg name="reset_service" value="reset_odometry_encoders"/>
   </include>
   <node pkg="mbot_bringup" type="drive_square" name="drive_square" output="screen" required="true">
+    <rosparam command="load" file="$(find mbot_bringup)/config/drive_square.yaml"/>
     <param name="laps" value="$(arg laps)"/>
     <param name="side" value="$(arg side)"/>
     <param name="pose_topic" value="odom"/>

@@ -52,3 +52,28 @@ def test_urdf_sensor_poses_match_the_simulator_defaults():
     lidar = cfg.get("lidar", {})
     assert float(lidar.get("x", 0.0)) == pytest.approx(joints()["laser"][1][0])
     assert float(lidar.get("y", 0.0)) == pytest.approx(joints()["laser"][1][1])
+
+
+CONFIG = os.path.join(HERE, "..", "config")
+
+
+@pytest.mark.parametrize("name", sorted(os.listdir(CONFIG)))
+def test_every_shipped_config_parses_and_is_documented(name):
+    """Each config yaml parses, and each of its keys appears in the README's parameter tables."""
+    import yaml
+    cfg = yaml.safe_load(open(os.path.join(CONFIG, name)))
+    assert isinstance(cfg, dict) and cfg, name
+    readme = open(os.path.join(HERE, "..", "README.md")).read()
+    for key in cfg:
+        assert "`~%s`" % key in readme, "%s: ~%s is not in README.md" % (name, key)
+
+
+def test_drive_defaults_match_the_code():
+    """config/drive_square.yaml states the node's real defaults."""
+    import json
+    import yaml
+    src = open(os.path.join(HERE, "..", "src", "mbot_bringup", "drive_node.py")).read()
+    cfg = yaml.safe_load(open(os.path.join(CONFIG, "drive_square.yaml")))
+    for key, value in cfg.items():
+        literal = repr(value) if isinstance(value, bool) else json.dumps(value)
+        assert 'get_param("~%s", %s)' % (key, literal) in src, key
