@@ -25,7 +25,6 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
   CATKIN_DEPENDS geometry_msgs nav_msgs rosbag roscpp sensor_msgs std_srvs tf2 tf2_msgs tf2_ros
-  DEPENDS YAML_CPP
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
@@ -34,13 +33,13 @@ set(OWN_WARNINGS -Wall -Wextra -Werror)
 
 # Core library: no ROS.
 add_library(${PROJECT_NAME}_core
-  src/occupancy_grid.cpp
-  src/ray_traversal.cpp
-  src/pose.cpp
-  src/scan_inserter.cpp
   src/map_compare.cpp
   src/map_io.cpp
   src/mapper.cpp
+  src/occupancy_grid.cpp
+  src/pose.cpp
+  src/ray_traversal.cpp
+  src/scan_inserter.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
@@ -48,17 +47,17 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
 # ROS glue shared by the nodes and the offline tools.
 add_library(${PROJECT_NAME}_ros
-  src/msg_conversion.cpp
   src/bag_scans.cpp
+  src/msg_conversion.cpp
 )
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})
 
 # Nodes: <node>_ros.cpp (glue) + <node>_node.cpp (main).
-add_executable(map_server src/map_server_ros.cpp src/map_server_node.cpp)
-add_executable(map_saver src/map_saver_ros.cpp src/map_saver_node.cpp)
-add_executable(mapping_node src/mapping_ros.cpp src/mapping_node.cpp)
+add_executable(map_server src/map_server_node.cpp src/map_server_ros.cpp)
+add_executable(map_saver src/map_saver_node.cpp src/map_saver_ros.cpp)
+add_executable(mapping_node src/mapping_node.cpp src/mapping_ros.cpp)
 # Offline tools (no roscore).
 add_executable(map_from_bag src/map_from_bag.cpp)
 add_executable(compare_maps src/compare_maps.cpp)
@@ -76,23 +75,25 @@ target_include_directories(bench_insertion PRIVATE src)
 target_link_libraries(bench_insertion ${PROJECT_NAME}_mrpt)
 add_dependencies(bench_insertion ${catkin_EXPORTED_TARGETS})
 target_compile_options(bench_insertion PRIVATE ${OWN_WARNINGS})
-set(ROS_EXECUTABLES mrpt_crosscheck map_server map_saver mapping_node map_from_bag compare_maps convert_map)
+add_executable(rawlog_to_bag src/rawlog_to_bag.cpp)
+target_link_libraries(rawlog_to_bag ${PROJECT_NAME}_mrpt)
+set(ROS_EXECUTABLES compare_maps convert_map map_from_bag map_saver map_server mapping_node mrpt_crosscheck rawlog_to_bag)
 foreach(t ${ROS_EXECUTABLES})
   target_link_libraries(${t} ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
   add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
 endforeach()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_mrpt ${ROS_EXECUTABLES} bench_insertion
+install(TARGETS bench_insertion ${ROS_EXECUTABLES} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_mrpt ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS bench/run_bench.sh scripts/record_maze_bag.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/ground_truth_localization DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(PROGRAMS scripts/record_maze_bag.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -105,15 +106,24 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(export_sim_world ${PROJECT_NAME}_core ${mbot_sim_LIBRARIES})
   add_dependencies(export_sim_world ${catkin_EXPORTED_TARGETS})
   target_compile_options(export_sim_world PRIVATE ${OWN_WARNINGS})
+  install(TARGETS export_sim_world RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   catkin_add_gtest(test_${PROJECT_NAME}
-    test/test_grid.cpp
-    test/test_traversal.cpp
-    test/test_insertion.cpp
     test/test_compare.cpp
+    test/test_grid.cpp
+    test/test_insertion.cpp
     test/test_map_io.cpp
+    test/test_traversal.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
-  target_compile_definitions(test_${PROJECT_NAME} PRIVATE
-    MBOT_MAPPING_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+
+  catkin_install_python(PROGRAMS
+    test/config_test.py test/map_saver_test.py test/map_server_test.py test/mapping_test.py test/offline_tools_test.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/configs.test)
+  add_rostest(test/map_server.test)
+  add_rostest(test/map_saver.test)
+  add_rostest(test/mapping_node.test)
+  add_rostest(test/offline_tools.test)
+  roslaunch_add_file_check(launch)
 endif()

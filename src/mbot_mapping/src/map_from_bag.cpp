@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
     }
     const auto t2 = std::chrono::steady_clock::now();
     std::fprintf(stderr, "\n");
+    size_t consistent = 0, hits = 0;
+    for (const auto& s : data.scans) mapper.countConsistentHits(s.scan, s.base_start, s.base_end, data.base_to_laser, &consistent, &hits);
     saveAnyMap(mapper.grid(), out);
     const double read_s = std::chrono::duration<double>(t1 - t0).count();
     const double map_s = std::chrono::duration<double>(t2 - t1).count();
@@ -61,12 +63,16 @@ int main(int argc, char** argv) {
         "map_from_bag: %s -> %s\n  bag %.1f s, %zu scans on %s, %zu mapped, %zu without pose (poses from %s)\n"
         "  beams %zu: hits %zu, cleared beyond max range %zu, +Inf cleared %zu, NaN %zu, invalid %zu\n"
         "  map %d x %d at %.3f m, origin (%.3f, %.3f): %zu occupied, %zu free cells; de-skew %s\n"
-        "  time: read %.2f s, mapping %.3f s (%.0f scans/s)\n",
+        "  time: read %.2f s, mapping %.3f s (%.0f scans/s)\n"
+        "  wall sharpness: %.4f of %zu hits re-projected onto the final map land in occupied cells\n",
         bo.bag.c_str(), out.c_str(), data.duration, data.scans_in_bag, bo.scan_topic.c_str(), data.scans.size(),
         data.scans_without_pose, bo.pose_tf_frame.empty() ? bo.pose_topic.c_str() : ("tf " + bo.pose_tf_frame).c_str(),
         st.beams, st.hits, st.cleared_long, st.cleared_inf, st.dropped_nan, st.dropped_invalid, g.width(), g.height(),
         g.resolution(), g.originX(), g.originY(), g.count(CellClass::kOccupied), g.count(CellClass::kFree),
-        mo.deskew ? "on" : "off", read_s, map_s, map_s > 0 ? data.scans.size() / map_s : 0.0);
+        mo.deskew ? "on" : "off", read_s, map_s, map_s > 0 ? data.scans.size() / map_s : 0.0,
+        hits ? static_cast<double>(consistent) / hits : 0.0, hits);
+    std::printf("{\"scans\": %zu, \"occupied\": %zu, \"free\": %zu, \"hit_consistency\": %.6f}\n", data.scans.size(),
+                g.count(CellClass::kOccupied), g.count(CellClass::kFree), hits ? static_cast<double>(consistent) / hits : 0.0);
     return data.scans.empty() ? 2 : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "map_from_bag: error: %s\n", e.what());

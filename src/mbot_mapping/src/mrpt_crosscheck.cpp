@@ -37,7 +37,9 @@ int main(int argc, char** argv) {
     bo.base_frame = a.take("--base-frame", bo.base_frame);
     const std::string world_path = a.take("--world");
     const std::string save_prefix = a.take("--save-prefix");
-    const double k = a.takeNumber("--mrpt-logodds-per-unit", 0.2);
+    // MRPT int8 cells hold log-odds in units of 1/16 (CLogOddsGridMapLUT::LOGODD_K = 16): with
+    // 1/16 our hit / miss odds become exactly the same integer updates in MRPT.
+    const double k = a.takeNumber("--mrpt-logodds-per-unit", 1.0 / 16.0);
     MapperOptions mo = a.mapperOptions();
     if (!a.positional().empty()) throw std::invalid_argument("unexpected argument " + a.positional().front());
     if (bo.bag.empty()) throw std::invalid_argument("--bag is required");

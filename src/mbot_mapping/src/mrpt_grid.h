@@ -16,7 +16,7 @@ namespace mbot_mapping {
 /// occupied / free update certainties chosen so their log-odds have our hit : miss ratio.
 /// `logodds_per_unit`: natural log-odds of one of our int8 units for MRPT's update certainties.
 void configureMrptGrid(const OccupancyGrid& like, const ScanInserterOptions& ins, mrpt::maps::COccupancyGridMap2D* grid,
-                       double logodds_per_unit = 0.2);
+                       double logodds_per_unit = 1.0 / 16.0);
 
 /// Our scan as an MRPT 2D range scan: beams from angle_min counter-clockwise, the sensor pose
 /// on the robot = base_to_laser turned to the scan's centre angle; NaN, +-Inf and ranges

@@ -27,6 +27,12 @@ class Mapper {
   /// at the scan's first and last beam, `base_to_laser` the laser's mounting pose.
   InsertStats addScan(const LaserScanData& scan, const Pose2D& base_at_start, const Pose2D& base_at_end,
                       const Pose2D& base_to_laser);
+  /// Wall sharpness check: re-projects the scan's hits (valid beams within max_range) with the
+  /// same poses as addScan into the current grid and counts those ending in an occupied cell.
+  /// Adds to `in_occupied` and `hits`. With consistent poses nearly every hit of every scan
+  /// lands on the final map's thin walls; with drifting poses walls smear and many do not.
+  void countConsistentHits(const LaserScanData& scan, const Pose2D& base_at_start, const Pose2D& base_at_end,
+                           const Pose2D& base_to_laser, size_t* in_occupied, size_t* hits) const;
   const OccupancyGrid& grid() const { return grid_; }
   const MapperOptions& options() const { return opts_; }
   size_t scanCount() const { return scans_; }
