@@ -1,9 +1,10 @@
 <launch>
   <!-- Records a mapping bag in the simulator: drives ~waypoints by ground truth (turning in
-       place at each corner), publishes map -> odom from ground truth, and records scan, tf,
+       place at each corner), has mbot_bringup publish map -> odom from ground truth
+       (localization:=ground_truth), and records scan, tf,
        tf_static, odom, ground_truth/odom, wheel_state and imu (bz2-compressed).
        scripts/record_maze_bag.sh wraps this for bags/maze_turns.bag. -->
-  <arg name="bag" doc="output bag path"/>
+  <arg name="bag" default="mbot_sim.bag" doc="output bag path (relative: to ~/.ros)"/>
   <arg name="world" default="maze"/>
   <arg name="seed" default="1"/>
   <arg name="speedup" default="3.0"/>
@@ -18,7 +19,6 @@
     <arg name="rviz" value="false"/>
     <arg name="localization" value="ground_truth"/>
   </include>
-  <node pkg="mbot_mapping" type="ground_truth_localization" name="ground_truth_localization"/>
   <node pkg="rosbag" type="record" name="record"
         args="--bz2 -O $(arg bag) /scan /tf /tf_static /odom /ground_truth/odom /wheel_state /imu"/>
   <node pkg="mbot_bringup" type="drive_waypoints" name="drive" output="screen" required="true">

@@ -1,9 +1,13 @@
 // mrpt_crosscheck --bag B.bag [--pose-topic /ground_truth/odom | --pose-tf map] [--scan-topic /scan]
 //                 [--world W.yaml] [--save-prefix P] [mapping options, see tool_args.h]
-// Builds our grid and an MRPT COccupancyGridMap2D from the same scans and poses (every beam
-// from the pose at the scan's stamp, since MRPT takes one pose per scan), converts MRPT's grid
-// with mrpt-ros1bridge and prints their agreement as one JSON line; with --world also each
-// map against the world map, and our de-skewed map against it.
+// Builds our grid and MRPT COccupancyGridMap2Ds from the same scans and poses, converts MRPT's
+// grids with mrpt-ros1bridge and prints their agreement as one JSON line:
+//  - ours_vs_mrpt: every beam from the pose at the scan's stamp (MRPT's normal scan insertion,
+//    one pose per scan, against ours with de-skew off);
+//  - ours_vs_mrpt_per_beam: the same poses, but MRPT gets each beam as its own observation;
+//  - ours_vs_mrpt_deskewed: every beam from its own de-skewed pose (MRPT gets each beam as its
+//    own observation) against ours with de-skew on.
+// With --world also every map against the world map.
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
@@ -16,6 +20,7 @@
 #include "mbot_mapping/map_compare.h"
 #include "mbot_mapping/map_io.h"
 #include "mbot_mapping/mapper.h"
+#include "mbot_mapping/scan_inserter.h"
 #include "mrpt_grid.h"
 #include "tool_args.h"
 
@@ -51,8 +56,10 @@ int main(int argc, char** argv) {
     MapperOptions deskewed = mo;
     deskewed.deskew = true;
     Mapper ours(skewed), ours_deskewed(deskewed);
-    mrpt::maps::COccupancyGridMap2D mrpt_grid;
+    mrpt::maps::COccupancyGridMap2D mrpt_grid, mrpt_per_beam, mrpt_per_beam_skewed;
     configureMrptGrid(ours.grid(), mo.insert, &mrpt_grid, k);
+    configureMrptGrid(ours.grid(), mo.insert, &mrpt_per_beam_skewed, k);
+    configureMrptGrid(ours.grid(), mo.insert, &mrpt_per_beam, k);
     mrpt::obs::CObservation2DRangeScan obs;
     double t_ours = 0.0, t_mrpt = 0.0;
     for (size_t i = 0; i < data.scans.size(); ++i) {
@@ -64,16 +71,22 @@ int main(int argc, char** argv) {
       mrpt_grid.insertObservation(obs, mrpt::poses::CPose3D(s.base_start.x, s.base_start.y, 0.0, s.base_start.theta, 0.0, 0.0));
       const auto t2 = std::chrono::steady_clock::now();
       ours_deskewed.addScan(s.scan, s.base_start, s.base_end, data.base_to_laser);
+      insertPerBeam(s.scan, deskewBeamPoses(s.scan, s.base_start, s.base_end, data.base_to_laser), &mrpt_per_beam);
+      insertPerBeam(s.scan, std::vector<Pose2D>(s.scan.ranges.size(), compose(s.base_start, data.base_to_laser)),
+                    &mrpt_per_beam_skewed);
       t_ours += std::chrono::duration<double>(t1 - t0).count();
       t_mrpt += std::chrono::duration<double>(t2 - t1).count();
       if (i % 50 == 0 || i + 1 == data.scans.size()) std::fprintf(stderr, "\rscan %zu / %zu", i + 1, data.scans.size());
     }
     std::fprintf(stderr, "\n");
     const OccupancyGrid mrpt_ours = fromMrptGrid(mrpt_grid);
+    const OccupancyGrid mrpt_deskewed = fromMrptGrid(mrpt_per_beam);
+    const OccupancyGrid mrpt_skewed_per_beam = fromMrptGrid(mrpt_per_beam_skewed);
     if (!save_prefix.empty()) {
       saveAnyMap(ours.grid(), save_prefix + "_ours.yaml");
       saveAnyMap(mrpt_ours, save_prefix + "_mrpt.yaml");
       saveAnyMap(ours_deskewed.grid(), save_prefix + "_ours_deskewed.yaml");
+      saveAnyMap(mrpt_deskewed, save_prefix + "_mrpt_deskewed.yaml");
     }
     std::fprintf(stderr,
                  "mrpt_crosscheck: %zu scans (%zu without pose); insertion %.1f us/scan ours, %.1f us/scan MRPT; "
@@ -82,12 +95,15 @@ int main(int argc, char** argv) {
                  1e6 * t_mrpt / std::max<size_t>(1, data.scans.size()), mrpt_grid.getSizeX(), mrpt_grid.getSizeY(),
                  mrpt_grid.getResolution());
     std::string json = "{\"scans\": " + std::to_string(data.scans.size()) +
-                       ", \"ours_vs_mrpt\": " + toJson(compareMaps(ours.grid(), mrpt_ours));
+                       ", \"ours_vs_mrpt\": " + toJson(compareMaps(ours.grid(), mrpt_ours)) +
+                       ", \"ours_vs_mrpt_per_beam\": " + toJson(compareMaps(ours.grid(), mrpt_skewed_per_beam)) +
+                       ", \"ours_vs_mrpt_deskewed\": " + toJson(compareMaps(ours_deskewed.grid(), mrpt_deskewed));
     if (!world_path.empty()) {
       const OccupancyGrid world = loadAnyMap(world_path);
       json += ", \"ours_vs_world\": " + toJson(compareMaps(ours.grid(), world));
       json += ", \"mrpt_vs_world\": " + toJson(compareMaps(mrpt_ours, world));
       json += ", \"ours_deskewed_vs_world\": " + toJson(compareMaps(ours_deskewed.grid(), world));
+      json += ", \"mrpt_deskewed_vs_world\": " + toJson(compareMaps(mrpt_deskewed, world));
     }
     json += "}";
     std::printf("%s\n", json.c_str());

@@ -45,6 +45,29 @@ void toMrptScan(const LaserScanData& s, const Pose2D& base_to_laser, mrpt::obs::
   }
 }
 
+void insertPerBeam(const LaserScanData& s, const std::vector<Pose2D>& poses, mrpt::maps::COccupancyGridMap2D* grid) {
+  if (poses.size() != s.ranges.size()) throw std::invalid_argument("insertPerBeam: one pose per beam needed");
+  mrpt::obs::CObservation2DRangeScan obs;
+  obs.resizeScan(3);
+  obs.aperture = 2e-6f;  // beams at -1e-6, 0, +1e-6 rad; only the middle one is valid
+  obs.rightToLeft = true;
+  obs.maxRange = static_cast<float>(s.range_max);
+  obs.setScanRangeValidity(0, false);
+  obs.setScanRangeValidity(2, false);
+  obs.setScanRange(0, static_cast<float>(s.range_max));
+  obs.setScanRange(2, static_cast<float>(s.range_max));
+  const mrpt::poses::CPose3D origin;  // sensor poses are given in the map frame
+  for (size_t i = 0; i < s.ranges.size(); ++i) {
+    const float r = s.ranges[i];
+    if (!(std::isfinite(r) && r >= s.range_min && r <= s.range_max)) continue;
+    const Pose2D& p = poses[i];
+    obs.sensorPose = mrpt::poses::CPose3D(p.x, p.y, 0.0, p.theta + s.angle_min + static_cast<double>(i) * s.angle_increment, 0.0, 0.0);
+    obs.setScanRange(1, r);
+    obs.setScanRangeValidity(1, true);
+    grid->insertObservation(obs, origin);
+  }
+}
+
 OccupancyGrid fromMrptGrid(const mrpt::maps::COccupancyGridMap2D& grid) {
   nav_msgs::OccupancyGrid msg;
   if (!mrpt::ros1bridge::toROS(grid, msg)) throw std::runtime_error("mrpt::ros1bridge::toROS failed");

@@ -5,6 +5,8 @@
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
+#include <vector>
+
 #include "mbot_mapping/occupancy_grid.h"
 #include "mbot_mapping/pose.h"
 #include "mbot_mapping/scan_inserter.h"
@@ -22,6 +24,12 @@ void configureMrptGrid(const OccupancyGrid& like, const ScanInserterOptions& ins
 /// on the robot = base_to_laser turned to the scan's centre angle; NaN, +-Inf and ranges
 /// outside [range_min, range_max] are invalid.
 void toMrptScan(const LaserScanData& scan, const Pose2D& base_to_laser, mrpt::obs::CObservation2DRangeScan* obs);
+
+/// Inserts one scan into the MRPT grid beam by beam, each beam from its own sensor pose (the
+/// per-beam de-skew poses), as a 3-beam observation whose outer beams are invalid. This gives
+/// MRPT exactly the poses our de-skewed insertion uses.
+void insertPerBeam(const LaserScanData& scan, const std::vector<Pose2D>& sensor_poses,
+                   mrpt::maps::COccupancyGridMap2D* grid);
 
 /// MRPT grid -> nav_msgs/OccupancyGrid (mrpt-ros1bridge) -> our grid (0..100 through
 /// occupancyValueToLogOdds, -1 unknown).

@@ -12,6 +12,7 @@ import tempfile
 import time
 import unittest
 
+import rosbag
 import rospkg
 import rospy
 import rostest
@@ -20,7 +21,6 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from std_srvs.srv import Trigger
 
-BAG_END = 82.0  # simulated seconds covered by bags/maze_turns.bag
 
 
 def compare(a, b):
@@ -31,7 +31,10 @@ def compare(a, b):
 
 class MappingNodeTest(unittest.TestCase):
     def setUp(self):
-        self.world = os.path.join(rospkg.RosPack().get_path("mbot_mapping"), "..", "..", "bags", "maze_world.yaml")
+        bags = os.path.join(rospkg.RosPack().get_path("mbot_mapping"), "..", "..", "bags")
+        self.world = os.path.join(bags, "maze_world.yaml")
+        with rosbag.Bag(os.path.join(bags, "maze_turns.bag")) as b:
+            self.bag_end = b.get_end_time()
 
     def test_maps_from_tf_and_from_topic(self):
         # Malformed scans before the bag starts: empty, NaN increment, NaN time increment.
@@ -53,9 +56,9 @@ class MappingNodeTest(unittest.TestCase):
                 if last > 0:
                     break  # the bag has ended
                 continue
-            if last >= BAG_END - 0.5:
+            if last >= self.bag_end - 0.5:
                 break
-        self.assertGreater(last, BAG_END - 2.0, "the bag did not play to its end")
+        self.assertGreater(last, self.bag_end - 2.0, "the bag did not play to its end")
         time.sleep(1.5)  # wall time: the sim clock stops with the bag
         d = tempfile.mkdtemp()
         for ns in ("via_tf", "via_topic"):

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Offline tools on recorded data (run under rostest for its environment; no node is tested):
  - mrpt_crosscheck on bags/maze_turns.bag: our grid and MRPT's COccupancyGridMap2D from the
-   same scans and poses agree on >= 95 % of the cells both observed; our map's occupied-cell
-   IoU against the simulator's world map is >= 0.7 at 0.05 m; de-skew raises that IoU by at
-   least 0.08 (measured 0.734 -> 0.883).
+   same scans and the same per-beam (de-skewed) poses agree on >= 99 % of the cells both
+   observed (measured 99.97 %), and still >= 93 % with one pose per scan, where the skewed
+   scans leave near-ties on the walls (measured 95.0 %); our map's occupied-cell IoU against
+   the simulator's world map is >= 0.7 at 0.05 m (measured 0.874), MRPT's de-skewed one too;
+   de-skew raises our IoU by at least 0.08 (measured 0.713 -> 0.874).
  - map_from_bag with --pose-tf map gives the same map quality as with the pose topic.
  - rawlog_to_bag on MRPT's simul.rawlog + ground truth, then map_from_bag: with ground truth
    >= 90 % of all hits re-projected onto the final map land on occupied cells (sharp walls),
@@ -45,7 +47,10 @@ class OfflineToolsTest(unittest.TestCase):
                            "--world", self.world))
         print("mrpt_crosscheck:", json.dumps(r))
         self.assertGreater(r["scans"], 600)
-        self.assertGreaterEqual(r["ours_vs_mrpt"]["class_agreement"], 0.95)
+        self.assertGreaterEqual(r["ours_vs_mrpt_deskewed"]["class_agreement"], 0.99)
+        self.assertGreaterEqual(r["ours_vs_mrpt_deskewed"]["occupied_iou"], 0.95)
+        self.assertGreaterEqual(r["ours_vs_mrpt"]["class_agreement"], 0.93)
+        self.assertGreaterEqual(r["mrpt_deskewed_vs_world"]["occupied_iou"], 0.7)
         self.assertGreaterEqual(r["ours_deskewed_vs_world"]["occupied_iou"], 0.7)
         self.assertGreaterEqual(r["ours_deskewed_vs_world"]["class_agreement"], 0.95)
         self.assertGreaterEqual(r["ours_deskewed_vs_world"]["occupied_iou"], r["ours_vs_world"]["occupied_iou"] + 0.08)
