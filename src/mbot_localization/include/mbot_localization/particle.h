@@ -1,0 +1,57 @@
+// Particles, log-space weight normalisation, effective sample size and the pose estimate
+// (weighted mean of the dominant cluster). Core library: no ROS headers.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mbot_mapping/pose.h"
+
+namespace mbot_localization {
+
+using mbot_mapping::Pose2D;
+
+struct Particle {
+  double x = 0.0;      ///< [m] map frame
+  double y = 0.0;      ///< [m]
+  double theta = 0.0;  ///< [rad]
+  double log_w = 0.0;  ///< natural log of the (unnormalised or normalised) weight
+  Pose2D pose() const { return {x, y, theta}; }
+};
+
+using ParticleSet = std::vector<Particle>;
+
+/// Normalises the log-weights in place so that sum(exp(log_w)) == 1 (log-sum-exp with the
+/// maximum subtracted: exact for any finite values, e.g. -1e6 and 0). Non-finite log-weights
+/// (NaN, -Inf) become weight 0 (log_w = -Inf); when no particle has a finite log-weight all get
+/// the uniform weight. Returns the log of the sum of the weights before normalisation.
+double normalizeLogWeights(ParticleSet* particles);
+
+/// 1 / sum(w^2) of normalised weights (N for uniform weights, 1 when one particle holds all).
+double effectiveSampleSize(const ParticleSet& particles);
+
+struct ClusterOptions {
+  double cell_size = 0.25;  ///< xy bin edge for clustering [m], > 0
+  bool valid(std::string* why) const;
+};
+
+/// Pose estimate with covariance of x, y, theta (row-major 3x3; theta variance from the
+/// circular spread).
+struct PoseEstimate {
+  Pose2D pose;
+  std::array<double, 9> covariance{};
+  double cluster_weight = 0.0;  ///< fraction of the total weight in the dominant cluster, [0, 1]
+  size_t cluster_size = 0;      ///< particles in the dominant cluster
+  size_t clusters = 0;          ///< number of clusters
+  double stdX() const;
+  double stdY() const;
+  double stdTheta() const;
+};
+
+/// Clusters the particles by connecting occupied xy bins (8-neighbourhood) and returns the
+/// weighted mean (circular mean for theta) and covariance of the heaviest cluster. Weights are
+/// exp(log_w) relative to the largest (need not be normalised). Empty set: zero pose, 0 weight.
+PoseEstimate estimatePose(const ParticleSet& particles, const ClusterOptions& opts = ClusterOptions());
+
+}  // namespace mbot_localization

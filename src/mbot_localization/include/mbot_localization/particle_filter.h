@@ -1,0 +1,118 @@
+// Monte Carlo localization: action model, sensor model, low-variance resampling, global
+// localization (uniform over free cells + the BotLab refinement) and augmented-MCL recovery.
+// Core library: no ROS headers.
+#pragma once
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mbot_localization/action_model.h"
+#include "mbot_localization/free_space_sampler.h"
+#include "mbot_localization/particle.h"
+#include "mbot_localization/resampler.h"
+#include "mbot_localization/sensor_model.h"
+
+namespace mbot_localization {
+
+struct ParticleFilterOptions {
+  int num_particles = 1000;          ///< [1, 1000000]
+  int global_particles = 5000;       ///< particle count during global localization, >= num_particles
+  double resample_ess_fraction = 0.5;  ///< resample when ESS < this * N, (0, 1]
+  // Recovery (augmented MCL, Probabilistic Robotics 8.3.5); alpha_slow = 0 disables.
+  double alpha_slow = 0.001;  ///< [0, 1), < alpha_fast
+  double alpha_fast = 0.1;    ///< [0, 1]
+  double max_injection = 0.1;  ///< largest fraction of particles injected per resampling, [0, 1]
+  // The report's global-localization refinement: keep the best, spawn around them, drop the worst.
+  int refine_keep = 10;       ///< best particles kept, >= 0 (0 disables the refinement)
+  int refine_spawn = 25;      ///< new particles around each kept one, >= 0
+  double refine_xy = 0.05;    ///< spawn offset half-width in x and y [m], >= 0
+  double refine_heading = 3.14159265358979;  ///< spawn heading half-width [rad], >= 0
+  // Localized / lost status from the filter's own statistics.
+  double localized_std_xy = 0.10;     ///< estimate position std below this [m], > 0
+  double localized_std_theta = 0.15;  ///< heading std below this [rad], > 0
+  double localized_cluster_weight = 0.6;  ///< dominant cluster weight fraction above this, (0, 1]
+  double lost_fast_slow_ratio = 0.5;  ///< lost when w_fast / w_slow is below this, [0, 1]
+  unsigned seed = 1;                  ///< random seed (0: from std::random_device)
+  ActionModelOptions action;
+  SensorModelOptions sensor;
+  ClusterOptions cluster;
+  bool valid(std::string* why) const;
+};
+
+enum class LocalizationStatus { kUninitialized, kGlobal, kLocalized, kLost };
+const char* statusName(LocalizationStatus s);
+
+/// What one update did.
+struct UpdateResult {
+  bool updated = false;    ///< the sensor model ran (enough motion, or the first scan after init)
+  bool resampled = false;
+  size_t beams = 0;        ///< beams used
+  size_t injected = 0;     ///< particles replaced by random free-space samples
+  double ess = 0.0;        ///< effective sample size before resampling
+  double mean_likelihood = 0.0;  ///< per-beam average likelihood (augmented MCL input)
+};
+
+class ParticleFilter {
+ public:
+  /// Throws std::invalid_argument when the options are invalid.
+  explicit ParticleFilter(const ParticleFilterOptions& opts = ParticleFilterOptions());
+  const ParticleFilterOptions& options() const { return opts_; }
+
+  /// Sets the map (rebuilds the distance field and the free-cell list).
+  void setMap(const mbot_mapping::OccupancyGrid& grid);
+  bool hasMap() const { return sensor_.hasMap(); }
+  const SensorModel& sensorModel() const { return sensor_; }
+  size_t freeCells() const { return free_.freeCells(); }
+
+  /// Gaussian cloud around `pose` (std in x, y [m] and theta [rad]).
+  void initialize(const Pose2D& pose, double std_xy, double std_theta);
+  /// Global localization: global_particles uniform over the free cells. False when the map has
+  /// no free cell (or there is no map).
+  bool initializeGlobal();
+  bool initialized() const { return !particles_.empty(); }
+  /// Clears the particles and the stored odometry (a time jump, a new map).
+  void reset();
+
+  /// One filter step with the odometry poses at the scan's first and last beam. The sensor
+  /// model runs when the robot moved at least min_trans / min_rot since the last update, or on
+  /// the first scan after an initialisation. Requires a map and initialized().
+  UpdateResult update(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_at_start,
+                      const Pose2D& odom_at_end, const Pose2D& base_to_laser);
+
+  const ParticleSet& particles() const { return particles_; }
+  ParticleSet& mutableParticles() { return particles_; }
+  /// Estimate of the robot pose at the reference time of the last update (the scan's first beam).
+  const PoseEstimate& estimate() const { return estimate_; }
+  /// Odometry pose at the reference time of the last update (map->odom = estimate * odom^-1).
+  const Pose2D& odomAtEstimate() const { return odom_ref_; }
+  /// map -> odom from the last estimate: estimate * odom_at_estimate^-1.
+  Pose2D mapToOdom() const;
+  /// The robot pose for an odometry pose, through mapToOdom().
+  Pose2D poseFromOdom(const Pose2D& odom) const { return mbot_mapping::compose(mapToOdom(), odom); }
+  LocalizationStatus status() const { return status_; }
+  double wSlow() const { return w_slow_; }
+  double wFast() const { return w_fast_; }
+
+ private:
+  void refineGlobal();
+  void updateStatus();
+
+  ParticleFilterOptions opts_;
+  ActionModel action_;
+  SensorModel sensor_;
+  FreeSpaceSampler free_;
+  LowVarianceResampler resampler_;
+  std::mt19937 rng_;
+  ParticleSet particles_;
+  PoseEstimate estimate_;
+  Pose2D odom_ref_;
+  bool force_update_ = false;
+  bool global_ = false;
+  LocalizationStatus status_ = LocalizationStatus::kUninitialized;
+  double w_slow_ = 0.0, w_fast_ = 0.0;
+  double last_log_sum_ = 0.0;
+  std::vector<PreparedBeam> beams_;
+};
+
+}  // namespace mbot_localization

@@ -1,0 +1,98 @@
+// Laser sensor models for MCL: the BotLab report's beam model (ray cast per beam) and a
+// likelihood field (distance field, Gaussian hit + random + max-range terms). Beams are
+// selected per REP 117. Core library: no ROS headers.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mbot_localization/distance_field.h"
+#include "mbot_localization/particle.h"
+#include "mbot_mapping/occupancy_grid.h"
+#include "mbot_mapping/scan_inserter.h"
+
+namespace mbot_localization {
+
+enum class SensorModelType { kBeam, kLikelihoodField };
+bool parseSensorModelType(const std::string& s, SensorModelType* t);
+const char* sensorModelTypeName(SensorModelType t);
+
+struct SensorModelOptions {
+  SensorModelType type = SensorModelType::kLikelihoodField;
+  int beam_stride = 4;         ///< use every n-th beam, >= 1
+  double max_range = 5.5;      ///< usable range [m], > 0; longer or +Inf beams are max-range readings
+  bool use_max_range = true;   ///< score max-range readings (else drop them)
+  // Likelihood field.
+  double sigma_hit = 0.05;     ///< std of the hit Gaussian [m], > 0
+  double z_hit = 0.9;          ///< weight of the hit term, [0, 1]
+  double z_rand = 0.1;         ///< weight of the uniform random term, [0, 1], z_hit + z_rand > 0
+  double z_max = 0.05;         ///< weight of the max-range term, [0, 1]
+  double field_max_distance = 1.0;  ///< distance field cap [m], > 0
+  // Beam model (report): per-beam log score log(NormalPdf(z)) for a ray ending on the first
+  // obstacle (|error| <= beam_on_tolerance), before it, or after it.
+  double beam_on_tolerance = 0.05;  ///< [m], > 0
+  double beam_z_on = 2.0;      ///< >= 0
+  double beam_z_before = 8.0;  ///< >= beam_z_on
+  double beam_z_after = 12.0;  ///< >= beam_z_on
+  /// Every particle's log-likelihood is multiplied by this (tempering of correlated beams), (0, 1].
+  double log_likelihood_scale = 1.0;
+  bool valid(std::string* why) const;
+};
+
+/// One usable beam in the robot (base) frame at the scan's reference time.
+struct PreparedBeam {
+  float ox, oy;    ///< sensor origin [m]
+  float ex, ey;    ///< end point (for max-range readings: at max_range) [m]
+  float range;     ///< [m]
+  bool max_range;  ///< no return within max_range (+Inf or beyond max_range)
+};
+
+/// What happened to the beams of a scan.
+struct BeamCounts {
+  size_t total = 0, used = 0, nan = 0, neg_inf = 0, out_of_range = 0, max_range = 0, strided_out = 0;
+};
+
+/// Selects beams per REP 117 (NaN and -Inf dropped; +Inf = no return = max-range reading; a finite
+/// range outside [range_min, range_max] dropped; a valid range beyond max_range = max-range
+/// reading), keeps every `beam_stride`-th beam and expresses each in the base frame at the scan's
+/// reference time: `base_at_start` / `base_at_end` are the odometry poses at the first and last
+/// beam (per-beam de-skew; the reference is base_at_start), `base_to_laser` the mounting pose.
+std::vector<PreparedBeam> prepareScan(const mbot_mapping::LaserScanData& scan, const Pose2D& base_at_start,
+                                      const Pose2D& base_at_end, const Pose2D& base_to_laser,
+                                      const SensorModelOptions& opts, BeamCounts* counts = nullptr);
+
+class SensorModel {
+ public:
+  /// Throws std::invalid_argument when the options are invalid.
+  explicit SensorModel(const SensorModelOptions& opts = SensorModelOptions());
+  const SensorModelOptions& options() const { return opts_; }
+  /// Sets the map (copied) and rebuilds the distance field when the likelihood field is used.
+  void setMap(const mbot_mapping::OccupancyGrid& grid);
+  bool hasMap() const { return have_map_; }
+  const mbot_mapping::OccupancyGrid& map() const { return grid_; }
+  /// Log-likelihood of the beams seen from one robot pose (already multiplied by
+  /// log_likelihood_scale). Requires a map.
+  double logLikelihood(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const;
+  /// Adds logLikelihood to every particle's log_w. Returns the mean per-beam likelihood over the
+  /// particles (geometric mean per beam, averaged over particles) for augmented MCL.
+  double weigh(const std::vector<PreparedBeam>& beams, ParticleSet* particles) const;
+  /// Beam model: distance [m] along the ray from (x, y) with heading (c, s) to the first occupied
+  /// cell, or `limit` when there is none within it.
+  double castRay(double x, double y, double c, double s, double limit) const;
+
+ private:
+  double beamLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const;
+  double fieldLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const;
+
+  SensorModelOptions opts_;
+  bool have_map_ = false;
+  mbot_mapping::OccupancyGrid grid_;
+  ObstacleDistanceField field_;
+  std::vector<float> hit_log_;  ///< likelihood-field log p per distance step (lookup table)
+  double hit_step_ = 0.0;
+  double log_max_ = 0.0;        ///< log p of a max-range reading (likelihood field)
+  double beam_on_ = 0.0, beam_before_ = 0.0, beam_after_ = 0.0;
+};
+
+}  // namespace mbot_localization

@@ -1,0 +1,219 @@
+#include "mbot_localization/particle_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace mbot_localization {
+
+using mbot_mapping::wrapAngle;
+
+bool ParticleFilterOptions::valid(std::string* why) const {
+  auto bad = [&](const std::string& m) {
+    *why = m;
+    return false;
+  };
+  if (num_particles < 1 || num_particles > 1000000) return bad("num_particles must be in [1, 1000000]");
+  if (global_particles < num_particles || global_particles > 1000000)
+    return bad("global_particles must be in [num_particles, 1000000]");
+  if (!(resample_ess_fraction > 0.0 && resample_ess_fraction <= 1.0)) return bad("resample_ess_fraction must be in (0, 1]");
+  if (!(alpha_slow >= 0.0 && alpha_slow < 1.0)) return bad("alpha_slow must be in [0, 1)");
+  if (!(alpha_fast >= 0.0 && alpha_fast <= 1.0)) return bad("alpha_fast must be in [0, 1]");
+  if (alpha_slow > 0.0 && !(alpha_slow < alpha_fast)) return bad("alpha_slow must be < alpha_fast");
+  if (!(max_injection >= 0.0 && max_injection <= 1.0)) return bad("max_injection must be in [0, 1]");
+  if (refine_keep < 0) return bad("refine_keep must be >= 0");
+  if (refine_spawn < 0) return bad("refine_spawn must be >= 0");
+  if (!(refine_xy >= 0.0)) return bad("refine_xy must be >= 0 m");
+  if (!(refine_heading >= 0.0)) return bad("refine_heading must be >= 0 rad");
+  if (!(localized_std_xy > 0.0)) return bad("localized_std_xy must be > 0 m");
+  if (!(localized_std_theta > 0.0)) return bad("localized_std_theta must be > 0 rad");
+  if (!(localized_cluster_weight > 0.0 && localized_cluster_weight <= 1.0))
+    return bad("localized_cluster_weight must be in (0, 1]");
+  if (!(lost_fast_slow_ratio >= 0.0 && lost_fast_slow_ratio <= 1.0)) return bad("lost_fast_slow_ratio must be in [0, 1]");
+  return action.valid(why) && sensor.valid(why) && cluster.valid(why);
+}
+
+const char* statusName(LocalizationStatus s) {
+  switch (s) {
+    case LocalizationStatus::kUninitialized:
+      return "uninitialized";
+    case LocalizationStatus::kGlobal:
+      return "global";
+    case LocalizationStatus::kLocalized:
+      return "localized";
+    case LocalizationStatus::kLost:
+      return "lost";
+  }
+  return "?";
+}
+
+namespace {
+const ParticleFilterOptions& checked(const ParticleFilterOptions& o) {
+  std::string why;
+  if (!o.valid(&why)) throw std::invalid_argument(why);
+  return o;
+}
+}  // namespace
+
+ParticleFilter::ParticleFilter(const ParticleFilterOptions& opts)
+    : opts_(checked(opts)),
+      action_(opts.action),
+      sensor_(opts.sensor),
+      rng_(opts.seed != 0 ? opts.seed : std::random_device()()) {}
+
+void ParticleFilter::setMap(const mbot_mapping::OccupancyGrid& grid) {
+  sensor_.setMap(grid);
+  free_ = FreeSpaceSampler(grid);
+}
+
+void ParticleFilter::reset() {
+  particles_.clear();
+  action_.reset();
+  estimate_ = PoseEstimate();
+  status_ = LocalizationStatus::kUninitialized;
+  global_ = false;
+  w_slow_ = w_fast_ = 0.0;
+}
+
+void ParticleFilter::initialize(const Pose2D& pose, double std_xy, double std_theta) {
+  reset();
+  std::normal_distribution<double> n01(0.0, 1.0);
+  particles_.resize(static_cast<size_t>(opts_.num_particles));
+  const double lw = -std::log(static_cast<double>(particles_.size()));
+  for (Particle& p : particles_) {
+    p.x = pose.x + std_xy * n01(rng_);
+    p.y = pose.y + std_xy * n01(rng_);
+    p.theta = wrapAngle(pose.theta + std_theta * n01(rng_));
+    p.log_w = lw;
+  }
+  force_update_ = true;
+  estimate_ = estimatePose(particles_, opts_.cluster);
+  status_ = LocalizationStatus::kLost;
+}
+
+bool ParticleFilter::initializeGlobal() {
+  if (!hasMap() || free_.empty()) return false;
+  reset();
+  particles_.resize(static_cast<size_t>(opts_.global_particles));
+  const double lw = -std::log(static_cast<double>(particles_.size()));
+  for (Particle& p : particles_) {
+    const Pose2D s = free_.sample(rng_);
+    p = {s.x, s.y, s.theta, lw};
+  }
+  global_ = true;
+  force_update_ = true;
+  estimate_ = estimatePose(particles_, opts_.cluster);
+  status_ = LocalizationStatus::kGlobal;
+  return true;
+}
+
+void ParticleFilter::refineGlobal() {
+  const size_t keep = std::min<size_t>(static_cast<size_t>(opts_.refine_keep), particles_.size());
+  const size_t spawn = keep * static_cast<size_t>(opts_.refine_spawn);
+  if (keep == 0 || spawn == 0 || spawn + keep > particles_.size()) return;
+  std::vector<size_t> order(particles_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return particles_[a].log_w > particles_[b].log_w; });
+  std::uniform_real_distribution<double> uxy(-opts_.refine_xy, opts_.refine_xy);
+  std::uniform_real_distribution<double> uth(-opts_.refine_heading, opts_.refine_heading);
+  // The spawned particles replace the `spawn` lowest-weighted ones and are scored at once.
+  ParticleSet spawned;
+  spawned.reserve(spawn);
+  for (size_t k = 0; k < keep; ++k) {
+    const Particle& best = particles_[order[k]];
+    for (int j = 0; j < opts_.refine_spawn; ++j) {
+      spawned.push_back({best.x + uxy(rng_), best.y + uxy(rng_), wrapAngle(best.theta + uth(rng_)), 0.0});
+    }
+  }
+  const double log_n = std::log(static_cast<double>(particles_.size()));
+  // Weights of the spawned particles relative to the normalised set: uniform prior 1/N times
+  // the likelihood, expressed with the same normaliser as the rest (log_sum of the last weigh).
+  sensor_.weigh(beams_, &spawned);
+  for (size_t k = 0; k < spawn; ++k) {
+    Particle p = spawned[k];
+    p.log_w = p.log_w - log_n - last_log_sum_;
+    particles_[order[particles_.size() - 1 - k]] = p;
+  }
+  normalizeLogWeights(&particles_);
+}
+
+UpdateResult ParticleFilter::update(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_at_start,
+                                    const Pose2D& odom_at_end, const Pose2D& base_to_laser) {
+  UpdateResult res;
+  if (!hasMap()) throw std::logic_error("ParticleFilter::update: no map");
+  if (particles_.empty()) throw std::logic_error("ParticleFilter::update: not initialized");
+  const bool moved = action_.update(odom_at_start);
+  if (!moved && !force_update_) return res;
+  beams_ = prepareScan(scan, odom_at_start, odom_at_end, base_to_laser, opts_.sensor);
+  res.beams = beams_.size();
+  if (moved) action_.apply(&particles_, rng_);
+  odom_ref_ = odom_at_start;
+  if (beams_.empty()) {  // motion only: keep the weights
+    estimate_ = estimatePose(particles_, opts_.cluster);
+    force_update_ = false;
+    return res;
+  }
+  force_update_ = false;
+  res.updated = true;
+  res.mean_likelihood = sensor_.weigh(beams_, &particles_);
+  last_log_sum_ = normalizeLogWeights(&particles_);
+  if (global_) refineGlobal();
+  // Augmented MCL.
+  if (!global_ && opts_.alpha_slow > 0.0) {
+    if (w_slow_ <= 0.0) {
+      w_slow_ = w_fast_ = res.mean_likelihood;
+    } else {
+      w_slow_ += opts_.alpha_slow * (res.mean_likelihood - w_slow_);
+      w_fast_ += opts_.alpha_fast * (res.mean_likelihood - w_fast_);
+    }
+  }
+  res.ess = effectiveSampleSize(particles_);
+  estimate_ = estimatePose(particles_, opts_.cluster);
+  updateStatus();
+  const bool shrink = !global_ && particles_.size() != static_cast<size_t>(opts_.num_particles);
+  if (shrink || res.ess < opts_.resample_ess_fraction * static_cast<double>(particles_.size())) {
+    const size_t n = global_ ? static_cast<size_t>(opts_.global_particles) : static_cast<size_t>(opts_.num_particles);
+    size_t inject = 0;
+    if (!global_ && opts_.alpha_slow > 0.0 && w_slow_ > 0.0 && !free_.empty()) {
+      const double p = std::min(opts_.max_injection, std::max(0.0, 1.0 - w_fast_ / w_slow_));
+      inject = static_cast<size_t>(std::floor(p * static_cast<double>(n)));
+    }
+    particles_ = resampler_.resample(particles_, rng_, n - inject);
+    const double lw = -std::log(static_cast<double>(n));
+    for (Particle& q : particles_) q.log_w = lw;
+    for (size_t k = 0; k < inject; ++k) {
+      const Pose2D s = free_.sample(rng_);
+      particles_.push_back({s.x, s.y, s.theta, lw});
+    }
+    res.resampled = true;
+    res.injected = inject;
+  }
+  return res;
+}
+
+void ParticleFilter::updateStatus() {
+  const bool tight = estimate_.stdX() < opts_.localized_std_xy && estimate_.stdY() < opts_.localized_std_xy &&
+                     estimate_.stdTheta() < opts_.localized_std_theta &&
+                     estimate_.cluster_weight > opts_.localized_cluster_weight;
+  const bool plausible = w_slow_ <= 0.0 || w_fast_ / w_slow_ >= opts_.lost_fast_slow_ratio;
+  if (tight && plausible) {
+    status_ = LocalizationStatus::kLocalized;
+    if (global_) {
+      global_ = false;  // converged: continue as a tracking filter with num_particles
+      w_slow_ = w_fast_ = 0.0;
+    }
+  } else {
+    status_ = global_ ? LocalizationStatus::kGlobal : LocalizationStatus::kLost;
+  }
+}
+
+Pose2D ParticleFilter::mapToOdom() const {
+  const Pose2D& e = estimate_.pose;
+  const Pose2D& o = odom_ref_;
+  const double dth = wrapAngle(e.theta - o.theta);
+  const double c = std::cos(dth), s = std::sin(dth);
+  return {e.x - (c * o.x - s * o.y), e.y - (s * o.x + c * o.y), dth};
+}
+
+}  // namespace mbot_localization

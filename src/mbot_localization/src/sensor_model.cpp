@@ -1,0 +1,228 @@
+#include "mbot_localization/sensor_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mbot_localization {
+
+using mbot_mapping::compose;
+using mbot_mapping::interpolate;
+using mbot_mapping::wrapAngle;
+
+bool parseSensorModelType(const std::string& s, SensorModelType* t) {
+  if (s == "beam") {
+    *t = SensorModelType::kBeam;
+  } else if (s == "likelihood" || s == "likelihood_field") {
+    *t = SensorModelType::kLikelihoodField;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+const char* sensorModelTypeName(SensorModelType t) { return t == SensorModelType::kBeam ? "beam" : "likelihood"; }
+
+bool SensorModelOptions::valid(std::string* why) const {
+  auto bad = [&](const std::string& m) {
+    *why = m;
+    return false;
+  };
+  auto unit = [](double v) { return v >= 0.0 && v <= 1.0; };
+  if (beam_stride < 1) return bad("beam_stride must be >= 1");
+  if (!(max_range > 0.0) || !std::isfinite(max_range)) return bad("max_range must be > 0 m");
+  if (!(sigma_hit > 0.0)) return bad("sigma_hit must be > 0 m");
+  if (!unit(z_hit)) return bad("z_hit must be in [0, 1]");
+  if (!unit(z_rand)) return bad("z_rand must be in [0, 1]");
+  if (!unit(z_max)) return bad("z_max must be in [0, 1]");
+  if (!(z_hit + z_rand > 0.0)) return bad("z_hit + z_rand must be > 0");
+  if (!(field_max_distance > 0.0)) return bad("field_max_distance must be > 0 m");
+  if (!(beam_on_tolerance > 0.0)) return bad("beam_on_tolerance must be > 0 m");
+  if (!(beam_z_on >= 0.0)) return bad("beam_z_on must be >= 0");
+  if (!(beam_z_before >= beam_z_on)) return bad("beam_z_before must be >= beam_z_on");
+  if (!(beam_z_after >= beam_z_on)) return bad("beam_z_after must be >= beam_z_on");
+  if (!(log_likelihood_scale > 0.0 && log_likelihood_scale <= 1.0)) return bad("log_likelihood_scale must be in (0, 1]");
+  return true;
+}
+
+std::vector<PreparedBeam> prepareScan(const mbot_mapping::LaserScanData& scan, const Pose2D& base_at_start,
+                                      const Pose2D& base_at_end, const Pose2D& base_to_laser,
+                                      const SensorModelOptions& opts, BeamCounts* counts) {
+  std::vector<PreparedBeam> out;
+  BeamCounts c;
+  const size_t n = scan.ranges.size();
+  c.total = n;
+  out.reserve(n / std::max(1, opts.beam_stride) + 1);
+  // Base motion during the scan, expressed in the start frame.
+  const double c0 = std::cos(base_at_start.theta), s0 = std::sin(base_at_start.theta);
+  const double ddx = base_at_end.x - base_at_start.x, ddy = base_at_end.y - base_at_start.y;
+  const Pose2D end_rel{c0 * ddx + s0 * ddy, -s0 * ddx + c0 * ddy, wrapAngle(base_at_end.theta - base_at_start.theta)};
+  const bool skew = n > 1 && (end_rel.x != 0.0 || end_rel.y != 0.0 || end_rel.theta != 0.0);
+  const double limit = std::min<double>(opts.max_range, scan.range_max > 0.0 ? scan.range_max : opts.max_range);
+  for (size_t i = 0; i < n; ++i) {
+    if (i % static_cast<size_t>(opts.beam_stride) != 0) {
+      ++c.strided_out;
+      continue;
+    }
+    const float r = scan.ranges[i];
+    bool max_range = false;
+    double range = r;
+    if (std::isnan(r)) {
+      ++c.nan;
+      continue;
+    } else if (std::isinf(r)) {
+      if (r < 0) {
+        ++c.neg_inf;
+        continue;
+      }
+      max_range = true;  // REP 117: +Inf = no return within range
+    } else if (r < scan.range_min || r > scan.range_max) {
+      ++c.out_of_range;
+      continue;
+    } else if (r >= opts.max_range) {
+      max_range = true;
+    }
+    if (max_range) {
+      if (!opts.use_max_range) {
+        ++c.max_range;
+        continue;
+      }
+      range = limit;
+      ++c.max_range;
+    }
+    const Pose2D base_i = skew ? interpolate(Pose2D(), end_rel, static_cast<double>(i) / static_cast<double>(n - 1))
+                               : Pose2D();
+    const Pose2D sensor = compose(base_i, base_to_laser);
+    const double a = sensor.theta + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    PreparedBeam b;
+    b.ox = static_cast<float>(sensor.x);
+    b.oy = static_cast<float>(sensor.y);
+    b.ex = static_cast<float>(sensor.x + range * std::cos(a));
+    b.ey = static_cast<float>(sensor.y + range * std::sin(a));
+    b.range = static_cast<float>(range);
+    b.max_range = max_range;
+    out.push_back(b);
+  }
+  c.used = out.size();
+  if (counts) *counts = c;
+  return out;
+}
+
+SensorModel::SensorModel(const SensorModelOptions& opts) : opts_(opts) {
+  std::string why;
+  if (!opts_.valid(&why)) throw std::invalid_argument(why);
+  const double norm = 1.0 / (std::sqrt(2.0 * M_PI) * opts_.sigma_hit);
+  const double rand = opts_.z_rand / opts_.max_range;
+  const int steps = 2048;
+  hit_step_ = opts_.field_max_distance / (steps - 1);
+  hit_log_.resize(steps);
+  for (int k = 0; k < steps; ++k) {
+    const double d = k * hit_step_;
+    hit_log_[k] = static_cast<float>(
+        std::log(opts_.z_hit * norm * std::exp(-0.5 * d * d / (opts_.sigma_hit * opts_.sigma_hit)) + rand));
+  }
+  log_max_ = std::log(opts_.z_max + rand);
+  const double l2pi = 0.5 * std::log(2.0 * M_PI);
+  beam_on_ = -0.5 * opts_.beam_z_on * opts_.beam_z_on - l2pi;
+  beam_before_ = -0.5 * opts_.beam_z_before * opts_.beam_z_before - l2pi;
+  beam_after_ = -0.5 * opts_.beam_z_after * opts_.beam_z_after - l2pi;
+}
+
+void SensorModel::setMap(const mbot_mapping::OccupancyGrid& grid) {
+  grid_ = grid;
+  if (opts_.type == SensorModelType::kLikelihoodField) field_ = ObstacleDistanceField(grid_, opts_.field_max_distance);
+  have_map_ = true;
+}
+
+double SensorModel::castRay(double x, double y, double c, double s, double limit) const {
+  const double res = grid_.resolution();
+  double gx = grid_.toGridX(x), gy = grid_.toGridY(y);
+  int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
+  const int step_x = c > 0 ? 1 : -1, step_y = s > 0 ? 1 : -1;
+  const double inf = 1e30;
+  // Parametric distance (in cells) to the next vertical / horizontal cell boundary.
+  const double t_dx = c != 0.0 ? std::fabs(1.0 / c) : inf;
+  const double t_dy = s != 0.0 ? std::fabs(1.0 / s) : inf;
+  double t_x = c != 0.0 ? ((c > 0 ? (cx + 1 - gx) : (gx - cx)) * t_dx) : inf;
+  double t_y = s != 0.0 ? ((s > 0 ? (cy + 1 - gy) : (gy - cy)) * t_dy) : inf;
+  const double limit_cells = limit / res;
+  double t = 0.0;
+  const auto& cells = grid_.cells();
+  const int w = grid_.width(), h = grid_.height();
+  while (t <= limit_cells) {
+    if (cx < 0 || cy < 0 || cx >= w || cy >= h) return limit;  // left the map: no obstacle
+    if (cells[static_cast<size_t>(cy) * w + cx] > 0) return t * res;
+    if (t_x < t_y) {
+      t = t_x;
+      t_x += t_dx;
+      cx += step_x;
+    } else {
+      t = t_y;
+      t_y += t_dy;
+      cy += step_y;
+    }
+  }
+  return limit;
+}
+
+double SensorModel::fieldLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double inv_step = 1.0 / hit_step_;
+  const int last = static_cast<int>(hit_log_.size()) - 1;
+  double sum = 0.0;
+  for (const PreparedBeam& b : beams) {
+    if (b.max_range) {
+      sum += log_max_;
+      continue;
+    }
+    const double mx = pose.x + c * b.ex - s * b.ey;
+    const double my = pose.y + s * b.ex + c * b.ey;
+    const int k = std::min(last, static_cast<int>(field_.atWorld(mx, my) * inv_step + 0.5));
+    sum += hit_log_[k];
+  }
+  return sum;
+}
+
+double SensorModel::beamLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double tol = opts_.beam_on_tolerance;
+  double sum = 0.0;
+  for (const PreparedBeam& b : beams) {
+    const double ox = pose.x + c * b.ox - s * b.oy;
+    const double oy = pose.y + s * b.ox + c * b.oy;
+    const double dx = b.ex - b.ox, dy = b.ey - b.oy;
+    const double len = std::hypot(dx, dy);
+    if (len <= 0.0) continue;
+    const double bc = (c * dx - s * dy) / len, bs = (s * dx + c * dy) / len;
+    const double expected = castRay(ox, oy, bc, bs, opts_.max_range + tol);
+    if (b.max_range) {
+      sum += expected >= opts_.max_range - tol ? beam_on_ : beam_after_;
+      continue;
+    }
+    const double e = b.range - expected;
+    sum += std::fabs(e) <= tol ? beam_on_ : (e < 0.0 ? beam_before_ : beam_after_);
+  }
+  return sum;
+}
+
+double SensorModel::logLikelihood(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const {
+  if (!have_map_) throw std::logic_error("SensorModel: no map");
+  const double l = opts_.type == SensorModelType::kBeam ? beamLog(beams, pose) : fieldLog(beams, pose);
+  return l * opts_.log_likelihood_scale;
+}
+
+double SensorModel::weigh(const std::vector<PreparedBeam>& beams, ParticleSet* particles) const {
+  if (!have_map_) throw std::logic_error("SensorModel: no map");
+  if (beams.empty() || particles->empty()) return 0.0;
+  const bool beam = opts_.type == SensorModelType::kBeam;
+  const double inv_n = 1.0 / static_cast<double>(beams.size());
+  double mean = 0.0;
+  for (Particle& p : *particles) {
+    const double l = beam ? beamLog(beams, p.pose()) : fieldLog(beams, p.pose());
+    p.log_w += l * opts_.log_likelihood_scale;
+    mean += std::exp(l * inv_n);
+  }
+  return mean / static_cast<double>(particles->size());
+}
+
+}  // namespace mbot_localization
