@@ -1,0 +1,117 @@
+// A* on an obstacle-distance grid with a clearance cost, and path post-processing.
+// Core library: no ROS.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mbot_planner/obstacle_distance_grid.h"
+
+namespace mbot_planner {
+
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+/// Why a plan failed. kNone when a path was found.
+enum class PlanError { kNone, kStartOutsideMap, kGoalOutsideMap, kStartNotSafe, kGoalNotSafe, kNoPath, kTimeout };
+/// "StartOutsideMap", "GoalOutsideMap", "StartNotSafe", "GoalNotSafe", "NoPath", "Timeout" ("" for kNone).
+const char* planErrorName(PlanError e);
+
+struct AStarOptions {
+  double robot_radius = 0.1;            ///< [m] > 0
+  double safety_margin = 0.02;          ///< [m] >= 0; cells with distance < radius + margin are not traversable
+  double max_distance_with_cost = 0.3;  ///< [m] >= 0; clearance cost applies below this distance
+  double cost_factor = 5.0;             ///< >= 0; cost per metre = 1 + factor * (max - d)^exponent
+  double cost_exponent = 1.0;           ///< > 0
+  int max_expansions = 0;               ///< 0 = unlimited, else Timeout after this many expansions
+  double max_time_s = 0.0;              ///< [s] 0 = unlimited, else Timeout after this wall time
+  double max_start_adjust = 0.3;        ///< [m] >= 0; how far to look for a safe cell near an unsafe start
+  bool allow_goal_adjust = false;       ///< goal not safe: use the nearest safe cell instead of failing
+  double max_goal_adjust = 0.3;         ///< [m] >= 0; how far to look for it
+  bool simplify = true;                 ///< drop collinear waypoints and shortcut by line of sight
+  /// [m] a shortcut segment must keep min(this, the clearance of the path it replaces) and at
+  /// least radius + margin everywhere.
+  double shortcut_clearance = 0.25;
+  bool valid(std::string* why) const;
+  double safeDistance() const { return robot_radius + safety_margin; }
+};
+
+struct PlanResult {
+  PlanError error = PlanError::kNone;
+  std::string message;         ///< human-readable detail (also on success: adjustments)
+  std::vector<Point2> path;    ///< waypoints [m], start first, goal last
+  double length_m = 0.0;       ///< length of `path`
+  double cost = 0.0;           ///< A* cost of the grid path (before simplification)
+  double min_clearance_m = 0.0;  ///< pathClearance() of `path`
+  int expansions = 0;
+  bool start_adjusted = false;
+  bool goal_adjusted = false;
+  Point2 start;  ///< the start used (adjusted or not)
+  Point2 goal;   ///< the goal used
+  bool found() const { return error == PlanError::kNone; }
+};
+
+/// Clearance of a point: the distance-grid value of the cell that contains it (0 outside).
+/// Of a polyline: the minimum over its vertices and over samples every resolution/4 along
+/// every segment.
+double pathClearance(const ObstacleDistanceGrid& grid, const std::vector<Point2>& path);
+/// Minimum clearance along one segment (samples every resolution/4, both ends included).
+double segmentClearance(const ObstacleDistanceGrid& grid, const Point2& a, const Point2& b);
+double pathLength(const std::vector<Point2>& path);
+
+/// Removes the intermediate vertices that lie on the line of their neighbours (within 1e-9 m).
+std::vector<Point2> dropCollinear(const std::vector<Point2>& path);
+/// Greedy line-of-sight shortcut: from each kept vertex jump to the farthest following vertex
+/// whose straight segment keeps at least max(safe, min(preferred, clearance of the skipped
+/// vertices)), so a shortcut never trades the clearance the path had at its corners for
+/// length. Stops at the first segment that fails. Every vertex of the result is a vertex of
+/// the input.
+std::vector<Point2> shortcutPath(const ObstacleDistanceGrid& grid, const std::vector<Point2>& path, double safe,
+                                 double preferred);
+
+class AStarPlanner {
+ public:
+  /// Throws std::invalid_argument when the options are invalid.
+  explicit AStarPlanner(const AStarOptions& opts = AStarOptions());
+  const AStarOptions& options() const { return opts_; }
+
+  /// Plans from start to goal [m] on `grid`. Never throws for a bad query: the error is in the
+  /// result.
+  PlanResult plan(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal);
+
+  /// Cost of moving `length` metres into a cell with obstacle distance d [m].
+  double stepCost(double length, double d) const {
+    if (d >= opts_.max_distance_with_cost) return length;
+    const double e = opts_.max_distance_with_cost - d;
+    const double p = opts_.cost_exponent == 1.0 ? e : std::pow(e, opts_.cost_exponent);
+    return length * (1.0 + opts_.cost_factor * p);
+  }
+  bool traversable(float d) const { return d >= safe_; }
+
+ private:
+  /// Nearest cell (Euclidean, centre to centre) to (cx, cy) with distance >= safe within
+  /// `radius_m`; false when none.
+  bool nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int cy, double radius_m, int* ox, int* oy) const;
+
+  AStarOptions opts_;
+  float safe_ = 0.0f;
+  // Per-search state, reused between calls (stamped so nothing is cleared per call).
+  std::vector<double> g_;
+  std::vector<int32_t> parent_;
+  std::vector<uint32_t> seen_stamp_;
+  std::vector<uint32_t> closed_stamp_;
+  uint32_t stamp_ = 0;
+  struct HeapEntry {
+    int64_t f_key;
+    double h;
+    double tie;
+    int32_t cell;
+  };
+  std::vector<HeapEntry> heap_;
+};
+
+}  // namespace mbot_planner

@@ -1,0 +1,92 @@
+// Obstacle-distance grid: the exact Euclidean distance from every cell to the nearest obstacle
+// cell (Felzenszwalb-Huttenlocher distance transform, linear time). Core library: no ROS.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace mbot_planner {
+
+/// A grid of occupancy values in the nav_msgs/OccupancyGrid convention: -1 unknown, 0..100
+/// occupancy; row-major from the lowest row (y); origin = lower-left corner of cell (0, 0).
+struct GridGeometry {
+  int width = 0;
+  int height = 0;
+  double resolution = 0.05;  ///< [m]
+  double origin_x = 0.0;     ///< [m]
+  double origin_y = 0.0;     ///< [m]
+
+  bool inside(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width && cy < height; }
+  /// Cell containing (x, y) (floor); true when inside. Indices are written even when outside
+  /// (clamped to int range); NaN is never inside.
+  bool worldToCell(double x, double y, int* cx, int* cy) const;
+  double cellCentreX(int cx) const { return origin_x + (cx + 0.5) * resolution; }
+  double cellCentreY(int cy) const { return origin_y + (cy + 0.5) * resolution; }
+  size_t index(int cx, int cy) const { return static_cast<size_t>(cy) * width + cx; }
+  size_t size() const { return static_cast<size_t>(width) * height; }
+  bool operator==(const GridGeometry& o) const {
+    return width == o.width && height == o.height && resolution == o.resolution &&
+           origin_x == o.origin_x && origin_y == o.origin_y;
+  }
+};
+
+struct ObstacleDistanceGridOptions {
+  /// A cell is an obstacle when its value is >= this (0..100 scale), 1..100.
+  int occupied_threshold = 50;
+  /// Unknown cells (value < 0) count as obstacles.
+  bool unknown_is_obstacle = true;
+  /// Distances are capped at this value [m] (> 0; +inf = exact everywhere). A finite cap makes
+  /// updateRegion() exact with work proportional to the changed region.
+  double max_distance = std::numeric_limits<double>::infinity();
+  bool valid(std::string* why) const;
+};
+
+/// Distances [m] between cell centres: a cell's value is the distance from its centre to the
+/// centre of the nearest obstacle cell (0 for an obstacle cell; min(cap, +inf) when the grid has
+/// no obstacle). Cells outside the grid are not obstacles and have no distance (see at()).
+class ObstacleDistanceGrid {
+ public:
+  explicit ObstacleDistanceGrid(const ObstacleDistanceGridOptions& opts = ObstacleDistanceGridOptions());
+
+  /// Builds from occupancy values (size must be width*height; throws std::invalid_argument).
+  void build(const GridGeometry& geometry, const std::vector<int8_t>& values);
+  /// Recomputes after the values changed only inside cells [x0, x1] x [y0, y1] (inclusive,
+  /// clipped to the grid). `values` is the whole new grid (same geometry). Exact for capped
+  /// distances; with an infinite cap it rebuilds everything. Throws std::invalid_argument.
+  void updateRegion(const std::vector<int8_t>& values, int x0, int y0, int x1, int y1);
+
+  const GridGeometry& geometry() const { return geom_; }
+  const ObstacleDistanceGridOptions& options() const { return opts_; }
+  bool empty() const { return geom_.size() == 0; }
+  /// Distance of a cell [m]; 0 outside the grid (the outside is never safe to plan in).
+  float at(int cx, int cy) const { return geom_.inside(cx, cy) ? dist_[geom_.index(cx, cy)] : 0.0f; }
+  /// Distance of the cell containing (x, y); 0 outside the grid.
+  float atWorld(double x, double y) const;
+  bool isObstacle(int cx, int cy) const { return geom_.inside(cx, cy) && obstacle_[geom_.index(cx, cy)] != 0; }
+  const std::vector<float>& distances() const { return dist_; }
+  bool isObstacleValue(int8_t v) const {
+    return v < 0 ? opts_.unknown_is_obstacle : v >= opts_.occupied_threshold;
+  }
+
+ private:
+  /// Squared EDT (in cells^2) of the window [x0, x1] x [y0, y1]; writes distances of the cells
+  /// in [wx0, wx1] x [wy0, wy1] (a sub-window).
+  void transformWindow(int x0, int y0, int x1, int y1, int wx0, int wy0, int wx1, int wy1);
+
+  ObstacleDistanceGridOptions opts_;
+  GridGeometry geom_;
+  std::vector<uint8_t> obstacle_;
+  std::vector<float> dist_;
+  // Scratch buffers of the 1-D transform.
+  std::vector<double> f_, d_, z_, col_;
+  std::vector<int> v_;
+};
+
+/// 1-D squared distance transform (Felzenszwalb & Huttenlocher 2012) of f[0..n): d[q] =
+/// min_p (q - p)^2 + f[p]. f uses a large finite value for "no obstacle". Scratch v, z sized
+/// n and n + 1.
+void distanceTransform1d(const double* f, int n, double* d, int* v, double* z);
+
+}  // namespace mbot_planner

@@ -1,0 +1,316 @@
+#include "mbot_planner/astar_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace mbot_planner {
+
+const char* planErrorName(PlanError e) {
+  switch (e) {
+    case PlanError::kNone: return "";
+    case PlanError::kStartOutsideMap: return "StartOutsideMap";
+    case PlanError::kGoalOutsideMap: return "GoalOutsideMap";
+    case PlanError::kStartNotSafe: return "StartNotSafe";
+    case PlanError::kGoalNotSafe: return "GoalNotSafe";
+    case PlanError::kNoPath: return "NoPath";
+    case PlanError::kTimeout: return "Timeout";
+  }
+  return "Unknown";
+}
+
+bool AStarOptions::valid(std::string* why) const {
+  auto fail = [why](const char* s) {
+    if (why) *why = s;
+    return false;
+  };
+  if (!(robot_radius > 0.0 && robot_radius < 10.0)) return fail("robot_radius must be in (0, 10) m");
+  if (!(safety_margin >= 0.0 && safety_margin < 10.0)) return fail("safety_margin must be in [0, 10) m");
+  if (!(max_distance_with_cost >= 0.0 && max_distance_with_cost < 100.0))
+    return fail("max_distance_with_cost must be in [0, 100) m");
+  if (!(cost_factor >= 0.0 && cost_factor < 1e6)) return fail("cost_factor must be in [0, 1e6)");
+  if (!(cost_exponent > 0.0 && cost_exponent <= 10.0)) return fail("cost_exponent must be in (0, 10]");
+  if (max_expansions < 0) return fail("max_expansions must be >= 0 (0 = unlimited)");
+  if (!(max_time_s >= 0.0 && std::isfinite(max_time_s))) return fail("max_time_s must be >= 0 s (0 = unlimited)");
+  if (!(max_start_adjust >= 0.0 && max_start_adjust < 100.0)) return fail("max_start_adjust must be in [0, 100) m");
+  if (!(max_goal_adjust >= 0.0 && max_goal_adjust < 100.0)) return fail("max_goal_adjust must be in [0, 100) m");
+  if (!(shortcut_clearance >= 0.0 && shortcut_clearance < 100.0))
+    return fail("shortcut_clearance must be in [0, 100) m");
+  return true;
+}
+
+double pathLength(const std::vector<Point2>& path) {
+  double len = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) len += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+  return len;
+}
+
+double segmentClearance(const ObstacleDistanceGrid& grid, const Point2& a, const Point2& b) {
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  const double step = grid.geometry().resolution / 4.0;
+  const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+  double m = std::min(grid.atWorld(a.x, a.y), grid.atWorld(b.x, b.y));
+  for (int i = 1; i < n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    m = std::min<double>(m, grid.atWorld(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)));
+  }
+  return m;
+}
+
+double pathClearance(const ObstacleDistanceGrid& grid, const std::vector<Point2>& path) {
+  if (path.empty()) return 0.0;
+  double m = grid.atWorld(path[0].x, path[0].y);
+  for (size_t i = 1; i < path.size(); ++i) m = std::min(m, segmentClearance(grid, path[i - 1], path[i]));
+  return m;
+}
+
+std::vector<Point2> dropCollinear(const std::vector<Point2>& path) {
+  if (path.size() < 3) return path;
+  std::vector<Point2> out{path.front()};
+  for (size_t i = 1; i + 1 < path.size(); ++i) {
+    const Point2& a = out.back();
+    const Point2& b = path[i];
+    const Point2& c = path[i + 1];
+    const double abx = b.x - a.x, aby = b.y - a.y, acx = c.x - a.x, acy = c.y - a.y;
+    const double cross = abx * acy - aby * acx;
+    const double lac = std::hypot(acx, acy);
+    const bool between = abx * acx + aby * acy >= 0.0 && std::hypot(abx, aby) <= lac + 1e-12;
+    // Distance of b from the line a-c below 1e-9 m and b between a and c: drop b.
+    if (lac > 0.0 && std::abs(cross) / lac < 1e-9 && between) continue;
+    out.push_back(b);
+  }
+  out.push_back(path.back());
+  return out;
+}
+
+std::vector<Point2> shortcutPath(const ObstacleDistanceGrid& grid, const std::vector<Point2>& path, double safe,
+                                 double preferred) {
+  if (path.size() < 3) return path;
+  std::vector<double> vc(path.size());
+  for (size_t i = 0; i < path.size(); ++i) vc[i] = grid.atWorld(path[i].x, path[i].y);
+  std::vector<Point2> out{path.front()};
+  size_t i = 0;
+  while (i + 1 < path.size()) {
+    size_t best = i + 1;
+    double interior = INFINITY;  // clearance of the vertices the shortcut would skip
+    for (size_t j = i + 2; j < path.size(); ++j) {
+      interior = std::min(interior, vc[j - 1]);
+      const double need = std::max(safe, std::min(preferred, interior));
+      if (segmentClearance(grid, path[i], path[j]) >= need) {
+        best = j;
+      } else {
+        break;
+      }
+    }
+    out.push_back(path[best]);
+    i = best;
+  }
+  return out;
+}
+
+AStarPlanner::AStarPlanner(const AStarOptions& opts) : opts_(opts) {
+  std::string why;
+  if (!opts_.valid(&why)) throw std::invalid_argument("AStarPlanner: " + why);
+  safe_ = static_cast<float>(opts_.safeDistance());
+}
+
+bool AStarPlanner::nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int cy, double radius_m, int* ox,
+                                   int* oy) const {
+  const GridGeometry& g = grid.geometry();
+  const double r_cells = radius_m / g.resolution;
+  const int kmax = static_cast<int>(std::floor(r_cells));
+  long best = -1;
+  for (int k = 0; k <= kmax; ++k) {
+    for (int dy = -k; dy <= k; ++dy) {
+      const bool edge_row = (dy == -k || dy == k);
+      for (int dx = -k; dx <= k; dx += edge_row ? 1 : 2 * k) {
+        const int x = cx + dx, y = cy + dy;
+        const long d2 = static_cast<long>(dx) * dx + static_cast<long>(dy) * dy;
+        if (d2 > r_cells * r_cells + 1e-9) {
+          if (k == 0) break;
+          continue;
+        }
+        if (g.inside(x, y) && traversable(grid.at(x, y)) && (best < 0 || d2 < best)) {
+          best = d2;
+          *ox = x;
+          *oy = y;
+        }
+        if (k == 0) break;
+      }
+    }
+    if (best >= 0 && best <= static_cast<long>(k + 1) * (k + 1)) return true;
+  }
+  return best >= 0;
+}
+
+PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  PlanResult r;
+  r.start = start;
+  r.goal = goal;
+  const GridGeometry& g = grid.geometry();
+  int sx, sy, gx, gy;
+  if (grid.empty() || !std::isfinite(start.x) || !std::isfinite(start.y) || !g.worldToCell(start.x, start.y, &sx, &sy)) {
+    r.error = PlanError::kStartOutsideMap;
+    r.message = "start is outside the map (or not finite)";
+    return r;
+  }
+  if (!std::isfinite(goal.x) || !std::isfinite(goal.y) || !g.worldToCell(goal.x, goal.y, &gx, &gy)) {
+    r.error = PlanError::kGoalOutsideMap;
+    r.message = "goal is outside the map (or not finite)";
+    return r;
+  }
+  std::ostringstream msg;
+  msg.precision(3);
+  if (!traversable(grid.at(sx, sy))) {
+    int ax, ay;
+    if (!nearestSafeCell(grid, sx, sy, opts_.max_start_adjust, &ax, &ay)) {
+      r.error = PlanError::kStartNotSafe;
+      msg << "start is " << grid.at(sx, sy) << " m from an obstacle (< " << opts_.safeDistance()
+          << " m) and no safe cell is within " << opts_.max_start_adjust << " m";
+      r.message = msg.str();
+      return r;
+    }
+    r.start_adjusted = true;
+    r.start = {g.cellCentreX(ax), g.cellCentreY(ay)};
+    msg << "start is " << grid.at(sx, sy) << " m from an obstacle: planning from the nearest safe cell ("
+        << r.start.x << ", " << r.start.y << "), " << std::hypot(r.start.x - start.x, r.start.y - start.y)
+        << " m away; ";
+    sx = ax;
+    sy = ay;
+  }
+  if (!traversable(grid.at(gx, gy))) {
+    const bool obstacle = grid.isObstacle(gx, gy);
+    int ax, ay;
+    if (!opts_.allow_goal_adjust || !nearestSafeCell(grid, gx, gy, opts_.max_goal_adjust, &ax, &ay)) {
+      r.error = PlanError::kGoalNotSafe;
+      if (obstacle) {
+        msg << "goal is in an obstacle or unknown cell";
+      } else {
+        msg << "goal is " << grid.at(gx, gy) << " m from an obstacle (< " << opts_.safeDistance() << " m)";
+      }
+      if (opts_.allow_goal_adjust) msg << " and no safe cell is within " << opts_.max_goal_adjust << " m";
+      r.message = msg.str();
+      return r;
+    }
+    r.goal_adjusted = true;
+    r.goal = {g.cellCentreX(ax), g.cellCentreY(ay)};
+    msg << "goal not safe: using the nearest safe cell (" << r.goal.x << ", " << r.goal.y << "); ";
+    gx = ax;
+    gy = ay;
+  }
+
+  const size_t n = g.size();
+  if (g_.size() != n) {
+    g_.assign(n, 0.0);
+    parent_.assign(n, -1);
+    seen_stamp_.assign(n, 0);
+    closed_stamp_.assign(n, 0);
+    stamp_ = 0;
+  }
+  if (++stamp_ == 0) {  // wrapped: clear once every 2^32 plans
+    std::fill(seen_stamp_.begin(), seen_stamp_.end(), 0);
+    std::fill(closed_stamp_.begin(), closed_stamp_.end(), 0);
+    stamp_ = 1;
+  }
+  const double res = g.resolution;
+  const int W = g.width;
+  const int32_t start_i = static_cast<int32_t>(g.index(sx, sy));
+  const int32_t goal_i = static_cast<int32_t>(g.index(gx, gy));
+  const double ddx = sx - gx, ddy = sy - gy;
+  const double dlen = std::max(1.0, std::hypot(ddx, ddy));
+  auto heuristic = [&](int x, int y, double* tie) {
+    const double ax = std::abs(x - gx), ay = std::abs(y - gy);
+    // Deviation (cells) from the straight start-goal line: a tie-breaker for straight paths.
+    *tie = std::abs((x - gx) * ddy - (y - gy) * ddx) / dlen;
+    return res * (std::max(ax, ay) + (M_SQRT2 - 1.0) * std::min(ax, ay));
+  };
+  auto cmp = [](const HeapEntry& a, const HeapEntry& b) {
+    if (a.f_key != b.f_key) return a.f_key > b.f_key;
+    if (a.tie != b.tie) return a.tie > b.tie;
+    return a.h > b.h;
+  };
+  const float* dist = grid.distances().data();
+  heap_.clear();
+  g_[start_i] = 0.0;
+  parent_[start_i] = -1;
+  seen_stamp_[start_i] = stamp_;
+  {
+    double tie;
+    const double h = heuristic(sx, sy, &tie);
+    heap_.push_back({std::llround(h * 1e6), h, tie, start_i});
+  }
+  static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  bool found = false, budget = false;
+  int expansions = 0;
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), cmp);
+    const HeapEntry e = heap_.back();
+    heap_.pop_back();
+    if (closed_stamp_[e.cell] == stamp_) continue;
+    closed_stamp_[e.cell] = stamp_;
+    if (e.cell == goal_i) {
+      found = true;
+      break;
+    }
+    ++expansions;
+    if ((opts_.max_expansions > 0 && expansions >= opts_.max_expansions) ||
+        (opts_.max_time_s > 0.0 && (expansions & 255) == 0 &&
+         std::chrono::duration<double>(Clock::now() - t0).count() > opts_.max_time_s)) {
+      budget = true;
+      break;
+    }
+    const int x = e.cell % W, y = e.cell / W;
+    const double gc = g_[e.cell];
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (!g.inside(nx, ny)) continue;
+      const int32_t ni = ny * W + nx;
+      if (closed_stamp_[ni] == stamp_ || !traversable(dist[ni])) continue;
+      // Diagonal moves may not cut a corner: both side cells must be traversable.
+      if (k >= 4 && (!traversable(dist[y * W + nx]) || !traversable(dist[ny * W + x]))) continue;
+      const double ng = gc + stepCost(k >= 4 ? res * M_SQRT2 : res, dist[ni]);
+      if (seen_stamp_[ni] == stamp_ && ng >= g_[ni]) continue;
+      seen_stamp_[ni] = stamp_;
+      g_[ni] = ng;
+      parent_[ni] = e.cell;
+      double tie;
+      const double h = heuristic(nx, ny, &tie);
+      heap_.push_back({std::llround((ng + h) * 1e6), h, tie, ni});
+      std::push_heap(heap_.begin(), heap_.end(), cmp);
+    }
+  }
+  r.expansions = expansions;
+  if (!found) {
+    r.error = budget ? PlanError::kTimeout : PlanError::kNoPath;
+    msg << (budget ? "search budget exhausted after " : "no safe path; explored ") << expansions << " cells";
+    r.message = msg.str();
+    return r;
+  }
+  r.cost = g_[goal_i];
+  std::vector<Point2> cells;
+  for (int32_t c = goal_i; c >= 0; c = parent_[c]) cells.push_back({g.cellCentreX(c % W), g.cellCentreY(c / W)});
+  std::reverse(cells.begin(), cells.end());
+  if (!r.start_adjusted) cells.front() = start;
+  if (!r.goal_adjusted) cells.back() = goal;
+  if (cells.size() == 1) cells.push_back(cells.front());
+  if (opts_.simplify) {
+    cells = dropCollinear(cells);
+    cells = dropCollinear(shortcutPath(grid, cells, opts_.safeDistance(), opts_.shortcut_clearance));
+  }
+  r.path = std::move(cells);
+  if (r.path.size() == 1) r.path.push_back(r.path.front());
+  r.length_m = pathLength(r.path);
+  r.min_clearance_m = pathClearance(grid, r.path);
+  r.message = msg.str();
+  if (r.message.size() >= 2 && r.message.compare(r.message.size() - 2, 2, "; ") == 0) {
+    r.message.resize(r.message.size() - 2);
+  }
+  return r;
+}
+
+}  // namespace mbot_planner

@@ -1,0 +1,139 @@
+// Pure Pursuit on an ideal unicycle: arrival, limits, turn in place, the 1 m square.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mbot_planner/pure_pursuit.h"
+
+using namespace mbot_planner;
+
+namespace {
+
+struct Sim {
+  Pose2 pose;
+  void step(const Command& c, double dt) {
+    pose.x += c.v * std::cos(pose.theta) * dt;
+    pose.y += c.v * std::sin(pose.theta) * dt;
+    pose.theta = std::atan2(std::sin(pose.theta + c.w * dt), std::cos(pose.theta + c.w * dt));
+  }
+};
+
+double segDist(const Point2& a, const Point2& b, double x, double y) {
+  const double bx = b.x - a.x, by = b.y - a.y;
+  double t = ((x - a.x) * bx + (y - a.y) * by) / (bx * bx + by * by);
+  t = std::max(0.0, std::min(1.0, t));
+  return std::hypot(a.x + t * bx - x, a.y + t * by - y);
+}
+
+}  // namespace
+
+TEST(PurePursuit, ArrivesWithinToleranceAndRespectsLimits) {
+  PurePursuitOptions o;
+  PurePursuit pp(o);
+  pp.setPath({{0, 0}, {1.5, 0}, {1.5, 1.0}});
+  Sim sim;
+  const double dt = 0.02;
+  Command prev;
+  int steps = 0;
+  for (; steps < 3000 && pp.state() != FollowState::kArrived; ++steps) {
+    const Command c = pp.update(sim.pose, dt);
+    EXPECT_LE(std::abs(c.v), o.max_linear + 1e-12);
+    EXPECT_LE(std::abs(c.w), o.max_angular + 1e-12);
+    EXPECT_LE(std::abs(c.v - prev.v), o.max_linear_accel * dt + 1e-12);
+    EXPECT_LE(std::abs(c.w - prev.w), o.max_angular_accel * dt + 1e-12);
+    EXPECT_GE(c.v, 0.0);
+    prev = c;
+    sim.step(c, dt);
+  }
+  ASSERT_EQ(pp.state(), FollowState::kArrived);
+  // Decelerate to a stop, then it is within tolerance.
+  for (int k = 0; k < 50; ++k) sim.step(pp.update(sim.pose, dt), dt);
+  EXPECT_LE(std::hypot(sim.pose.x - 1.5, sim.pose.y - 1.0), o.goal_tolerance + 0.005);
+  const Command c = pp.update(sim.pose, dt);
+  EXPECT_EQ(c.v, 0.0);
+  EXPECT_EQ(c.w, 0.0);
+  EXPECT_LT(steps * dt, 20.0);
+}
+
+TEST(PurePursuit, TurnsInPlaceWhenTheHeadingErrorIsLarge) {
+  PurePursuit pp;
+  pp.setPath({{0, 0}, {-1.0, 0.0}});  // behind the robot
+  Sim sim;
+  const double dt = 0.02;
+  const Command c0 = pp.update(sim.pose, dt);
+  EXPECT_EQ(pp.state(), FollowState::kTurning);
+  EXPECT_EQ(c0.v, 0.0);
+  EXPECT_GT(std::abs(c0.w), 0.0);
+  double max_x = 0.0;
+  for (int k = 0; k < 2000 && pp.state() != FollowState::kArrived; ++k) {
+    const Command c = pp.update(sim.pose, dt);
+    if (pp.state() == FollowState::kTurning) {
+      EXPECT_EQ(c.v, 0.0);
+    }
+    sim.step(c, dt);
+    max_x = std::max(max_x, sim.pose.x);
+  }
+  EXPECT_EQ(pp.state(), FollowState::kArrived);
+  EXPECT_LT(max_x, 0.01);  // it never drove forward away from the goal
+}
+
+TEST(PurePursuit, FourLapsOfTheSquareEndAtTheStart) {
+  std::vector<Point2> path{{0, 0}};
+  for (int lap = 0; lap < 4; ++lap) {
+    for (const Point2& p : {Point2{1, 0}, Point2{1, 1}, Point2{0, 1}, Point2{0, 0}}) path.push_back(p);
+  }
+  PurePursuitOptions o;
+  PurePursuit pp(o);
+  pp.setPath(path);
+  Sim sim;
+  const double dt = 0.02;
+  double max_dev = 0.0;
+  double travelled = 0.0;
+  for (int k = 0; k < 20000 && pp.state() != FollowState::kArrived; ++k) {
+    const Command c = pp.update(sim.pose, dt);
+    travelled += c.v * dt;
+    sim.step(c, dt);
+    double d = 1e9;
+    for (size_t i = 1; i < 5; ++i) d = std::min(d, segDist(path[i - 1], path[i], sim.pose.x, sim.pose.y));
+    max_dev = std::max(max_dev, d);
+  }
+  ASSERT_EQ(pp.state(), FollowState::kArrived);
+  for (int j = 0; j < 50; ++j) sim.step(pp.update(sim.pose, dt), dt);
+  EXPECT_LE(std::hypot(sim.pose.x, sim.pose.y), o.goal_tolerance + 0.005);
+  EXPECT_LT(max_dev, 0.2);   // corner cutting of the 0.4 m lookahead stays bounded
+  EXPECT_GT(travelled, 13.0);  // it really drove four laps (16 m less the cut corners)
+  EXPECT_LT(travelled, 16.0);
+}
+
+TEST(PurePursuit, EmptyPathAndStopDecelerate) {
+  PurePursuitOptions o;
+  PurePursuit pp(o);
+  Sim sim;
+  EXPECT_EQ(pp.update(sim.pose, 0.02).v, 0.0);
+  pp.setPath({{0, 0}, {3, 0}});
+  Command c;
+  for (int k = 0; k < 100; ++k) c = pp.update(sim.pose, 0.02), sim.step(c, 0.02);
+  EXPECT_NEAR(c.v, o.max_linear, 1e-9);
+  const Command s = pp.stop(0.02);
+  EXPECT_NEAR(s.v, o.max_linear - o.max_linear_accel * 0.02, 1e-9);
+  pp.clear();
+  EXPECT_FALSE(pp.hasPath());
+  Command last = s;
+  for (int k = 0; k < 100; ++k) last = pp.update(sim.pose, 0.02);
+  EXPECT_EQ(last.v, 0.0);
+  EXPECT_EQ(last.w, 0.0);
+}
+
+TEST(PurePursuit, RejectsInvalidOptions) {
+  PurePursuitOptions o;
+  o.lookahead = 0.0;
+  EXPECT_THROW(PurePursuit{o}, std::invalid_argument);
+  o = PurePursuitOptions();
+  o.min_linear = 1.0;
+  std::string why;
+  EXPECT_FALSE(o.valid(&why));
+  EXPECT_NE(why.find("min_linear"), std::string::npos);
+  o = PurePursuitOptions();
+  o.turn_in_place_exit = 2.0;
+  EXPECT_FALSE(o.valid(&why));
+}
