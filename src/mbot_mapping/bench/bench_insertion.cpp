@@ -50,7 +50,9 @@ struct Sample {
   Pose2D start, end;
 };
 
+// Runs f once untimed (warms the caches after the previous configuration), then times it.
 double timeIt(const std::function<void()>& f) {
+  f();
   const auto t0 = std::chrono::steady_clock::now();
   f();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -309,3 +309,39 @@ TEST(ScanInserter, RawBresenhamEqualsTraversalObject) {
   EXPECT_LE(differ, 2u);
   EXPECT_GT(fast.count(CellClass::kOccupied), 100u);
 }
+
+// The raw-memory fast path visits exactly Bresenham's cells: single beams on a grid whose
+// resolution is a power of two (so grid coordinates are computed identically), each checked
+// against BresenhamTraversal cell by cell.
+TEST(ScanInserter, FastPathVisitsExactlyBresenhamCells) {
+  ScanInserterOptions o;
+  o.max_range = 100.0;
+  ScanInserter ins(o);
+  BresenhamTraversal bres;
+  std::vector<Cell> ray;
+  unsigned x = 12345;
+  auto uni = [&x]() {
+    x = x * 1664525u + 1013904223u;
+    return static_cast<double>(x >> 8) / 16777216.0;
+  };
+  for (int t = 0; t < 3000; ++t) {
+    OccupancyGrid g(256, 256, 0.0625, -8.0, -8.0);
+    const Pose2D p{-3.0 + 6.0 * uni(), -3.0 + 6.0 * uni(), 0.0};
+    const double a = 2.0 * M_PI * uni();
+    // Mostly long rays, some short, some exactly along an axis or a diagonal.
+    double r = t % 10 == 0 ? 0.2 + 0.3 * uni() : 0.5 + 4.0 * uni();
+    double ang = a;
+    if (t % 17 == 0) ang = (t % 4) * M_PI / 2;
+    if (t % 19 == 0) ang = M_PI / 4 + (t % 4) * M_PI / 2;
+    LaserScanData s = oneBeam(static_cast<float>(r), ang);
+    s.range_max = 100.0;
+    r = s.ranges[0];
+    ins.insert(s, p, &g);
+    bres.traverse(g.toGridX(p.x), g.toGridY(p.y), g.toGridX(p.x + r * std::cos(ang)), g.toGridY(p.y + r * std::sin(ang)),
+                  &ray);
+    OccupancyGrid ref(256, 256, 0.0625, -8.0, -8.0);
+    for (size_t k = 0; k + 1 < ray.size(); ++k) ref.add(ray[k].x, ray[k].y, -1);
+    ref.add(ray.back().x, ray.back().y, 3);
+    ASSERT_EQ(g.cells(), ref.cells()) << "ray " << t << " from (" << p.x << ", " << p.y << ") angle " << ang << " range " << r;
+  }
+}
