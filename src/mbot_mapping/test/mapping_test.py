@@ -3,8 +3,8 @@
 one taking poses from tf (map -> odom -> base_link, map -> odom from ground truth) and one from
 ground_truth/odom, must each build a map whose occupied cells match the simulator's world
 (occupied-cell IoU >= 0.7 at 0.05 m, class agreement >= 0.95 over cells both observed); the
-save_map service writes it; malformed scans sent before the bag are dropped without stopping
-the node; an invalid parameter stops a node with an error naming it."""
+save_map service writes it; malformed scans and a NaN pose sent before the bag are dropped
+without stopping the nodes; an invalid parameter stops a node with an error naming it."""
 import json
 import os
 import subprocess
@@ -16,7 +16,7 @@ import rosbag
 import rospkg
 import rospy
 import rostest
-from nav_msgs.msg import OccupancyGrid
+from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from std_srvs.srv import Trigger
@@ -46,6 +46,16 @@ class MappingNodeTest(unittest.TestCase):
                     LaserScan(angle_increment=0.1, time_increment=float("nan"), ranges=[1.0] * 10)):
             bad.header.frame_id = "laser"
             pub.publish(bad)
+        # A NaN pose for the topic-mode node: ignored with a warning.
+        odom_pub = rospy.Publisher("/ground_truth/odom", Odometry, queue_size=10)
+        deadline = time.time() + 10.0
+        while odom_pub.get_num_connections() < 1 and time.time() < deadline:
+            time.sleep(0.1)
+        nan = Odometry()
+        nan.header.frame_id = "map"
+        nan.pose.pose.position.x = float("nan")
+        nan.pose.pose.orientation.w = 1.0
+        odom_pub.publish(nan)
         # Wait until the bag has played to its end (sim time from the bag's /clock).
         last = 0.0
         deadline = time.time() + 150.0
