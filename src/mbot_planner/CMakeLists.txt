@@ -29,12 +29,25 @@ set(OWN_WARNINGS -Wall -Wextra -Werror)
 
 # Core library: no ROS.
 add_library(${PROJECT_NAME}_core
-  src/obstacle_distance_grid.cpp
   src/astar_planner.cpp
+  src/obstacle_distance_grid.cpp
   src/pure_pursuit.cpp
 )
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
+
+# ROS glue shared by the nodes, and the nodes: <node>_ros.cpp (glue) + <node>_node.cpp (main).
+add_library(${PROJECT_NAME}_ros src/ros_glue.cpp)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})
+add_executable(planner_node src/planner_node.cpp src/planner_ros.cpp)
+add_executable(motion_controller_node src/motion_controller_node.cpp src/motion_controller_ros.cpp)
+foreach(t planner_node motion_controller_node)
+  target_link_libraries(${t} ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+  add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
+  target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
+endforeach()
 
 # Batch planning CLI (no roscore): map files through mbot_mapping's core loaders.
 add_executable(astar_cli src/astar_cli.cpp)
@@ -48,7 +61,10 @@ target_link_libraries(bench_planner ${PROJECT_NAME}_core mrpt::nav mrpt::maps)
 add_dependencies(bench_planner ${catkin_EXPORTED_TARGETS})
 target_compile_options(bench_planner PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core astar_cli bench_planner
+catkin_install_python(PROGRAMS scripts/drive_path
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros astar_cli bench_planner motion_controller_node planner_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -56,12 +72,15 @@ install(TARGETS ${PROJECT_NAME}_core astar_cli bench_planner
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
+install(DIRECTORY config launch
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
+install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
-    test/test_distance_grid.cpp
     test/test_astar.cpp
+    test/test_distance_grid.cpp
     test/test_pure_pursuit.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)

@@ -3,10 +3,32 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 #include <stdexcept>
 
 namespace mbot_planner {
+
+namespace {
+// A minimal string builder (std::ostringstream costs a locale per plan).
+struct MessageBuilder {
+  std::string s;
+  MessageBuilder& operator<<(const char* t) {
+    s += t;
+    return *this;
+  }
+  MessageBuilder& operator<<(double v) {
+    char b[32];
+    std::snprintf(b, sizeof(b), "%.3g", v);
+    s += b;
+    return *this;
+  }
+  MessageBuilder& operator<<(int v) {
+    s += std::to_string(v);
+    return *this;
+  }
+  const std::string& str() const { return s; }
+};
+}  // namespace
 
 const char* planErrorName(PlanError e) {
   switch (e) {
@@ -47,16 +69,39 @@ double pathLength(const std::vector<Point2>& path) {
   return len;
 }
 
-double segmentClearance(const ObstacleDistanceGrid& grid, const Point2& a, const Point2& b) {
-  const double len = std::hypot(b.x - a.x, b.y - a.y);
-  const double step = grid.geometry().resolution / 4.0;
-  const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
-  double m = std::min(grid.atWorld(a.x, a.y), grid.atWorld(b.x, b.y));
-  for (int i = 1; i < n; ++i) {
-    const double t = static_cast<double>(i) / n;
-    m = std::min<double>(m, grid.atWorld(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)));
+double segmentClearance(const ObstacleDistanceGrid& grid, const Point2& a, const Point2& b, double need) {
+  const GridGeometry& g = grid.geometry();
+  const double gx0 = (a.x - g.origin_x) / g.resolution, gy0 = (a.y - g.origin_y) / g.resolution;
+  const double gx1 = (b.x - g.origin_x) / g.resolution, gy1 = (b.y - g.origin_y) / g.resolution;
+  if (!std::isfinite(gx0) || !std::isfinite(gy0) || !std::isfinite(gx1) || !std::isfinite(gy1)) return 0.0;
+  int cx, cy, ex, ey;
+  if (!g.worldToCell(a.x, a.y, &cx, &cy) || !g.worldToCell(b.x, b.y, &ex, &ey)) return 0.0;
+  double m = grid.at(cx, cy);
+  if (m < need) return m;
+  // Amanatides & Woo: every cell the segment passes through, |ex - cx| + |ey - cy| steps.
+  const double dx = gx1 - gx0, dy = gy1 - gy0;
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const double tdx = dx != 0.0 ? 1.0 / std::abs(dx) : INFINITY;
+  const double tdy = dy != 0.0 ? 1.0 / std::abs(dy) : INFINITY;
+  double tmx = dx > 0 ? (cx + 1 - gx0) * tdx : (dx < 0 ? (gx0 - cx) * tdx : INFINITY);
+  double tmy = dy > 0 ? (cy + 1 - gy0) * tdy : (dy < 0 ? (gy0 - cy) * tdy : INFINITY);
+  const int n = std::abs(ex - cx) + std::abs(ey - cy);
+  for (int k = 0; k < n; ++k) {
+    if (tmx < tmy) {
+      cx += sx;
+      tmx += tdx;
+    } else {
+      cy += sy;
+      tmy += tdy;
+    }
+    m = std::min<double>(m, grid.at(cx, cy));
+    if (m < need) return m;
   }
   return m;
+}
+
+double segmentClearance(const ObstacleDistanceGrid& grid, const Point2& a, const Point2& b) {
+  return segmentClearance(grid, a, b, -INFINITY);
 }
 
 double pathClearance(const ObstacleDistanceGrid& grid, const std::vector<Point2>& path) {
@@ -98,7 +143,7 @@ std::vector<Point2> shortcutPath(const ObstacleDistanceGrid& grid, const std::ve
     for (size_t j = i + 2; j < path.size(); ++j) {
       interior = std::min(interior, vc[j - 1]);
       const double need = std::max(safe, std::min(preferred, interior));
-      if (segmentClearance(grid, path[i], path[j]) >= need) {
+      if (segmentClearance(grid, path[i], path[j], need) >= need) {
         best = j;
       } else {
         break;
@@ -114,6 +159,65 @@ AStarPlanner::AStarPlanner(const AStarOptions& opts) : opts_(opts) {
   std::string why;
   if (!opts_.valid(&why)) throw std::invalid_argument("AStarPlanner: " + why);
   safe_ = static_cast<float>(opts_.safeDistance());
+}
+
+const int kMoveDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+const int kMoveDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
+  if (cost_version_ == grid.version() && cost_.size() == grid.geometry().size()) return;
+  const auto& d = grid.distances();
+  cost_.resize(d.size());
+  for (size_t i = 0; i < d.size(); ++i) cost_[i] = traversable(d[i]) ? static_cast<float>(stepCost(1.0, d[i])) : -1.0f;
+  // Allowed moves per cell: inside the grid, into a traversable cell, diagonals without
+  // cutting a corner (both side cells traversable).
+  const GridGeometry& g = grid.geometry();
+  moves_.assign(d.size(), 0);
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      uint8_t m = 0;
+      auto ok = [&](int cx, int cy) { return g.inside(cx, cy) && cost_[g.index(cx, cy)] >= 0.0f; };
+      for (int k = 0; k < 8; ++k) {
+        const int nx = x + kMoveDx[k], ny = y + kMoveDy[k];
+        if (!ok(nx, ny)) continue;
+        if (k >= 4 && (!ok(nx, y) || !ok(x, ny))) continue;
+        m |= static_cast<uint8_t>(1u << k);
+      }
+      moves_[g.index(x, y)] = m;
+    }
+  }
+  cost_version_ = grid.version();
+}
+
+void AStarPlanner::heapUp(size_t i) {
+  const int32_t c = heap_[i];
+  const uint64_t k = key_[c];
+  while (i > 0) {
+    const size_t p = (i - 1) / 2;
+    if (key_[heap_[p]] <= k) break;
+    heap_[i] = heap_[p];
+    pos_[heap_[i]] = static_cast<int32_t>(i);
+    i = p;
+  }
+  heap_[i] = c;
+  pos_[c] = static_cast<int32_t>(i);
+}
+
+void AStarPlanner::heapDown(size_t i) {
+  const size_t n = heap_.size();
+  const int32_t c = heap_[i];
+  const uint64_t k = key_[c];
+  for (;;) {
+    size_t m = 2 * i + 1;
+    if (m >= n) break;
+    if (m + 1 < n && key_[heap_[m + 1]] < key_[heap_[m]]) ++m;
+    if (key_[heap_[m]] >= k) break;
+    heap_[i] = heap_[m];
+    pos_[heap_[i]] = static_cast<int32_t>(i);
+    i = m;
+  }
+  heap_[i] = c;
+  pos_[c] = static_cast<int32_t>(i);
 }
 
 bool AStarPlanner::nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int cy, double radius_m, int* ox,
@@ -163,8 +267,7 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
     r.message = "goal is outside the map (or not finite)";
     return r;
   }
-  std::ostringstream msg;
-  msg.precision(3);
+  MessageBuilder msg;
   if (!traversable(grid.at(sx, sy))) {
     int ax, ay;
     if (!nearestSafeCell(grid, sx, sy, opts_.max_start_adjust, &ax, &ay)) {
@@ -209,6 +312,8 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
     parent_.assign(n, -1);
     seen_stamp_.assign(n, 0);
     closed_stamp_.assign(n, 0);
+    key_.assign(n, 0);
+    pos_.assign(n, -1);
     stamp_ = 0;
   }
   if (++stamp_ == 0) {  // wrapped: clear once every 2^32 plans
@@ -216,44 +321,45 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
     std::fill(closed_stamp_.begin(), closed_stamp_.end(), 0);
     stamp_ = 1;
   }
+  prepare(grid);
   const double res = g.resolution;
   const int W = g.width;
   const int32_t start_i = static_cast<int32_t>(g.index(sx, sy));
   const int32_t goal_i = static_cast<int32_t>(g.index(gx, gy));
   const double ddx = sx - gx, ddy = sy - gy;
-  const double dlen = std::max(1.0, std::hypot(ddx, ddy));
-  auto heuristic = [&](int x, int y, double* tie) {
+  const double inv_dlen = 1.0 / std::max(1.0, std::hypot(ddx, ddy));
+  // Priority: f in micrometres, then the deviation from the straight start-goal line (cells/64)
+  // so that among equal-cost paths the straightest is expanded first.
+  auto key = [&](int x, int y, double gc) {
     const double ax = std::abs(x - gx), ay = std::abs(y - gy);
-    // Deviation (cells) from the straight start-goal line: a tie-breaker for straight paths.
-    *tie = std::abs((x - gx) * ddy - (y - gy) * ddx) / dlen;
-    return res * (std::max(ax, ay) + (M_SQRT2 - 1.0) * std::min(ax, ay));
+    const double h = res * (std::max(ax, ay) + (M_SQRT2 - 1.0) * std::min(ax, ay));
+    const double tie = std::abs((x - gx) * ddy - (y - gy) * ddx) * inv_dlen;
+    const double fq = std::min((gc + h) * 1e6 + 0.5, 7.0e13);
+    return (static_cast<uint64_t>(fq) << 16) | static_cast<uint64_t>(std::min(65535.0, tie * 64.0));
   };
-  auto cmp = [](const HeapEntry& a, const HeapEntry& b) {
-    if (a.f_key != b.f_key) return a.f_key > b.f_key;
-    if (a.tie != b.tie) return a.tie > b.tie;
-    return a.h > b.h;
-  };
-  const float* dist = grid.distances().data();
+  const float* cost = cost_.data();
   heap_.clear();
   g_[start_i] = 0.0;
   parent_[start_i] = -1;
   seen_stamp_[start_i] = stamp_;
-  {
-    double tie;
-    const double h = heuristic(sx, sy, &tie);
-    heap_.push_back({std::llround(h * 1e6), h, tie, start_i});
-  }
-  static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  key_[start_i] = key(sx, sy, 0.0);
+  heap_.push_back(start_i);
+  pos_[start_i] = 0;
+  const int* kDx = kMoveDx;
+  const int* kDy = kMoveDy;
+  const uint8_t* moves = moves_.data();
+  const int32_t off[8] = {1, -1, W, -W, W + 1, -W + 1, W - 1, -W - 1};
+  const double len[8] = {res, res, res, res, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2};
   bool found = false, budget = false;
   int expansions = 0;
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const HeapEntry e = heap_.back();
+    const int32_t c = heap_[0];
+    heap_[0] = heap_.back();
+    pos_[heap_[0]] = 0;
     heap_.pop_back();
-    if (closed_stamp_[e.cell] == stamp_) continue;
-    closed_stamp_[e.cell] = stamp_;
-    if (e.cell == goal_i) {
+    if (!heap_.empty()) heapDown(0);
+    closed_stamp_[c] = stamp_;
+    if (c == goal_i) {
       found = true;
       break;
     }
@@ -264,24 +370,25 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
       budget = true;
       break;
     }
-    const int x = e.cell % W, y = e.cell / W;
-    const double gc = g_[e.cell];
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (!g.inside(nx, ny)) continue;
-      const int32_t ni = ny * W + nx;
-      if (closed_stamp_[ni] == stamp_ || !traversable(dist[ni])) continue;
-      // Diagonal moves may not cut a corner: both side cells must be traversable.
-      if (k >= 4 && (!traversable(dist[y * W + nx]) || !traversable(dist[ny * W + x]))) continue;
-      const double ng = gc + stepCost(k >= 4 ? res * M_SQRT2 : res, dist[ni]);
-      if (seen_stamp_[ni] == stamp_ && ng >= g_[ni]) continue;
+    const int x = c % W, y = c / W;
+    const double gc = g_[c];
+    for (unsigned mk = moves[c]; mk != 0; mk &= mk - 1) {
+      const int k = __builtin_ctz(mk);
+      const int32_t ni = c + off[k];
+      if (closed_stamp_[ni] == stamp_) continue;
+      const float cm = cost[ni];
+      const double ng = gc + len[k] * cm;
+      const bool open = seen_stamp_[ni] == stamp_;
+      if (open && ng >= g_[ni]) continue;
       seen_stamp_[ni] = stamp_;
       g_[ni] = ng;
-      parent_[ni] = e.cell;
-      double tie;
-      const double h = heuristic(nx, ny, &tie);
-      heap_.push_back({std::llround((ng + h) * 1e6), h, tie, ni});
-      std::push_heap(heap_.begin(), heap_.end(), cmp);
+      parent_[ni] = c;
+      key_[ni] = key(x + kDx[k], y + kDy[k], ng);
+      if (!open) {
+        pos_[ni] = static_cast<int32_t>(heap_.size());
+        heap_.push_back(ni);
+      }
+      heapUp(static_cast<size_t>(pos_[ni]));
     }
   }
   r.expansions = expansions;

@@ -1,6 +1,7 @@
 #include "mbot_planner/obstacle_distance_grid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,6 +9,7 @@ namespace mbot_planner {
 
 namespace {
 constexpr double kFar = 1e20;  // "no obstacle" in the squared transform
+std::atomic<uint64_t> g_version{0};
 }
 
 bool GridGeometry::worldToCell(double x, double y, int* cx, int* cy) const {
@@ -85,6 +87,7 @@ void ObstacleDistanceGrid::build(const GridGeometry& geometry, const std::vector
   obstacle_.resize(geom_.size());
   for (size_t i = 0; i < values.size(); ++i) obstacle_[i] = isObstacleValue(values[i]) ? 1 : 0;
   dist_.assign(geom_.size(), 0.0f);
+  version_ = ++g_version;
   if (geom_.size() == 0) return;
   transformWindow(0, 0, geom_.width - 1, geom_.height - 1, 0, 0, geom_.width - 1, geom_.height - 1);
 }
@@ -117,6 +120,7 @@ void ObstacleDistanceGrid::updateRegion(const std::vector<int8_t>& values, int x
 
 void ObstacleDistanceGrid::transformWindow(int x0, int y0, int x1, int y1, int wx0, int wy0, int wx1,
                                            int wy1) {
+  version_ = ++g_version;
   const int w = x1 - x0 + 1, h = y1 - y0 + 1;
   const int n = std::max(w, h);
   f_.resize(n);

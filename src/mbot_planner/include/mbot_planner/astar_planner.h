@@ -56,11 +56,12 @@ struct PlanResult {
 };
 
 /// Clearance of a point: the distance-grid value of the cell that contains it (0 outside).
-/// Of a polyline: the minimum over its vertices and over samples every resolution/4 along
-/// every segment.
+/// Of a segment: the minimum over every cell the segment passes through (exact grid
+/// traversal, Amanatides & Woo). Of a polyline: the minimum over its segments.
 double pathClearance(const ObstacleDistanceGrid& grid, const std::vector<Point2>& path);
-/// Minimum clearance along one segment (samples every resolution/4, both ends included).
 double segmentClearance(const ObstacleDistanceGrid& grid, const Point2& a, const Point2& b);
+/// Same, stopping early (returning a value < `need`) as soon as a cell below `need` is met.
+double segmentClearance(const ObstacleDistanceGrid& grid, const Point2& a, const Point2& b, double need);
 double pathLength(const std::vector<Point2>& path);
 
 /// Removes the intermediate vertices that lie on the line of their neighbours (within 1e-9 m).
@@ -93,6 +94,8 @@ class AStarPlanner {
   bool traversable(float d) const { return d >= safe_; }
 
  private:
+  /// Per-cell cost per metre (< 0: not traversable), cached per grid version.
+  void prepare(const ObstacleDistanceGrid& grid);
   /// Nearest cell (Euclidean, centre to centre) to (cx, cy) with distance >= safe within
   /// `radius_m`; false when none.
   bool nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int cy, double radius_m, int* ox, int* oy) const;
@@ -105,13 +108,15 @@ class AStarPlanner {
   std::vector<uint32_t> seen_stamp_;
   std::vector<uint32_t> closed_stamp_;
   uint32_t stamp_ = 0;
-  struct HeapEntry {
-    int64_t f_key;
-    double h;
-    double tie;
-    int32_t cell;
-  };
-  std::vector<HeapEntry> heap_;
+  std::vector<float> cost_;
+  std::vector<uint8_t> moves_;  ///< per cell: bit k = move k allowed
+  uint64_t cost_version_ = 0;
+  // Indexed binary min-heap of open cells (one entry per cell, decrease-key in place).
+  std::vector<int32_t> heap_;    ///< cells
+  std::vector<uint64_t> key_;    ///< per cell: f in micrometres << 16 | straight-line deviation tie-breaker
+  std::vector<int32_t> pos_;     ///< per cell: index in heap_ while open
+  void heapUp(size_t i);
+  void heapDown(size_t i);
 };
 
 }  // namespace mbot_planner

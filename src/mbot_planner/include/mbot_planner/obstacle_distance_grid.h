@@ -66,6 +66,8 @@ class ObstacleDistanceGrid {
   float atWorld(double x, double y) const;
   bool isObstacle(int cx, int cy) const { return geom_.inside(cx, cy) && obstacle_[geom_.index(cx, cy)] != 0; }
   const std::vector<float>& distances() const { return dist_; }
+  /// Changes (to a value never used before, across all grids) whenever the distances change.
+  uint64_t version() const { return version_; }
   bool isObstacleValue(int8_t v) const {
     return v < 0 ? opts_.unknown_is_obstacle : v >= opts_.occupied_threshold;
   }
@@ -79,6 +81,7 @@ class ObstacleDistanceGrid {
   GridGeometry geom_;
   std::vector<uint8_t> obstacle_;
   std::vector<float> dist_;
+  uint64_t version_ = 0;
   // Scratch buffers of the 1-D transform.
   std::vector<double> f_, d_, z_, col_;
   std::vector<int> v_;
