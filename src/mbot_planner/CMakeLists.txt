@@ -64,7 +64,7 @@ target_compile_options(bench_planner PRIVATE ${OWN_WARNINGS})
 catkin_install_python(PROGRAMS scripts/drive_path
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros astar_cli bench_planner motion_controller_node planner_node
+install(TARGETS astar_cli bench_planner ${PROJECT_NAME}_core ${PROJECT_NAME}_ros motion_controller_node planner_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -85,4 +85,11 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
+
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  catkin_install_python(PROGRAMS test/maze_follow_check.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/maze_follow.test)
+  roslaunch_add_file_check(launch)
 endif()
