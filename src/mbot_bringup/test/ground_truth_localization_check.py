@@ -36,7 +36,7 @@ class GroundTruthLocalization(unittest.TestCase):
         worst_pos = worst_yaw = 0.0
         for m in truths[-100::10]:
             try:
-                t = buf.lookup_transform("map", "base_link", m.header.stamp, rospy.Duration(1.0))
+                t = buf.lookup_transform("map", "base_link", m.header.stamp, rospy.Duration(3.0))
             except tf2_ros.TransformException:
                 continue
             p = m.pose.pose
