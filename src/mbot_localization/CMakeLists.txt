@@ -4,6 +4,9 @@ project(mbot_localization)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
   mbot_mapping
@@ -22,9 +25,11 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
   CATKIN_DEPENDS geometry_msgs mbot_mapping nav_msgs rosbag roscpp sensor_msgs std_msgs std_srvs tf2 tf2_msgs tf2_ros
+  DEPENDS YAML_CPP
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS})
+include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
+include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS})
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
 
@@ -37,12 +42,38 @@ add_library(${PROJECT_NAME}_core
   src/particle_filter.cpp
   src/resampler.cpp
   src/sensor_model.cpp
+  src/slam.cpp
+  src/trajectory_eval.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${mbot_mapping_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core
+# ROS glue shared by the nodes and the offline tools.
+add_library(${PROJECT_NAME}_ros
+  src/bag_reader.cpp
+  src/msg_conversion.cpp
+)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})
+
+# Offline tools (no roscore).
+add_library(${PROJECT_NAME}_plot tools/plot.cpp)
+target_link_libraries(${PROJECT_NAME}_plot ${OpenCV_LIBS})
+target_compile_options(${PROJECT_NAME}_plot PRIVATE ${OWN_WARNINGS})
+add_executable(mcl_offline tools/mcl_offline.cpp)
+add_executable(eval_trajectory tools/eval_trajectory.cpp)
+add_executable(eval_relations tools/eval_relations.cpp)
+add_executable(slam_offline tools/slam_offline.cpp)
+set(TOOLS eval_relations eval_trajectory mcl_offline slam_offline)
+foreach(t ${TOOLS})
+  target_link_libraries(${t} ${PROJECT_NAME}_ros ${PROJECT_NAME}_plot ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+  add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
+  target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
+endforeach()
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_plot ${TOOLS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -52,9 +83,14 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_action_model.cpp
+    test/test_eval.cpp
     test/test_sensor_model.cpp
     test/test_particles.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
+
+  find_package(rostest REQUIRED)
+  catkin_install_python(PROGRAMS test/offline_tools_test.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/offline_tools.test)
 endif()

@@ -8,6 +8,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>geometry_msgs</depend>
+  <depend>libopencv-dev</depend>
   <depend>mbot_mapping</depend>
   <depend>nav_msgs</depend>
   <depend>rosbag</depend>
@@ -18,6 +19,7 @@
   <depend>tf2</depend>
   <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>roslaunch</test_depend>

@@ -208,6 +208,43 @@ void ParticleFilter::updateStatus() {
   }
 }
 
+Pose2D ParticleFilter::refineEstimate(int max_iterations, double step_xy, double step_theta, double min_step_xy) {
+  if (beams_.empty() || particles_.empty()) return estimate_.pose;
+  Pose2D best = estimate_.pose;
+  double best_l = sensor_.logLikelihood(beams_, best);
+  double sxy = step_xy, sth = step_theta;
+  for (int it = 0; it < max_iterations && sxy >= min_step_xy; ++it) {
+    const Pose2D cand[6] = {{best.x + sxy, best.y, best.theta}, {best.x - sxy, best.y, best.theta},
+                            {best.x, best.y + sxy, best.theta}, {best.x, best.y - sxy, best.theta},
+                            {best.x, best.y, wrapAngle(best.theta + sth)}, {best.x, best.y, wrapAngle(best.theta - sth)}};
+    int arg = -1;
+    for (int k = 0; k < 6; ++k) {
+      const double l = sensor_.logLikelihood(beams_, cand[k]);
+      if (l > best_l) {
+        best_l = l;
+        arg = k;
+      }
+    }
+    if (arg >= 0) {
+      best = cand[arg];
+    } else {
+      sxy *= 0.5;
+      sth *= 0.5;
+    }
+  }
+  // Rigid correction of the whole cloud: p' = best * est^-1 * p.
+  const Pose2D& e = estimate_.pose;
+  const double dth = wrapAngle(best.theta - e.theta), c = std::cos(dth), s = std::sin(dth);
+  for (Particle& p : particles_) {
+    const double dx = p.x - e.x, dy = p.y - e.y;
+    p.x = best.x + c * dx - s * dy;
+    p.y = best.y + s * dx + c * dy;
+    p.theta = wrapAngle(p.theta + dth);
+  }
+  estimate_.pose = best;
+  return best;
+}
+
 Pose2D ParticleFilter::mapToOdom() const {
   const Pose2D& e = estimate_.pose;
   const Pose2D& o = odom_ref_;

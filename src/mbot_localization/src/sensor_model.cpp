@@ -128,9 +128,11 @@ SensorModel::SensorModel(const SensorModelOptions& opts) : opts_(opts) {
   beam_after_ = -0.5 * opts_.beam_z_after * opts_.beam_z_after - l2pi;
 }
 
-void SensorModel::setMap(const mbot_mapping::OccupancyGrid& grid) {
+void SensorModel::setMap(const mbot_mapping::OccupancyGrid& grid, bool rebuild_field) {
   grid_ = grid;
-  if (opts_.type == SensorModelType::kLikelihoodField) field_ = ObstacleDistanceField(grid_, opts_.field_max_distance);
+  if (opts_.type == SensorModelType::kLikelihoodField && (rebuild_field || field_.empty())) {
+    field_ = ObstacleDistanceField(grid_, opts_.field_max_distance);
+  }
   have_map_ = true;
 }
 

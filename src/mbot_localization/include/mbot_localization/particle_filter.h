@@ -61,6 +61,15 @@ class ParticleFilter {
 
   /// Sets the map (rebuilds the distance field and the free-cell list).
   void setMap(const mbot_mapping::OccupancyGrid& grid);
+  /// SLAM: replaces the map for tracking only (no free-cell list; the distance field only when
+  /// `rebuild_field`).
+  void updateTrackingMap(const mbot_mapping::OccupancyGrid& grid, bool rebuild_field) { sensor_.setMap(grid, rebuild_field); }
+  /// Scan-to-map refinement: hill-climbs the sensor model's log-likelihood (all usable beams of
+  /// the last update, likelihood field or beam model as configured) from the estimate, then
+  /// moves every particle rigidly by the correction. Returns the refined pose.
+  Pose2D refineEstimate(int max_iterations, double step_xy, double step_theta, double min_step_xy);
+  /// Beams of the last sensor update (robot frame).
+  const std::vector<PreparedBeam>& lastBeams() const { return beams_; }
   bool hasMap() const { return sensor_.hasMap(); }
   const SensorModel& sensorModel() const { return sensor_; }
   size_t freeCells() const { return free_.freeCells(); }

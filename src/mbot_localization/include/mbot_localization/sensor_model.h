@@ -67,8 +67,9 @@ class SensorModel {
   /// Throws std::invalid_argument when the options are invalid.
   explicit SensorModel(const SensorModelOptions& opts = SensorModelOptions());
   const SensorModelOptions& options() const { return opts_; }
-  /// Sets the map (copied) and rebuilds the distance field when the likelihood field is used.
-  void setMap(const mbot_mapping::OccupancyGrid& grid);
+  /// Sets the map (copied) and rebuilds the distance field when the likelihood field is used
+  /// (`rebuild_field` false keeps the previous field: SLAM refreshes it only every few scans).
+  void setMap(const mbot_mapping::OccupancyGrid& grid, bool rebuild_field = true);
   bool hasMap() const { return have_map_; }
   const mbot_mapping::OccupancyGrid& map() const { return grid_; }
   /// Log-likelihood of the beams seen from one robot pose (already multiplied by

@@ -1,0 +1,121 @@
+// mcl_offline --bag B.bag --map M.yaml --particles N (--init X Y THETA | --global) --out-poses P.txt
+//             [--model beam|likelihood] [--params F.yaml] [--scan-topic /scan] [--odom-topic /odom]
+//             [--seed S]
+// Runs the particle filter over a bag as fast as the CPU allows (no roscore) and writes the
+// pose "stamp x y theta" at every scan (map frame, at the scan's first beam).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "../src/bag_reader.h"
+#include "../src/filter_params.h"
+#include "../src/yaml_params.h"
+#include "mbot_localization/particle_filter.h"
+#include "mbot_localization/trajectory_eval.h"
+#include "mbot_mapping/map_io.h"
+#include "tool_args.h"
+
+using namespace mbot_localization;
+
+int main(int argc, char** argv) {
+  try {
+    ToolArgs a(argc, argv);
+    if (argc < 2 || a.flag("--help")) {
+      std::cout << "usage: mcl_offline --bag B.bag --map M.yaml --particles N (--init X Y THETA | --global)\n"
+                   "       --out-poses P.txt [--model beam|likelihood] [--params F.yaml] [--scan-topic /scan]\n"
+                   "       [--odom-topic /odom] [--seed S] [--init-std-xy 0.05] [--init-std-theta 0.05]\n";
+      return argc < 2 ? 1 : 0;
+    }
+    BagReadOptions bo;
+    bo.bag = a.take("--bag");
+    const std::string map_path = a.take("--map");
+    const std::string out = a.take("--out-poses");
+    const std::string params = a.take("--params");
+    const std::string model = a.take("--model");
+    const double particles = a.number("--particles", -1);
+    const double seed = a.number("--seed", -1);
+    const std::vector<double> init = a.numbers("--init", 3);
+    const bool global = a.flag("--global");
+    const double std_xy = a.number("--init-std-xy", 0.05), std_th = a.number("--init-std-theta", 0.05);
+    bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
+    bo.odom_topic = a.take("--odom-topic", bo.odom_topic);
+    a.done();
+    if (bo.bag.empty() || map_path.empty() || out.empty()) throw std::invalid_argument("--bag, --map and --out-poses are required");
+    if (global == !init.empty()) throw std::invalid_argument("give exactly one of --init X Y THETA and --global");
+
+    ParticleFilterOptions po;
+    std::string why;
+    YamlParams yp;
+    if (!params.empty()) yp = YamlParams(params);
+    if (!readFilterOptions(yp, &po, &why)) throw std::invalid_argument(why);
+    yp.checkAllUsed();
+    if (particles > 0) po.num_particles = static_cast<int>(particles);
+    if (po.global_particles < po.num_particles) po.global_particles = po.num_particles;
+    if (seed >= 0) po.seed = static_cast<unsigned>(seed);
+    if (!model.empty() && !parseSensorModelType(model, &po.sensor.type)) throw std::invalid_argument("--model must be beam or likelihood");
+    if (!po.valid(&why)) throw std::invalid_argument(why);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const BagData data = readBag(bo, [](double f) { std::fprintf(stderr, "\rreading bag %5.1f %%", 100.0 * f); });
+    std::fprintf(stderr, "\rreading bag 100.0 %%\n");
+    const mbot_mapping::OccupancyGrid map = mbot_mapping::loadAnyMap(map_path);
+    ParticleFilter pf(po);
+    pf.setMap(map);
+    const auto t1 = std::chrono::steady_clock::now();
+    std::vector<StampedPose> poses;
+    size_t updates = 0, resamples = 0, injected = 0, no_odom = 0, localized_at = 0;
+    double first_localized = -1.0;
+    bool started = false;
+    double filter_s = 0.0;
+    for (size_t i = 0; i < data.scans.size(); ++i) {
+      const auto& s = data.scans[i];
+      mbot_mapping::Pose2D o0, o1;
+      if (!data.odom.at(s.stamp, &o0, 0.05) || !data.odom.at(s.endTime(), &o1, 0.05)) {
+        ++no_odom;
+        continue;
+      }
+      if (!started) {
+        if (global) {
+          if (!pf.initializeGlobal()) throw std::runtime_error("the map has no free cell for global localization");
+        } else {
+          pf.initialize({init[0], init[1], init[2]}, std_xy, std_th);
+        }
+        started = true;
+      }
+      const auto u0 = std::chrono::steady_clock::now();
+      const UpdateResult r = pf.update(s, o0, o1, data.base_to_laser);
+      filter_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - u0).count();
+      updates += r.updated;
+      resamples += r.resampled;
+      injected += r.injected;
+      if (pf.status() == LocalizationStatus::kLocalized && first_localized < 0) {
+        first_localized = s.stamp - data.scans.front().stamp;
+        localized_at = i;
+      }
+      poses.push_back({s.stamp, pf.poseFromOdom(o0)});
+      if (i % 20 == 0 || i + 1 == data.scans.size()) {
+        std::fprintf(stderr, "\rscan %zu / %zu  status %-13s particles %zu", i + 1, data.scans.size(), statusName(pf.status()),
+                     pf.particles().size());
+      }
+    }
+    std::fprintf(stderr, "\n");
+    const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    writePoseFile(out, poses);
+    const double read_s = std::chrono::duration<double>(t1 - t0).count();
+    const double span = data.scans.back().stamp - data.scans.front().stamp;
+    std::printf(
+        "mcl_offline: %s on %s -> %s\n  model %s, %d particles (%s), odometry from %s, laser %s\n"
+        "  scans %zu, poses %zu, sensor updates %zu, resamplings %zu, injected %zu, scans without odometry %zu\n"
+        "  first localized after %.2f s (scan %zu); final status %s\n"
+        "  time: read %.2f s, filter %.2f s (%.2f ms per update), %.1fx real time\n",
+        bo.bag.c_str(), map_path.c_str(), out.c_str(), sensorModelTypeName(po.sensor.type), po.num_particles,
+        global ? "global start" : "known start", data.odom_source.c_str(), data.laser_from_tf ? "from tf" : "at base_link (no tf)",
+        data.scans.size(), poses.size(), updates, resamples, injected, no_odom, first_localized, localized_at,
+        statusName(pf.status()), read_s, run_s, updates ? 1000.0 * filter_s / updates : 0.0, run_s > 0 ? span / run_s : 0.0);
+    return poses.empty() ? 2 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mcl_offline: error: %s\n", e.what());
+    return 1;
+  }
+}

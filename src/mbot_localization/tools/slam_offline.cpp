@@ -1,0 +1,109 @@
+// slam_offline --bag B.bag --out-poses P.txt [--out-map M.yaml] [--params F.yaml] [--scan-topic /scan]
+//              [--odom-topic /odom] [--mode full|mapping_only|localization_only] [--map M.yaml]
+//              [--pose-topic /ground_truth/odom] [--no-refine]
+// SLAM over a bag as fast as the CPU allows (no roscore); writes "stamp x y theta" for every
+// scan and optionally the map (map_server YAML+PGM or BotLab .map by extension).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "../src/bag_reader.h"
+#include "../src/slam_params.h"
+#include "../src/yaml_params.h"
+#include "mbot_localization/slam.h"
+#include "mbot_localization/trajectory_eval.h"
+#include "mbot_mapping/map_io.h"
+#include "tool_args.h"
+
+using namespace mbot_localization;
+
+int main(int argc, char** argv) {
+  try {
+    ToolArgs a(argc, argv);
+    if (argc < 2 || a.flag("--help")) {
+      std::cout << "usage: slam_offline --bag B.bag --out-poses P.txt [--out-map M.yaml] [--params F.yaml]\n"
+                   "       [--scan-topic /scan] [--odom-topic /odom] [--mode full|mapping_only|localization_only]\n"
+                   "       [--map M.yaml (localization_only)] [--pose-topic /ground_truth/odom (mapping_only)]\n"
+                   "       [--no-refine] [--particles N]\n";
+      return argc < 2 ? 1 : 0;
+    }
+    BagReadOptions bo;
+    bo.bag = a.take("--bag");
+    const std::string out = a.take("--out-poses"), out_map = a.take("--out-map"), params = a.take("--params");
+    const std::string mode = a.take("--mode"), map_path = a.take("--map");
+    bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
+    bo.odom_topic = a.take("--odom-topic", bo.odom_topic);
+    const std::string pose_topic = a.take("--pose-topic");
+    const bool no_refine = a.flag("--no-refine");
+    const double particles = a.number("--particles", -1);
+    a.done();
+    if (bo.bag.empty() || out.empty()) throw std::invalid_argument("--bag and --out-poses are required");
+    SlamOptions so = defaultSlamOptions();
+    std::string why;
+    YamlParams yp;
+    if (!params.empty()) yp = YamlParams(params);
+    if (!readSlamOptions(yp, &so, &why)) throw std::invalid_argument(why);
+    yp.checkAllUsed();
+    if (!mode.empty() && !parseSlamMode(mode, &so.mode)) throw std::invalid_argument("--mode must be full, mapping_only or localization_only");
+    if (no_refine) so.refine = false;
+    if (particles > 0) {
+      so.filter.num_particles = static_cast<int>(particles);
+      so.filter.global_particles = std::max(so.filter.global_particles, so.filter.num_particles);
+    }
+    if (!so.valid(&why)) throw std::invalid_argument(why);
+    if (so.mode == SlamMode::kMappingOnly) bo.gt_topic = pose_topic.empty() ? "/ground_truth/odom" : pose_topic;
+    if (so.mode == SlamMode::kLocalizationOnly && map_path.empty()) throw std::invalid_argument("localization_only needs --map");
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const BagData data = readBag(bo, [](double f) { std::fprintf(stderr, "\rreading bag %5.1f %%", 100.0 * f); });
+    std::fprintf(stderr, "\rreading bag 100.0 %%\n");
+    Slam slam(so);
+    if (so.mode == SlamMode::kLocalizationOnly) slam.setMap(mbot_mapping::loadAnyMap(map_path));
+    const auto t1 = std::chrono::steady_clock::now();
+    std::vector<StampedPose> poses;
+    size_t no_pose = 0;
+    for (size_t i = 0; i < data.scans.size(); ++i) {
+      const auto& s = data.scans[i];
+      mbot_mapping::Pose2D o0, o1, g0, g1;
+      if (!data.odom.at(s.stamp, &o0, 0.05) || !data.odom.at(s.endTime(), &o1, 0.05)) {
+        ++no_pose;
+        continue;
+      }
+      const bool given = so.mode == SlamMode::kMappingOnly;
+      if (given && (!data.truth.at(s.stamp, &g0, 0.05) || !data.truth.at(s.endTime(), &g1, 0.05))) {
+        ++no_pose;
+        continue;
+      }
+      const SlamStep st = slam.addScan(s, o0, o1, data.base_to_laser, given ? &g0 : nullptr, given ? &g1 : nullptr);
+      poses.push_back({s.stamp, st.pose});
+      if (i % 50 == 0 || i + 1 == data.scans.size()) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        std::fprintf(stderr, "\rscan %zu / %zu  inserted %zu  map %d x %d  %.1f s", i + 1, data.scans.size(), slam.inserted(),
+                     slam.grid().width(), slam.grid().height(), el);
+      }
+    }
+    std::fprintf(stderr, "\n");
+    const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    const double read_s = std::chrono::duration<double>(t1 - t0).count();
+    writePoseFile(out, poses);
+    if (!out_map.empty()) {
+      mbot_mapping::saveAnyMap(so.mode == SlamMode::kLocalizationOnly ? slam.localizationMap() : slam.grid(), out_map);
+    }
+    const double span = data.scans.back().stamp - data.scans.front().stamp;
+    const auto& g = slam.grid();
+    std::printf(
+        "slam_offline: %s -> %s%s%s\n  mode %s, model %s, %d particles, refine %s, odometry from %s, laser %s\n"
+        "  scans %zu, poses %zu, inserted %zu, skipped (no pose) %zu; map %d x %d at %.3f m\n"
+        "  time: read %.2f s, SLAM %.2f s (%.2f ms per scan), %.1fx real time over %.1f s of data\n",
+        bo.bag.c_str(), out.c_str(), out_map.empty() ? "" : ", ", out_map.c_str(), slamModeName(so.mode),
+        sensorModelTypeName(so.filter.sensor.type), so.filter.num_particles, so.refine ? "on" : "off",
+        data.odom_source.c_str(), data.laser_from_tf ? "from tf" : "at base_link (no tf)", data.scans.size(),
+        poses.size(), slam.inserted(), no_pose, g.width(), g.height(), g.resolution(), read_s, run_s,
+        poses.empty() ? 0.0 : 1000.0 * run_s / poses.size(), run_s > 0 ? span / run_s : 0.0, span);
+    return poses.empty() ? 2 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "slam_offline: error: %s\n", e.what());
+    return 1;
+  }
+}
