@@ -25,7 +25,6 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
   CATKIN_DEPENDS geometry_msgs mbot_mapping nav_msgs rosbag roscpp sensor_msgs std_msgs std_srvs tf2 tf2_msgs tf2_ros
-  DEPENDS YAML_CPP
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
@@ -73,7 +72,7 @@ foreach(t ${TOOLS})
   target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
 endforeach()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_plot ${TOOLS}
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_plot ${PROJECT_NAME}_ros ${TOOLS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
