@@ -72,7 +72,7 @@ foreach(t ${TOOLS})
   target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
 endforeach()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_plot ${PROJECT_NAME}_ros ${TOOLS}
+install(TARGETS eval_relations eval_trajectory ${PROJECT_NAME}_core ${PROJECT_NAME}_plot ${PROJECT_NAME}_ros mcl_offline slam_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
