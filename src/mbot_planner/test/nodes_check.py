@@ -1,0 +1,292 @@
+#!/usr/bin/env python3
+"""rostest without the simulator: the planner and controller nodes on a synthetic map and tf.
+
+- every key of the shipped config/*.yaml is loaded on the parameter server with its value and
+  documented in the README's parameter tables;
+- bad input keeps the nodes running with a typed status: NaN / outside-map / in-obstacle goals,
+  wrong frames, a start outside the map, a malformed map;
+- plan_path's tolerance adjusts an unsafe goal; a map update that blocks the current plan makes
+  the planner replan around the new wall;
+- the controller rejects NaN / wrong-frame plans, drives on a fresh pose, stops when the pose is
+  stale and on an empty plan;
+- invalid parameters stop each node with a FATAL naming the parameter;
+- astar_cli: the maze case file passes, exit codes 0 / 3 / 2, a BotLab .map with a narrow and a
+  wide gap.
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import rospkg
+import rospy
+import rostest
+import tf2_ros
+import yaml
+from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from nav_msgs.msg import OccupancyGrid, Path
+from nav_msgs.srv import GetPlan, GetPlanRequest
+from std_msgs.msg import String
+
+PKG = rospkg.RosPack().get_path("mbot_planner")
+RES = 0.05
+W, H = 60, 40  # 3 m x 2 m, origin (0, 0)
+
+
+def make_map(wall_x=None, gap=None):
+    """Border walls; optionally a wall at column wall_x with a gap (rows gap[0]..gap[1])."""
+    data = [0] * (W * H)
+    for x in range(W):
+        data[x] = data[(H - 1) * W + x] = 100
+    for y in range(H):
+        data[y * W] = data[y * W + W - 1] = 100
+    if wall_x is not None:
+        for y in range(H):
+            if gap is None or not (gap[0] <= y <= gap[1]):
+                data[y * W + wall_x] = 100
+    m = OccupancyGrid()
+    m.header.frame_id = "map"
+    m.header.stamp = rospy.Time.now()
+    m.info.resolution = RES
+    m.info.width, m.info.height = W, H
+    m.info.origin.orientation.w = 1.0
+    m.data = data
+    return m
+
+
+def pose(x, y, frame="map"):
+    p = PoseStamped()
+    p.header.frame_id = frame
+    p.header.stamp = rospy.Time.now()
+    p.pose.position.x, p.pose.position.y = x, y
+    p.pose.orientation.w = 1.0
+    return p
+
+
+def path_msg(points, frame="map"):
+    m = Path()
+    m.header.frame_id = frame
+    m.header.stamp = rospy.Time.now()
+    m.poses = [pose(x, y, frame) for x, y in points]
+    return m
+
+
+class Nodes(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.statuses, cls.plans, cls.cmds, cls.follow = [], [], [], []
+        rospy.Subscriber("plan_status", String, lambda m: cls.statuses.append(json.loads(m.data)))
+        rospy.Subscriber("plan", Path, lambda m: cls.plans.append(m))
+        rospy.Subscriber("cmd_vel", Twist, lambda m: cls.cmds.append((rospy.get_time(), m.linear.x, m.angular.z)))
+        rospy.Subscriber("follow_status", String, lambda m: cls.follow.append(m.data))
+        cls.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
+        cls.goal_pub = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1)
+        cls.plan_pub = rospy.Publisher("plan", Path, queue_size=1, latch=True)
+        cls.tf = tf2_ros.TransformBroadcaster()
+        cls.robot = None  # (x, y, yaw) broadcast by the tf timer while set
+        rospy.Timer(rospy.Duration(0.05), cls.tick)
+        rospy.wait_for_service("plan_path", 20.0)
+        cls.plan_path = rospy.ServiceProxy("plan_path", GetPlan)
+        cls.map_pub.publish(make_map())
+        rospy.sleep(1.0)
+
+    @classmethod
+    def tick(cls, _):
+        if cls.robot is None:
+            return
+        t = TransformStamped()
+        t.header.stamp = rospy.Time.now()
+        t.header.frame_id, t.child_frame_id = "map", "base_link"
+        t.transform.translation.x, t.transform.translation.y = cls.robot[0], cls.robot[1]
+        t.transform.rotation.z, t.transform.rotation.w = math.sin(cls.robot[2] / 2), math.cos(cls.robot[2] / 2)
+        cls.tf.sendTransform(t)
+
+    def call(self, start, goal, tol=0.0):
+        n = len(self.statuses)
+        req = GetPlanRequest()
+        req.start, req.goal, req.tolerance = start, goal, tol
+        res = self.plan_path(req)
+        end = rospy.Time.now() + rospy.Duration(3.0)
+        while len(self.statuses) == n and rospy.Time.now() < end:
+            rospy.sleep(0.02)
+        return res.plan, (self.statuses[-1] if len(self.statuses) > n else None)
+
+    def test_1_configs_loaded_and_documented(self):
+        readme = open(os.path.join(PKG, "README.md")).read()
+        for node, cfg in (("planner", "planner_node.yaml"), ("motion_controller", "motion_controller_node.yaml")):
+            values = yaml.safe_load(open(os.path.join(PKG, "config", cfg)))
+            self.assertGreater(len(values), 5)
+            for key, value in values.items():
+                self.assertEqual(rospy.get_param("/%s/%s" % (node, key)), value, "%s: %s" % (cfg, key))
+                self.assertIn("| `~%s` |" % key, readme, "%s not documented in README.md" % key)
+
+    def test_2_bad_goals_are_typed_failures(self):
+        ok_start = pose(0.5, 0.5)
+        plan, st = self.call(ok_start, pose(2.5, 1.5))
+        self.assertGreater(len(plan.poses), 1)
+        self.assertTrue(st["found"])
+        cases = [
+            (ok_start, pose(float("nan"), 1.0), "GoalOutsideMap"),
+            (ok_start, pose(5.0, 1.0), "GoalOutsideMap"),
+            (pose(-1.0, 0.5), pose(2.5, 1.5), "StartOutsideMap"),
+            (ok_start, pose(0.025, 1.0), "GoalNotSafe"),  # in the border wall
+            (ok_start, pose(0.1, 1.0), "GoalNotSafe"),    # inside the inflated zone
+        ]
+        for start, goal, err in cases:
+            plan, st = self.call(start, goal)
+            self.assertEqual(len(plan.poses), 0, err)
+            self.assertIsNotNone(st, err)
+            self.assertEqual(st["error"], err)
+        # Wrong frame: rejected before planning (no status), empty plan, node alive.
+        plan, st = self.call(ok_start, pose(2.5, 1.5, "odom"))
+        self.assertEqual(len(plan.poses), 0)
+        # The service's tolerance moves an unsafe goal to the nearest safe cell.
+        plan, st = self.call(ok_start, pose(0.1, 1.0), tol=0.2)
+        self.assertGreater(len(plan.poses), 1)
+        self.assertTrue(st["goal_adjusted"])
+        self.assertGreaterEqual(plan.poses[-1].pose.position.x, 0.1 + 0.02 - 1e-6)
+        # A malformed map (data size != width * height) is ignored: planning still works.
+        bad = make_map()
+        bad.data = bad.data[:-5]
+        self.map_pub.publish(bad)
+        rospy.sleep(0.5)
+        plan, st = self.call(ok_start, pose(2.5, 1.5))
+        self.assertGreater(len(plan.poses), 1)
+        self.map_pub.publish(make_map())
+        rospy.sleep(0.5)
+
+    def test_3_replans_when_the_map_blocks_the_path(self):
+        self.__class__.robot = (0.5, 1.0, 0.0)
+        rospy.sleep(0.5)
+        n = len(self.plans)
+        self.goal_pub.publish(pose(2.5, 1.0))
+        end = rospy.Time.now() + rospy.Duration(5.0)
+        while len(self.plans) == n and rospy.Time.now() < end:
+            rospy.sleep(0.02)
+        self.assertGreater(len(self.plans), n)
+        first = self.plans[-1]
+        self.assertGreater(len(first.poses), 1)
+        # A wall at x = 1.5 m with a gap at the top rows 30..36 (y 1.5..1.85 m) cuts the straight path.
+        n = len(self.plans)
+        self.map_pub.publish(make_map(wall_x=30, gap=(30, 36)))
+        end = rospy.Time.now() + rospy.Duration(5.0)
+        while len(self.plans) == n and rospy.Time.now() < end:
+            rospy.sleep(0.02)
+        self.assertGreater(len(self.plans), n, "no replan after the map blocked the path")
+        self.assertEqual(self.statuses[-1]["source"], "replan")
+        self.assertTrue(self.statuses[-1]["found"])
+        replanned = [(p.pose.position.x, p.pose.position.y) for p in self.plans[-1].poses]
+        self.assertGreater(max(y for _, y in replanned), 1.5, "the new plan does not go through the gap")
+        # An unchanged map does not replan.
+        n = len(self.plans)
+        self.map_pub.publish(make_map(wall_x=30, gap=(30, 36)))
+        rospy.sleep(1.0)
+        self.assertEqual(len(self.plans), n)
+        self.map_pub.publish(make_map())
+        rospy.sleep(0.5)
+        self.__class__.robot = None
+
+    def test_4_controller_rejects_bad_plans_and_stops(self):
+        self.plan_pub.publish(Path())  # stop whatever earlier tests left
+        self.__class__.robot = (0.5, 0.5, 0.0)
+        rospy.sleep(1.5)
+        self.assertEqual(self.follow[-1], "idle")
+        for bad in (path_msg([(0.5, 0.5), (float("nan"), 1.0)]), path_msg([(0.5, 0.5), (1.5, 0.5)], "odom")):
+            n = len(self.cmds)
+            self.plan_pub.publish(bad)
+            rospy.sleep(0.5)
+            self.assertTrue(all(v == 0.0 and w == 0.0 for _, v, w in self.cmds[n:]), "moved on a bad plan")
+            self.assertNotEqual(self.follow[-1], "tracking")
+        # A good plan ahead: forward commands within the limits.
+        self.plan_pub.publish(path_msg([(0.5, 0.5), (2.5, 0.5)]))
+        rospy.sleep(1.0)
+        self.assertEqual(self.follow[-1], "tracking")
+        recent = [v for t, v, w in self.cmds if t > rospy.get_time() - 0.3]
+        self.assertTrue(recent and max(recent) > 0.1, recent)
+        self.assertLessEqual(max(recent), rospy.get_param("/motion_controller/max_linear") + 1e-9)
+        # Stale pose: the tf stops; the commands decelerate to zero.
+        self.__class__.robot = None
+        rospy.sleep(2.0)
+        v_last = self.cmds[-1][1]
+        self.assertEqual(v_last, 0.0, "still moving %.3f m/s on a stale pose" % v_last)
+        # Fresh pose again, then an empty plan stops it.
+        self.__class__.robot = (0.5, 0.5, 0.0)
+        rospy.sleep(1.0)
+        self.assertGreater(self.cmds[-1][1], 0.0)
+        self.plan_pub.publish(Path())
+        rospy.sleep(1.5)
+        self.assertEqual(self.cmds[-1][1], 0.0)
+        self.assertEqual(self.follow[-1], "idle")
+        self.__class__.robot = None
+
+    def test_5_invalid_parameters_are_fatal(self):
+        for i, (node, param) in enumerate((("planner_node", "_robot_radius:=-0.1"), ("planner_node", "_distance_cap:=0.05"),
+                                           ("motion_controller_node", "_lookahead:=0.0"),
+                                           ("motion_controller_node", "_turn_in_place_exit:=3.0"))):
+            p = subprocess.run(["rosrun", "mbot_planner", node, "__name:=bad_%s_%d" % (node, i), param], timeout=20,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+            self.assertNotEqual(p.returncode, 0, node + " " + param)
+            name = param[1:].split(":=")[0]
+            self.assertIn(name, p.stdout, p.stdout)
+            self.assertIn("FATAL", p.stdout)
+
+    def test_6_astar_cli(self):
+        cli = ["rosrun", "mbot_planner", "astar_cli"]
+        maze = os.path.normpath(os.path.join(PKG, "..", "..", "bags", "maze_world.yaml"))
+        cases = os.path.join(PKG, "test", "maze_cases.txt")
+        p = subprocess.run(cli + ["--map", maze, "--robot-radius", "0.1", "--cases", cases], timeout=60,
+                           stdout=subprocess.PIPE, universal_newlines=True)
+        lines = p.stdout.strip().splitlines()
+        self.assertEqual(lines[-1], "8 passed, 0 failed", p.stdout[-2000:])
+        self.assertEqual(p.returncode, 0)
+        results = [json.loads(l) for l in lines[:-1]]
+        self.assertEqual([r["found"] for r in results], [True] * 6 + [False] * 2)
+        self.assertEqual(results[6]["error"], "NoPath")
+        self.assertEqual(results[7]["error"], "GoalNotSafe")
+        for r in results[:6]:
+            self.assertGreaterEqual(r["min_clearance_m"], 0.1)
+        p = subprocess.run(cli + ["--map", maze, "--robot-radius", "0.1", "--start", "0", "0", "--goal", "2.4", "1.2",
+                                  "--repeat", "3"], timeout=60, stdout=subprocess.PIPE, universal_newlines=True)
+        self.assertEqual(p.returncode, 0)
+        r = json.loads(p.stdout)
+        for k in ("found", "path", "length_m", "min_clearance_m", "expansions", "time_us_mean", "error"):
+            self.assertIn(k, r)
+        self.assertEqual(r["path"][0], [0, 0])
+        self.assertEqual(r["path"][-1], [2.4, 1.2])
+        straight = math.hypot(2.4, 1.2)
+        self.assertGreater(r["length_m"], straight)
+        p = subprocess.run(cli + ["--map", maze, "--robot-radius", "0.1", "--start", "0", "0", "--goal", "-0.45", "0"],
+                           timeout=60, stdout=subprocess.PIPE, universal_newlines=True)
+        self.assertEqual(p.returncode, 3)
+        self.assertEqual(json.loads(p.stdout)["error"], "NoPath")
+        for bad in (["--map", "/nonexistent.yaml", "--robot-radius", "0.1", "--start", "0", "0", "--goal", "1", "1"],
+                    ["--map", maze, "--robot-radius", "x", "--start", "0", "0", "--goal", "1", "1"],
+                    ["--map", maze, "--robot-radius", "0.1", "--start", "0", "0"],
+                    ["--map", maze, "--robot-radius", "0.1", "--cases", "/nonexistent.txt"]):
+            p = subprocess.run(cli + bad, timeout=60, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+            self.assertEqual(p.returncode, 2, bad)
+        # BotLab .map: 40 x 30 cells at 0.05 m, a wall at column 20 with a narrow gap (2 cells:
+        # 0.15 m between the wall cells' centres < 2 r) and, in a second map, a wide one (7 cells).
+        with tempfile.TemporaryDirectory() as d:
+            for gap, should in ((2, 0), (7, 1)):
+                rows = []
+                for y in range(30):
+                    rows.append(" ".join("100" if (x == 20 and not (12 <= y < 12 + gap)) else "-50" for x in range(40)))
+                mp = os.path.join(d, "gap%d.map" % gap)
+                with open(mp, "w") as f:
+                    f.write("0 0 40 30 0.05\n" + "\n".join(rows) + "\n")
+                cf = os.path.join(d, "cases%d.txt" % gap)
+                with open(cf, "w") as f:
+                    f.write("1\n0.5 0.7 1.5 0.7 %d\n" % should)
+                p = subprocess.run(cli + ["--map", mp, "--robot-radius", "0.1", "--cases", cf], timeout=60,
+                                   stdout=subprocess.PIPE, universal_newlines=True)
+                self.assertEqual(p.stdout.strip().splitlines()[-1], "1 passed, 0 failed", p.stdout)
+                self.assertEqual(json.loads(p.stdout.splitlines()[0])["found"], bool(should))
+
+
+if __name__ == "__main__":
+    rospy.init_node("nodes_check")
+    rostest.rosrun("mbot_planner", "nodes", Nodes, sys.argv)

@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""rostest: drive_path sends four laps of a 1 m square as one plan; the motion controller
+follows it on tf map -> base_link. Asserts the controller arrives and the ground truth ends
+within ~max_error_m of the start (the odometry's drift included when localization is none)."""
+import json
+import math
+import sys
+import unittest
+
+import rospy
+import rostest
+from nav_msgs.msg import Odometry
+from std_msgs.msg import String
+
+
+class SquareDrive(unittest.TestCase):
+    def test_square(self):
+        max_err = rospy.get_param("~max_error_m", 0.05)
+        min_travel = rospy.get_param("~min_travel_m", 13.0)
+        state = {"result": None, "start": None, "last": None, "travel": 0.0}
+
+        def on_gt(m):
+            p = (m.pose.pose.position.x, m.pose.pose.position.y)
+            if state["start"] is None:
+                state["start"] = p
+            if state["last"] is not None:
+                state["travel"] += math.hypot(p[0] - state["last"][0], p[1] - state["last"][1])
+            state["last"] = p
+
+        rospy.Subscriber("ground_truth/odom", Odometry, on_gt)
+        rospy.Subscriber("odom", Odometry, lambda m: state.__setitem__(
+            "odom", (m.pose.pose.position.x, m.pose.pose.position.y)))
+        rospy.Subscriber("drive_path/result", String, lambda m: state.__setitem__("result", json.loads(m.data)))
+        end = rospy.Time.now() + rospy.Duration(200.0)
+        while not rospy.is_shutdown() and state["result"] is None:
+            self.assertLess(rospy.Time.now(), end, "no result from drive_path")
+            rospy.sleep(0.1)
+        res = state["result"]
+        sx, sy = state["start"]
+        fx, fy = state["last"]
+        err = math.hypot(fx - sx, fy - sy)
+        rospy.loginfo("square: %s; ground truth travelled %.2f m, final error vs start %.4f m; odom final %s, "
+                      "ground truth final (%.4f, %.4f)", res, state["travel"], err, state.get("odom"), fx, fy)
+        self.assertTrue(res["arrived"], res)
+        self.assertGreater(state["travel"], min_travel, "it did not drive four laps")
+        self.assertLessEqual(err, max_err, "ended %.3f m from the start" % err)
+
+
+if __name__ == "__main__":
+    rospy.init_node("square_check")
+    rostest.rosrun("mbot_planner", "square_drive", SquareDrive, sys.argv)
