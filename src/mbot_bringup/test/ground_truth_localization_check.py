@@ -18,7 +18,7 @@ class GroundTruthLocalization(unittest.TestCase):
     def test_map_to_base_link_is_truth(self):
         rospy.init_node("ground_truth_localization_check")
         buf = tf2_ros.Buffer(rospy.Duration(30.0))
-        tf2_ros.TransformListener(buf)
+        self.listener = tf2_ros.TransformListener(buf)
         truths = []
         rospy.Subscriber("ground_truth/odom", Odometry, truths.append)
         pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
@@ -33,11 +33,13 @@ class GroundTruthLocalization(unittest.TestCase):
         pub.publish(Twist())
         rospy.sleep(0.5)
         checked = 0
+        last_error = ""
         worst_pos = worst_yaw = 0.0
         for m in truths[-100::10]:
             try:
                 t = buf.lookup_transform("map", "base_link", m.header.stamp, rospy.Duration(3.0))
-            except tf2_ros.TransformException:
+            except tf2_ros.TransformException as e:
+                last_error = str(e)
                 continue
             p = m.pose.pose
             dp = math.hypot(t.transform.translation.x - p.position.x,
@@ -45,7 +47,7 @@ class GroundTruthLocalization(unittest.TestCase):
             dyaw = abs(wrap(yaw_of(t.transform.rotation) - yaw_of(p.orientation)))
             worst_pos, worst_yaw = max(worst_pos, dp), max(worst_yaw, dyaw)
             checked += 1
-        self.assertGreaterEqual(checked, 5, "no map -> base_link tf at the ground-truth stamps")
+        self.assertGreaterEqual(checked, 5, "no map -> base_link tf at the ground-truth stamps: " + last_error + "; frames: " + buf.all_frames_as_string())
         self.assertLess(worst_pos, 0.01)
         self.assertLess(worst_yaw, 0.01)
         # And the correction is not the identity: odometry did drift.
