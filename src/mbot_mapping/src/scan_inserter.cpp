@@ -45,6 +45,8 @@ ScanInserter::ScanInserter(const ScanInserterOptions& opts) : opts_(opts) {
 
 namespace {
 constexpr int kDrop = 0, kHit = 1, kClear = 2;
+// Run kinds (ScanInserter::Run).
+constexpr int kMinorAny = 0, kMinorPlus1 = 1, kMinorMinus1 = 2, kGeneralPath = 3;
 
 inline void saturatingAdd(int8_t* c, int d) {  // NOLINT
   const int v = static_cast<int>(*c) + d;
@@ -56,6 +58,65 @@ inline void saturatingAdd(int8_t* c, int d) {  // NOLINT
 inline int floorToInt(double v) {
   const int i = static_cast<int>(v);
   return i - (v < static_cast<double>(i));
+}
+
+// Bresenham's line in closed form: from cell (x0, y0) to (x1, y1), M = max(|dx|, |dy|) steps
+// along the major axis and m on the minor one; at step k (0..M) the minor offset is
+// floor(k m / M + 1/2). In 32.32 fixed point, j(k) = (2^31 + k * slope) >> 32 with the slope
+// m / M rounded up: exact for M < 2^19 (the fractional part of k m / M + 1/2 is a multiple of
+// 1 / (2M), larger than the rounding error k / 2^32). Every step is independent of the
+// previous one (no error accumulation, no loop-carried dependency but the counters).
+struct RasterLine {
+  int M = 0, m = 0;
+  uint64_t slope = 0;     // m / M in 0.32 fixed point, rounded up
+  long major_step = 0;    // memory step of one major-axis cell
+  long minor_step = 0;    // memory step of one minor-axis cell
+  bool x_major = true;
+  uint64_t acc(long k) const { return (1ull << 31) + static_cast<uint64_t>(k) * slope; }
+  long minorAt(long k) const { return static_cast<long>(acc(k) >> 32); }
+};
+
+// First k in [lo, hi] with minorAt(k) >= t (minorAt is non-decreasing); hi + 1 when none.
+inline long firstMinorAtLeast(const RasterLine& r, long lo, long hi, long t) {
+  long a = lo, b = hi + 1;
+  while (a < b) {
+    const long mid = a + (b - a) / 2;
+    if (r.minorAt(mid) >= t) b = mid; else a = mid + 1;
+  }
+  return a;
+}
+
+// The misses of `count` consecutive steps of a line, every cell inside the grid: p = the cell
+// of the first step at minor offset 0, acc = its 32.32 accumulator. miss_lut[(uint8_t) v] =
+// max(v - miss_odds, -127): one table load per cell, no clamp. Three variants so that the
+// minor offset needs no multiply when the minor step is +-1 (y-major lines): for -1 the
+// caller passes ~acc (= -acc - 1) and p + 1, since -floor(a / 2^32) = (~a >> 32, arithmetic) + 1.
+// Not inlined: on its own it keeps every loop variable in a register.
+__attribute__((noinline)) void missRun(int kind, int8_t* p, uint64_t acc, uint64_t slope, long major, long minor,
+                                       long count, const int8_t* lut) {
+  if (kind == kMinorPlus1) {
+    for (long k = count; k != 0; --k) {
+      int8_t* c = p + static_cast<long>(acc >> 32);
+      *c = lut[static_cast<uint8_t>(*c)];
+      acc += slope;
+      p += major;
+    }
+  } else if (kind == kMinorMinus1) {
+    int64_t nacc = static_cast<int64_t>(acc);  // already ~acc: decreasing by the slope
+    for (long k = count; k != 0; --k) {
+      int8_t* c = p + (nacc >> 32);
+      *c = lut[static_cast<uint8_t>(*c)];
+      nacc -= static_cast<int64_t>(slope);
+      p += major;
+    }
+  } else {
+    for (long k = count; k != 0; --k) {
+      int8_t* c = p + static_cast<long>(acc >> 32) * minor;
+      *c = lut[static_cast<uint8_t>(*c)];
+      acc += slope;
+      p += major;
+    }
+  }
 }
 }  // namespace
 
@@ -133,7 +194,7 @@ InsertStats ScanInserter::insertImpl(const LaserScanData& scan, OriginOf origin_
   }
   if (std::isfinite(bx0)) grid->ensureCovers(bx0, by0, bx1, by1);
 
-  // Pass 2: update along each beam.
+  // Grid coordinates and the miss table.
   const int miss = -opts_.miss_odds;
   // miss_lut[(uint8_t) v] = max(v - miss_odds, -127): one table load per free cell.
   int8_t miss_lut[256];
@@ -145,6 +206,9 @@ InsertStats ScanInserter::insertImpl(const LaserScanData& scan, OriginOf origin_
   const int w = grid->width(), h = grid->height();
   int8_t* cells = grid->mutableCells().data();
   const bool bresenham = opts_.ray_method == RayMethod::kBresenham;
+  // Pass 2: per beam, the clipped raster line (or the general path).
+  runs_.resize(n);
+  size_t nruns = 0;
   for (size_t i = 0; i < n; ++i) {
     const Beam& b = beams_[i];
     if (b.use == kDrop) continue;
@@ -155,41 +219,88 @@ InsertStats ScanInserter::insertImpl(const LaserScanData& scan, OriginOf origin_
     const bool small = std::abs(gx0) < 1e9 && std::abs(gy0) < 1e9 && std::abs(gx1) < 1e9 && std::abs(gy1) < 1e9;
     const int x0 = small ? floorToInt(gx0) : -1, y0 = small ? floorToInt(gy0) : -1;
     const int x1 = small ? floorToInt(gx1) : -1, y1 = small ? floorToInt(gy1) : -1;
-    const bool inside = small && x0 >= 0 && y0 >= 0 && x0 < w && y0 < h && x1 >= 0 && y1 >= 0 && x1 < w && y1 < h;
-    if (bresenham && inside) {
-      // Both ends inside a rectangle: so is every cell between them. Walk raw memory with the
-      // closed form of Bresenham's line: at step k along the major axis (M cells, m on the
-      // minor axis) the minor offset is floor(k m / M + 1/2). In 32.32 fixed point with the
-      // slope rounded up this is exact for M < 2^19 (the fractional part of k m / M + 1/2 is a
-      // multiple of 1 / (2M), larger than the rounding error k / 2^32), and every step is
-      // independent of the previous one, unlike the error-accumulating loop.
+    if (bresenham && small) {
+      RasterLine r;
       const int adx = std::abs(x1 - x0), ady = std::abs(y1 - y0);
-      const long sx = x0 < x1 ? 1 : -1;
-      const long sy = y0 < y1 ? w : -w;
-      const bool x_major = adx >= ady;
-      const int M = x_major ? adx : ady, m = x_major ? ady : adx;
-      const long major_step = x_major ? sx : sy, minor_step = x_major ? sy : sx;
-      int8_t* p = cells + static_cast<long>(y0) * w + x0;
-      if (M > 0) {
-        const uint64_t slope = ((static_cast<uint64_t>(m) << 32) + static_cast<uint64_t>(M) - 1) / static_cast<uint64_t>(M);
-        uint64_t acc = 1ull << 31;  // k * slope + 1/2
-        int8_t* q = p;              // cell at minor offset 0, step k
-        // Locals: an int8_t store may alias anything, so members would be reloaded per cell.
-        const int8_t* const lut = miss_lut;
-        const long mstep = minor_step, jstep = major_step;
-        for (int k = 0; k < M; ++k) {
-          int8_t* c = q + static_cast<long>(acc >> 32) * mstep;
-          // A miss only lowers the value: clamp at the bottom only (branch-free).
-          *c = lut[static_cast<uint8_t>(*c)];
-          acc += slope;
-          q += jstep;
+      const long sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? w : -w;
+      r.x_major = adx >= ady;
+      r.M = r.x_major ? adx : ady;
+      r.m = r.x_major ? ady : adx;
+      r.major_step = r.x_major ? sx : sy;
+      r.minor_step = r.x_major ? sy : sx;
+      if (r.M < (1 << 19)) {
+        if (r.M > 0) {
+          r.slope = ((static_cast<uint64_t>(r.m) << 32) + static_cast<uint64_t>(r.M) - 1) / static_cast<uint64_t>(r.M);
         }
-        p += static_cast<long>(M) * major_step + static_cast<long>(m) * minor_step;
+        // Steps [ka, kb] of 0..M (M = the end cell) inside the grid. Both coordinates are
+        // monotone along the line, so the cells inside the rectangle are one interval: clip
+        // the line to it once and walk that interval without bounds checks.
+        long ka = 0, kb = r.M;
+        const bool ends_inside = x0 >= 0 && y0 >= 0 && x0 < w && y0 < h && x1 >= 0 && y1 >= 0 && x1 < w && y1 < h;
+        if (!ends_inside) {
+          // Major axis: c(k) = c0 + k * dir within [0, size).
+          const long c0 = r.x_major ? x0 : y0, size = r.x_major ? w : h;
+          const long dir = r.x_major ? sx : (sy > 0 ? 1 : -1);
+          if (dir > 0) {
+            ka = std::max(ka, -c0);
+            kb = std::min(kb, size - 1 - c0);
+          } else {
+            ka = std::max(ka, c0 - (size - 1));
+            kb = std::min(kb, c0);
+          }
+          // Minor axis: d(k) = d0 + mdir * minorAt(k) within [0, msize); minorAt is monotone.
+          const long d0 = r.x_major ? y0 : x0, msize = r.x_major ? h : w;
+          const long mdir = r.x_major ? (sy > 0 ? 1 : -1) : sx;
+          const long tlo = mdir > 0 ? -d0 : d0 - (msize - 1);  // minorAt(k) >= tlo
+          const long thi = mdir > 0 ? msize - 1 - d0 : d0;     // minorAt(k) <= thi
+          if (ka <= kb) {
+            ka = firstMinorAtLeast(r, ka, kb, tlo);
+            if (ka <= kb) kb = firstMinorAtLeast(r, ka, kb, thi + 1) - 1;
+          }
+        }
+        if (ka <= kb) {
+          const long base = static_cast<long>(y0) * w + x0;  // may be outside: index arithmetic only
+          Run& run = runs_[nruns++];
+          run.kind = r.minor_step == 1 ? kMinorPlus1 : (r.minor_step == -1 ? kMinorMinus1 : kMinorAny);
+          run.p = cells + (base + ka * r.major_step);
+          run.acc = r.acc(ka);
+          if (run.kind == kMinorMinus1) {
+            run.p += 1;
+            run.acc = ~run.acc;
+          }
+          run.slope = r.slope;
+          run.major = r.major_step;
+          run.minor = r.minor_step;
+          run.count = std::max(0L, std::min(kb, static_cast<long>(r.M) - 1) - ka + 1);
+          run.end = kb == r.M ? cells + (base + r.M * r.major_step + r.minorAt(r.M) * r.minor_step) : nullptr;
+          run.end_delta = end_delta;
+        }
+        const bool clipped = ka != 0 || kb != r.M;
+        if (clipped) ++st.clipped;
+        else if (b.use == kHit) ++st.hits;
+        continue;
       }
-      saturatingAdd(p, end_delta);
-      if (b.use == kHit) ++st.hits;
+    }
+    Run& run = runs_[nruns++];
+    run.kind = kGeneralPath;
+    run.beam = i;
+    run.end_delta = end_delta;
+  }
+
+  // Pass 3: the updates, beam after beam (the order matters where a hit meets a miss). The
+  // set-up above runs for all beams first: its arithmetic (a division per beam) overlaps
+  // across beams instead of delaying each beam's loop.
+  for (size_t j = 0; j < nruns; ++j) {
+    const Run& run = runs_[j];
+    if (run.kind != kGeneralPath) {
+      if (run.count > 0) missRun(run.kind, run.p, run.acc, run.slope, run.major, run.minor, run.count, miss_lut);
+      if (run.end) saturatingAdd(run.end, run.end_delta);
       continue;
     }
+    const Beam& b = beams_[run.beam];
+    const int end_delta = run.end_delta;
+    const double gx0 = (b.x0 - ox) * inv_res, gy0 = (b.y0 - oy) * inv_res;
+    const double gx1 = (b.x1 - ox) * inv_res, gy1 = (b.y1 - oy) * inv_res;
     traversal_->traverse(gx0, gy0, gx1, gy1, &ray_);
     bool clipped = false;
     const size_t last = ray_.size() - 1;

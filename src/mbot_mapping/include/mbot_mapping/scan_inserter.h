@@ -2,6 +2,7 @@
 // motion de-skew. Core library: no ROS.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -86,6 +87,20 @@ class ScanInserter {
     double x0, y0, x1, y1;
   };
   mutable std::vector<Beam> beams_;
+  /// One beam's update, prepared before any cell changes: the misses along its line clipped
+  /// to the grid (32.32 fixed-point raster line) and its end cell, or the general path.
+  struct Run {
+    int kind;
+    int end_delta;
+    int8_t* p;        // first cell at minor offset 0
+    uint64_t acc;     // 32.32 minor-offset accumulator at the first cell
+    uint64_t slope;   // accumulator step per cell
+    long major, minor;  // memory steps
+    long count;       // cells missed
+    int8_t* end;      // end cell, nullptr when clipped
+    size_t beam;      // general path: index into beams_
+  };
+  mutable std::vector<Run> runs_;
   mutable std::vector<double> cos_, sin_;  ///< beam angles in the laser frame
   mutable size_t table_n_ = 0;
   mutable double table_min_ = 0.0, table_inc_ = 0.0;
