@@ -108,10 +108,11 @@ int main(int argc, char** argv) {
   const double sizes[] = {3.0, 5.0, 20.0, 50.0};
   std::printf("Plan time per query (mean over queries; each query repeated for >= %.2f s).\n", min_time);
   std::printf("ours: A* (8-connected, octile, clearance cost, simplification) on a prebuilt obstacle-distance grid;\n");
+  std::printf("ours no cost: cost_factor 0 (the shortest safe path, what MRPT computes);\n");
   std::printf("ours+EDT: the same plus building the distance grid for every query; MRPT: PlannerSimple2D::computePath\n");
   std::printf("(grows obstacles by the radius and runs a wavefront on every call). Robot radius %.2f m.\n\n", radius);
-  std::printf("| maze | grid | queries | EDT [ms] | ours [ms] | ours+EDT [ms] | MRPT [ms] | MRPT/ours | MRPT/(ours+EDT) | expansions | length ours / MRPT |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| maze | grid | queries | EDT [ms] | ours [ms] | ours, no clearance cost [ms] | ours+EDT [ms] | MRPT [ms] | MRPT/ours | MRPT/ours no cost | MRPT/(ours+EDT) | expansions | length ours / MRPT |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (double side : sizes) {
     const Maze m = makeMaze(side, 1234u + static_cast<uint32_t>(side));
     std::fprintf(stderr, "maze %.0f m: %dx%d cells ...\n", side, m.geom.width, m.geom.height);
@@ -127,6 +128,9 @@ int main(int argc, char** argv) {
     mp::AStarOptions ao;
     ao.robot_radius = radius;
     mp::AStarPlanner planner(ao);
+    mp::AStarOptions ao0 = ao;
+    ao0.cost_factor = 0.0;  // shortest safe path: the problem MRPT's planner solves
+    mp::AStarPlanner planner0(ao0);
     // MRPT grid: same cells. MRPT cells hold the probability of being free (1 free, 0 occupied).
     mrpt::maps::COccupancyGridMap2D mg;
     mg.setSize(static_cast<float>(m.geom.origin_x), static_cast<float>(m.geom.origin_x + m.geom.width * m.geom.resolution),
@@ -142,12 +146,14 @@ int main(int argc, char** argv) {
     mrpt_planner.robotRadius = static_cast<float>(radius);
     mrpt_planner.minStepInReturnedPath = 0.05f;
 
-    double ours = 0.0, theirs = 0.0, len_ours = 0.0, len_theirs = 0.0;
+    double ours = 0.0, ours0 = 0.0, theirs = 0.0, len_ours = 0.0, len_theirs = 0.0;
     long expansions = 0;
     int ok = 0;
     for (const auto& q : queries) {
       mp::PlanResult r;
       ours += timeUs([&] { r = planner.plan(grid, q.first, q.second); }, min_time, &reps);
+      mp::PlanResult r0;
+      ours0 += timeUs([&] { r0 = planner0.plan(grid, q.first, q.second); }, min_time, &reps);
       std::deque<mrpt::math::TPoint2D> path;
       bool not_found = true;
       theirs += timeUs([&] {
@@ -168,9 +174,9 @@ int main(int argc, char** argv) {
       len_theirs += l;
     }
     const double nq = static_cast<double>(queries.size());
-    const double o = ours / nq / 1e3, t = theirs / nq / 1e3, e = edt_us / 1e3;
-    std::printf("| %.0f m | %dx%d | %d/%zu | %.3f | %.3f | %.3f | %.3f | %.1fx | %.1fx | %ld | %.2f / %.2f m |\n", side,
-                m.geom.width, m.geom.height, ok, queries.size(), e, o, o + e, t, t / o, t / (o + e),
+    const double o = ours / nq / 1e3, o0 = ours0 / nq / 1e3, t = theirs / nq / 1e3, e = edt_us / 1e3;
+    std::printf("| %.0f m | %dx%d | %d/%zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.1fx | %.1fx | %.1fx | %ld | %.2f / %.2f m |\n", side,
+                m.geom.width, m.geom.height, ok, queries.size(), e, o, o0, o + e, t, t / o, t / o0, t / (o + e),
                 ok ? expansions / ok : 0, ok ? len_ours / ok : 0.0, ok ? len_theirs / ok : 0.0);
     std::fflush(stdout);
   }

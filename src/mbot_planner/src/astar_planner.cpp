@@ -189,37 +189,6 @@ void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
   cost_version_ = grid.version();
 }
 
-void AStarPlanner::heapUp(size_t i) {
-  const int32_t c = heap_[i];
-  const uint64_t k = key_[c];
-  while (i > 0) {
-    const size_t p = (i - 1) / 2;
-    if (key_[heap_[p]] <= k) break;
-    heap_[i] = heap_[p];
-    pos_[heap_[i]] = static_cast<int32_t>(i);
-    i = p;
-  }
-  heap_[i] = c;
-  pos_[c] = static_cast<int32_t>(i);
-}
-
-void AStarPlanner::heapDown(size_t i) {
-  const size_t n = heap_.size();
-  const int32_t c = heap_[i];
-  const uint64_t k = key_[c];
-  for (;;) {
-    size_t m = 2 * i + 1;
-    if (m >= n) break;
-    if (m + 1 < n && key_[heap_[m + 1]] < key_[heap_[m]]) ++m;
-    if (key_[heap_[m]] >= k) break;
-    heap_[i] = heap_[m];
-    pos_[heap_[i]] = static_cast<int32_t>(i);
-    i = m;
-  }
-  heap_[i] = c;
-  pos_[c] = static_cast<int32_t>(i);
-}
-
 bool AStarPlanner::nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int cy, double radius_m, int* ox,
                                    int* oy) const {
   const GridGeometry& g = grid.geometry();
@@ -307,18 +276,12 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
   }
 
   const size_t n = g.size();
-  if (g_.size() != n) {
-    g_.assign(n, 0.0);
-    parent_.assign(n, -1);
-    seen_stamp_.assign(n, 0);
-    closed_stamp_.assign(n, 0);
-    key_.assign(n, 0);
-    pos_.assign(n, -1);
+  if (cells_.size() != n) {
+    cells_.assign(n, CellState{0.0, -1, 0});
     stamp_ = 0;
   }
-  if (++stamp_ == 0) {  // wrapped: clear once every 2^32 plans
-    std::fill(seen_stamp_.begin(), seen_stamp_.end(), 0);
-    std::fill(closed_stamp_.begin(), closed_stamp_.end(), 0);
+  if (++stamp_ >= (1u << 31)) {  // wrapped: clear once every 2^31 plans
+    for (auto& c : cells_) c.mark = 0;
     stamp_ = 1;
   }
   prepare(grid);
@@ -338,13 +301,11 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
     return (static_cast<uint64_t>(fq) << 16) | static_cast<uint64_t>(std::min(65535.0, tie * 64.0));
   };
   const float* cost = cost_.data();
-  heap_.clear();
-  g_[start_i] = 0.0;
-  parent_[start_i] = -1;
-  seen_stamp_[start_i] = stamp_;
-  key_[start_i] = key(sx, sy, 0.0);
-  heap_.push_back(start_i);
-  pos_[start_i] = 0;
+  open_.clear();
+  const uint32_t open_mark = 2 * stamp_, closed_mark = 2 * stamp_ + 1;
+  CellState* st = cells_.data();
+  st[start_i] = {0.0, -1, open_mark};
+  open_.push(key(sx, sy, 0.0), start_i);
   const int* kDx = kMoveDx;
   const int* kDy = kMoveDy;
   const uint8_t* moves = moves_.data();
@@ -352,13 +313,10 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
   const double len[8] = {res, res, res, res, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2};
   bool found = false, budget = false;
   int expansions = 0;
-  while (!heap_.empty()) {
-    const int32_t c = heap_[0];
-    heap_[0] = heap_.back();
-    pos_[heap_[0]] = 0;
-    heap_.pop_back();
-    if (!heap_.empty()) heapDown(0);
-    closed_stamp_[c] = stamp_;
+  while (!open_.empty()) {
+    const int32_t c = open_.pop().second;
+    if (st[c].mark == closed_mark) continue;
+    st[c].mark = closed_mark;
     if (c == goal_i) {
       found = true;
       break;
@@ -371,24 +329,16 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
       break;
     }
     const int x = c % W, y = c / W;
-    const double gc = g_[c];
+    const double gc = st[c].g;
     for (unsigned mk = moves[c]; mk != 0; mk &= mk - 1) {
       const int k = __builtin_ctz(mk);
       const int32_t ni = c + off[k];
-      if (closed_stamp_[ni] == stamp_) continue;
-      const float cm = cost[ni];
-      const double ng = gc + len[k] * cm;
-      const bool open = seen_stamp_[ni] == stamp_;
-      if (open && ng >= g_[ni]) continue;
-      seen_stamp_[ni] = stamp_;
-      g_[ni] = ng;
-      parent_[ni] = c;
-      key_[ni] = key(x + kDx[k], y + kDy[k], ng);
-      if (!open) {
-        pos_[ni] = static_cast<int32_t>(heap_.size());
-        heap_.push_back(ni);
-      }
-      heapUp(static_cast<size_t>(pos_[ni]));
+      CellState& ns = st[ni];
+      if (ns.mark == closed_mark) continue;
+      const double ng = gc + len[k] * cost[ni];
+      if (ns.mark == open_mark && ng >= ns.g) continue;
+      ns = {ng, c, open_mark};
+      open_.push(key(x + kDx[k], y + kDy[k], ng), ni);
     }
   }
   r.expansions = expansions;
@@ -398,9 +348,9 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
     r.message = msg.str();
     return r;
   }
-  r.cost = g_[goal_i];
+  r.cost = st[goal_i].g;
   std::vector<Point2> cells;
-  for (int32_t c = goal_i; c >= 0; c = parent_[c]) cells.push_back({g.cellCentreX(c % W), g.cellCentreY(c / W)});
+  for (int32_t c = goal_i; c >= 0; c = st[c].parent) cells.push_back({g.cellCentreX(c % W), g.cellCentreY(c / W)});
   std::reverse(cells.begin(), cells.end());
   if (!r.start_adjusted) cells.front() = start;
   if (!r.goal_adjusted) cells.back() = goal;

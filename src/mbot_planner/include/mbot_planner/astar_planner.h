@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mbot_planner/obstacle_distance_grid.h"
+#include "mbot_planner/radix_heap.h"
 
 namespace mbot_planner {
 
@@ -103,20 +104,19 @@ class AStarPlanner {
   AStarOptions opts_;
   float safe_ = 0.0f;
   // Per-search state, reused between calls (stamped so nothing is cleared per call).
-  std::vector<double> g_;
-  std::vector<int32_t> parent_;
-  std::vector<uint32_t> seen_stamp_;
-  std::vector<uint32_t> closed_stamp_;
-  uint32_t stamp_ = 0;
+  struct CellState {
+    double g;        ///< cost from the start
+    int32_t parent;  ///< previous cell, -1 at the start
+    uint32_t mark;   ///< 2 * stamp: open this search; 2 * stamp + 1: closed; else unseen
+  };
+  std::vector<CellState> cells_;
+  uint32_t stamp_ = 0;  ///< search counter (< 2^31)
   std::vector<float> cost_;
   std::vector<uint8_t> moves_;  ///< per cell: bit k = move k allowed
   uint64_t cost_version_ = 0;
-  // Indexed binary min-heap of open cells (one entry per cell, decrease-key in place).
-  std::vector<int32_t> heap_;    ///< cells
-  std::vector<uint64_t> key_;    ///< per cell: f in micrometres << 16 | straight-line deviation tie-breaker
-  std::vector<int32_t> pos_;     ///< per cell: index in heap_ while open
-  void heapUp(size_t i);
-  void heapDown(size_t i);
+  /// Open cells keyed by f in micrometres << 16 | straight-line deviation (tie-breaker); lazy
+  /// deletion (a cell may be queued more than once, the first pop closes it).
+  RadixHeap open_;
 };
 
 }  // namespace mbot_planner
