@@ -114,7 +114,9 @@ class MazeFollow(unittest.TestCase):
                 req = GetPlanRequest()
                 req.start.header.frame_id = ""  # the robot's pose
                 req.goal = self.goal_msg(*goal)
+                n_status = len(self.statuses)
                 res = plan_path(req)
+                self.wait(lambda: len(self.statuses) > n_status, 5.0, "plan_status after plan_path")
                 self.assertGreater(len(res.plan.poses), 1, "no plan to %s: %s" % (goal, self.statuses[-1]))
                 self.assertEqual(res.plan.header.frame_id, "map")
                 last = res.plan.poses[-1].pose.position
@@ -123,11 +125,13 @@ class MazeFollow(unittest.TestCase):
                 self.assertGreaterEqual(self.statuses[-1]["min_clearance_m"], self.radius)
                 self.plan_pub.publish(res.plan)
             else:
-                n_plans = len(self.plans)
+                n_plans, n_status = len(self.plans), len(self.statuses)
                 self.goal_pub.publish(self.goal_msg(*goal))
                 self.wait(lambda: len(self.plans) > n_plans and len(self.plans[-1].poses) > 1, 10.0,
                           "a plan for the move_base_simple/goal message")
+                self.wait(lambda: len(self.statuses) > n_status, 5.0, "plan_status after the goal")
                 self.assertEqual(self.statuses[-1]["source"], "goal")
+                self.assertGreaterEqual(self.statuses[-1]["min_clearance_m"], self.radius)
             self.wait_arrival(goal, 90.0)
         rospy.loginfo("closest approach of the ground truth to a wall: %.3f m at %s", self.min_wall, self.min_wall_at)
         self.assertGreaterEqual(self.min_wall, self.radius,

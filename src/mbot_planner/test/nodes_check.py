@@ -82,6 +82,8 @@ class Nodes(unittest.TestCase):
         rospy.Subscriber("plan", Path, lambda m: cls.plans.append(m))
         rospy.Subscriber("cmd_vel", Twist, lambda m: cls.cmds.append((rospy.get_time(), m.linear.x, m.angular.z)))
         rospy.Subscriber("follow_status", String, lambda m: cls.follow.append(m.data))
+        cls.dgrid = []
+        rospy.Subscriber("planner/distance_grid", OccupancyGrid, lambda m: cls.dgrid.append(m))
         cls.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
         cls.goal_pub = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1)
         cls.plan_pub = rospy.Publisher("plan", Path, queue_size=1, latch=True)
@@ -122,6 +124,18 @@ class Nodes(unittest.TestCase):
             for key, value in values.items():
                 self.assertEqual(rospy.get_param("/%s/%s" % (node, key)), value, "%s: %s" % (cfg, key))
                 self.assertIn("| `~%s` |" % key, readme, "%s not documented in README.md" % key)
+
+    def test_1b_distance_grid_for_rviz(self):
+        self.assertTrue(self.dgrid, "no ~distance_grid")
+        g = self.dgrid[-1]
+        self.assertEqual((g.info.width, g.info.height, g.header.frame_id), (W, H, "map"))
+        self.assertAlmostEqual(g.info.resolution, RES, places=6)
+        self.assertEqual(g.data[0], 100)                      # a border wall cell
+        display_max = rospy.get_param("/planner/distance_grid_display_max")
+        # Cell (10, 20): 10 cells = 0.5 m from the west wall -> 100 (1 - 0.5 / display_max), floored at 0.
+        expected = max(0, round(100 * (1 - 0.5 / display_max)))
+        self.assertEqual(g.data[20 * W + 10], expected)
+        self.assertEqual(g.data[20 * W + 2], round(100 * (1 - 0.1 / display_max)))
 
     def test_2_bad_goals_are_typed_failures(self):
         ok_start = pose(0.5, 0.5)
@@ -170,18 +184,22 @@ class Nodes(unittest.TestCase):
         first = self.plans[-1]
         self.assertGreater(len(first.poses), 1)
         # A wall at x = 1.5 m with a gap at the top rows 30..36 (y 1.5..1.85 m) cuts the straight path.
-        n = len(self.plans)
+        n, n_s = len(self.plans), len(self.statuses)
         self.map_pub.publish(make_map(wall_x=30, gap=(30, 36)))
         end = rospy.Time.now() + rospy.Duration(5.0)
         while len(self.plans) == n and rospy.Time.now() < end:
             rospy.sleep(0.02)
         self.assertGreater(len(self.plans), n, "no replan after the map blocked the path")
+        end = rospy.Time.now() + rospy.Duration(3.0)
+        while len(self.statuses) == n_s and rospy.Time.now() < end:
+            rospy.sleep(0.02)
+        self.assertGreater(len(self.statuses), n_s)
         self.assertEqual(self.statuses[-1]["source"], "replan")
         self.assertTrue(self.statuses[-1]["found"])
         replanned = [(p.pose.position.x, p.pose.position.y) for p in self.plans[-1].poses]
         self.assertGreater(max(y for _, y in replanned), 1.5, "the new plan does not go through the gap")
         # An unchanged map does not replan.
-        n = len(self.plans)
+        n, n_s = len(self.plans), len(self.statuses)
         self.map_pub.publish(make_map(wall_x=30, gap=(30, 36)))
         rospy.sleep(1.0)
         self.assertEqual(len(self.plans), n)

@@ -38,6 +38,10 @@ class SquareDrive(unittest.TestCase):
         res = state["result"]
         sx, sy = state["start"]
         fx, fy = state["last"]
+        # The first ground truth this node saw must be the robot at rest at the start (drive_path
+        # waits ~start_delay before sending the plan), else the start is unknown.
+        x0, y0 = rospy.get_param("~start", [0.0, 0.0])
+        self.assertLess(math.hypot(sx - x0, sy - y0), 0.01, "the checker missed the start: first pose %s" % ((sx, sy),))
         err = math.hypot(fx - sx, fy - sy)
         rospy.loginfo("square: %s; ground truth travelled %.2f m, final error vs start %.4f m; odom final %s, "
                       "ground truth final (%.4f, %.4f)", res, state["travel"], err, state.get("odom"), fx, fy)

@@ -143,3 +143,35 @@ TEST(ObstacleDistanceGrid, IncrementalUpdateEqualsRebuildWithCap) {
   // The cap holds and real distances below it are exact.
   for (float d : inc.distances()) EXPECT_LE(d, 0.4f);
 }
+
+#include <queue>
+
+#include "mbot_planner/radix_heap.h"
+
+TEST(RadixHeap, PopsInOrderLikeAPriorityQueue) {
+  std::mt19937_64 rng(17);
+  mbot_planner::RadixHeap h;
+  std::priority_queue<uint64_t, std::vector<uint64_t>, std::greater<uint64_t>> ref;
+  uint64_t last = 0;
+  int popped = 0;
+  for (int round = 0; round < 2000; ++round) {
+    // Monotone use, as in A*: new keys are >= the last popped key.
+    const int pushes = static_cast<int>(rng() % 4);
+    for (int k = 0; k < pushes; ++k) {
+      const uint64_t key = last + (rng() % (1ull << (rng() % 40)));
+      EXPECT_EQ(h.push(key, k), key);
+      ref.push(key);
+    }
+    if (!ref.empty() && rng() % 3 != 0) {
+      const auto e = h.pop();
+      EXPECT_EQ(e.first, ref.top());
+      last = ref.top();
+      ref.pop();
+      ++popped;
+    }
+    ASSERT_EQ(h.size(), ref.size());
+  }
+  EXPECT_GT(popped, 500);
+  // A key below the last popped one is raised to it.
+  EXPECT_EQ(h.push(0, 1), h.lastKey());
+}
