@@ -57,6 +57,12 @@ target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIE
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})
 
+# Nodes: <node>_ros.cpp (glue) + <node>_node.cpp (main).
+add_executable(mcl_node src/mcl_node.cpp src/mcl_ros.cpp)
+target_link_libraries(mcl_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(mcl_node ${catkin_EXPORTED_TARGETS})
+target_compile_options(mcl_node PRIVATE ${OWN_WARNINGS})
+
 # Offline tools (no roscore).
 add_library(${PROJECT_NAME}_plot tools/plot.cpp)
 target_link_libraries(${PROJECT_NAME}_plot ${OpenCV_LIBS})
@@ -72,24 +78,34 @@ foreach(t ${TOOLS})
   target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
 endforeach()
 
-install(TARGETS eval_relations eval_trajectory ${PROJECT_NAME}_core ${PROJECT_NAME}_plot ${PROJECT_NAME}_ros mcl_offline slam_offline
+install(TARGETS eval_relations eval_trajectory ${PROJECT_NAME}_core ${PROJECT_NAME}_plot ${PROJECT_NAME}_ros mcl_node mcl_offline slam_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_action_model.cpp
+    test/test_config.cpp
     test/test_eval.cpp
     test/test_sensor_model.cpp
     test/test_particles.cpp
   )
-  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
+  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES} gtest_main)
+  target_compile_definitions(test_${PROJECT_NAME} PRIVATE PACKAGE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
 
   find_package(rostest REQUIRED)
-  catkin_install_python(PROGRAMS test/offline_tools_test.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
+  catkin_install_python(PROGRAMS test/mcl_bad_input_test.py test/mcl_bag_check.py test/offline_tools_test.py test/tf_relay.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/offline_tools.test)
+  add_rostest(test/mcl_known.test)
+  add_rostest(test/mcl_global.test)
+  add_rostest(test/mcl_kidnap.test)
+  add_rostest(test/mcl_bad_input.test)
 endif()

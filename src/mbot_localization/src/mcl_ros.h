@@ -1,0 +1,62 @@
+// ROS glue of mcl_node: parameters, map (topic or file), scans + tf odometry into the particle
+// filter, pose / particlecloud / map -> odom / status out, initialpose and global_localization in.
+#pragma once
+
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "mbot_localization/particle_filter.h"
+#include "mcl_node_options.h"
+
+namespace mbot_localization {
+
+
+class MclNode {
+ public:
+  MclNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// False when a parameter was invalid (ROS_FATAL already logged).
+  bool ok() const { return ok_; }
+
+ private:
+  bool readParameters();
+  void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
+  bool globalLocalization(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
+  bool lookupPose(const std::string& target, const std::string& source, const ros::Time& t, double timeout,
+                  mbot_mapping::Pose2D* p);
+  void startFilter();
+  void publishStatus(bool force);
+  void publish(const ros::Time& stamp, bool cloud);
+
+  ros::NodeHandle nh_, pnh_;
+  bool ok_ = false;
+  MclNodeOptions opts_;
+  ParticleFilterOptions filter_opts_;
+  std::unique_ptr<ParticleFilter> pf_;
+  bool have_map_ = false;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  ros::Subscriber map_sub_, scan_sub_, initial_sub_;
+  ros::Publisher pose_pub_, cloud_pub_, status_pub_;
+  ros::ServiceServer global_srv_;
+  std::map<std::string, mbot_mapping::Pose2D> laser_poses_;  ///< base -> laser per frame id
+  ros::Time last_scan_stamp_;
+  bool have_map_to_odom_ = false;
+  int updates_ = 0;
+  LocalizationStatus last_status_ = LocalizationStatus::kUninitialized;
+  bool status_published_ = false;
+};
+
+}  // namespace mbot_localization

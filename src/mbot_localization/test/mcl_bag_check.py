@@ -1,0 +1,146 @@
+#!/usr/bin/env python3
+"""Checks mcl_node while bags/maze_turns.bag plays: the published pose against the bag's
+/ground_truth/odom (interpolated at each pose's stamp), the status, and map -> odom stamps.
+~mode:
+  known:  every pose within ~max_error (5 cm) of the ground truth; status localized.
+  global: localized and within ~max_error within ~converge_within (10 s) of the first pose,
+          and within ~max_error from then on.
+  kidnap: (tf_relay shifts the odometry at /kidnap_stamp) the error first exceeds ~kidnap_min_error,
+          then the filter recovers: within ~max_error over the last ~final_window seconds.
+map -> odom is stamped with a scan's stamp plus the node's ~transform_tolerance."""
+import bisect
+import math
+import threading
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import String
+from tf2_msgs.msg import TFMessage
+
+
+def yaw(q):
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
+class MclBagCheck(unittest.TestCase):
+    def setUp(self):
+        rospy.init_node("mcl_bag_check", anonymous=True)
+        self.mode = rospy.get_param("~mode", "known")
+        self.max_error = rospy.get_param("~max_error", 0.05)
+        self.lock = threading.Lock()
+        self.gt_t, self.gt = [], []
+        self.poses = []
+        self.status = []
+        self.scan_stamps = set()
+        self.tf_stamps = []
+        self.last_msg = rospy.get_time()
+        rospy.Subscriber("/ground_truth/odom", Odometry, self.on_gt, queue_size=500)
+        rospy.Subscriber("pose", PoseWithCovarianceStamped, self.on_pose, queue_size=100)
+        rospy.Subscriber("localization_status", String, self.on_status, queue_size=10)
+        rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=50)
+        rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=500)
+
+    def on_gt(self, m):
+        with self.lock:
+            t = m.header.stamp.to_sec()
+            if not self.gt_t or t > self.gt_t[-1]:
+                self.gt_t.append(t)
+                self.gt.append((m.pose.pose.position.x, m.pose.pose.position.y, yaw(m.pose.pose.orientation)))
+
+    def on_pose(self, m):
+        with self.lock:
+            self.poses.append((m.header.stamp.to_sec(), m.pose.pose.position.x, m.pose.pose.position.y,
+                               yaw(m.pose.pose.orientation)))
+
+    def on_status(self, m):
+        with self.lock:
+            self.status.append((rospy.get_time(), m.data))
+
+    def on_scan(self, m):
+        with self.lock:
+            self.scan_stamps.add(round(m.header.stamp.to_sec(), 6))
+
+    def on_tf(self, m):
+        with self.lock:
+            for t in m.transforms:
+                if t.header.frame_id.lstrip("/") == "map" and t.child_frame_id.lstrip("/") == "odom":
+                    self.tf_stamps.append(t.header.stamp.to_sec())
+
+    def truth(self, t):
+        i = bisect.bisect_left(self.gt_t, t)
+        if i <= 0 or i >= len(self.gt_t):
+            return None
+        a, b = self.gt[i - 1], self.gt[i]
+        s = (t - self.gt_t[i - 1]) / (self.gt_t[i] - self.gt_t[i - 1])
+        return a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])
+
+    def errors(self):
+        out = []
+        for t, x, y, _ in self.poses:
+            g = self.truth(t)
+            if g is not None:
+                out.append((t, math.hypot(x - g[0], y - g[1])))
+        return out
+
+    def test_bag(self):
+        duration = rospy.get_param("~bag_duration", 80.0)
+        wall_limit = rospy.get_param("~wall_limit", 150.0)
+        start = None
+        t0 = rospy.Time.now().to_sec()
+        import time
+        w0 = time.time()
+        while not rospy.is_shutdown() and time.time() - w0 < wall_limit:
+            time.sleep(0.5)
+            with self.lock:
+                if self.gt_t and start is None:
+                    start = self.gt_t[0]
+                if start is not None and self.gt_t and self.gt_t[-1] - start > duration:
+                    break
+        time.sleep(1.0)
+        with self.lock:
+            errs = self.errors()
+            status = list(self.status)
+            tf_stamps = list(self.tf_stamps)
+            scans = set(self.scan_stamps)
+        self.assertGreater(len(errs), 300, "too few poses with ground truth (%d)" % len(errs))
+        tol = rospy.get_param("/mcl_node/transform_tolerance")
+        matched = sum(1 for s in tf_stamps if round(s - tol, 6) in scans)
+        self.assertGreater(len(tf_stamps), 300)
+        self.assertGreaterEqual(matched, 0.95 * len(tf_stamps), "map -> odom not stamped scan time + tolerance")
+        first = errs[0][0]
+        rospy.loginfo("mode %s: %d poses, max error %.4f m, final %.4f m, status %s", self.mode, len(errs),
+                      max(e for _, e in errs), errs[-1][1], [s for _, s in status])
+        if self.mode == "known":
+            worst = max(e for _, e in errs)
+            rms = math.sqrt(sum(e * e for _, e in errs) / len(errs))
+            rospy.loginfo("known start: RMS %.4f m, max %.4f m", rms, worst)
+            self.assertLess(worst, self.max_error)
+            self.assertEqual(status[-1][1], "localized")
+        elif self.mode == "global":
+            within = rospy.get_param("~converge_within", 10.0)
+            conv = next((t for t, e in errs if e < self.max_error), None)
+            self.assertIsNotNone(conv, "never converged")
+            rospy.loginfo("global: converged %.2f s after the first pose", conv - first)
+            self.assertLess(conv - first, within)
+            later = [e for t, e in errs if t >= first + within]
+            self.assertLess(max(later), self.max_error)
+            self.assertIn("global", [s for _, s in status])
+            self.assertEqual(status[-1][1], "localized")
+        elif self.mode == "kidnap":
+            k = rospy.get_param("/kidnap_stamp")
+            after = [(t, e) for t, e in errs if t > k]
+            self.assertGreater(max(e for _, e in after), rospy.get_param("~kidnap_min_error", 0.2), "no kidnapping seen")
+            window = rospy.get_param("~final_window", 10.0)
+            final = [e for t, e in errs if t > errs[-1][0] - window]
+            rec = next((t for t, e in after if e < self.max_error and t > k + 1.0), None)
+            rospy.loginfo("kidnap at %.2f: max error after %.3f m, recovered after %s s, final max %.4f m", k,
+                          max(e for _, e in after), None if rec is None else "%.2f" % (rec - k), max(final))
+            self.assertLess(max(final), self.max_error)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("mbot_localization", "mcl_bag_check", MclBagCheck)
