@@ -22,4 +22,5 @@
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>

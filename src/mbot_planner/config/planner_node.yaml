@@ -16,5 +16,6 @@ unknown_is_obstacle: true       # default true: unknown cells (-1) are obstacles
 distance_cap: 1.0               # default 1.0 m: obstacle distances are capped here (exact below; makes map updates incremental); 0 = no cap; else >= max_distance_with_cost, shortcut_clearance, robot_radius + safety_margin
 map_frame: map                  # default map: frame of the map, goals and plans
 base_frame: base_link           # default base_link: the robot frame (start of goal plans)
+tf_timeout: 0.5                 # default 0.5 s: wait this long for tf map -> base_link when a plan starts at the robot, [0, 10]
 publish_distance_grid: true     # default true: publish ~distance_grid (nav_msgs/OccupancyGrid) for rviz
 distance_grid_display_max: 0.5  # default 0.5 m: ~distance_grid shows 100 at an obstacle falling to 0 at this distance, > 0

@@ -51,6 +51,7 @@ bool PlannerRos::readParameters() {
   pnh_.param("base_frame", opts_.base_frame, opts_.base_frame);
   pnh_.param("publish_distance_grid", opts_.publish_distance_grid, opts_.publish_distance_grid);
   pnh_.param("distance_grid_display_max", opts_.distance_grid_display_max, opts_.distance_grid_display_max);
+  pnh_.param("tf_timeout", opts_.tf_timeout, opts_.tf_timeout);
   std::string why;
   if (!a.valid(&why)) {
     if (why.rfind("max_time_s", 0) == 0) why = "~max_planning_time must be >= 0 s (0 = unlimited)";
@@ -69,6 +70,10 @@ bool PlannerRos::readParameters() {
   }
   if (!(opts_.distance_grid_display_max > 0.0)) {
     ROS_FATAL("planner_node: invalid parameter: ~distance_grid_display_max must be > 0 m");
+    return false;
+  }
+  if (!(opts_.tf_timeout >= 0.0 && opts_.tf_timeout <= 10.0)) {
+    ROS_FATAL("planner_node: invalid parameter: ~tf_timeout must be in [0, 10] s");
     return false;
   }
   if (opts_.map_frame.empty() || opts_.base_frame.empty()) {
@@ -141,7 +146,9 @@ void PlannerRos::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 bool PlannerRos::robotPosition(Point2* p) {
   Pose2 pose;
   ros::Time stamp;
-  if (!lookupPose(tf_, opts_.map_frame, opts_.base_frame, ros::Time(0), &pose, &stamp)) return false;
+  if (!lookupPose(tf_, opts_.map_frame, opts_.base_frame, ros::Time(0), &pose, &stamp, ros::Duration(opts_.tf_timeout))) {
+    return false;
+  }
   p->x = pose.x;
   p->y = pose.y;
   return true;

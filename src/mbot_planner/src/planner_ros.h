@@ -23,6 +23,7 @@ struct PlannerNodeOptions {
   std::string base_frame = "base_link";
   bool publish_distance_grid = true;
   double distance_grid_display_max = 0.5;  ///< [m]
+  double tf_timeout = 0.5;                 ///< [s] wait for the robot pose this long
 };
 
 class PlannerRos {

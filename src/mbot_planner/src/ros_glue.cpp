@@ -103,9 +103,9 @@ double yawFromQuaternion(const geometry_msgs::Quaternion& q) {
 }
 
 bool lookupPose(const tf2_ros::Buffer& tf, const std::string& fixed, const std::string& base, const ros::Time& stamp,
-                Pose2* pose, ros::Time* pose_stamp) {
+                Pose2* pose, ros::Time* pose_stamp, const ros::Duration& timeout) {
   try {
-    const geometry_msgs::TransformStamped t = tf.lookupTransform(fixed, base, stamp);
+    const geometry_msgs::TransformStamped t = tf.lookupTransform(fixed, base, stamp, timeout);
     pose->x = t.transform.translation.x;
     pose->y = t.transform.translation.y;
     pose->theta = tf2::getYaw(t.transform.rotation);

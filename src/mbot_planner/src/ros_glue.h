@@ -31,9 +31,10 @@ nav_msgs::OccupancyGrid distanceGridToMsg(const ObstacleDistanceGrid& grid, doub
 
 double yawFromQuaternion(const geometry_msgs::Quaternion& q);
 
-/// The pose of `base` in `fixed` at the latest time (or `stamp`); false with a throttled
-/// warning naming the frames when tf cannot answer. `pose_stamp` receives the transform's stamp.
+/// The pose of `base` in `fixed` at the latest time (or `stamp`), waiting up to `timeout`; false
+/// with a throttled warning naming the frames when tf cannot answer. `pose_stamp` receives the
+/// transform's stamp.
 bool lookupPose(const tf2_ros::Buffer& tf, const std::string& fixed, const std::string& base, const ros::Time& stamp,
-                Pose2* pose, ros::Time* pose_stamp);
+                Pose2* pose, ros::Time* pose_stamp, const ros::Duration& timeout = ros::Duration(0));
 
 }  // namespace mbot_planner

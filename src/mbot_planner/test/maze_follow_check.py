@@ -17,10 +17,10 @@ import unittest
 import numpy as np
 import rospy
 import rostest
+import tf2_ros
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan, GetPlanRequest
-from scipy.spatial import cKDTree
 from std_msgs.msg import String
 
 
@@ -51,13 +51,13 @@ class MazeFollow(unittest.TestCase):
         ys, xs = np.nonzero(data >= 50)
         res = m.info.resolution
         pts = np.column_stack([m.info.origin.position.x + (xs + 0.5) * res, m.info.origin.position.y + (ys + 0.5) * res])
-        self.tree = cKDTree(pts)
+        self.tree = pts  # occupied cell centres (brute-force nearest distance per pose)
 
     def on_odom(self, m):
         p = m.pose.pose.position
         self.pose = (p.x, p.y)
         if self.tree is not None:
-            d, _ = self.tree.query([p.x, p.y])
+            d = math.sqrt(float(np.min((self.tree[:, 0] - p.x) ** 2 + (self.tree[:, 1] - p.y) ** 2)))
             if d < self.min_wall:
                 self.min_wall, self.min_wall_at = d, (p.x, p.y)
 
@@ -92,7 +92,10 @@ class MazeFollow(unittest.TestCase):
         rospy.wait_for_service("plan_path", 30.0)
         plan_path = rospy.ServiceProxy("plan_path", GetPlan)
         self.wait(lambda: self.goal_pub.get_num_connections() > 0, 10.0, "the planner's goal subscriber")
-        rospy.sleep(1.0)  # tf buffers fill
+        tf = tf2_ros.Buffer()
+        tf2_ros.TransformListener(tf)
+        self.wait(lambda: tf.can_transform("map", "base_link", rospy.Time(0)), 30.0, "tf map -> base_link")
+        rospy.sleep(1.0)  # the nodes' tf buffers fill too
 
         # 1. Unreachable goal: NoPath, empty plan, robot still.
         start = self.pose
