@@ -107,12 +107,13 @@ int main(int argc, char** argv) {
   const double radius = 0.1;
   const double sizes[] = {3.0, 5.0, 20.0, 50.0};
   std::printf("Plan time per query (mean over queries; each query repeated for >= %.2f s).\n", min_time);
-  std::printf("ours: A* (8-connected, octile, clearance cost, simplification) on a prebuilt obstacle-distance grid;\n");
-  std::printf("ours no cost: cost_factor 0 (the shortest safe path, what MRPT computes);\n");
-  std::printf("ours+EDT: the same plus building the distance grid for every query; MRPT: PlannerSimple2D::computePath\n");
-  std::printf("(grows obstacles by the radius and runs a wavefront on every call). Robot radius %.2f m.\n\n", radius);
-  std::printf("| maze | grid | queries | EDT [ms] | ours [ms] | ours, no clearance cost [ms] | ours+EDT [ms] | MRPT [ms] | MRPT/ours | MRPT/ours no cost | MRPT/(ours+EDT) | expansions | length ours / MRPT |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("ours: A* (8-connected, clearance cost, ALT heuristic with 4 landmarks, simplification) on a prebuilt\n");
+  std::printf("obstacle-distance grid; once per map: EDT = the distance grid, prep = move masks, costs and landmark\n");
+  std::printf("Dijkstras. no clearance cost: cost_factor 0 (the shortest safe path, what MRPT computes); octile only:\n");
+  std::printf("landmarks 0. MRPT: PlannerSimple2D::computePath (grows obstacles by the radius and runs a wavefront on\n");
+  std::printf("every call; it has no per-map state to keep). Robot radius %.2f m.\n\n", radius);
+  std::printf("| maze | grid | queries | EDT [ms] | prep [ms] | ours [ms] | ours, no clearance cost [ms] | ours, octile only [ms] | MRPT [ms] | MRPT/ours | MRPT/ours no cost | MRPT/ours octile | expansions | length ours / MRPT |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (double side : sizes) {
     const Maze m = makeMaze(side, 1234u + static_cast<uint32_t>(side));
     std::fprintf(stderr, "maze %.0f m: %dx%d cells ...\n", side, m.geom.width, m.geom.height);
@@ -131,6 +132,15 @@ int main(int argc, char** argv) {
     mp::AStarOptions ao0 = ao;
     ao0.cost_factor = 0.0;  // shortest safe path: the problem MRPT's planner solves
     mp::AStarPlanner planner0(ao0);
+    mp::AStarOptions aoo = ao;
+    aoo.landmarks = 0;  // octile heuristic only
+    mp::AStarPlanner planner_octile(aoo);
+    // Per-map preprocessing: move masks, costs, landmark Dijkstras (once per map version).
+    const auto tp = Clock::now();
+    planner.prepare(grid);
+    const double prep_us = std::chrono::duration<double, std::micro>(Clock::now() - tp).count();
+    planner0.prepare(grid);
+    planner_octile.prepare(grid);
     // MRPT grid: same cells. MRPT cells hold the probability of being free (1 free, 0 occupied).
     mrpt::maps::COccupancyGridMap2D mg;
     mg.setSize(static_cast<float>(m.geom.origin_x), static_cast<float>(m.geom.origin_x + m.geom.width * m.geom.resolution),
@@ -146,7 +156,7 @@ int main(int argc, char** argv) {
     mrpt_planner.robotRadius = static_cast<float>(radius);
     mrpt_planner.minStepInReturnedPath = 0.05f;
 
-    double ours = 0.0, ours0 = 0.0, theirs = 0.0, len_ours = 0.0, len_theirs = 0.0;
+    double ours = 0.0, ours0 = 0.0, oursoct = 0.0, theirs = 0.0, len_ours = 0.0, len_theirs = 0.0;
     long expansions = 0;
     int ok = 0;
     for (const auto& q : queries) {
@@ -154,6 +164,7 @@ int main(int argc, char** argv) {
       ours += timeUs([&] { r = planner.plan(grid, q.first, q.second); }, min_time, &reps);
       mp::PlanResult r0;
       ours0 += timeUs([&] { r0 = planner0.plan(grid, q.first, q.second); }, min_time, &reps);
+      oursoct += timeUs([&] { r0 = planner_octile.plan(grid, q.first, q.second); }, min_time, &reps);
       std::deque<mrpt::math::TPoint2D> path;
       bool not_found = true;
       theirs += timeUs([&] {
@@ -174,9 +185,10 @@ int main(int argc, char** argv) {
       len_theirs += l;
     }
     const double nq = static_cast<double>(queries.size());
-    const double o = ours / nq / 1e3, o0 = ours0 / nq / 1e3, t = theirs / nq / 1e3, e = edt_us / 1e3;
-    std::printf("| %.0f m | %dx%d | %d/%zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.1fx | %.1fx | %.1fx | %ld | %.2f / %.2f m |\n", side,
-                m.geom.width, m.geom.height, ok, queries.size(), e, o, o0, o + e, t, t / o, t / o0, t / (o + e),
+    const double o = ours / nq / 1e3, o0 = ours0 / nq / 1e3, oo = oursoct / nq / 1e3, t = theirs / nq / 1e3;
+    const double e = edt_us / 1e3, pp = prep_us / 1e3;
+    std::printf("| %.0f m | %dx%d | %d/%zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | **%.1fx** | %.1fx | %.1fx | %ld | %.2f / %.2f m |\n",
+                side, m.geom.width, m.geom.height, ok, queries.size(), e, pp, o, o0, oo, t, t / o, t / o0, t / oo,
                 ok ? expansions / ok : 0, ok ? len_ours / ok : 0.0, ok ? len_theirs / ok : 0.0);
     std::fflush(stdout);
   }

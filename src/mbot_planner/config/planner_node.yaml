@@ -10,6 +10,7 @@ max_start_adjust: 0.3           # default 0.3 m: a start inside the inflated zon
 allow_goal_adjust: false        # default false: a goal that is not safe uses the nearest safe cell (within max_goal_adjust) instead of GoalNotSafe
 max_goal_adjust: 0.3            # default 0.3 m: search radius for allow_goal_adjust, [0, 100)
 simplify: true                  # default true: drop collinear waypoints and shortcut by line of sight
+landmarks: 4                    # default 4: landmarks of the ALT heuristic (one Dijkstra each per map update), 0..16; 0 = octile only
 shortcut_clearance: 0.25        # default 0.25 m: a shortcut keeps min(this, the clearance at the corners it skips), [0, 100)
 occupied_threshold: 50          # default 50: map values >= this are obstacles, 1..100
 unknown_is_obstacle: true       # default true: unknown cells (-1) are obstacles

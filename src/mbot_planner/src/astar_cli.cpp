@@ -47,6 +47,8 @@ bool parseInt(const char* s, int* v) {
   return true;
 }
 
+double prepare_ms = 0.0;
+
 std::string jsonResult(const mp::PlanResult& r, double time_us_mean) {
   std::ostringstream o;
   o.precision(6);
@@ -59,7 +61,7 @@ std::string jsonResult(const mp::PlanResult& r, double time_us_mean) {
   } else {
     o << "\"" << mp::planErrorName(r.error) << "\"";
   }
-  o << ", \"start_adjusted\": " << (r.start_adjusted ? "true" : "false")
+ o << ", \"prepare_ms\": " << prepare_ms << ", \"start_adjusted\": " << (r.start_adjusted ? "true" : "false")
     << ", \"goal_adjusted\": " << (r.goal_adjusted ? "true" : "false") << ", \"message\": \"";
   for (char c : r.message) o << (c == '"' || c == '\\' ? '\'' : c);
   o << "\"}";
@@ -148,9 +150,12 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return badInput(std::string("cannot load the map: ") + e.what());
   }
+  const auto tp = std::chrono::steady_clock::now();
   mp::ObstacleDistanceGrid grid(dopts);
   grid.build(geom, values);
   mp::AStarPlanner planner(opts);
+  planner.prepare(grid);  // once per map: distance grid, move masks, landmarks (not in time_us_mean)
+  prepare_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tp).count();
 
   auto run = [&](double sx, double sy, double gx, double gy, int n, double* us) {
     mp::PlanResult r;

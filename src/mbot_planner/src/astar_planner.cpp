@@ -60,6 +60,7 @@ bool AStarOptions::valid(std::string* why) const {
   if (!(max_goal_adjust >= 0.0 && max_goal_adjust < 100.0)) return fail("max_goal_adjust must be in [0, 100) m");
   if (!(shortcut_clearance >= 0.0 && shortcut_clearance < 100.0))
     return fail("shortcut_clearance must be in [0, 100) m");
+  if (landmarks < 0 || landmarks > 16) return fail("landmarks must be in 0..16");
   return true;
 }
 
@@ -186,7 +187,64 @@ void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
       moves_[g.index(x, y)] = m;
     }
   }
+  // Landmarks: farthest-point placement over the component of the first safe cell.
+  num_landmarks_ = 0;
+  lm_.clear();
+  int32_t seed = -1;
+  for (size_t i = 0; i < cost_.size() && seed < 0; ++i) {
+    if (cost_[i] >= 0.0f) seed = static_cast<int32_t>(i);
+  }
+  if (opts_.landmarks > 0 && seed >= 0) {
+    const size_t n = cost_.size();
+    const int k = opts_.landmarks;
+    std::vector<double> d, nearest(n, INFINITY);
+    dijkstra(seed, g.width, g.resolution, &d);
+    auto farthest = [&](const std::vector<double>& v) {
+      int32_t best = seed;
+      double bv = -1.0;
+      for (size_t i = 0; i < n; ++i) {
+        if (std::isfinite(v[i]) && v[i] > bv) bv = v[i], best = static_cast<int32_t>(i);
+      }
+      return best;
+    };
+    int32_t lm = farthest(d);
+    lm_.assign(n * k, INFINITY);
+    for (int j = 0; j < k; ++j) {
+      dijkstra(lm, g.width, g.resolution, &d);
+      for (size_t i = 0; i < n; ++i) {
+        lm_[i * k + j] = static_cast<float>(d[i]);
+        nearest[i] = std::min(nearest[i], d[i]);
+      }
+      lm = farthest(nearest);
+    }
+    num_landmarks_ = k;
+  }
   cost_version_ = grid.version();
+}
+
+void AStarPlanner::dijkstra(int32_t src, int width, double res, std::vector<double>* out) {
+  std::vector<double>& d = *out;
+  d.assign(cost_.size(), INFINITY);
+  const int32_t off[8] = {1, -1, width, -width, width + 1, -width + 1, width - 1, -width - 1};
+  const double len[8] = {res, res, res, res, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2};
+  RadixHeap q;
+  d[src] = 0.0;
+  q.push(0, src);
+  while (!q.empty()) {
+    const auto e = q.pop();
+    const int32_t c = e.second;
+    const double dc = d[c];
+    if (static_cast<uint64_t>(dc * 1e6 + 0.5) < e.first) continue;  // stale entry
+    for (unsigned mk = moves_[c]; mk != 0; mk &= mk - 1) {
+      const int k = __builtin_ctz(mk);
+      const int32_t ni = c + off[k];
+      const double nd = dc + len[k] * cost_[ni];
+      if (nd < d[ni]) {
+        d[ni] = nd;
+        q.push(static_cast<uint64_t>(nd * 1e6 + 0.5), ni);
+      }
+    }
+  }
 }
 
 bool AStarPlanner::nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int cy, double radius_m, int* ox,
@@ -293,9 +351,27 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
   const double inv_dlen = 1.0 / std::max(1.0, std::hypot(ddx, ddy));
   // Priority: f in micrometres, then the deviation from the straight start-goal line (cells/64)
   // so that among equal-cost paths the straightest is expanded first.
-  auto key = [&](int x, int y, double gc) {
+  const int nl = num_landmarks_;
+  const float* lm = lm_.data();
+  float lm_goal[16];
+  for (int j = 0; j < nl; ++j) lm_goal[j] = lm[static_cast<size_t>(goal_i) * nl + j];
+  const bool goal_reached_by_lm = nl > 0 && std::isfinite(lm_goal[0]);
+  // Returns false when the cell cannot reach the goal (another connected component).
+  auto heuristic = [&](int x, int y, int32_t cell, double* h) {
     const double ax = std::abs(x - gx), ay = std::abs(y - gy);
-    const double h = res * (std::max(ax, ay) + (M_SQRT2 - 1.0) * std::min(ax, ay));
+    *h = res * (std::max(ax, ay) + (M_SQRT2 - 1.0) * std::min(ax, ay));
+    if (nl == 0) return true;
+    const float* lc = lm + static_cast<size_t>(cell) * nl;
+    if (std::isfinite(lc[0]) != goal_reached_by_lm) return false;
+    if (!goal_reached_by_lm) return true;
+    for (int j = 0; j < nl; ++j) {
+      // d(n, goal) >= d(L, goal) - d(L, n); less the float rounding of both.
+      const double v = static_cast<double>(lm_goal[j]) - lc[j] - 2.5e-7 * (lm_goal[j] + lc[j]);
+      if (v > *h) *h = v;
+    }
+    return true;
+  };
+  auto key = [&](int x, int y, double gc, double h) {
     const double tie = std::abs((x - gx) * ddy - (y - gy) * ddx) * inv_dlen;
     const double fq = std::min((gc + h) * 1e6 + 0.5, 7.0e13);
     return (static_cast<uint64_t>(fq) << 16) | static_cast<uint64_t>(std::min(65535.0, tie * 64.0));
@@ -305,7 +381,15 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
   const uint32_t open_mark = 2 * stamp_, closed_mark = 2 * stamp_ + 1;
   CellState* st = cells_.data();
   st[start_i] = {0.0, -1, open_mark};
-  open_.push(key(sx, sy, 0.0), start_i);
+  bool disconnected = false;
+  {
+    double h0;
+    if (heuristic(sx, sy, start_i, &h0)) {
+      open_.push(key(sx, sy, 0.0, h0), start_i);
+    } else {
+      disconnected = true;
+    }
+  }
   const int* kDx = kMoveDx;
   const int* kDy = kMoveDy;
   const uint8_t* moves = moves_.data();
@@ -337,14 +421,23 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
       if (ns.mark == closed_mark) continue;
       const double ng = gc + len[k] * cost[ni];
       if (ns.mark == open_mark && ng >= ns.g) continue;
+      double h;
+      if (!heuristic(x + kDx[k], y + kDy[k], ni, &h)) {
+        ns.mark = closed_mark;  // cannot reach the goal
+        continue;
+      }
       ns = {ng, c, open_mark};
-      open_.push(key(x + kDx[k], y + kDy[k], ng), ni);
+      open_.push(key(x + kDx[k], y + kDy[k], ng, h), ni);
     }
   }
   r.expansions = expansions;
   if (!found) {
     r.error = budget ? PlanError::kTimeout : PlanError::kNoPath;
-    msg << (budget ? "search budget exhausted after " : "no safe path; explored ") << expansions << " cells";
+    if (disconnected) {
+      msg << "no safe path: start and goal are in different connected components of the safe cells";
+    } else {
+      msg << (budget ? "search budget exhausted after " : "no safe path; explored ") << expansions << " cells";
+    }
     r.message = msg.str();
     return r;
   }

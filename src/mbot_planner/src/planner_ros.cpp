@@ -41,6 +41,7 @@ bool PlannerRos::readParameters() {
   pnh_.param("allow_goal_adjust", a.allow_goal_adjust, a.allow_goal_adjust);
   pnh_.param("max_goal_adjust", a.max_goal_adjust, a.max_goal_adjust);
   pnh_.param("simplify", a.simplify, a.simplify);
+  pnh_.param("landmarks", a.landmarks, a.landmarks);
   pnh_.param("shortcut_clearance", a.shortcut_clearance, a.shortcut_clearance);
   pnh_.param("occupied_threshold", g.occupied_threshold, g.occupied_threshold);
   pnh_.param("unknown_is_obstacle", g.unknown_is_obstacle, g.unknown_is_obstacle);
@@ -116,9 +117,11 @@ void PlannerRos::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   map_values_ = msg->data;
   const bool first = !have_map_;
   have_map_ = true;
+  if (changed) planner_->prepare(*grid_);  // costs, moves, landmarks: plans are fast afterwards
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (first) {
-    ROS_INFO("planner_node: map %dx%d at %.3f m, distance grid in %.1f ms", geom.width, geom.height, geom.resolution, ms);
+    ROS_INFO("planner_node: map %dx%d at %.3f m, distance grid and %d landmarks in %.1f ms", geom.width, geom.height,
+             geom.resolution, planner_->numLandmarks(), ms);
   }
   if (!changed) return;
   if (opts_.publish_distance_grid) {

@@ -95,6 +95,7 @@ TEST(AStar, OptimalAgainstDijkstraOnRandomGrids) {
     o.cost_factor = trial % 3 == 0 ? 0.0 : 8.0;
     o.cost_exponent = trial % 2 ? 1.0 : 2.0;
     o.simplify = trial % 2 == 0;
+    o.landmarks = trial % 5 == 0 ? 0 : 1 + trial % 6;  // octile only, or ALT with 1..6 landmarks
     AStarPlanner p(o);
     for (int q = 0; q < 5; ++q) {
       const int sx = static_cast<int>(u(rng) * m.g.width), sy = static_cast<int>(u(rng) * m.g.height);

@@ -34,6 +34,11 @@ struct AStarOptions {
   bool allow_goal_adjust = false;       ///< goal not safe: use the nearest safe cell instead of failing
   double max_goal_adjust = 0.3;         ///< [m] >= 0; how far to look for it
   bool simplify = true;                 ///< drop collinear waypoints and shortcut by line of sight
+  /// Landmarks for the ALT heuristic (0 = octile only), 0..16. Per grid version, prepare() runs
+  /// one Dijkstra per landmark (farthest-point placement) over the safe cells; the heuristic
+  /// max(octile, d(L, goal) - d(L, n)) stays admissible and consistent, and cells in another
+  /// connected component than the goal are pruned at once.
+  int landmarks = 4;
   /// [m] a shortcut segment must keep min(this, the clearance of the path it replaces) and at
   /// least radius + margin everywhere.
   double shortcut_clearance = 0.25;
@@ -94,9 +99,14 @@ class AStarPlanner {
   }
   bool traversable(float d) const { return d >= safe_; }
 
- private:
-  /// Per-cell cost per metre (< 0: not traversable), cached per grid version.
+  /// Per-cell cost per metre, allowed moves and landmark distances for `grid`, cached per grid
+  /// version (plan() calls it; call it ahead to keep the first plan of a new map fast).
   void prepare(const ObstacleDistanceGrid& grid);
+  int numLandmarks() const { return num_landmarks_; }
+
+ private:
+  /// Costs [m-equivalent] from `src` to every cell over the allowed moves (+inf unreachable).
+  void dijkstra(int32_t src, int width, double res, std::vector<double>* out);
   /// Nearest cell (Euclidean, centre to centre) to (cx, cy) with distance >= safe within
   /// `radius_m`; false when none.
   bool nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int cy, double radius_m, int* ox, int* oy) const;
@@ -113,6 +123,8 @@ class AStarPlanner {
   uint32_t stamp_ = 0;  ///< search counter (< 2^31)
   std::vector<float> cost_;
   std::vector<uint8_t> moves_;  ///< per cell: bit k = move k allowed
+  std::vector<float> lm_;       ///< per cell, num_landmarks_ consecutive: d(L_i, cell), +inf unreachable
+  int num_landmarks_ = 0;
   uint64_t cost_version_ = 0;
   /// Open cells keyed by f in micrometres << 16 | straight-line deviation (tie-breaker); lazy
   /// deletion (a cell may be queued more than once, the first pop closes it).
