@@ -7,6 +7,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(mrpt-slam REQUIRED)
+find_package(mrpt-maps REQUIRED)
+find_package(mrpt-obs REQUIRED)
+find_package(mrpt-bayes REQUIRED)
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
   mbot_mapping
@@ -62,6 +66,10 @@ add_executable(mcl_node src/mcl_node.cpp src/mcl_ros.cpp)
 target_link_libraries(mcl_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(mcl_node ${catkin_EXPORTED_TARGETS})
 target_compile_options(mcl_node PRIVATE ${OWN_WARNINGS})
+add_executable(slam_node src/slam_node.cpp src/slam_ros.cpp)
+target_link_libraries(slam_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(slam_node ${catkin_EXPORTED_TARGETS})
+target_compile_options(slam_node PRIVATE ${OWN_WARNINGS})
 
 # Offline tools (no roscore).
 add_library(${PROJECT_NAME}_plot tools/plot.cpp)
@@ -78,13 +86,20 @@ foreach(t ${TOOLS})
   target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
 endforeach()
 
-install(TARGETS eval_relations eval_trajectory ${PROJECT_NAME}_core ${PROJECT_NAME}_plot ${PROJECT_NAME}_ros mcl_node mcl_offline slam_offline
+# Benchmark (not a test): ours vs MRPT's CMonteCarloLocalization2D.
+add_executable(bench_mcl bench/bench_mcl.cpp)
+target_link_libraries(bench_mcl ${PROJECT_NAME}_ros ${PROJECT_NAME}_core mrpt::slam mrpt::maps mrpt::obs mrpt::bayes ${catkin_LIBRARIES})
+add_dependencies(bench_mcl ${catkin_EXPORTED_TARGETS})
+target_compile_options(bench_mcl PRIVATE ${OWN_WARNINGS})
+
+install(TARGETS bench_mcl eval_relations eval_trajectory ${PROJECT_NAME}_core ${PROJECT_NAME}_plot ${PROJECT_NAME}_ros mcl_node mcl_offline slam_node slam_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
@@ -108,4 +123,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/mcl_global.test)
   add_rostest(test/mcl_kidnap.test)
   add_rostest(test/mcl_bad_input.test)
+  add_rostest(test/slam_node.test)
 endif()

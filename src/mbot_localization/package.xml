@@ -10,6 +10,7 @@
   <depend>geometry_msgs</depend>
   <depend>libopencv-dev</depend>
   <depend>mbot_mapping</depend>
+  <depend>mrpt2</depend>
   <depend>nav_msgs</depend>
   <depend>rosbag</depend>
   <depend>roscpp</depend>

@@ -64,22 +64,47 @@ PoseEstimate estimatePose(const ParticleSet& particles, const ClusterOptions& op
     w[i] = std::isfinite(mx) ? (std::isfinite(particles[i].log_w) ? std::exp(particles[i].log_w - mx) : 0.0) : 1.0;
     total += w[i];
   }
-  // Bin the particles; key = (bx, by) packed.
-  auto key = [](int64_t bx, int64_t by) { return (bx << 32) ^ (by & 0xffffffffLL); };
-  std::unordered_map<int64_t, int> bin_of;  // bin -> bin index
-  std::vector<std::pair<int, int>> bins;    // bin coordinates
-  std::vector<int> particle_bin(particles.size());
+  // Bin the particles (xy cells of cell_size). Dense lookup table over the bins' bounding box
+  // when it is small (the usual case), a hash map otherwise.
   const double inv = 1.0 / opts.cell_size;
+  std::vector<std::pair<int, int>> pb(particles.size());
+  int x0 = std::numeric_limits<int>::max(), y0 = x0, x1 = std::numeric_limits<int>::min(), y1 = x1;
   for (size_t i = 0; i < particles.size(); ++i) {
-    const int bx = static_cast<int>(std::floor(particles[i].x * inv));
-    const int by = static_cast<int>(std::floor(particles[i].y * inv));
-    auto it = bin_of.find(key(bx, by));
-    if (it == bin_of.end()) {
-      it = bin_of.emplace(key(bx, by), static_cast<int>(bins.size())).first;
-      bins.emplace_back(bx, by);
-    }
-    particle_bin[i] = it->second;
+    const double fx = std::floor(particles[i].x * inv), fy = std::floor(particles[i].y * inv);
+    const int bx = static_cast<int>(std::max(-1e9, std::min(1e9, fx)));
+    const int by = static_cast<int>(std::max(-1e9, std::min(1e9, fy)));
+    pb[i] = {bx, by};
+    x0 = std::min(x0, bx);
+    x1 = std::max(x1, bx);
+    y0 = std::min(y0, by);
+    y1 = std::max(y1, by);
   }
+  const int64_t span_x = static_cast<int64_t>(x1) - x0 + 3, span_y = static_cast<int64_t>(y1) - y0 + 3;
+  const bool dense = span_x * span_y <= static_cast<int64_t>(4 * particles.size() + 4096);
+  std::vector<int> dense_bins;
+  std::unordered_map<int64_t, int> hash_bins;
+  if (dense) dense_bins.assign(static_cast<size_t>(span_x * span_y), -1);
+  auto key = [](int64_t bx, int64_t by) { return (bx << 32) ^ (by & 0xffffffffLL); };
+  // Returns the bin index of (bx, by), -1 when empty; `create` adds it.
+  std::vector<std::pair<int, int>> bins;
+  auto find = [&](int bx, int by, bool create) -> int {
+    if (dense) {
+      int& slot = dense_bins[static_cast<size_t>(by - y0 + 1) * span_x + (bx - x0 + 1)];
+      if (slot < 0 && create) {
+        slot = static_cast<int>(bins.size());
+        bins.emplace_back(bx, by);
+      }
+      return slot;
+    }
+    auto it = hash_bins.find(key(bx, by));
+    if (it != hash_bins.end()) return it->second;
+    if (!create) return -1;
+    hash_bins.emplace(key(bx, by), static_cast<int>(bins.size()));
+    bins.emplace_back(bx, by);
+    return static_cast<int>(bins.size()) - 1;
+  };
+  std::vector<int> particle_bin(particles.size());
+  for (size_t i = 0; i < particles.size(); ++i) particle_bin[i] = find(pb[i].first, pb[i].second, true);
   // Connected components of occupied bins (8-neighbourhood).
   std::vector<int> comp(bins.size(), -1);
   int ncomp = 0;
@@ -93,10 +118,10 @@ PoseEstimate estimatePose(const ParticleSet& particles, const ClusterOptions& op
       stack.pop_back();
       for (int dx = -1; dx <= 1; ++dx) {
         for (int dy = -1; dy <= 1; ++dy) {
-          auto it = bin_of.find(key(bins[c].first + dx, bins[c].second + dy));
-          if (it != bin_of.end() && comp[it->second] < 0) {
-            comp[it->second] = ncomp;
-            stack.push_back(it->second);
+          const int nb = find(bins[c].first + dx, bins[c].second + dy, false);
+          if (nb >= 0 && comp[nb] < 0) {
+            comp[nb] = ncomp;
+            stack.push_back(nb);
           }
         }
       }

@@ -132,8 +132,20 @@ void SensorModel::setMap(const mbot_mapping::OccupancyGrid& grid, bool rebuild_f
   grid_ = grid;
   if (opts_.type == SensorModelType::kLikelihoodField && (rebuild_field || field_.empty())) {
     field_ = ObstacleDistanceField(grid_, opts_.field_max_distance);
+    field_origin_x_ = grid_.originX();
+    field_origin_y_ = grid_.originY();
+    buildCellLog();
   }
   have_map_ = true;
+}
+
+void SensorModel::buildCellLog() {
+  const int last = static_cast<int>(hit_log_.size()) - 1;
+  auto lookup = [&](float d) { return hit_log_[std::min(last, static_cast<int>(d / hit_step_ + 0.5))]; };
+  cell_log_.resize(static_cast<size_t>(field_.width()) * field_.height());
+  for (int cy = 0; cy < field_.height(); ++cy)
+    for (int cx = 0; cx < field_.width(); ++cx) cell_log_[static_cast<size_t>(cy) * field_.width() + cx] = lookup(field_.at(cx, cy));
+  outside_log_ = lookup(static_cast<float>(field_.maxDistance()));
 }
 
 double SensorModel::castRay(double x, double y, double c, double s, double limit) const {
@@ -168,19 +180,25 @@ double SensorModel::castRay(double x, double y, double c, double s, double limit
 }
 
 double SensorModel::fieldLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const double inv_step = 1.0 / hit_step_;
-  const int last = static_cast<int>(hit_log_.size()) - 1;
+  // One table lookup per beam: cell_log_ holds log p(hit) for a beam ending in each cell.
+  const double inv_res = 1.0 / grid_.resolution();
+  const double c = std::cos(pose.theta) * inv_res, s = std::sin(pose.theta) * inv_res;
+  const double gx0 = (pose.x - field_origin_x_) * inv_res, gy0 = (pose.y - field_origin_y_) * inv_res;
+  const int w = field_.width(), h = field_.height();
+  const float* table = cell_log_.data();
   double sum = 0.0;
   for (const PreparedBeam& b : beams) {
     if (b.max_range) {
       sum += log_max_;
       continue;
     }
-    const double mx = pose.x + c * b.ex - s * b.ey;
-    const double my = pose.y + s * b.ex + c * b.ey;
-    const int k = std::min(last, static_cast<int>(field_.atWorld(mx, my) * inv_step + 0.5));
-    sum += hit_log_[k];
+    const double gx = gx0 + c * b.ex - s * b.ey;
+    const double gy = gy0 + s * b.ex + c * b.ey;
+    if (gx >= 0.0 && gy >= 0.0 && gx < w && gy < h) {
+      sum += table[static_cast<size_t>(static_cast<int>(gy)) * w + static_cast<int>(gx)];
+    } else {
+      sum += outside_log_;
+    }
   }
   return sum;
 }

@@ -5,20 +5,25 @@
   known:  every pose within ~max_error (5 cm) of the ground truth; status localized.
   global: localized and within ~max_error within ~converge_within (10 s) of the first pose,
           and within ~max_error from then on.
+  slam:   (slam_node) RMS position error below ~max_rms (3 cm) over the drive; the latched map
+          arrives with occupied cells; save_map writes a map_server YAML + PGM.
   kidnap: (tf_relay shifts the odometry at /kidnap_stamp) the error first exceeds ~kidnap_min_error,
           then the filter recovers: within ~max_error over the last ~final_window seconds.
 map -> odom is stamped with a scan's stamp plus the node's ~transform_tolerance."""
 import bisect
 import math
+import os
+import tempfile
 import threading
 import unittest
 
 import rospy
 import rostest
 from geometry_msgs.msg import PoseWithCovarianceStamped
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
+from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
 
 
@@ -107,7 +112,7 @@ class MclBagCheck(unittest.TestCase):
             tf_stamps = list(self.tf_stamps)
             scans = set(self.scan_stamps)
         self.assertGreater(len(errs), 300, "too few poses with ground truth (%d)" % len(errs))
-        tol = rospy.get_param("/mcl_node/transform_tolerance")
+        tol = rospy.get_param("/%s/transform_tolerance" % rospy.get_param("~node", "mcl_node"))
         matched = sum(1 for s in tf_stamps if round(s - tol, 6) in scans)
         self.assertGreater(len(tf_stamps), 300)
         self.assertGreaterEqual(matched, 0.95 * len(tf_stamps), "map -> odom not stamped scan time + tolerance")
@@ -130,6 +135,20 @@ class MclBagCheck(unittest.TestCase):
             self.assertLess(max(later), self.max_error)
             self.assertIn("global", [s for _, s in status])
             self.assertEqual(status[-1][1], "localized")
+        elif self.mode == "slam":
+            rms = math.sqrt(sum(e * e for _, e in errs) / len(errs))
+            rospy.loginfo("slam: RMS %.4f m, max %.4f m over %d poses", rms, max(e for _, e in errs), len(errs))
+            self.assertLess(rms, rospy.get_param("~max_rms", 0.03))
+            m = rospy.wait_for_message("map", OccupancyGrid, timeout=10.0)
+            occupied = sum(1 for v in m.data if v > 50)
+            rospy.loginfo("slam: map %d x %d, %d occupied cells", m.info.width, m.info.height, occupied)
+            self.assertGreater(occupied, 200)
+            path = os.path.join(tempfile.mkdtemp(), "slam_map.yaml")
+            rospy.set_param("/%s/save_path" % rospy.get_param("~node"), path)
+            rospy.wait_for_service("save_map", 10.0)
+            res = rospy.ServiceProxy("save_map", Trigger)()
+            self.assertTrue(res.success, res.message)
+            self.assertTrue(os.path.exists(path) and os.path.exists(path[:-5] + ".pgm"))
         elif self.mode == "kidnap":
             k = rospy.get_param("/kidnap_stamp")
             after = [(t, e) for t, e in errs if t > k]

@@ -10,6 +10,7 @@
 
 #include "../src/filter_params.h"
 #include "../src/mcl_node_options.h"
+#include "../src/slam_node_options.h"
 #include "../src/slam_params.h"
 #include "../src/yaml_params.h"
 
@@ -66,6 +67,30 @@ TEST(Config, McLNodeYamlMatchesDefaults) {
   });
 }
 
+namespace {
+struct SlamAll {
+  SlamNodeOptions node;
+  SlamOptions slam = defaultSlamOptions();
+};
+}  // namespace
+
+TEST(Config, SlamNodeYamlMatchesDefaults) {
+  checkYamlAgainstDefaults<SlamAll>(std::string(PACKAGE_DIR) + "/config/slam_node.yaml", [](auto& get, SlamAll* o, std::string* why) {
+    return readSlamNodeOptions(get, &o->node, why) && readSlamOptions(get, &o->slam, why);
+  });
+}
+
+TEST(Config, OfflineParamsFileLoads) {
+  SlamOptions o = defaultSlamOptions();
+  std::string why;
+  YamlParams yp(std::string(PACKAGE_DIR) + "/config/slam_kuemmerle2009.yaml");
+  ASSERT_TRUE(readSlamOptions(yp, &o, &why)) << why;
+  EXPECT_NO_THROW(yp.checkAllUsed());
+  EXPECT_DOUBLE_EQ(o.filter.sensor.max_range, 15.0);
+  EXPECT_DOUBLE_EQ(o.mapper.insert.max_range, 15.0);
+  EXPECT_DOUBLE_EQ(o.filter.sensor.sigma_hit, 0.1);
+}
+
 TEST(Config, EveryParameterInReadme) {
   const std::string readme = readFile(std::string(PACKAGE_DIR) + "/README.md");
   ASSERT_FALSE(readme.empty());
@@ -76,6 +101,8 @@ TEST(Config, EveryParameterInReadme) {
   ASSERT_TRUE(readMclNodeOptions(r, &m.node, &why));
   ASSERT_TRUE(readFilterOptions(r, &m.filter, &why));
   ASSERT_TRUE(readSlamOptions(r, &s, &why));
+  SlamNodeOptions sn;
+  ASSERT_TRUE(readSlamNodeOptions(r, &sn, &why));
   for (const auto& kv : r.values) EXPECT_NE(readme.find("| `" + kv.first + "` |"), std::string::npos) << kv.first;
 }
 

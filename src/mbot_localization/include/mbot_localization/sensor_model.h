@@ -92,6 +92,10 @@ class SensorModel {
   ObstacleDistanceField field_;
   std::vector<float> hit_log_;  ///< likelihood-field log p per distance step (lookup table)
   double hit_step_ = 0.0;
+  std::vector<float> cell_log_;  ///< likelihood-field log p of a beam ending in each cell
+  float outside_log_ = 0.0f;     ///< ... ending outside the map
+  double field_origin_x_ = 0.0, field_origin_y_ = 0.0;  ///< grid origin the field was built for
+  void buildCellLog();
   double log_max_ = 0.0;        ///< log p of a max-range reading (likelihood field)
   double beam_on_ = 0.0, beam_before_ = 0.0, beam_after_ = 0.0;
 };

@@ -1,0 +1,67 @@
+# slam_node parameters (private, ~name). Every value here is the default.
+# --- node ---
+global_frame: map           # frame of the map and the pose
+odom_frame: odom            # odometry frame (tf odom -> base_link)
+base_frame: base_link       # robot frame
+map_file: ""                # mode localization_only: the map (map_server .yaml or BotLab .map)
+save_path: slam_map.yaml    # save_map writes this map_server YAML + PGM (relative to the node's working directory)
+map_publish_rate: 1.0       # [Hz] the latched `map` is republished at most this often when it changed; (0, 100]
+transform_tolerance: 0.1    # [s] map -> odom is stamped scan time + this; [0, 10]
+tf_timeout: 0.1             # [s] how long to wait for odom -> base_link at a scan's time; [0, 5]
+time_jump_tolerance: 1.0    # [s] a scan older than the previous one by more than this clears map and filter; > 0
+# --- SLAM ---
+mode: full                  # full, mapping_only (poses from tf map -> base_link), localization_only (map_file)
+refine: true                # scan-to-map refinement of each estimate (false: the report's design)
+refine_iterations: 40       # hill-climbing steps; >= 1
+refine_step_xy: 0.02        # [m] initial step; > 0
+refine_step_theta: 0.01     # [rad] initial step; > 0
+refine_min_step_xy: 0.001   # [m] stop below this step; > 0
+field_update_interval: 1    # rebuild the likelihood field every n map updates; >= 1
+map_resolution: 0.05        # [m] map cell size
+map_max_range: 5.5          # [m] insertion range (longer beams clear up to it, no hit)
+hit_odds: 3                 # log-odds added at a beam end; [1, 127]
+miss_odds: 1                # log-odds removed along a beam; [0, 127]
+inf_clears: false           # +Inf beams clear free space up to map_max_range
+deskew: true                # per-beam de-skew when inserting
+# --- particle filter ---
+num_particles: 100           # tracking particle count; [1, 1000000]
+global_particles: 100        # (unused by SLAM) particle count during global localization; [num_particles, 1000000]
+resample_ess_fraction: 0.5  # resample when the effective sample size < this * N; (0, 1]
+alpha_slow: 0.0             # augmented MCL slow rate; 0 = no random injection (there is no map to inject into yet)
+alpha_fast: 0.1             # augmented MCL fast average rate; [0, 1]
+max_injection: 0.1          # largest fraction of particles replaced by random ones per resampling; [0, 1]
+refine_keep: 10             # global localization refinement: best particles kept; >= 0 (0 = off)
+refine_spawn: 25            # new particles spawned around each kept one; >= 0
+refine_xy: 0.05             # [m] spawn offset half-width in x and y; >= 0
+refine_heading: 3.14159265358979  # [rad] spawn heading half-width; >= 0
+localized_std_xy: 0.10      # [m] localized when the estimate's x and y std are below this; > 0
+localized_std_theta: 0.15   # [rad] ... and its heading std is below this; > 0
+localized_cluster_weight: 0.6  # ... and the dominant cluster holds more than this weight fraction; (0, 1]
+lost_fast_slow_ratio: 0.5   # ... and w_fast / w_slow is at least this; [0, 1]
+seed: 1                     # random seed; 0 = from std::random_device
+cluster_cell_size: 0.25     # [m] xy bin of the dominant-cluster search; > 0
+# --- action model (odometry rot1-trans-rot2) ---
+k1: 0.002                   # [rad^2/rad] rotation noise variance per radian turned; >= 0
+k2: 0.025                   # [m^2/m] translation noise variance per metre driven; >= 0
+rot_floor: 0.002            # [rad] std added to each rotation noise; >= 0
+trans_floor: 0.001          # [m] std added to the translation noise; >= 0
+cross_terms: false          # also rotation noise from translation and translation noise from rotation
+k_rot_from_trans: 0.01      # [rad^2/m] cross term; >= 0
+k_trans_from_rot: 0.0005    # [m^2/rad] cross term; >= 0
+min_trans: 0.0025           # [m] no filter update below this translation ...
+min_rot: 0.02               # [rad] ... and this rotation
+# --- sensor model ---
+sensor_model: likelihood    # likelihood (likelihood field) or beam (the report's ray-cast beam model)
+beam_stride: 1              # use every n-th beam; >= 1 (SLAM uses all: a strided scan let the young map slip along corridors)
+max_range: 5.5              # [m] usable range; longer and +Inf beams are max-range readings; > 0
+use_max_range: true         # score max-range readings (false: drop them)
+sigma_hit: 0.05             # [m] likelihood field: std of the hit Gaussian; > 0
+z_hit: 0.9                  # likelihood field: weight of the hit term; [0, 1]
+z_rand: 0.1                 # likelihood field: weight of the uniform term; [0, 1]
+z_max: 0.05                 # likelihood field: weight of the max-range term; [0, 1]
+field_max_distance: 1.0     # [m] distance field cap; > 0
+beam_on_tolerance: 0.05     # [m] beam model: a ray ends "on" the first obstacle within this; > 0
+beam_z_on: 2.0              # beam model: log score log(NormalPdf(z)) with this z for "on"; >= 0
+beam_z_before: 8.0          # beam model: z for a ray ending before the obstacle; >= beam_z_on
+beam_z_after: 12.0          # beam model: z for a ray passing the obstacle; >= beam_z_on
+log_likelihood_scale: 1.0   # every log-likelihood is multiplied by this (tempering); (0, 1]

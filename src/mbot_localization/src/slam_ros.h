@@ -1,0 +1,50 @@
+// ROS glue of slam_node: scans + tf odometry into Slam; map (latched, at ~map_publish_rate),
+// pose, particlecloud, map -> odom out; save_map service.
+#pragma once
+
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "mbot_localization/slam.h"
+#include "slam_node_options.h"
+
+namespace mbot_localization {
+
+class SlamNode {
+ public:
+  SlamNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  bool ok() const { return ok_; }
+
+ private:
+  void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void publishMap(const ros::TimerEvent&);
+  bool onSave(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  bool lookupPose(const std::string& target, const std::string& source, const ros::Time& t, double timeout,
+                  mbot_mapping::Pose2D* p);
+
+  ros::NodeHandle nh_, pnh_;
+  bool ok_ = false;
+  SlamNodeOptions opts_;
+  SlamOptions slam_opts_;
+  std::unique_ptr<Slam> slam_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  ros::Subscriber scan_sub_;
+  ros::Publisher map_pub_, pose_pub_, cloud_pub_;
+  ros::ServiceServer save_srv_;
+  ros::Timer map_timer_;
+  std::map<std::string, mbot_mapping::Pose2D> laser_poses_;
+  ros::Time last_scan_stamp_;
+  size_t map_version_ = 0, published_version_ = 0;
+};
+
+}  // namespace mbot_localization
