@@ -130,7 +130,9 @@ SensorModel::SensorModel(const SensorModelOptions& opts) : opts_(opts) {
 
 void SensorModel::setMap(const mbot_mapping::OccupancyGrid& grid, bool rebuild_field) {
   grid_ = grid;
-  if (opts_.type == SensorModelType::kLikelihoodField && (rebuild_field || field_.empty())) {
+  // Both models use the distance field: the likelihood field scores with it, the beam model's
+  // ray casting steps through free space by it.
+  if (rebuild_field || field_.empty()) {
     field_ = ObstacleDistanceField(grid_, opts_.field_max_distance);
     field_origin_x_ = grid_.originX();
     field_origin_y_ = grid_.originY();
@@ -149,32 +151,23 @@ void SensorModel::buildCellLog() {
 }
 
 double SensorModel::castRay(double x, double y, double c, double s, double limit) const {
+  // Sphere tracing on the distance field: from a point whose cell centre lies d from the nearest
+  // occupied cell centre, no obstacle is nearer than d - 1.5 cells (the cell diagonal, with
+  // margin), so the ray advances by that much, or by half a cell near obstacles. The first
+  // occupied cell is found to within half a cell.
   const double res = grid_.resolution();
-  double gx = grid_.toGridX(x), gy = grid_.toGridY(y);
-  int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
-  const int step_x = c > 0 ? 1 : -1, step_y = s > 0 ? 1 : -1;
-  const double inf = 1e30;
-  // Parametric distance (in cells) to the next vertical / horizontal cell boundary.
-  const double t_dx = c != 0.0 ? std::fabs(1.0 / c) : inf;
-  const double t_dy = s != 0.0 ? std::fabs(1.0 / s) : inf;
-  double t_x = c != 0.0 ? ((c > 0 ? (cx + 1 - gx) : (gx - cx)) * t_dx) : inf;
-  double t_y = s != 0.0 ? ((s > 0 ? (cy + 1 - gy) : (gy - cy)) * t_dy) : inf;
-  const double limit_cells = limit / res;
-  double t = 0.0;
-  const auto& cells = grid_.cells();
+  const double inv = 1.0 / res;
   const int w = grid_.width(), h = grid_.height();
-  while (t <= limit_cells) {
-    if (cx < 0 || cy < 0 || cx >= w || cy >= h) return limit;  // left the map: no obstacle
-    if (cells[static_cast<size_t>(cy) * w + cx] > 0) return t * res;
-    if (t_x < t_y) {
-      t = t_x;
-      t_x += t_dx;
-      cx += step_x;
-    } else {
-      t = t_y;
-      t_y += t_dy;
-      cy += step_y;
-    }
+  const auto& cells = grid_.cells();
+  const double min_step = 0.5 * res, margin = 1.5 * res;
+  const double gx0 = (x - grid_.originX()) * inv, gy0 = (y - grid_.originY()) * inv;
+  for (double t = 0.0; t <= limit;) {
+    const double gx = gx0 + t * c * inv, gy = gy0 + t * s * inv;
+    if (!(gx >= 0.0 && gy >= 0.0 && gx < w && gy < h)) return limit;  // left the map: no obstacle
+    const int cx = static_cast<int>(gx), cy = static_cast<int>(gy);
+    const size_t i = static_cast<size_t>(cy) * w + cx;
+    if (cells[i] > 0) return t;
+    t += std::max(min_step, static_cast<double>(field_.at(cx, cy)) - margin);
   }
   return limit;
 }

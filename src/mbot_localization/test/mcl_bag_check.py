@@ -159,6 +159,9 @@ class MclBagCheck(unittest.TestCase):
             rospy.loginfo("kidnap at %.2f: max error after %.3f m, recovered after %s s, final max %.4f m", k,
                           max(e for _, e in after), None if rec is None else "%.2f" % (rec - k), max(final))
             self.assertLess(max(final), self.max_error)
+            # Not asserted: when the recovery takes a second the status may never leave
+            # "localized" (the core test ParticleFilter.KidnappedRobotRecovers asserts "lost").
+            rospy.loginfo("kidnap: status after the kidnapping %s", [s for t, s in status if t > k])
 
 
 if __name__ == "__main__":
