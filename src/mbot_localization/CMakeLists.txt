@@ -116,12 +116,14 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
-  catkin_install_python(PROGRAMS test/mcl_bad_input_test.py test/mcl_bag_check.py test/offline_tools_test.py test/tf_relay.py
+  catkin_install_python(PROGRAMS test/mcl_bad_input_test.py test/mcl_bag_check.py test/offline_tools_test.py
+    test/slam_bad_input_test.py test/tf_relay.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/offline_tools.test)
   add_rostest(test/mcl_known.test)
   add_rostest(test/mcl_global.test)
   add_rostest(test/mcl_kidnap.test)
   add_rostest(test/mcl_bad_input.test)
+  add_rostest(test/slam_bad_input.test)
   add_rostest(test/slam_node.test)
 endif()
