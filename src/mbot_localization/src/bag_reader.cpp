@@ -43,7 +43,7 @@ BagData readBag(const BagReadOptions& opts, const std::function<void(double)>& p
       auto s = m.instantiate<sensor_msgs::LaserScan>();
       if (!s) continue;
       if (laser_frame.empty()) laser_frame = strip(s->header.frame_id);
-      out.scans.push_back(scanFromRos(*s));
+      out.scans.push_back(mbot_mapping::fromRos(*s));
     } else if (topic == "/tf" || topic == "/tf_static") {
       auto t = m.instantiate<tf2_msgs::TFMessage>();
       if (!t) continue;

@@ -98,15 +98,8 @@ void MclNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 }
 
 bool MclNode::lookupPose(const std::string& target, const std::string& source, const ros::Time& t, double timeout,
-                         mbot_mapping::Pose2D* p) {
-  try {
-    const auto tf = tf_buffer_.lookupTransform(target, source, t, ros::Duration(timeout));
-    *p = poseFromRos(tf.transform);
-    return std::isfinite(p->x) && std::isfinite(p->y) && std::isfinite(p->theta);
-  } catch (const tf2::TransformException& e) {
-    ROS_WARN_THROTTLE(5.0, "mcl_node: no tf %s -> %s at %.3f: %s", target.c_str(), source.c_str(), t.toSec(), e.what());
-    return false;
-  }
+                          mbot_mapping::Pose2D* p) {
+  return lookupPose2D(tf_buffer_, target, source, t, timeout, "mcl_node", p);
 }
 
 void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -145,7 +138,7 @@ void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
     if (!lookupPose(opts_.base_frame, laser, ros::Time(0), 0.0, &p)) return;
     it = laser_poses_.emplace(laser, p).first;
   }
-  const mbot_mapping::LaserScanData scan = scanFromRos(*msg);
+  const mbot_mapping::LaserScanData scan = mbot_mapping::fromRos(*msg);
   mbot_mapping::Pose2D o0, o1;
   if (!lookupPose(opts_.odom_frame, opts_.base_frame, msg->header.stamp, opts_.tf_timeout, &o0)) return;
   const ros::Time end = msg->header.stamp + ros::Duration(std::max(0.0, scan.endTime() - scan.stamp));

@@ -3,20 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace mbot_localization {
+#include <ros/console.h>
 
-mbot_mapping::LaserScanData scanFromRos(const sensor_msgs::LaserScan& s) {
-  mbot_mapping::LaserScanData d;
-  d.stamp = s.header.stamp.toSec();
-  d.angle_min = s.angle_min;
-  d.angle_increment = s.angle_increment;
-  d.time_increment = s.time_increment;
-  d.scan_time = s.scan_time;
-  d.range_min = s.range_min;
-  d.range_max = s.range_max;
-  d.ranges = s.ranges;
-  return d;
-}
+namespace mbot_localization {
 
 double yawFromQuaternion(const geometry_msgs::Quaternion& q) {
   const double n = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
@@ -29,14 +18,6 @@ geometry_msgs::Quaternion quaternionFromYaw(double yaw) {
   q.z = std::sin(0.5 * yaw);
   q.w = std::cos(0.5 * yaw);
   return q;
-}
-
-mbot_mapping::Pose2D poseFromRos(const geometry_msgs::Pose& p) {
-  return {p.position.x, p.position.y, yawFromQuaternion(p.orientation)};
-}
-
-mbot_mapping::Pose2D poseFromRos(const geometry_msgs::Transform& t) {
-  return {t.translation.x, t.translation.y, yawFromQuaternion(t.rotation)};
 }
 
 geometry_msgs::Pose poseToRos(const mbot_mapping::Pose2D& p) {
@@ -61,6 +42,19 @@ mbot_mapping::OccupancyGrid gridFromRos(const nav_msgs::OccupancyGrid& msg) {
   if (!(msg.info.resolution > 0.0f)) throw std::invalid_argument("map resolution must be > 0");
   return mbot_mapping::fromOccupancyValues(msg.data, static_cast<int>(msg.info.width), static_cast<int>(msg.info.height),
                                            msg.info.resolution, msg.info.origin.position.x, msg.info.origin.position.y);
+}
+
+bool lookupPose2D(const tf2_ros::Buffer& buffer, const std::string& target, const std::string& source,
+                  const ros::Time& t, double timeout, const char* node, mbot_mapping::Pose2D* p) {
+  try {
+    const auto tf = buffer.lookupTransform(target, source, t, ros::Duration(timeout));
+    *p = poseFromRos(tf.transform);
+    return std::isfinite(p->x) && std::isfinite(p->y) && std::isfinite(p->theta);
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_THROTTLE(5.0, "%s: no tf %s -> %s at %.3f: %s", node, target.c_str(), source.c_str(), t.toSec(),
+                      e.what());
+    return false;
+  }
 }
 
 }  // namespace mbot_localization

@@ -12,7 +12,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "msg_conversion.h"
+#include "mbot_mapping/msg_conversion.h"
 
 namespace mbot_mapping {
 

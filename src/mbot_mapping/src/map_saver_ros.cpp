@@ -1,6 +1,6 @@
 #include "map_saver_ros.h"
 
-#include "msg_conversion.h"
+#include "mbot_mapping/msg_conversion.h"
 
 namespace mbot_mapping {
 

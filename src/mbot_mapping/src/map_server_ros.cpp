@@ -3,7 +3,7 @@
 #include <nav_msgs/MapMetaData.h>
 
 #include "mbot_mapping/map_io.h"
-#include "msg_conversion.h"
+#include "mbot_mapping/msg_conversion.h"
 
 namespace mbot_mapping {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "mbot_mapping/map_io.h"
-#include "msg_conversion.h"
+#include "mbot_mapping/msg_conversion.h"
 
 namespace mbot_mapping {
 

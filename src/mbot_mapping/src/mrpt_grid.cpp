@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "msg_conversion.h"
+#include "mbot_mapping/msg_conversion.h"
 
 namespace mbot_mapping {
 

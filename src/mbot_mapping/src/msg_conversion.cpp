@@ -1,4 +1,4 @@
-#include "msg_conversion.h"
+#include "mbot_mapping/msg_conversion.h"
 
 #include <cmath>
 #include <cstdio>
