@@ -47,7 +47,7 @@ rc=$?
 [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null
 
 echo "demo: full log in $out/demo.log"
-if ! grep -A4 "Final odometry error" "$out/demo.log"; then
+if ! grep -A3 "Final odometry error" "$out/demo.log"; then
   echo "demo: the square drive did not finish; last lines of the log:"
   tail -30 "$out/demo.log"
   exit 1
