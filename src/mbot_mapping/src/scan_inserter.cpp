@@ -45,14 +45,11 @@ ScanInserter::ScanInserter(const ScanInserterOptions& opts) : opts_(opts) {
 
 namespace {
 constexpr int kDrop = 0, kHit = 1, kClear = 2;
-// Run kinds (ScanInserter::Run).
-constexpr int kMinorAny = 0, kMinorPlus1 = 1, kMinorMinus1 = 2, kGeneralPath = 3;
-
-inline void saturatingAdd(int8_t* c, int d) {  // NOLINT
-  const int v = static_cast<int>(*c) + d;
-  *c = static_cast<int8_t>(v > OccupancyGrid::kMaxLogOdds ? OccupancyGrid::kMaxLogOdds
-                                                          : (v < OccupancyGrid::kMinLogOdds ? OccupancyGrid::kMinLogOdds : v));
-}
+// Run kinds (ScanInserter::Run): y-major lines (minor step +-1), x-major lines going +x or -x,
+// and the general path (traversal object, bounds-checked adds).
+constexpr int kYMajor = 0, kXMajorPlus = 1, kXMajorMinus = 2, kGeneralPath = 3;
+// Longest line (major-axis steps) of the fast path; longer ones take the general path.
+constexpr int kMaxFastSteps = 1 << 14;
 
 // floor() without a libm call (baseline x86-64 has no rounding instruction); |v| < 2^31.
 inline int floorToInt(double v) {
@@ -62,13 +59,15 @@ inline int floorToInt(double v) {
 
 // Bresenham's line in closed form: from cell (x0, y0) to (x1, y1), M = max(|dx|, |dy|) steps
 // along the major axis and m on the minor one; at step k (0..M) the minor offset is
-// floor(k m / M + 1/2). In 32.32 fixed point, j(k) = (2^31 + k * slope) >> 32 with the slope
-// m / M rounded up: exact for M < 2^19 (the fractional part of k m / M + 1/2 is a multiple of
-// 1 / (2M), larger than the rounding error k / 2^32). Every step is independent of the
-// previous one (no error accumulation, no loop-carried dependency but the counters).
+// floor(k m / M + 1/2). In 32.32 fixed point, j(k) = (2^31 + k * slope) >> 32 with a slope
+// s in [m / M, m / M + 3 / 2^32] (scaled by 2^32): exact for M < 2^14. The fractional part of
+// k m / M + 1/2 is a multiple of 1 / (2M), so it is at most 1 - 1 / (2M) below the next
+// integer, more than the error k (s - m / M) <= 3 M / 2^32 < 1 / (2M) when 6 M^2 < 2^32.
+// Every step is independent of the previous one (no error accumulation, no loop-carried
+// dependency but the counters).
 struct RasterLine {
   int M = 0, m = 0;
-  uint64_t slope = 0;     // m / M in 0.32 fixed point, rounded up
+  uint64_t slope = 0;     // m / M in 0.32 fixed point, rounded up by at most 3 units
   long major_step = 0;    // memory step of one major-axis cell
   long minor_step = 0;    // memory step of one minor-axis cell
   bool x_major = true;
@@ -86,37 +85,57 @@ inline long firstMinorAtLeast(const RasterLine& r, long lo, long hi, long t) {
   return a;
 }
 
-// The misses of `count` consecutive steps of a line, every cell inside the grid: p = the cell
-// of the first step at minor offset 0, acc = its 32.32 accumulator. miss_lut[(uint8_t) v] =
-// max(v - miss_odds, -127): one table load per cell, no clamp. Three variants so that the
-// minor offset needs no multiply when the minor step is +-1 (y-major lines): for -1 the
-// caller passes ~acc (= -acc - 1) and p + 1, since -floor(a / 2^32) = (~a >> 32, arithmetic) + 1.
-// Not inlined: on its own it keeps every loop variable in a register.
-__attribute__((noinline)) void missRun(int kind, int8_t* p, uint64_t acc, uint64_t slope, long major, long minor,
-                                       long count, const int8_t* lut) {
-  if (kind == kMinorPlus1) {
-    for (long k = count; k != 0; --k) {
-      int8_t* c = p + static_cast<long>(acc >> 32);
-      *c = lut[static_cast<uint8_t>(*c)];
-      acc += slope;
-      p += major;
-    }
-  } else if (kind == kMinorMinus1) {
-    int64_t nacc = static_cast<int64_t>(acc);  // already ~acc: decreasing by the slope
-    for (long k = count; k != 0; --k) {
-      int8_t* c = p + (nacc >> 32);
-      *c = lut[static_cast<uint8_t>(*c)];
-      nacc -= static_cast<int64_t>(slope);
-      p += major;
-    }
-  } else {
-    for (long k = count; k != 0; --k) {
-      int8_t* c = p + static_cast<long>(acc >> 32) * minor;
-      *c = lut[static_cast<uint8_t>(*c)];
-      acc += slope;
-      p += major;
-    }
+// *c = lut[*c]: lut[(uint8_t) v] is the saturated update of the value v (one table load per
+// cell, no clamp).
+inline void applyLut(int8_t* c, const int8_t* lut) { *c = lut[static_cast<uint8_t>(*c)]; }
+
+// The last cell of a run with an odd count, else the scratch byte: selected by a mask, not a
+// branch (the parity of the beam lengths is random).
+inline int8_t* oddTail(long count, uintptr_t last, int8_t* scratch) {
+  const uintptr_t s = reinterpret_cast<uintptr_t>(scratch);
+  const uintptr_t odd = static_cast<uintptr_t>(0) - static_cast<uintptr_t>(count & 1);
+  return reinterpret_cast<int8_t*>(s + ((last - s) & odd));
+}
+
+// The misses of `count` consecutive steps of a y-major line (minor step +-1), every cell
+// inside the grid. z = the first cell's index * 2^32 + its 32.32 minor accumulator (for minor
+// step -1: (index + 1) * 2^32 + ~accumulator, since -floor(a / 2^32) = floor(~a / 2^32) + 1),
+// so the high word of z is the cell index and one 64-bit add per cell advances both axes.
+// Two cells per iteration. Not inlined: on its own it keeps every loop variable in a register.
+__attribute__((noinline)) void missYMajor(int8_t* cells, uint64_t z, uint64_t step, long count, const int8_t* lut,
+                                          int8_t* scratch) {
+  uint64_t z2 = z + step;
+  const uint64_t step2 = 2 * step;
+  for (long k = count >> 1; k != 0; --k) {
+    applyLut(cells + (z >> 32), lut);
+    applyLut(cells + (z2 >> 32), lut);
+    z += step2;
+    z2 += step2;
   }
+  applyLut(oddTail(count, reinterpret_cast<uintptr_t>(cells) + (z >> 32), scratch), lut);
+}
+
+// The misses of `count` consecutive steps of an x-major line going +x (kMajor = 1) or -x
+// (-1), every cell inside the grid: cell k is first + k * kMajor + j(k) * minor with j(k) the
+// high word of acc. Two cells per iteration.
+template <long kMajor>
+__attribute__((noinline)) void missXMajor(int8_t* cells, long first, uint64_t acc, uint64_t slope, long minor,
+                                          long count, const int8_t* lut, int8_t* scratch) {
+  uint64_t acc2 = acc + slope;
+  const uint64_t slope2 = 2 * slope;
+  // Addresses as integers (wrapping): the minor-offset-0 cell may be outside the grid.
+  uintptr_t q = reinterpret_cast<uintptr_t>(cells) + static_cast<uintptr_t>(first);
+  auto cell = [minor](uintptr_t at, uint64_t a) {
+    return reinterpret_cast<int8_t*>(at + static_cast<uintptr_t>(static_cast<long>(a >> 32) * minor));
+  };
+  for (long k = count >> 1; k != 0; --k) {
+    applyLut(cell(q, acc), lut);
+    applyLut(cell(q + kMajor, acc2), lut);
+    acc += slope2;
+    acc2 += slope2;
+    q += 2 * kMajor;
+  }
+  applyLut(oddTail(count, reinterpret_cast<uintptr_t>(cell(q, acc)), scratch), lut);
 }
 }  // namespace
 
@@ -194,14 +213,19 @@ InsertStats ScanInserter::insertImpl(const LaserScanData& scan, OriginOf origin_
   }
   if (std::isfinite(bx0)) grid->ensureCovers(bx0, by0, bx1, by1);
 
-  // Grid coordinates and the miss table.
+  // Grid coordinates and the update tables: lut[(uint8_t) v] = v + delta saturated to
+  // [-127, 127] (a loaded -128 counts as -128).
   const int miss = -opts_.miss_odds;
-  // miss_lut[(uint8_t) v] = max(v - miss_odds, -127): one table load per free cell.
-  int8_t miss_lut[256];
+  int8_t miss_lut[256], hit_lut[256];
   for (int v = -128; v <= 127; ++v) {
-    miss_lut[static_cast<uint8_t>(static_cast<int8_t>(v))] =
-        static_cast<int8_t>(std::max(v - opts_.miss_odds, static_cast<int>(OccupancyGrid::kMinLogOdds)));
+    const auto sat = [](int x) {
+      return static_cast<int8_t>(std::max(static_cast<int>(OccupancyGrid::kMinLogOdds),
+                                          std::min(static_cast<int>(OccupancyGrid::kMaxLogOdds), x)));
+    };
+    miss_lut[static_cast<uint8_t>(static_cast<int8_t>(v))] = sat(v + miss);
+    hit_lut[static_cast<uint8_t>(static_cast<int8_t>(v))] = sat(v + opts_.hit_odds);
   }
+  int8_t scratch = 0;  // the target of updates that must not happen (no branch for them)
   const double ox = grid->originX(), oy = grid->originY(), inv_res = 1.0 / grid->resolution();
   const int w = grid->width(), h = grid->height();
   int8_t* cells = grid->mutableCells().data();
@@ -212,7 +236,6 @@ InsertStats ScanInserter::insertImpl(const LaserScanData& scan, OriginOf origin_
   for (size_t i = 0; i < n; ++i) {
     const Beam& b = beams_[i];
     if (b.use == kDrop) continue;
-    const int end_delta = b.use == kHit ? opts_.hit_odds : miss;
     const double gx0 = (b.x0 - ox) * inv_res, gy0 = (b.y0 - oy) * inv_res;
     const double gx1 = (b.x1 - ox) * inv_res, gy1 = (b.y1 - oy) * inv_res;
     // Far outside the grid (|g| >= 2^30 cells) the integer conversion is not used.
@@ -228,9 +251,12 @@ InsertStats ScanInserter::insertImpl(const LaserScanData& scan, OriginOf origin_
       r.m = r.x_major ? ady : adx;
       r.major_step = r.x_major ? sx : sy;
       r.minor_step = r.x_major ? sy : sx;
-      if (r.M < (1 << 19)) {
+      if (r.M < kMaxFastSteps) {
         if (r.M > 0) {
-          r.slope = ((static_cast<uint64_t>(r.m) << 32) + static_cast<uint64_t>(r.M) - 1) / static_cast<uint64_t>(r.M);
+          // m / M * 2^32 in double (error < 2^-20), rounded down, plus 2: in [m / M, m / M + 3]
+          // units (see RasterLine). A double division pipelines; a 64-bit integer one does not.
+          const double q = static_cast<double>(r.m) * 4294967296.0 / static_cast<double>(r.M);
+          r.slope = static_cast<uint64_t>(q) + 2;
         }
         // Steps [ka, kb] of 0..M (M = the end cell) inside the grid. Both coordinates are
         // monotone along the line, so the cells inside the rectangle are one interval: clip
@@ -259,21 +285,31 @@ InsertStats ScanInserter::insertImpl(const LaserScanData& scan, OriginOf origin_
           }
         }
         if (ka <= kb) {
-          const long base = static_cast<long>(y0) * w + x0;  // may be outside: index arithmetic only
+          // Cell index arithmetic in long: the line's minor-offset-0 cells may be outside.
+          const long base = static_cast<long>(y0) * w + x0;
+          const long first = base + ka * r.major_step;  // step ka at minor offset 0
+          const uint64_t a = r.acc(ka);
           Run& run = runs_[nruns++];
-          run.kind = r.minor_step == 1 ? kMinorPlus1 : (r.minor_step == -1 ? kMinorMinus1 : kMinorAny);
-          run.p = cells + (base + ka * r.major_step);
-          run.acc = r.acc(ka);
-          if (run.kind == kMinorMinus1) {
-            run.p += 1;
-            run.acc = ~run.acc;
-          }
-          run.slope = r.slope;
-          run.major = r.major_step;
-          run.minor = r.minor_step;
           run.count = std::max(0L, std::min(kb, static_cast<long>(r.M) - 1) - ka + 1);
-          run.end = kb == r.M ? cells + (base + r.M * r.major_step + r.minorAt(r.M) * r.minor_step) : nullptr;
-          run.end_delta = end_delta;
+          if (!r.x_major) {
+            run.kind = kYMajor;
+            const uint64_t major_hi = static_cast<uint64_t>(r.major_step) << 32;
+            if (r.minor_step == 1) {
+              run.z = (static_cast<uint64_t>(first) << 32) + a;
+              run.step = major_hi + r.slope;
+            } else {
+              run.z = (static_cast<uint64_t>(first + 1) << 32) + ~a;
+              run.step = major_hi - r.slope;
+            }
+          } else {
+            run.kind = r.major_step > 0 ? kXMajorPlus : kXMajorMinus;
+            run.first = first;
+            run.z = a;
+            run.step = r.slope;
+            run.minor = r.minor_step;
+          }
+          run.end = kb == r.M ? cells + (base + r.M * r.major_step + r.minorAt(r.M) * r.minor_step) : &scratch;
+          run.end_lut = b.use == kHit ? hit_lut : miss_lut;
         }
         const bool clipped = ka != 0 || kb != r.M;
         if (clipped) ++st.clipped;
@@ -284,21 +320,26 @@ InsertStats ScanInserter::insertImpl(const LaserScanData& scan, OriginOf origin_
     Run& run = runs_[nruns++];
     run.kind = kGeneralPath;
     run.beam = i;
-    run.end_delta = end_delta;
   }
 
   // Pass 3: the updates, beam after beam (the order matters where a hit meets a miss). The
-  // set-up above runs for all beams first: its arithmetic (a division per beam) overlaps
-  // across beams instead of delaying each beam's loop.
+  // set-up above runs for all beams first: its arithmetic overlaps across beams instead of
+  // delaying each beam's loop.
   for (size_t j = 0; j < nruns; ++j) {
     const Run& run = runs_[j];
     if (run.kind != kGeneralPath) {
-      if (run.count > 0) missRun(run.kind, run.p, run.acc, run.slope, run.major, run.minor, run.count, miss_lut);
-      if (run.end) saturatingAdd(run.end, run.end_delta);
+      if (run.kind == kYMajor) {
+        missYMajor(cells, run.z, run.step, run.count, miss_lut, &scratch);
+      } else if (run.kind == kXMajorPlus) {
+        missXMajor<1>(cells, run.first, run.z, run.step, run.minor, run.count, miss_lut, &scratch);
+      } else {
+        missXMajor<-1>(cells, run.first, run.z, run.step, run.minor, run.count, miss_lut, &scratch);
+      }
+      applyLut(run.end, run.end_lut);
       continue;
     }
     const Beam& b = beams_[run.beam];
-    const int end_delta = run.end_delta;
+    const int end_delta = b.use == kHit ? opts_.hit_odds : miss;
     const double gx0 = (b.x0 - ox) * inv_res, gy0 = (b.y0 - oy) * inv_res;
     const double gx1 = (b.x1 - ox) * inv_res, gy1 = (b.y1 - oy) * inv_res;
     traversal_->traverse(gx0, gy0, gx1, gy1, &ray_);

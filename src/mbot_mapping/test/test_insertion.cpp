@@ -345,3 +345,105 @@ TEST(ScanInserter, FastPathVisitsExactlyBresenhamCells) {
     ASSERT_EQ(g.cells(), ref.cells()) << "ray " << t << " from (" << p.x << ", " << p.y << ") angle " << ang << " range " << r;
   }
 }
+
+namespace {
+// Reference insertion: each beam through BresenhamTraversal and OccupancyGrid::add (bounds
+// checked, saturating), beam after beam, misses then the end cell; the same end points as the
+// inserter when the pose heading is 0 and the resolution a power of two.
+void referenceInsert(const LaserScanData& s, const Pose2D& p, const ScanInserterOptions& o, OccupancyGrid* g) {
+  BresenhamTraversal bres;
+  std::vector<Cell> ray;
+  const double clear_range = std::min(o.max_range, s.range_max);
+  for (size_t i = 0; i < s.ranges.size(); ++i) {
+    const float r = s.ranges[i];
+    if (std::isnan(r) || r == -kInf || (r == kInf && !o.inf_clears)) continue;
+    if (std::isfinite(r) && (r < s.range_min || r > s.range_max)) continue;
+    const bool hit = std::isfinite(r) && r <= o.max_range;
+    const double len = std::isinf(r) ? clear_range : (hit ? static_cast<double>(r) : o.max_range);
+    const double a = s.angle_min + static_cast<double>(i) * s.angle_increment;
+    bres.traverse(g->toGridX(p.x), g->toGridY(p.y), g->toGridX(p.x + len * std::cos(a)),
+                  g->toGridY(p.y + len * std::sin(a)), &ray);
+    for (size_t k = 0; k + 1 < ray.size(); ++k) g->add(ray[k].x, ray[k].y, -o.miss_odds);
+    g->add(ray.back().x, ray.back().y, hit ? o.hit_odds : -o.miss_odds);
+  }
+}
+
+OccupancyGrid randomGrid(int w, int h, double res, double ox, double oy, unsigned seed) {
+  OccupancyGrid g(w, h, res, ox, oy);
+  unsigned x = seed;
+  for (auto& c : g.mutableCells()) {
+    x = x * 1664525u + 1013904223u;
+    const unsigned k = (x >> 16) % 8;
+    // Many cells at or next to saturation (and the BotLab -128), the rest anywhere.
+    c = static_cast<int8_t>(k == 0 ? 127 : k == 1 ? -127 : k == 2 ? -128 : k == 3 ? 125 : k == 4 ? -126
+                                                                                            : static_cast<int>(x >> 24) - 128);
+  }
+  return g;
+}
+}  // namespace
+
+// The fast path (two cells per loop iteration, branch-free odd tail, end-cell tables, rays
+// clipped to a fixed grid on every side) equals the reference cell for cell, saturation
+// included: whole 360-beam scans with hits, long beams and +Inf clearing into a pre-filled
+// grid, from poses inside and outside the grid.
+TEST(ScanInserter, FastPathEqualsReferenceWithSaturationAndClipping) {
+  for (int hit : {3, 120}) {
+    ScanInserterOptions o;
+    o.max_range = 4.0;
+    o.inf_clears = true;
+    o.hit_odds = hit;
+    o.miss_odds = hit == 3 ? 1 : 127;
+    ScanInserter ins(o);
+    unsigned x = 99;
+    auto uni = [&x]() {
+      x = x * 1664525u + 1013904223u;
+      return static_cast<double>(x >> 8) / 16777216.0;
+    };
+    for (int t = 0; t < 40; ++t) {
+      OccupancyGrid fast = randomGrid(97, 64, 0.0625, -3.0, -2.0, 5 + t);
+      OccupancyGrid ref = fast;
+      const LaserScanData s = [&] {
+        LaserScanData d = randomScan(100 + t, 360);
+        for (size_t i = 0; i < d.ranges.size(); i += 23) d.ranges[i] = kInf;
+        return d;
+      }();
+      // Poses inside the 6.06 x 4 m grid, and outside it (t % 4 == 3).
+      const Pose2D p{t % 4 == 3 ? -4.0 : -3.0 + 6.0 * uni(), t % 4 == 3 ? 2.5 : -2.0 + 4.0 * uni(), 0.0};
+      for (int rep = 0; rep < 3; ++rep) {
+        ins.insert(s, p, &fast);
+        referenceInsert(s, p, o, &ref);
+      }
+      ASSERT_EQ(fast.cells(), ref.cells()) << "hit " << hit << " scan " << t;
+    }
+  }
+}
+
+// Long lines (up to ~16000 cells, the fast path's limit) crossing a fixed grid from outside:
+// the 32.32 slope rounding keeps every cell inside the grid exactly Bresenham's.
+TEST(ScanInserter, FastPathExactOnLongClippedLines) {
+  ScanInserterOptions o;
+  o.max_range = 999.0;
+  ScanInserter ins(o);
+  unsigned x = 4242;
+  auto uni = [&x]() {
+    x = x * 1664525u + 1013904223u;
+    return static_cast<double>(x >> 8) / 16777216.0;
+  };
+  size_t touched = 0;
+  for (int t = 0; t < 300; ++t) {
+    OccupancyGrid g(512, 512, 0.0625, -16.0, -16.0);
+    // Start 400-500 m away, aim at a random point of the grid, end beyond it.
+    const double far = 400.0 + 100.0 * uni(), dir = 2.0 * M_PI * uni();
+    const Pose2D p{far * std::cos(dir), far * std::sin(dir), 0.0};
+    const double tx = -15.0 + 30.0 * uni(), ty = -15.0 + 30.0 * uni();
+    const double ang = std::atan2(ty - p.y, tx - p.x);
+    LaserScanData s = oneBeam(static_cast<float>(far + 400.0 * uni()), ang);
+    s.range_max = 1000.0;
+    OccupancyGrid ref = g;
+    ins.insert(s, p, &g);
+    referenceInsert(s, p, o, &ref);
+    ASSERT_EQ(g.cells(), ref.cells()) << "ray " << t;
+    touched += g.count(CellClass::kFree);
+  }
+  EXPECT_GT(touched, 300u * 400u);  // the lines really crossed the grid
+}

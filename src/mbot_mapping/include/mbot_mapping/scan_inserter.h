@@ -91,14 +91,14 @@ class ScanInserter {
   /// to the grid (32.32 fixed-point raster line) and its end cell, or the general path.
   struct Run {
     int kind;
-    int end_delta;
-    int8_t* p;        // first cell at minor offset 0
-    uint64_t acc;     // 32.32 minor-offset accumulator at the first cell
-    uint64_t slope;   // accumulator step per cell
-    long major, minor;  // memory steps
-    long count;       // cells missed
-    int8_t* end;      // end cell, nullptr when clipped
-    size_t beam;      // general path: index into beams_
+    long count;            // cells missed
+    uint64_t z;            // y-major: cell index << 32 + accumulator; x-major: accumulator
+    uint64_t step;         // the change of z per cell
+    long first;            // x-major: index of the first cell at minor offset 0
+    long minor;            // x-major: memory step of one minor-axis cell
+    int8_t* end;           // end cell, or a scratch byte when clipped
+    const int8_t* end_lut; // update of the end cell: value -> new value
+    size_t beam;           // general path: index into beams_
   };
   mutable std::vector<Run> runs_;
   mutable std::vector<double> cos_, sin_;  ///< beam angles in the laser frame
