@@ -36,6 +36,7 @@ add_library(${PROJECT_NAME}_core
   src/map_compare.cpp
   src/map_io.cpp
   src/mapper.cpp
+  src/miss_runs.cpp
   src/occupancy_grid.cpp
   src/pose.cpp
   src/ray_traversal.cpp
@@ -113,6 +114,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_map_io.cpp
     test/test_traversal.cpp
   )
+  target_include_directories(test_${PROJECT_NAME} PRIVATE src)  # the internal miss_runs.h
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
 

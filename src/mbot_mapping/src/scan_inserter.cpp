@@ -1,5 +1,7 @@
 #include "mbot_mapping/scan_inserter.h"
 
+#include "miss_runs.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
@@ -85,58 +87,7 @@ inline long firstMinorAtLeast(const RasterLine& r, long lo, long hi, long t) {
   return a;
 }
 
-// *c = lut[*c]: lut[(uint8_t) v] is the saturated update of the value v (one table load per
-// cell, no clamp).
 inline void applyLut(int8_t* c, const int8_t* lut) { *c = lut[static_cast<uint8_t>(*c)]; }
-
-// The last cell of a run with an odd count, else the scratch byte: selected by a mask, not a
-// branch (the parity of the beam lengths is random).
-inline int8_t* oddTail(long count, uintptr_t last, int8_t* scratch) {
-  const uintptr_t s = reinterpret_cast<uintptr_t>(scratch);
-  const uintptr_t odd = static_cast<uintptr_t>(0) - static_cast<uintptr_t>(count & 1);
-  return reinterpret_cast<int8_t*>(s + ((last - s) & odd));
-}
-
-// The misses of `count` consecutive steps of a y-major line (minor step +-1), every cell
-// inside the grid. z = the first cell's index * 2^32 + its 32.32 minor accumulator (for minor
-// step -1: (index + 1) * 2^32 + ~accumulator, since -floor(a / 2^32) = floor(~a / 2^32) + 1),
-// so the high word of z is the cell index and one 64-bit add per cell advances both axes.
-// Two cells per iteration. Not inlined: on its own it keeps every loop variable in a register.
-__attribute__((noinline)) void missYMajor(int8_t* cells, uint64_t z, uint64_t step, long count, const int8_t* lut,
-                                          int8_t* scratch) {
-  uint64_t z2 = z + step;
-  const uint64_t step2 = 2 * step;
-  for (long k = count >> 1; k != 0; --k) {
-    applyLut(cells + (z >> 32), lut);
-    applyLut(cells + (z2 >> 32), lut);
-    z += step2;
-    z2 += step2;
-  }
-  applyLut(oddTail(count, reinterpret_cast<uintptr_t>(cells) + (z >> 32), scratch), lut);
-}
-
-// The misses of `count` consecutive steps of an x-major line going +x (kMajor = 1) or -x
-// (-1), every cell inside the grid: cell k is first + k * kMajor + j(k) * minor with j(k) the
-// high word of acc. Two cells per iteration.
-template <long kMajor>
-__attribute__((noinline)) void missXMajor(int8_t* cells, long first, uint64_t acc, uint64_t slope, long minor,
-                                          long count, const int8_t* lut, int8_t* scratch) {
-  uint64_t acc2 = acc + slope;
-  const uint64_t slope2 = 2 * slope;
-  // Addresses as integers (wrapping): the minor-offset-0 cell may be outside the grid.
-  uintptr_t q = reinterpret_cast<uintptr_t>(cells) + static_cast<uintptr_t>(first);
-  auto cell = [minor](uintptr_t at, uint64_t a) {
-    return reinterpret_cast<int8_t*>(at + static_cast<uintptr_t>(static_cast<long>(a >> 32) * minor));
-  };
-  for (long k = count >> 1; k != 0; --k) {
-    applyLut(cell(q, acc), lut);
-    applyLut(cell(q + kMajor, acc2), lut);
-    acc += slope2;
-    acc2 += slope2;
-    q += 2 * kMajor;
-  }
-  applyLut(oddTail(count, reinterpret_cast<uintptr_t>(cell(q, acc)), scratch), lut);
-}
 }  // namespace
 
 void ScanInserter::updateAngleTable(const LaserScanData& scan) const {
@@ -329,11 +280,11 @@ InsertStats ScanInserter::insertImpl(const LaserScanData& scan, OriginOf origin_
     const Run& run = runs_[j];
     if (run.kind != kGeneralPath) {
       if (run.kind == kYMajor) {
-        missYMajor(cells, run.z, run.step, run.count, miss_lut, &scratch);
+        detail::missYMajor(cells, run.z, run.step, run.count, miss_lut, &scratch);
       } else if (run.kind == kXMajorPlus) {
-        missXMajor<1>(cells, run.first, run.z, run.step, run.minor, run.count, miss_lut, &scratch);
+        detail::missXMajor(1, cells, run.first, run.z, run.step, run.minor, run.count, miss_lut, &scratch);
       } else {
-        missXMajor<-1>(cells, run.first, run.z, run.step, run.minor, run.count, miss_lut, &scratch);
+        detail::missXMajor(-1, cells, run.first, run.z, run.step, run.minor, run.count, miss_lut, &scratch);
       }
       applyLut(run.end, run.end_lut);
       continue;

@@ -2,10 +2,13 @@
 // and per-beam de-skew.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "mbot_mapping/scan_inserter.h"
+#include "miss_runs.h"
 
 using namespace mbot_mapping;
 
@@ -446,4 +449,59 @@ TEST(ScanInserter, FastPathExactOnLongClippedLines) {
     touched += g.count(CellClass::kFree);
   }
   EXPECT_GT(touched, 300u * 400u);  // the lines really crossed the grid
+}
+
+// The inner loops on their own: the assembly four-cell loops (x86-64) and the portable C++
+// loops give exactly the naive per-cell result, for every remainder of the count, both minor
+// directions of y-major lines and both directions of x-major lines, with saturation.
+TEST(MissRuns, AssemblyAndPortableLoopsEqualNaive) {
+  constexpr int w = 300, h = 300;
+  int8_t lut[256];
+  for (int v = -128; v <= 127; ++v) lut[static_cast<uint8_t>(static_cast<int8_t>(v))] = static_cast<int8_t>(std::max(-127, v - 2));
+  unsigned x = 777;
+  auto next = [&x]() {
+    x = x * 1664525u + 1013904223u;
+    return x >> 8;
+  };
+  std::vector<int8_t> base(static_cast<size_t>(w) * h);
+  for (auto& c : base) c = static_cast<int8_t>(static_cast<int>(next() % 256) - 128);
+  for (int t = 0; t < 2000; ++t) {
+    const long M = 1 + static_cast<long>(next() % 140), m = static_cast<long>(next() % static_cast<unsigned>(M));
+    const long count = static_cast<long>(next() % static_cast<unsigned>(M + 1));  // 0..M cells
+    const uint64_t slope = (static_cast<uint64_t>(m) << 32) / static_cast<uint64_t>(M) + 1;
+    const long x0 = 150, y0 = 150;
+    const bool y_major = t % 2 == 0;
+    const long sx = (t / 2) % 2 ? 1 : -1, sy = (t / 4) % 2 ? 1 : -1;
+    // Naive: cell k at major k, minor j(k) = (2^31 + k slope) >> 32.
+    std::vector<int8_t> naive = base;
+    std::vector<long> idx;
+    for (long k = 0; k < count; ++k) {
+      const long j = static_cast<long>(((1ull << 31) + static_cast<uint64_t>(k) * slope) >> 32);
+      const long cx = y_major ? x0 + sx * j : x0 + sx * k, cy = y_major ? y0 + sy * k : y0 + sy * j;
+      ASSERT_TRUE(cx >= 0 && cx < w && cy >= 0 && cy < h);
+      idx.push_back(cy * w + cx);
+      naive[idx.back()] = lut[static_cast<uint8_t>(naive[idx.back()])];
+    }
+    for (bool portable : {false, true}) {
+      std::vector<int8_t> g = base;
+      int8_t scratch = 0;
+      const uint64_t a = 1ull << 31;
+      if (y_major) {
+        const long first = y0 * w + x0;
+        const uint64_t major_hi = static_cast<uint64_t>(sy * w) << 32;
+        const uint64_t z = sx > 0 ? (static_cast<uint64_t>(first) << 32) + a : (static_cast<uint64_t>(first + 1) << 32) + ~a;
+        const uint64_t step = sx > 0 ? major_hi + slope : major_hi - slope;
+        detail::missYMajor(g.data(), z, step, count, lut, &scratch, portable);
+      } else {
+        detail::missXMajor(static_cast<int>(sx), g.data(), y0 * w + x0, a, slope, sy * w, count, lut, &scratch, portable);
+      }
+      ASSERT_EQ(g, naive) << "run " << t << (portable ? " portable" : " assembly") << " count " << count;
+    }
+  }
+  // Both kinds of loop ran: the assembly one where it exists.
+#if defined(__x86_64__) && defined(__GNUC__)
+  EXPECT_TRUE(detail::haveAsmMissLoops());
+#else
+  EXPECT_FALSE(detail::haveAsmMissLoops());
+#endif
 }
