@@ -43,7 +43,7 @@ inline void missCells(long count, const int8_t* lut, int8_t* scratch, At at, Adv
 void missYMajor(int8_t* cells, uint64_t z, uint64_t step, long count, const int8_t* lut, int8_t* scratch,
                 bool portable) {
   const uintptr_t base = reinterpret_cast<uintptr_t>(cells);
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(MBOT_MAPPING_NO_ASM)
   // The same four-cell loop as missCells, written out: a compiler tuned for generic x86-64
   // spends an extra add per cell on the address instead of [base + index] addressing.
   long k = portable ? 0 : count >> 2;
@@ -95,7 +95,7 @@ inline void missXMajorDir(int8_t* cells, long first, uint64_t acc, uint64_t slop
                           const int8_t* lut, int8_t* scratch, bool portable) {
   // Addresses as integers (wrapping): the minor-offset-0 cell may be outside the grid.
   uintptr_t q = reinterpret_cast<uintptr_t>(cells) + static_cast<uintptr_t>(first);
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(MBOT_MAPPING_NO_ASM)
   // As in missYMajor: [q + offset + d] addressing written out, four cells per iteration.
   long k = portable ? 0 : count >> 2;
   if (k != 0) {
@@ -164,7 +164,7 @@ void missXMajor(int direction, int8_t* cells, long first, uint64_t acc, uint64_t
 }
 
 bool haveAsmMissLoops() {
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(MBOT_MAPPING_NO_ASM)
   return true;
 #else
   return false;

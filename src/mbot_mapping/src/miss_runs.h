@@ -2,7 +2,8 @@
 // beam's raster line, every cell inside the grid. Each cell c becomes lut[(uint8_t) *c].
 // Four cells per iteration; the last count % 4 without a branch (absent cells are pointed at
 // `scratch`). On x86-64 with GCC-compatible compilers the four-cell loop is inline assembly
-// (baseline x86-64 instructions only); `portable` forces the C++ loop everywhere (tests).
+// (baseline x86-64 instructions only; -DMBOT_MAPPING_NO_ASM turns it off); `portable` forces the
+// C++ loop everywhere (tests).
 #pragma once
 
 #include <cstdint>

@@ -499,7 +499,7 @@ TEST(MissRuns, AssemblyAndPortableLoopsEqualNaive) {
     }
   }
   // Both kinds of loop ran: the assembly one where it exists.
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(MBOT_MAPPING_NO_ASM)
   EXPECT_TRUE(detail::haveAsmMissLoops());
 #else
   EXPECT_FALSE(detail::haveAsmMissLoops());
