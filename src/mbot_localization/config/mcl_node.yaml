@@ -29,6 +29,8 @@ localized_std_xy: 0.10      # [m] localized when the estimate's x and y std are 
 localized_std_theta: 0.15   # [rad] ... and its heading std is below this; > 0
 localized_cluster_weight: 0.6  # ... and the dominant cluster holds more than this weight fraction; (0, 1]
 lost_fast_slow_ratio: 0.5   # ... and w_fast / w_slow is at least this; [0, 1]
+lost_fit_drop: 0.1          # ... and the update's fit (posterior-weighted per-beam log-likelihood scaled to [0, 1]) is not more than this below its long-run mean; [0, 1], 1 = off
+lost_mean_fit_drop: 0.03    # ... and the fit's fast average (alpha_fast) is not more than this below it; [0, 1], 1 = off
 seed: 1                     # random seed; 0 = from std::random_device
 cluster_cell_size: 0.25     # [m] xy bin of the dominant-cluster search; > 0
 # --- action model (odometry rot1-trans-rot2) ---

@@ -28,6 +28,8 @@ bool readFilterOptions(Get&& get, ParticleFilterOptions* o, std::string* why) {
   get("localized_std_theta", &o->localized_std_theta);
   get("localized_cluster_weight", &o->localized_cluster_weight);
   get("lost_fast_slow_ratio", &o->lost_fast_slow_ratio);
+  get("lost_fit_drop", &o->lost_fit_drop);
+  get("lost_mean_fit_drop", &o->lost_mean_fit_drop);
   int seed = static_cast<int>(o->seed);
   get("seed", &seed);
   if (seed < 0) {

@@ -31,6 +31,8 @@ bool ParticleFilterOptions::valid(std::string* why) const {
   if (!(localized_cluster_weight > 0.0 && localized_cluster_weight <= 1.0))
     return bad("localized_cluster_weight must be in (0, 1]");
   if (!(lost_fast_slow_ratio >= 0.0 && lost_fast_slow_ratio <= 1.0)) return bad("lost_fast_slow_ratio must be in [0, 1]");
+  if (!(lost_fit_drop >= 0.0 && lost_fit_drop <= 1.0)) return bad("lost_fit_drop must be in [0, 1]");
+  if (!(lost_mean_fit_drop >= 0.0 && lost_mean_fit_drop <= 1.0)) return bad("lost_mean_fit_drop must be in [0, 1]");
   return action.valid(why) && sensor.valid(why) && cluster.valid(why);
 }
 
@@ -74,6 +76,8 @@ void ParticleFilter::reset() {
   status_ = LocalizationStatus::kUninitialized;
   global_ = false;
   w_slow_ = w_fast_ = 0.0;
+  fit_slow_ = fit_fast_ = 0.0;
+  fit_count_ = 0;
 }
 
 void ParticleFilter::initialize(const Pose2D& pose, double std_xy, double std_theta) {
@@ -156,8 +160,11 @@ UpdateResult ParticleFilter::update(const mbot_mapping::LaserScanData& scan, con
   }
   force_update_ = false;
   res.updated = true;
+  prior_log_w_.resize(particles_.size());
+  for (size_t i = 0; i < particles_.size(); ++i) prior_log_w_[i] = particles_[i].log_w;
   res.mean_likelihood = sensor_.weigh(beams_, &particles_);
   last_log_sum_ = normalizeLogWeights(&particles_);
+  res.fit = fit(res.beams);
   if (global_) refineGlobal();
   // Augmented MCL.
   if (!global_ && opts_.alpha_slow > 0.0) {
@@ -168,9 +175,26 @@ UpdateResult ParticleFilter::update(const mbot_mapping::LaserScanData& scan, con
       w_fast_ += opts_.alpha_fast * (res.mean_likelihood - w_fast_);
     }
   }
+  // Fit averages: fast (alpha_fast) and long-run (running mean, then alpha_slow). The updates
+  // that count as a drop stay out of the long-run mean: a kidnapped filter's poor fits must not
+  // lower the reference it is judged against.
+  bool fit_low = false;
+  if (!global_ && opts_.alpha_slow > 0.0) {
+    if (fit_count_ == 0) {
+      fit_slow_ = fit_fast_ = res.fit;
+      fit_count_ = 1;
+    } else {
+      fit_fast_ += opts_.alpha_fast * (res.fit - fit_fast_);
+      fit_low = res.fit < fit_slow_ - opts_.lost_fit_drop || fit_fast_ < fit_slow_ - opts_.lost_mean_fit_drop;
+      if (!fit_low) {
+        ++fit_count_;
+        fit_slow_ += std::max(opts_.alpha_slow, 1.0 / static_cast<double>(fit_count_)) * (res.fit - fit_slow_);
+      }
+    }
+  }
   res.ess = effectiveSampleSize(particles_);
   estimate_ = estimatePose(particles_, opts_.cluster);
-  updateStatus();
+  updateStatus(fit_low);
   const bool shrink = !global_ && particles_.size() != static_cast<size_t>(opts_.num_particles);
   if (shrink || res.ess < opts_.resample_ess_fraction * static_cast<double>(particles_.size())) {
     const size_t n = global_ ? static_cast<size_t>(opts_.global_particles) : static_cast<size_t>(opts_.num_particles);
@@ -192,11 +216,33 @@ UpdateResult ParticleFilter::update(const mbot_mapping::LaserScanData& scan, con
   return res;
 }
 
-void ParticleFilter::updateStatus() {
+double ParticleFilter::fit(size_t beams) const {
+  // Posterior-weighted mean of each particle's per-beam log-likelihood, l_i = log w_i(after) +
+  // log_sum - log w_i(before), scaled to [0, 1] by the model's per-beam range.
+  double lo = 0.0, hi = 0.0;
+  sensor_.perBeamLogRange(&lo, &hi);
+  if (beams == 0 || !(hi > lo)) return 1.0;
+  double sum = 0.0, wsum = 0.0;
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    const double w = std::exp(particles_[i].log_w);
+    const double l = particles_[i].log_w + last_log_sum_ - prior_log_w_[i];
+    if (!(w > 0.0) || !std::isfinite(l)) continue;
+    sum += w * l;
+    wsum += w;
+  }
+  if (!(wsum > 0.0)) return 0.0;
+  const double per_beam = sum / wsum / (static_cast<double>(beams) * opts_.sensor.log_likelihood_scale);
+  return std::min(1.0, std::max(0.0, (per_beam - lo) / (hi - lo)));
+}
+
+void ParticleFilter::updateStatus(bool fit_low) {
   const bool tight = estimate_.stdX() < opts_.localized_std_xy && estimate_.stdY() < opts_.localized_std_xy &&
                      estimate_.stdTheta() < opts_.localized_std_theta &&
                      estimate_.cluster_weight > opts_.localized_cluster_weight;
-  const bool plausible = w_slow_ <= 0.0 || w_fast_ / w_slow_ >= opts_.lost_fast_slow_ratio;
+  // Lost when the fit drops suddenly below its long-run mean (a kidnapping shows at the first
+  // scan after it), when its fast average stays below it (a wrong pose that fits the map almost
+  // as well), or when w_fast / w_slow drops.
+  const bool plausible = w_slow_ <= 0.0 || (w_fast_ / w_slow_ >= opts_.lost_fast_slow_ratio && !fit_low);
   if (tight && plausible) {
     status_ = LocalizationStatus::kLocalized;
     if (global_) {

@@ -6,6 +6,11 @@
 
 namespace mbot_localization {
 
+namespace {
+constexpr float kRayOccupied = -1.0f;  // ray table: occupied cell
+constexpr float kRayOutside = -3.0f;   // ray table: border outside the map
+}  // namespace
+
 using mbot_mapping::compose;
 using mbot_mapping::interpolate;
 using mbot_mapping::wrapAngle;
@@ -138,6 +143,7 @@ void SensorModel::setMap(const mbot_mapping::OccupancyGrid& grid, bool rebuild_f
     field_origin_y_ = grid_.originY();
     buildCellLog();
   }
+  ray_table_ok_ = false;  // the beam model's table is rebuilt at its next cast
   have_map_ = true;
 }
 
@@ -150,26 +156,65 @@ void SensorModel::buildCellLog() {
   outside_log_ = lookup(static_cast<float>(field_.maxDistance()));
 }
 
-double SensorModel::castRay(double x, double y, double c, double s, double limit) const {
+void SensorModel::ensureRayTable() const {
+  if (ray_table_ok_) return;
   // Sphere tracing on the distance field: from a point whose cell centre lies d from the nearest
   // occupied cell centre, no obstacle is nearer than d - 1.5 cells (the cell diagonal, with
-  // margin), so the ray advances by that much, or by half a cell near obstacles. The first
-  // occupied cell is found to within half a cell.
-  const double res = grid_.resolution();
-  const double inv = 1.0 / res;
-  const int w = grid_.width(), h = grid_.height();
+  // margin), so the ray may advance by that much, or by half a cell near obstacles; an occupied
+  // cell stops it. One table lookup per step. The table has a border of one cell all round
+  // marking "outside the map" (coordinates are clamped onto it), so no bounds test is needed.
+  const int w = grid_.width(), h = grid_.height(), pw = w + 2;
+  const double inv = 1.0 / grid_.resolution();
   const auto& cells = grid_.cells();
-  const double min_step = 0.5 * res, margin = 1.5 * res;
-  const double gx0 = (x - grid_.originX()) * inv, gy0 = (y - grid_.originY()) * inv;
-  for (double t = 0.0; t <= limit;) {
-    const double gx = gx0 + t * c * inv, gy = gy0 + t * s * inv;
-    if (!(gx >= 0.0 && gy >= 0.0 && gx < w && gy < h)) return limit;  // left the map: no obstacle
-    const int cx = static_cast<int>(gx), cy = static_cast<int>(gy);
-    const size_t i = static_cast<size_t>(cy) * w + cx;
-    if (cells[i] > 0) return t;
-    t += std::max(min_step, static_cast<double>(field_.at(cx, cy)) - margin);
+  ray_step_.assign(static_cast<size_t>(pw) * (h + 2), kRayOutside);
+  for (int cy = 0; cy < h; ++cy) {
+    for (int cx = 0; cx < w; ++cx) {
+      const size_t i = static_cast<size_t>(cy) * w + cx;
+      ray_step_[static_cast<size_t>(cy + 1) * pw + cx + 1] =
+          cells[i] > 0 ? kRayOccupied : static_cast<float>(std::max(0.5, field_.at(cx, cy) * inv - 1.5));
+    }
   }
-  return limit;
+  ray_table_ok_ = true;
+}
+
+float SensorModel::castCells(float gx0, float gy0, float c, float s, float limit) const {
+  const float* step = ray_step_.data();
+  const int pw = grid_.width() + 2;
+  const float xmax = static_cast<float>(pw) - 0.5f, ymax = static_cast<float>(grid_.height() + 2) - 0.5f;
+  for (float t = 0.0f; t <= limit;) {
+    // +1: the border; clamped coordinates outside the map land on it.
+    const int ix = static_cast<int>(std::min(std::max(gx0 + t * c + 1.0f, 0.0f), xmax));
+    const int iy = static_cast<int>(std::min(std::max(gy0 + t * s + 1.0f, 0.0f), ymax));
+    const float v = step[static_cast<size_t>(iy) * pw + ix];
+    if (v == kRayOccupied) return t;
+    if (v < 0.0f) return -1.0f;  // left the map: no obstacle
+    t += v;
+  }
+  return -1.0f;
+}
+
+double SensorModel::castRay(double x, double y, double c, double s, double limit) const {
+  // The first occupied cell is found to within half a cell.
+  if (!have_map_) throw std::logic_error("SensorModel: no map");
+  ensureRayTable();
+  const double inv = 1.0 / grid_.resolution();
+  const float t = castCells(static_cast<float>((x - grid_.originX()) * inv), static_cast<float>((y - grid_.originY()) * inv),
+                            static_cast<float>(c), static_cast<float>(s), static_cast<float>(limit * inv));
+  return t < 0.0f ? limit : std::min(limit, static_cast<double>(t) * grid_.resolution());
+}
+
+void SensorModel::perBeamLogRange(double* lo, double* hi) const {
+  if (opts_.type == SensorModelType::kBeam) {
+    *lo = std::min(beam_before_, beam_after_);
+    *hi = beam_on_;
+    return;
+  }
+  *lo = hit_log_.back();
+  *hi = hit_log_.front();
+  if (std::isfinite(log_max_)) {
+    *lo = std::min(*lo, log_max_);
+    *hi = std::max(*hi, log_max_);
+  }
 }
 
 double SensorModel::fieldLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const {
@@ -196,42 +241,105 @@ double SensorModel::fieldLog(const std::vector<PreparedBeam>& beams, const Pose2
   return sum;
 }
 
-double SensorModel::beamLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const double tol = opts_.beam_on_tolerance;
-  double sum = 0.0;
+void SensorModel::prepareRays(const std::vector<PreparedBeam>& beams) const {
+  ensureRayTable();
+  rays_.clear();
+  rays_.reserve(beams.size());
   for (const PreparedBeam& b : beams) {
-    const double ox = pose.x + c * b.ox - s * b.oy;
-    const double oy = pose.y + s * b.ox + c * b.oy;
     const double dx = b.ex - b.ox, dy = b.ey - b.oy;
     const double len = std::hypot(dx, dy);
-    if (len <= 0.0) continue;
-    const double bc = (c * dx - s * dy) / len, bs = (s * dx + c * dy) / len;
-    const double expected = castRay(ox, oy, bc, bs, opts_.max_range + tol);
-    if (b.max_range) {
-      sum += expected >= opts_.max_range - tol ? beam_on_ : beam_after_;
-      continue;
+    if (!(len > 0.0)) continue;  // a zero-length beam says nothing
+    rays_.push_back({b.ox, b.oy, static_cast<float>(dx / len), static_cast<float>(dy / len), b.range, b.max_range});
+  }
+}
+
+double SensorModel::beamLog(const Pose2D& pose) const {
+  // Per beam: cast from the beam's origin in the map; only the first obstacle up to range + tol
+  // matters (hit before range - tol: "after"; within tol of range: "on"; none: "before"), and for
+  // a max-range reading only up to max_range - tol (hit before: "after"; else "on").
+  // The rays of one pose are traced together, one sphere-tracing step per ray and pass (the same
+  // steps as castCells): a single ray's steps wait on each other's table lookups, independent
+  // rays overlap. Finished rays drop out of the active list without a branch.
+  const float inv = static_cast<float>(1.0 / grid_.resolution());
+  const float c = static_cast<float>(std::cos(pose.theta)), s = static_cast<float>(std::sin(pose.theta));
+  const float px = static_cast<float>((pose.x - grid_.originX()) * inv), py = static_cast<float>((pose.y - grid_.originY()) * inv);
+  const float tol = static_cast<float>(opts_.beam_on_tolerance * inv);
+  const float max_cells = static_cast<float>(opts_.max_range * inv);
+  const size_t n = rays_.size();
+  trace_.resize(n);
+  active_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const RayBeam& b = rays_[i];
+    RayTrace& r = trace_[i];
+    r.gx = px + (c * b.ox - s * b.oy) * inv;
+    r.gy = py + (s * b.ox + c * b.oy) * inv;
+    r.c = c * b.ux - s * b.uy;
+    r.s = s * b.ux + c * b.uy;
+    r.limit = b.max_range ? max_cells - tol : b.range * inv + tol;
+    r.t = 0.0f;
+    r.hit = -1.0f;
+    active_[i] = static_cast<uint32_t>(i);
+  }
+  const float* step = ray_step_.data();
+  const int pw = grid_.width() + 2;
+  const float xmax = static_cast<float>(pw) - 0.5f, ymax = static_cast<float>(grid_.height() + 2) - 0.5f;
+  size_t m = 0;
+  for (size_t i = 0; i < n; ++i) {  // a ray whose limit is negative casts nothing
+    trace_[i].gx += 1.0f;  // into the bordered table's coordinates
+    trace_[i].gy += 1.0f;
+    active_[m] = static_cast<uint32_t>(i);
+    m += trace_[i].limit >= 0.0f;
+  }
+  while (m > 0) {
+    size_t k = 0;
+    for (size_t j = 0; j < m; ++j) {
+      const uint32_t i = active_[j];
+      RayTrace& r = trace_[i];
+      const int ix = static_cast<int>(std::min(std::max(r.gx + r.t * r.c, 0.0f), xmax));
+      const int iy = static_cast<int>(std::min(std::max(r.gy + r.t * r.s, 0.0f), ymax));
+      const float v = step[static_cast<size_t>(iy) * pw + ix];
+      const bool go = v > 0.0f;
+      r.hit = (v < 0.0f) & (v > kRayOutside) ? r.t : -1.0f;  // occupied (-1): the first obstacle
+      r.t += go ? v : 0.0f;
+      active_[k] = i;
+      k += static_cast<size_t>(go & (r.t <= r.limit));
     }
-    const double e = b.range - expected;
-    sum += std::fabs(e) <= tol ? beam_on_ : (e < 0.0 ? beam_before_ : beam_after_);
+    m = k;
+  }
+  double sum = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const RayBeam& b = rays_[i];
+    const float hit = trace_[i].hit;
+    if (b.max_range) {
+      sum += (hit < 0.0f || hit >= max_cells - tol) ? beam_on_ : beam_after_;
+    } else if (hit < 0.0f) {
+      sum += beam_before_;  // no obstacle up to range + tol: the beam ends before it
+    } else {
+      const float e = b.range * inv - hit;
+      sum += std::fabs(e) <= tol ? beam_on_ : (e < 0.0f ? beam_before_ : beam_after_);
+    }
   }
   return sum;
 }
 
 double SensorModel::logLikelihood(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const {
   if (!have_map_) throw std::logic_error("SensorModel: no map");
-  const double l = opts_.type == SensorModelType::kBeam ? beamLog(beams, pose) : fieldLog(beams, pose);
-  return l * opts_.log_likelihood_scale;
+  if (opts_.type == SensorModelType::kBeam) {
+    prepareRays(beams);
+    return beamLog(pose) * opts_.log_likelihood_scale;
+  }
+  return fieldLog(beams, pose) * opts_.log_likelihood_scale;
 }
 
 double SensorModel::weigh(const std::vector<PreparedBeam>& beams, ParticleSet* particles) const {
   if (!have_map_) throw std::logic_error("SensorModel: no map");
   if (beams.empty() || particles->empty()) return 0.0;
   const bool beam = opts_.type == SensorModelType::kBeam;
+  if (beam) prepareRays(beams);
   const double inv_n = 1.0 / static_cast<double>(beams.size());
   double mean = 0.0;
   for (Particle& p : *particles) {
-    const double l = beam ? beamLog(beams, p.pose()) : fieldLog(beams, p.pose());
+    const double l = beam ? beamLog(p.pose()) : fieldLog(beams, p.pose());
     p.log_w += l * opts_.log_likelihood_scale;
     mean += std::exp(l * inv_n);
   }

@@ -2,13 +2,16 @@
 """Checks mcl_node while bags/maze_turns.bag plays: the published pose against the bag's
 /ground_truth/odom (interpolated at each pose's stamp), the status, and map -> odom stamps.
 ~mode:
-  known:  every pose within ~max_error (5 cm) of the ground truth; status localized.
+  known:  every pose within ~max_error (5 cm) of the ground truth; status localized, and never
+          lost once localized.
   global: localized and within ~max_error within ~converge_within (10 s) of the first pose,
-          and within ~max_error from then on.
+          and within ~max_error from then on; never lost once localized.
   slam:   (slam_node) RMS position error below ~max_rms (3 cm) over the drive; the latched map
           arrives with occupied cells; save_map writes a map_server YAML + PGM.
-  kidnap: (tf_relay shifts the odometry at /kidnap_stamp) the error first exceeds ~kidnap_min_error,
-          then the filter recovers: within ~max_error over the last ~final_window seconds.
+  kidnap: (tf_relay shifts the odometry at /kidnap_stamp) the error first exceeds ~kidnap_min_error;
+          status lost within ~lost_within (2 s) of the jump, then localized again, every pose
+          from ~settle (3 s) after that within ~max_error, and within ~max_error over the last
+          ~final_window seconds.
 map -> odom is stamped with a scan's stamp plus the node's ~transform_tolerance."""
 import bisect
 import math
@@ -125,6 +128,7 @@ class MclBagCheck(unittest.TestCase):
             rospy.loginfo("known start: RMS %.4f m, max %.4f m", rms, worst)
             self.assertLess(worst, self.max_error)
             self.assertEqual(status[-1][1], "localized")
+            self.assertNeverLostOnceLocalized(status)
         elif self.mode == "global":
             within = rospy.get_param("~converge_within", 10.0)
             conv = next((t for t, e in errs if e < self.max_error), None)
@@ -135,6 +139,7 @@ class MclBagCheck(unittest.TestCase):
             self.assertLess(max(later), self.max_error)
             self.assertIn("global", [s for _, s in status])
             self.assertEqual(status[-1][1], "localized")
+            self.assertNeverLostOnceLocalized(status)
         elif self.mode == "slam":
             rms = math.sqrt(sum(e * e for _, e in errs) / len(errs))
             rospy.loginfo("slam: RMS %.4f m, max %.4f m over %d poses", rms, max(e for _, e in errs), len(errs))
@@ -159,9 +164,27 @@ class MclBagCheck(unittest.TestCase):
             rospy.loginfo("kidnap at %.2f: max error after %.3f m, recovered after %s s, final max %.4f m", k,
                           max(e for _, e in after), None if rec is None else "%.2f" % (rec - k), max(final))
             self.assertLess(max(final), self.max_error)
-            # Not asserted: when the recovery takes a second the status may never leave
-            # "localized" (the core test ParticleFilter.KidnappedRobotRecovers asserts "lost").
-            rospy.loginfo("kidnap: status after the kidnapping %s", [s for t, s in status if t > k])
+            rospy.loginfo("kidnap: status after the kidnapping %s", [(round(t - k, 2), s) for t, s in status if t > k])
+            lost_within = rospy.get_param("~lost_within", 2.0)
+            lost = next((t for t, s in status if t > k and s == "lost"), None)
+            self.assertIsNotNone(lost, "status never went lost after the kidnapping")
+            self.assertLess(lost - k, lost_within, "lost %.2f s after the kidnapping" % (lost - k))
+            self.assertEqual(status[[t for t, _ in status].index(lost) - 1][1], "localized",
+                             "not localized before the kidnapping")
+            back = next((t for t, s in status if t > lost and s == "localized"), None)
+            self.assertIsNotNone(back, "never localized again after the kidnapping")
+            settle = rospy.get_param("~settle", 3.0)
+            later = [e for t, e in errs if t > back + settle]
+            self.assertGreater(len(later), 20, "too few poses after the recovery")
+            rospy.loginfo("kidnap: lost %.2f s after the jump, localized again after %.2f s; max error from %.1f s "
+                          "after that %.4f m", lost - k, back - k, settle, max(later))
+            self.assertLess(max(later), self.max_error)
+
+    def assertNeverLostOnceLocalized(self, status):
+        names = [s for _, s in status]
+        self.assertIn("localized", names)
+        after = names[names.index("localized"):]
+        self.assertNotIn("lost", after, "status went lost after localizing: %s" % names)
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "mbot_localization/free_space_sampler.h"
 #include "mbot_localization/particle.h"
@@ -185,8 +186,11 @@ TEST(ParticleFilter, TracksFromKnownStart) {
   const Drive d = loopDrive();
   pf.initialize(Pose2D{1.5, 1.5, 0.0}, 0.05, 0.05);
   double worst = 0.0;
+  bool localized = false, lost_after = false;
   for (size_t k = 0; k < d.truth.size(); ++k) {
     pf.update(test_world::scanFrom(g, d.truth[k]), d.odom[k], d.odom[k], Pose2D());
+    localized = localized || pf.status() == LocalizationStatus::kLocalized;
+    lost_after = lost_after || (localized && pf.status() == LocalizationStatus::kLost);
     const Pose2D e = pf.poseFromOdom(d.odom[k]);
     worst = std::max(worst, std::hypot(e.x - d.truth[k].x, e.y - d.truth[k].y));
   }
@@ -196,6 +200,9 @@ TEST(ParticleFilter, TracksFromKnownStart) {
   EXPECT_NEAR(e.y, d.truth.back().y, 0.04);
   EXPECT_NEAR(mbot_mapping::wrapAngle(e.theta - d.truth.back().theta), 0.0, 0.05);
   EXPECT_EQ(pf.status(), LocalizationStatus::kLocalized);
+  EXPECT_FALSE(lost_after);  // no flicker to lost while tracking
+  EXPECT_GT(pf.fitSlow(), 0.8);
+  EXPECT_LE(pf.fitSlow(), 1.0);
 }
 
 TEST(ParticleFilter, GlobalLocalizationConverges) {
@@ -229,8 +236,12 @@ TEST(ParticleFilter, KidnappedRobotRecovers) {
   pf.initialize(d.truth.front(), 0.03, 0.03);
   for (size_t k = 0; k < d.truth.size(); ++k) pf.update(test_world::scanFrom(g, d.truth[k]), d.odom[k], d.odom[k], Pose2D());
   ASSERT_EQ(pf.status(), LocalizationStatus::kLocalized);
+  const double fit_tracking = pf.fitSlow();
   size_t injected = 0;
   bool lost_seen = false;
+  int updates_to_lost = -1, updates = 0;
+  LocalizationStatus prev_status = pf.status();
+  std::vector<LocalizationStatus> changes;
   const Pose2D carry{-1.0, -0.1, 0.0};
   Pose2D odom_end = d.odom.back();
   Pose2D truth_end;
@@ -244,12 +255,28 @@ TEST(ParticleFilter, KidnappedRobotRecovers) {
       const Pose2D step{c * (cur.x - prev.x) + s * (cur.y - prev.y), -s * (cur.x - prev.x) + c * (cur.y - prev.y),
                         mbot_mapping::wrapAngle(cur.theta - prev.theta)};
       odom_end = mbot_mapping::compose(odom_end, step);
-      injected += pf.update(test_world::scanFrom(g, t), odom_end, odom_end, Pose2D()).injected;
+      const UpdateResult r = pf.update(test_world::scanFrom(g, t), odom_end, odom_end, Pose2D());
+      injected += r.injected;
+      if (r.updated) {
+        ++updates;
+        if (updates == 1) {
+          EXPECT_LT(r.fit, fit_tracking - o.lost_fit_drop);  // the jump shows in the fit at once
+        }
+      }
       lost_seen = lost_seen || pf.status() == LocalizationStatus::kLost;
+      if (lost_seen && updates_to_lost < 0) updates_to_lost = updates;
+      if (pf.status() != prev_status) changes.push_back(pf.status());
+      prev_status = pf.status();
       truth_end = t;
     }
   }
   EXPECT_TRUE(lost_seen);
+  EXPECT_EQ(updates_to_lost, 1);  // lost at the first sensor update after the kidnapping
+  // lost, then localized again (at most one relapse while the cloud settles)
+  ASSERT_GE(changes.size(), 2u);
+  EXPECT_EQ(changes.front(), LocalizationStatus::kLost);
+  EXPECT_EQ(changes.back(), LocalizationStatus::kLocalized);
+  EXPECT_LE(changes.size(), 4u);
   EXPECT_GT(injected, 0u);
   const Pose2D e = pf.poseFromOdom(odom_end);
   EXPECT_NEAR(e.x, truth_end.x, 0.05);
@@ -267,6 +294,12 @@ TEST(ParticleFilter, InvalidOptionsAndMissingMap) {
   o = ParticleFilterOptions();
   o.alpha_slow = 0.5;
   o.alpha_fast = 0.1;
+  EXPECT_THROW(ParticleFilter pf(o), std::invalid_argument);
+  o = ParticleFilterOptions();
+  o.lost_fit_drop = 1.5;
+  EXPECT_THROW(ParticleFilter pf(o), std::invalid_argument);
+  o = ParticleFilterOptions();
+  o.lost_mean_fit_drop = -0.1;
   EXPECT_THROW(ParticleFilter pf(o), std::invalid_argument);
   ParticleFilter pf{ParticleFilterOptions()};
   EXPECT_FALSE(pf.initializeGlobal());  // no map

@@ -1,8 +1,11 @@
 // mcl_offline --bag B.bag --map M.yaml --particles N (--init X Y THETA | --global) --out-poses P.txt
 //             [--model beam|likelihood] [--params F.yaml] [--scan-topic /scan] [--odom-topic /odom]
-//             [--seed S]
+//             [--seed S] [--kidnap T X Y A] [--status-log F.txt]
 // Runs the particle filter over a bag as fast as the CPU allows (no roscore) and writes the
 // pose "stamp x y theta" at every scan (map frame, at the scan's first beam).
+// --kidnap T X Y A composes every odometry pose later than T seconds after the first scan with the
+// offset (X, Y, A) in the odom frame (the odometry jumps, the robot does not: a kidnapping).
+// --status-log writes "stamp status mean_likelihood w_slow w_fast particles fit fit_slow fit_fast" per sensor update.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,7 +27,8 @@ int main(int argc, char** argv) {
     if (argc < 2 || a.flag("--help")) {
       std::cout << "usage: mcl_offline --bag B.bag --map M.yaml --particles N (--init X Y THETA | --global)\n"
                    "       --out-poses P.txt [--model beam|likelihood] [--params F.yaml] [--scan-topic /scan]\n"
-                   "       [--odom-topic /odom] [--seed S] [--init-std-xy 0.05] [--init-std-theta 0.05]\n";
+                   "       [--odom-topic /odom] [--seed S] [--init-std-xy 0.05] [--init-std-theta 0.05]\n"
+                   "       [--kidnap T X Y A] [--status-log F.txt]\n";
       return argc < 2 ? 1 : 0;
     }
     BagReadOptions bo;
@@ -37,6 +41,8 @@ int main(int argc, char** argv) {
     const double seed = a.number("--seed", -1);
     const std::vector<double> init = a.numbers("--init", 3);
     const bool global = a.flag("--global");
+    const std::vector<double> kidnap = a.numbers("--kidnap", 4);
+    const std::string status_log = a.take("--status-log");
     const double std_xy = a.number("--init-std-xy", 0.05), std_th = a.number("--init-std-theta", 0.05);
     bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
     bo.odom_topic = a.take("--odom-topic", bo.odom_topic);
@@ -68,12 +74,21 @@ int main(int argc, char** argv) {
     double first_localized = -1.0;
     bool started = false;
     double filter_s = 0.0;
+    FILE* slog = status_log.empty() ? nullptr : std::fopen(status_log.c_str(), "w");
+    if (!status_log.empty() && !slog) throw std::runtime_error("cannot write " + status_log);
+    const mbot_mapping::Pose2D jump = kidnap.empty() ? mbot_mapping::Pose2D() : mbot_mapping::Pose2D{kidnap[1], kidnap[2], kidnap[3]};
+    const double t_first = data.scans.empty() ? 0.0 : data.scans.front().stamp;
+    std::vector<std::pair<double, LocalizationStatus>> changes;
     for (size_t i = 0; i < data.scans.size(); ++i) {
       const auto& s = data.scans[i];
       mbot_mapping::Pose2D o0, o1;
       if (!data.odom.at(s.stamp, &o0, 0.05) || !data.odom.at(s.endTime(), &o1, 0.05)) {
         ++no_odom;
         continue;
+      }
+      if (!kidnap.empty()) {
+        if (s.stamp - t_first > kidnap[0]) o0 = mbot_mapping::compose(jump, o0);
+        if (s.endTime() - t_first > kidnap[0]) o1 = mbot_mapping::compose(jump, o1);
       }
       if (!started) {
         if (global) {
@@ -89,6 +104,10 @@ int main(int argc, char** argv) {
       updates += r.updated;
       resamples += r.resampled;
       injected += r.injected;
+      if (slog && r.updated)
+        std::fprintf(slog, "%.6f %s %.6g %.6g %.6g %zu %.4f %.4f %.4f\n", s.stamp, statusName(pf.status()), r.mean_likelihood,
+                     pf.wSlow(), pf.wFast(), pf.particles().size(), r.fit, pf.fitSlow(), pf.fitFast());
+      if (changes.empty() || changes.back().second != pf.status()) changes.push_back({s.stamp - t_first, pf.status()});
       if (pf.status() == LocalizationStatus::kLocalized && first_localized < 0) {
         first_localized = s.stamp - data.scans.front().stamp;
         localized_at = i;
@@ -100,6 +119,7 @@ int main(int argc, char** argv) {
       }
     }
     std::fprintf(stderr, "\n");
+    if (slog) std::fclose(slog);
     const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     writePoseFile(out, poses);
     const double read_s = std::chrono::duration<double>(t1 - t0).count();
@@ -113,6 +133,10 @@ int main(int argc, char** argv) {
         global ? "global start" : "known start", data.odom_source.c_str(), data.laser_from_tf ? "from tf" : "at base_link (no tf)",
         data.scans.size(), poses.size(), updates, resamples, injected, no_odom, first_localized, localized_at,
         statusName(pf.status()), read_s, run_s, updates ? 1000.0 * filter_s / updates : 0.0, run_s > 0 ? span / run_s : 0.0);
+    std::printf("  status changes (s after the first scan):");
+    for (const auto& c : changes) std::printf(" %.2f %s", c.first, statusName(c.second));
+    std::printf("\n");
+    if (!kidnap.empty()) std::printf("  kidnapped at %.2f s by (%.3f, %.3f, %.3f)\n", kidnap[0], jump.x, jump.y, jump.theta);
     return poses.empty() ? 2 : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcl_offline: error: %s\n", e.what());

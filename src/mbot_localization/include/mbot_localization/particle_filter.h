@@ -33,6 +33,12 @@ struct ParticleFilterOptions {
   double localized_std_theta = 0.15;  ///< heading std below this [rad], > 0
   double localized_cluster_weight = 0.6;  ///< dominant cluster weight fraction above this, (0, 1]
   double lost_fast_slow_ratio = 0.5;  ///< lost when w_fast / w_slow is below this, [0, 1]
+  /// Lost at once when the fit of an update falls more than this below its long-run mean (fit:
+  /// the posterior-weighted mean per-beam log-likelihood, scaled to [0, 1] by the model's
+  /// per-beam range; see UpdateResult::fit); [0, 1], 1 disables. Needs alpha_slow > 0.
+  double lost_fit_drop = 0.1;
+  /// ... or when the fit's fast average (alpha_fast) is more than this below it; [0, 1], 1 disables.
+  double lost_mean_fit_drop = 0.03;
   unsigned seed = 1;                  ///< random seed (0: from std::random_device)
   ActionModelOptions action;
   SensorModelOptions sensor;
@@ -51,6 +57,9 @@ struct UpdateResult {
   size_t injected = 0;     ///< particles replaced by random free-space samples
   double ess = 0.0;        ///< effective sample size before resampling
   double mean_likelihood = 0.0;  ///< per-beam average likelihood (augmented MCL input)
+  /// Posterior-weighted mean per-beam log-likelihood scaled to [0, 1] by the sensor model's
+  /// per-beam range (1: every beam scored as well as the model allows).
+  double fit = 0.0;
 };
 
 class ParticleFilter {
@@ -102,10 +111,18 @@ class ParticleFilter {
   LocalizationStatus status() const { return status_; }
   double wSlow() const { return w_slow_; }
   double wFast() const { return w_fast_; }
+  /// Long-run mean of UpdateResult::fit (running mean over the first 1 / alpha_slow updates,
+  /// then an exponential average with alpha_slow; updates flagged by lost_fit_drop or
+  /// lost_mean_fit_drop are left out); 0 before the first update and during global localization.
+  double fitSlow() const { return fit_slow_; }
+  /// Fast average of UpdateResult::fit (alpha_fast).
+  double fitFast() const { return fit_fast_; }
 
  private:
   void refineGlobal();
-  void updateStatus();
+  /// fit_low: this update's fit or its fast average fell too far below the long-run mean.
+  void updateStatus(bool fit_low);
+  double fit(size_t beams) const;
 
   ParticleFilterOptions opts_;
   ActionModel action_;
@@ -120,6 +137,9 @@ class ParticleFilter {
   bool global_ = false;
   LocalizationStatus status_ = LocalizationStatus::kUninitialized;
   double w_slow_ = 0.0, w_fast_ = 0.0;
+  double fit_slow_ = 0.0, fit_fast_ = 0.0;
+  size_t fit_count_ = 0;
+  std::vector<double> prior_log_w_;
   double last_log_sum_ = 0.0;
   std::vector<PreparedBeam> beams_;
 };

@@ -3,6 +3,7 @@
 // selected per REP 117. Core library: no ROS headers.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -81,9 +82,24 @@ class SensorModel {
   /// Beam model: distance [m] along the ray from (x, y) with heading (c, s) to the first occupied
   /// cell, or `limit` when there is none within it.
   double castRay(double x, double y, double c, double s, double limit) const;
+  /// Smallest and largest finite per-beam log-likelihood the model can give (before
+  /// log_likelihood_scale): likelihood field from the far-from-obstacle value to a hit on an
+  /// obstacle, beam model from max(z_before, z_after) to z_on. Scales the filter's fit measure.
+  void perBeamLogRange(double* lo, double* hi) const;
 
  private:
-  double beamLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const;
+  /// A beam for ray casting: origin and unit direction in the robot frame.
+  struct RayBeam {
+    float ox, oy, ux, uy, range;
+    bool max_range;
+  };
+  void prepareRays(const std::vector<PreparedBeam>& beams) const;
+  double beamLog(const Pose2D& pose) const;
+  /// Sphere tracing in cell units from (gx0, gy0) along (c, s): the distance [cells] to the first
+  /// occupied cell, or a negative value when there is none within `limit` [cells] (or the ray
+  /// leaves the map first).
+  float castCells(float gx0, float gy0, float c, float s, float limit) const;
+  void ensureRayTable() const;
   double fieldLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const;
 
   SensorModelOptions opts_;
@@ -98,6 +114,17 @@ class SensorModel {
   void buildCellLog();
   double log_max_ = 0.0;        ///< log p of a max-range reading (likelihood field)
   double beam_on_ = 0.0, beam_before_ = 0.0, beam_after_ = 0.0;
+  // Beam model ray casting (built lazily on the first cast after a map change): per cell the
+  // safe sphere-tracing step in cells, max(0.5, distance / resolution - 1.5), or -1 when the cell
+  // is occupied; and the beams of the current weigh() as rays.
+  mutable std::vector<float> ray_step_;
+  mutable bool ray_table_ok_ = false;
+  mutable std::vector<RayBeam> rays_;
+  struct RayTrace {
+    float gx, gy, c, s, limit, t, hit;  ///< origin and direction [cells], limit, position, first hit (-1: none)
+  };
+  mutable std::vector<RayTrace> trace_;
+  mutable std::vector<uint32_t> active_;
 };
 
 }  // namespace mbot_localization
