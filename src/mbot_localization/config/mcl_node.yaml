@@ -33,6 +33,14 @@ lost_fit_drop: 0.1          # ... and the update's fit (posterior-weighted per-b
 lost_mean_fit_drop: 0.03    # ... and the fit's fast average (alpha_fast) is not more than this below it; [0, 1], 1 = off
 seed: 1                     # random seed; 0 = from std::random_device
 cluster_cell_size: 0.25     # [m] xy bin of the dominant-cluster search; > 0
+# --- KLD-adaptive particle count while tracking (Fox 2003) ---
+kld_sampling: false         # true: each resampling draws until the KLD bound for the occupied bins is met
+kld_epsilon: 0.05           # KL divergence bound; > 0
+kld_z: 2.326                # upper standard normal quantile (1 - delta = 0.99); > 0
+kld_bin_xy: 0.1             # [m] bin size in x and y; > 0
+kld_bin_theta: 0.1745       # [rad] heading bin (10 deg); > 0
+min_particles: 100          # KLD lower limit; [1, max_particles]
+max_particles: 5000         # KLD upper limit; [min_particles, 1000000]
 # --- action model (odometry rot1-trans-rot2) ---
 k1: 0.002                   # [rad^2/rad] rotation noise variance per radian turned; >= 0
 k2: 0.025                   # [m^2/m] translation noise variance per metre driven; >= 0

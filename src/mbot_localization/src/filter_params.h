@@ -66,6 +66,13 @@ bool readFilterOptions(Get&& get, ParticleFilterOptions* o, std::string* why) {
   get("beam_z_after", &o->sensor.beam_z_after);
   get("log_likelihood_scale", &o->sensor.log_likelihood_scale);
   get("cluster_cell_size", &o->cluster.cell_size);
+  get("kld_sampling", &o->kld_sampling);
+  get("kld_epsilon", &o->kld_epsilon);
+  get("kld_z", &o->kld_z);
+  get("kld_bin_xy", &o->kld_bin_xy);
+  get("kld_bin_theta", &o->kld_bin_theta);
+  get("min_particles", &o->min_particles);
+  get("max_particles", &o->max_particles);
   return o->valid(why);
 }
 

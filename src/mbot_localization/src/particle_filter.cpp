@@ -33,6 +33,12 @@ bool ParticleFilterOptions::valid(std::string* why) const {
   if (!(lost_fast_slow_ratio >= 0.0 && lost_fast_slow_ratio <= 1.0)) return bad("lost_fast_slow_ratio must be in [0, 1]");
   if (!(lost_fit_drop >= 0.0 && lost_fit_drop <= 1.0)) return bad("lost_fit_drop must be in [0, 1]");
   if (!(lost_mean_fit_drop >= 0.0 && lost_mean_fit_drop <= 1.0)) return bad("lost_mean_fit_drop must be in [0, 1]");
+  if (!(kld_epsilon > 0.0)) return bad("kld_epsilon must be > 0");
+  if (!(kld_z > 0.0)) return bad("kld_z must be > 0");
+  if (!(kld_bin_xy > 0.0)) return bad("kld_bin_xy must be > 0 m");
+  if (!(kld_bin_theta > 0.0)) return bad("kld_bin_theta must be > 0 rad");
+  if (min_particles < 1 || min_particles > max_particles) return bad("min_particles must be in [1, max_particles]");
+  if (max_particles > 1000000) return bad("max_particles must be in [min_particles, 1000000]");
   return action.valid(why) && sensor.valid(why) && cluster.valid(why);
 }
 
@@ -195,15 +201,33 @@ UpdateResult ParticleFilter::update(const mbot_mapping::LaserScanData& scan, con
   res.ess = effectiveSampleSize(particles_);
   estimate_ = estimatePose(particles_, opts_.cluster);
   updateStatus(fit_low);
-  const bool shrink = !global_ && particles_.size() != static_cast<size_t>(opts_.num_particles);
-  if (shrink || res.ess < opts_.resample_ess_fraction * static_cast<double>(particles_.size())) {
-    const size_t n = global_ ? static_cast<size_t>(opts_.global_particles) : static_cast<size_t>(opts_.num_particles);
-    size_t inject = 0;
-    if (!global_ && opts_.alpha_slow > 0.0 && w_slow_ > 0.0 && !free_.empty()) {
-      const double p = std::min(opts_.max_injection, std::max(0.0, 1.0 - w_fast_ / w_slow_));
-      inject = static_cast<size_t>(std::floor(p * static_cast<double>(n)));
+  const bool kld = opts_.kld_sampling && !global_;
+  const size_t count = particles_.size();
+  const bool shrink = !global_ && (kld ? (count < static_cast<size_t>(opts_.min_particles) || count > static_cast<size_t>(opts_.max_particles))
+                                       : count != static_cast<size_t>(opts_.num_particles));
+  if (shrink || res.ess < opts_.resample_ess_fraction * static_cast<double>(count)) {
+    auto injectFraction = [&]() {
+      if (global_ || !(opts_.alpha_slow > 0.0) || !(w_slow_ > 0.0) || free_.empty()) return 0.0;
+      return std::min(opts_.max_injection, std::max(0.0, 1.0 - w_fast_ / w_slow_));
+    };
+    size_t n = 0, inject = 0;
+    if (kld) {
+      KldOptions ko;
+      ko.epsilon = opts_.kld_epsilon;
+      ko.z = opts_.kld_z;
+      ko.bin_xy = opts_.kld_bin_xy;
+      ko.bin_theta = opts_.kld_bin_theta;
+      ko.min_particles = static_cast<size_t>(opts_.min_particles);
+      ko.max_particles = static_cast<size_t>(opts_.max_particles);
+      particles_ = kldResample(particles_, rng_, ko, &res.kld_bins);
+      n = particles_.size();
+      inject = static_cast<size_t>(std::floor(injectFraction() * static_cast<double>(n)));
+      particles_.resize(n - inject);  // random order: the dropped ones are a fair sample
+    } else {
+      n = global_ ? static_cast<size_t>(opts_.global_particles) : static_cast<size_t>(opts_.num_particles);
+      inject = static_cast<size_t>(std::floor(injectFraction() * static_cast<double>(n)));
+      particles_ = resampler_.resample(particles_, rng_, n - inject);
     }
-    particles_ = resampler_.resample(particles_, rng_, n - inject);
     const double lw = -std::log(static_cast<double>(n));
     for (Particle& q : particles_) q.log_w = lw;
     for (size_t k = 0; k < inject; ++k) {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <unordered_set>
 
 namespace mbot_localization {
 
@@ -34,6 +36,43 @@ ParticleSet LowVarianceResampler::resample(const ParticleSet& in, std::mt19937& 
     out.push_back(p);
   }
   return out;
+}
+
+double kldBound(size_t k, double epsilon, double z) {
+  if (k <= 1) return 1.0;
+  const double km1 = static_cast<double>(k - 1);
+  const double a = 2.0 / (9.0 * km1);
+  const double b = 1.0 - a + std::sqrt(a) * z;
+  return km1 / (2.0 * epsilon) * b * b * b;
+}
+
+ParticleSet kldResample(const ParticleSet& in, std::mt19937& rng, const KldOptions& opts, size_t* bins) {
+  const size_t lo = std::max<size_t>(1, std::min(opts.min_particles, opts.max_particles));
+  ParticleSet pool = LowVarianceResampler().resample(in, rng, std::max(lo, opts.max_particles));
+  if (pool.empty()) return pool;
+  // A random order makes every prefix of the systematic sample a fair draw from the weights.
+  std::shuffle(pool.begin(), pool.end(), rng);
+  std::unordered_set<uint64_t> occupied;
+  occupied.reserve(pool.size());
+  auto key = [&](const Particle& p) {
+    const auto ix = static_cast<int64_t>(std::floor(p.x / opts.bin_xy));
+    const auto iy = static_cast<int64_t>(std::floor(p.y / opts.bin_xy));
+    const auto it = static_cast<int64_t>(std::floor((p.theta + M_PI) / opts.bin_theta));
+    return (static_cast<uint64_t>(ix & 0x1fffff) << 42) | (static_cast<uint64_t>(iy & 0x1fffff) << 21) |
+           static_cast<uint64_t>(it & 0x1fffff);
+  };
+  size_t n = 0;
+  double bound = 1.0;
+  while (n < pool.size()) {
+    if (occupied.insert(key(pool[n])).second) bound = kldBound(occupied.size(), opts.epsilon, opts.z);
+    ++n;
+    if (n >= lo && static_cast<double>(n) >= bound) break;
+  }
+  pool.resize(n);
+  const double lw = -std::log(static_cast<double>(n));
+  for (Particle& p : pool) p.log_w = lw;
+  if (bins) *bins = occupied.size();
+  return pool;
 }
 
 }  // namespace mbot_localization

@@ -284,6 +284,96 @@ TEST(ParticleFilter, KidnappedRobotRecovers) {
   EXPECT_EQ(pf.status(), LocalizationStatus::kLocalized);
 }
 
+TEST(Kld, BoundAgainstHandComputedValues) {
+  // (k - 1) / (2 eps) * (1 - 2 / (9 (k - 1)) + sqrt(2 / (9 (k - 1))) z)^3, computed by hand.
+  EXPECT_DOUBLE_EQ(kldBound(0, 0.05, 2.326), 1.0);
+  EXPECT_DOUBLE_EQ(kldBound(1, 0.05, 2.326), 1.0);
+  EXPECT_NEAR(kldBound(2, 0.05, 2.326), 65.8404, 1e-3);
+  EXPECT_NEAR(kldBound(10, 0.05, 2.326), 216.9395, 1e-3);
+  EXPECT_NEAR(kldBound(100, 0.05, 2.326), 1346.4903, 1e-3);
+  EXPECT_NEAR(kldBound(1000, 0.05, 2.326), 11059.0485, 1e-3);
+  EXPECT_NEAR(kldBound(10, 0.1, 1.645), 84.5166, 1e-3);
+}
+
+TEST(Kld, ResampleStopsAtTheBound) {
+  std::mt19937 rng(3);
+  KldOptions ko;
+  ko.min_particles = 10;
+  ko.max_particles = 20000;
+  // All weight in one bin: the bound is 1, the count min_particles.
+  ParticleSet one(500, Particle{1.05, 1.05, 0.05, 0.0});
+  size_t bins = 0;
+  EXPECT_EQ(kldResample(one, rng, ko, &bins).size(), 10u);
+  EXPECT_EQ(bins, 1u);
+  // Uniform over 20 x 20 xy bins (one heading bin): k -> 400, n close to kldBound(400).
+  ParticleSet grid;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int r = 0; r < 5; ++r) grid.push_back({0.1 * i + 0.05, 0.1 * j + 0.05, 0.05, 0.0});
+  const ParticleSet out = kldResample(grid, rng, ko, &bins);
+  EXPECT_GE(static_cast<double>(out.size()), kldBound(bins, ko.epsilon, ko.z));
+  EXPECT_LT(static_cast<double>(out.size()), kldBound(bins, ko.epsilon, ko.z) + 1.0);
+  EXPECT_GT(bins, 390u);
+  EXPECT_NEAR(out.front().log_w, -std::log(static_cast<double>(out.size())), 1e-12);
+  // Capped at max_particles.
+  ko.max_particles = 300;
+  EXPECT_EQ(kldResample(grid, rng, ko).size(), 300u);
+}
+
+TEST(ParticleFilter, KldConvergedFilterShrinks) {
+  const OccupancyGrid g = test_world::room();
+  ParticleFilterOptions o;
+  o.num_particles = 2000;
+  o.kld_sampling = true;
+  o.min_particles = 50;
+  o.max_particles = 5000;
+  ParticleFilter pf(o);
+  pf.setMap(g);
+  const Drive d = loopDrive();
+  pf.initialize(Pose2D{1.5, 1.5, 0.0}, 0.05, 0.05);
+  double worst = 0.0;
+  size_t resamplings = 0;
+  for (size_t k = 0; k < d.truth.size(); ++k) {
+    resamplings += pf.update(test_world::scanFrom(g, d.truth[k]), d.odom[k], d.odom[k], Pose2D()).resampled;
+    const Pose2D e = pf.poseFromOdom(d.odom[k]);
+    worst = std::max(worst, std::hypot(e.x - d.truth[k].x, e.y - d.truth[k].y));
+  }
+  EXPECT_GT(resamplings, 5u);
+  // A tight cloud occupies a few bins: the bound for k = 10 bins is 217.
+  EXPECT_LT(pf.particles().size(), 300u);
+  EXPECT_GE(pf.particles().size(), 50u);
+  EXPECT_LT(worst, 0.08);
+  EXPECT_EQ(pf.status(), LocalizationStatus::kLocalized);
+}
+
+TEST(ParticleFilter, KldSpreadFilterGrows) {
+  const OccupancyGrid g = test_world::room();
+  ParticleFilterOptions o;
+  o.num_particles = 200;
+  o.kld_sampling = true;
+  o.min_particles = 50;
+  o.max_particles = 3000;
+  // A weak (tempered) sensor model keeps the posterior as spread as the prior; resample always.
+  o.sensor.log_likelihood_scale = 0.002;
+  o.resample_ess_fraction = 1.0;
+  ParticleFilter pf(o);
+  pf.setMap(g);
+  const Drive d = loopDrive();
+  // A cloud spread over the room (1 m std, any heading) occupies thousands of bins: the first
+  // resampling grows it to max_particles.
+  pf.initialize(Pose2D{1.5, 1.5, 0.0}, 1.0, M_PI);
+  // The first resampling can occupy at most 200 bins (200 distinct particles): the bound for them;
+  // the motion noise spreads the copies, and the next resamplings reach max_particles.
+  UpdateResult r;
+  size_t k = 0;
+  for (; k < d.truth.size() && !r.resampled; ++k) r = pf.update(test_world::scanFrom(g, d.truth[k]), d.odom[k], d.odom[k], Pose2D());
+  ASSERT_TRUE(r.resampled);
+  EXPECT_GT(r.kld_bins, 150u);
+  EXPECT_GT(pf.particles().size(), 1500u);
+  for (int more = 0; k < d.truth.size() && more < 5; ++k) more += pf.update(test_world::scanFrom(g, d.truth[k]), d.odom[k], d.odom[k], Pose2D()).resampled;
+  EXPECT_EQ(pf.particles().size(), 3000u);
+}
+
 TEST(ParticleFilter, InvalidOptionsAndMissingMap) {
   ParticleFilterOptions o;
   o.num_particles = 0;
@@ -300,6 +390,12 @@ TEST(ParticleFilter, InvalidOptionsAndMissingMap) {
   EXPECT_THROW(ParticleFilter pf(o), std::invalid_argument);
   o = ParticleFilterOptions();
   o.lost_mean_fit_drop = -0.1;
+  EXPECT_THROW(ParticleFilter pf(o), std::invalid_argument);
+  o = ParticleFilterOptions();
+  o.min_particles = 6000;  // > max_particles
+  EXPECT_THROW(ParticleFilter pf(o), std::invalid_argument);
+  o = ParticleFilterOptions();
+  o.kld_epsilon = 0.0;
   EXPECT_THROW(ParticleFilter pf(o), std::invalid_argument);
   ParticleFilter pf{ParticleFilterOptions()};
   EXPECT_FALSE(pf.initializeGlobal());  // no map

@@ -40,6 +40,16 @@ struct ParticleFilterOptions {
   /// ... or when the fit's fast average (alpha_fast) is more than this below it; [0, 1], 1 disables.
   double lost_mean_fit_drop = 0.03;
   unsigned seed = 1;                  ///< random seed (0: from std::random_device)
+  /// KLD-adaptive particle count while tracking (Fox 2003): each resampling draws until the KLD
+  /// bound for the occupied bins is met, within [min_particles, max_particles]; num_particles is
+  /// the count at a known-pose start. Global localization keeps global_particles.
+  bool kld_sampling = false;
+  double kld_epsilon = 0.05;    ///< > 0
+  double kld_z = 2.326;         ///< upper quantile of N(0, 1) (1 - delta = 0.99), > 0
+  double kld_bin_xy = 0.1;      ///< [m], > 0
+  double kld_bin_theta = 0.1745;  ///< [rad], > 0
+  int min_particles = 100;      ///< [1, max_particles]
+  int max_particles = 5000;     ///< [min_particles, 1000000]
   ActionModelOptions action;
   SensorModelOptions sensor;
   ClusterOptions cluster;
@@ -57,6 +67,7 @@ struct UpdateResult {
   size_t injected = 0;     ///< particles replaced by random free-space samples
   double ess = 0.0;        ///< effective sample size before resampling
   double mean_likelihood = 0.0;  ///< per-beam average likelihood (augmented MCL input)
+  size_t kld_bins = 0;     ///< KLD sampling: bins occupied by the resampled set (0: not used)
   /// Posterior-weighted mean per-beam log-likelihood scaled to [0, 1] by the sensor model's
   /// per-beam range (1: every beam scored as well as the model allows).
   double fit = 0.0;
