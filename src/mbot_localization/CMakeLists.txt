@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(mrpt-slam REQUIRED)
 find_package(mrpt-maps REQUIRED)
@@ -32,7 +33,7 @@ catkin_package(
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
-include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS})
+include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
 
@@ -43,7 +44,9 @@ add_library(${PROJECT_NAME}_core
   src/free_space_sampler.cpp
   src/particle.cpp
   src/particle_filter.cpp
+  src/pose_graph.cpp
   src/resampler.cpp
+  src/scan_matcher.cpp
   src/sensor_model.cpp
   src/slam.cpp
   src/trajectory_eval.cpp
@@ -107,6 +110,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config.cpp
     test/test_eval.cpp
     test/test_sensor_model.cpp
+    test/test_graph.cpp
     test/test_particles.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES} gtest_main)

@@ -16,13 +16,45 @@ refine_iterations: 40       # hill-climbing steps; >= 1
 refine_step_xy: 0.02        # [m] initial step; > 0
 refine_step_theta: 0.01     # [rad] initial step; > 0
 refine_min_step_xy: 0.001   # [m] stop below this step; > 0
-field_update_interval: 1    # rebuild the likelihood field every n map updates; >= 1
+field_update_interval: 1    # graph false: rebuild the likelihood field every n map updates; >= 1
 map_resolution: 0.05        # [m] map cell size
 map_max_range: 5.5          # [m] insertion range (longer beams clear up to it, no hit)
 hit_odds: 3                 # log-odds added at a beam end; [1, 127]
 miss_odds: 1                # log-odds removed along a beam; [0, 127]
 inf_clears: false           # +Inf beams clear free space up to map_max_range
 deskew: true                # per-beam de-skew when inserting
+# --- pose graph (mode full) ---
+graph: true                 # pose-graph SLAM: local-map front end, loop closures, optimisation (false: one growing map, the report's design)
+node_distance: 0.2          # [m] a new graph node after this translation ...; > 0
+node_angle: 0.2             # [rad] ... or this rotation; > 0
+local_map_nodes: 30         # the filter tracks against a map of the last n nodes; >= 1
+odom_sigma_xy: 0.02         # [m] std of a node-to-node edge in x and y; > 0
+odom_sigma_theta: 0.01      # [rad] std of a node-to-node edge in heading; > 0
+loop_closure: true          # search loop closures
+loop_search_radius: 3.0     # [m] older nodes within this of a new node are candidates; > 0
+loop_min_path: 5.0          # [m] ... when the robot travelled at least this between them; >= 0
+loop_submap_nodes: 30       # the closure's submap: the n candidate nodes nearest the new node; >= 1
+loop_every: 1               # try a closure at every n-th node; >= 1
+loop_min_score: 0.55        # accept a match whose fine score is at least this; (0, 1]
+loop_sigma_xy: 0.03         # [m] std of a loop edge in x and y; > 0
+loop_sigma_theta: 0.01      # [rad] std of a loop edge in heading; > 0
+loop_max_chi2: 30.0         # undo a loop edge whose own chi^2 after optimising exceeds this; > 0
+loop_max_chi2_increase: 30.0  # ... or that raises the other edges' chi^2 by more than this; > 0
+loop_window_base: 0.15      # [m] closure search half-width in x and y ...; >= 0
+loop_window_per_m: 0.01     # [m/m] ... plus this per metre travelled between the two nodes, up to loop_window_xy; >= 0
+loop_window_xy: 0.5         # [m] largest closure search half-width in x and y; >= 0
+loop_window_theta: 0.35     # [rad] matcher search half-width in heading; >= 0
+loop_coarse_sigma: 0.15     # [m] score width of the coarse pass; > 0
+loop_fine_sigma: 0.05       # [m] score width of the fine pass and of loop_min_score; > 0
+loop_coarse_step_cells: 2   # [cells] translation step of the coarse pass; >= 1
+loop_coarse_step_theta: 0.02  # [rad] heading step of the coarse pass; > 0
+loop_candidates: 6          # coarse candidates refined by the fine pass; >= 1
+loop_max_points: 200        # scan points matched (evenly subsampled); >= 10
+loop_ambiguity_distance: 0.3  # [m] a candidate this far from the best ...; >= 0
+loop_ambiguity_ratio: 0.95  # ... scoring above this fraction of the best rejects the match; (0, 1]
+graph_max_iterations: 20    # Gauss-Newton iterations per optimisation; >= 1
+graph_stop_step: 1.0e-05    # [m or rad] stop when the largest update is below this; > 0
+loop_cauchy_scale: 3.0      # Cauchy kernel width on a loop edge's normalised error; > 0
 # --- particle filter ---
 num_particles: 100           # tracking particle count; [1, 1000000]
 global_particles: 100        # (unused by SLAM) particle count during global localization; [num_particles, 1000000]

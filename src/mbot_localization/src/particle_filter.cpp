@@ -232,17 +232,21 @@ Pose2D ParticleFilter::refineEstimate(int max_iterations, double step_xy, double
       sth *= 0.5;
     }
   }
-  // Rigid correction of the whole cloud: p' = best * est^-1 * p.
+  moveRigidly(best);
+  return best;
+}
+
+void ParticleFilter::moveRigidly(const Pose2D& target) {
+  // Rigid correction of the whole cloud: p' = target * est^-1 * p.
   const Pose2D& e = estimate_.pose;
-  const double dth = wrapAngle(best.theta - e.theta), c = std::cos(dth), s = std::sin(dth);
+  const double dth = wrapAngle(target.theta - e.theta), c = std::cos(dth), s = std::sin(dth);
   for (Particle& p : particles_) {
     const double dx = p.x - e.x, dy = p.y - e.y;
-    p.x = best.x + c * dx - s * dy;
-    p.y = best.y + s * dx + c * dy;
+    p.x = target.x + c * dx - s * dy;
+    p.y = target.y + s * dx + c * dy;
     p.theta = wrapAngle(p.theta + dth);
   }
-  estimate_.pose = best;
-  return best;
+  estimate_.pose = target;
 }
 
 Pose2D ParticleFilter::mapToOdom() const {

@@ -1,6 +1,8 @@
 #include "mbot_localization/slam.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace mbot_localization {
@@ -47,7 +49,31 @@ bool SlamOptions::valid(std::string* why) const {
     *why = "field_update_interval must be >= 1";
     return false;
   }
-  return filter.valid(why) && mapper.valid(why);
+  if (!(node_distance > 0.0) || !(node_angle > 0.0)) {
+    *why = "node_distance and node_angle must be > 0";
+    return false;
+  }
+  if (local_map_nodes < 1 || loop_submap_nodes < 1 || loop_every < 1) {
+    *why = "local_map_nodes >= 1, loop_submap_nodes >= 1 and loop_every >= 1 are required";
+    return false;
+  }
+  if (!(odom_sigma_xy > 0.0) || !(odom_sigma_theta > 0.0) || !(loop_sigma_xy > 0.0) || !(loop_sigma_theta > 0.0)) {
+    *why = "odom_sigma_xy, odom_sigma_theta, loop_sigma_xy and loop_sigma_theta must be > 0";
+    return false;
+  }
+  if (!(loop_search_radius > 0.0) || !(loop_min_path >= 0.0) || !(loop_max_chi2 > 0.0) || !(loop_max_chi2_increase > 0.0)) {
+    *why = "loop_search_radius > 0, loop_min_path >= 0, loop_max_chi2 > 0 and loop_max_chi2_increase > 0 are required";
+    return false;
+  }
+  if (!(loop_window_base >= 0.0) || !(loop_window_per_m >= 0.0)) {
+    *why = "loop_window_base and loop_window_per_m must be >= 0";
+    return false;
+  }
+  if (!(loop_min_score > 0.0 && loop_min_score <= 1.0)) {
+    *why = "loop_min_score must be in (0, 1]";
+    return false;
+  }
+  return matcher.valid(why) && pose_graph.valid(why) && filter.valid(why) && mapper.valid(why);
 }
 
 namespace {
@@ -64,7 +90,209 @@ Pose2D carry(const Pose2D& p, const Pose2D& a, const Pose2D& b) {
 }
 }  // namespace
 
-Slam::Slam(const SlamOptions& opts) : opts_(checked(opts)), mapper_(opts.mapper), filter_(opts.filter) {}
+Slam::Slam(const SlamOptions& opts)
+    : opts_(checked(opts)),
+      mapper_(opts.mapper),
+      filter_(opts.filter),
+      graph_(opts.pose_graph),
+      matcher_(opts.matcher),
+      global_(opts.mapper) {}
+
+const mbot_mapping::OccupancyGrid& Slam::grid() const {
+  if (!(opts_.graph && opts_.mode == SlamMode::kFull)) return mapper_.grid();
+  if (global_stale_) {
+    global_ = mbot_mapping::Mapper(opts_.mapper);
+    global_nodes_ = 0;
+    global_stale_ = false;
+  }
+  for (; global_nodes_ < nodes_.size(); ++global_nodes_) {
+    const Node& n = nodes_[global_nodes_];
+    const Pose2D& p = graph_.pose(static_cast<int>(global_nodes_));
+    global_.addScan(n.scan, p, compose(p, n.end), base_to_laser_);
+  }
+  return global_.grid();
+}
+
+std::vector<Pose2D> Slam::trajectory() const {
+  std::vector<Pose2D> out;
+  out.reserve(refs_.size());
+  for (const ScanRef& r : refs_) out.push_back(r.node < 0 ? r.rel : compose(graph_.pose(r.node), r.rel));
+  return out;
+}
+
+mbot_mapping::OccupancyGrid Slam::buildGrid(int first, int last) const {
+  std::vector<int> ids;
+  for (int i = first; i <= last; ++i) ids.push_back(i);
+  return buildGrid(ids);
+}
+
+mbot_mapping::OccupancyGrid Slam::buildGrid(const std::vector<int>& ids) const {
+  const double margin = opts_.mapper.insert.max_range + 1.0;
+  double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (int i : ids) {
+    const Pose2D& p = graph_.pose(i);
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
+  mbot_mapping::MapperOptions mo = opts_.mapper;
+  const double res = mo.grid.resolution;
+  mo.grid.grow = false;
+  // The origin on a multiple of the resolution: every rebuilt grid shares the cell boundaries of
+  // the others (a sub-cell shift between rebuilds moves the map under the filter).
+  mo.grid.origin_x = std::floor((x0 - margin) / res) * res;
+  mo.grid.origin_y = std::floor((y0 - margin) / res) * res;
+  mo.grid.width = static_cast<int>(std::ceil((x1 - x0 + 2 * margin) / res));
+  mo.grid.height = static_cast<int>(std::ceil((y1 - y0 + 2 * margin) / res));
+  mo.grid.max_cells = std::max(mo.grid.max_cells, mo.grid.width * mo.grid.height);
+  mbot_mapping::Mapper m(mo);
+  for (int i : ids) {
+    const Node& n = nodes_[static_cast<size_t>(i)];
+    const Pose2D& p = graph_.pose(i);
+    m.addScan(n.scan, p, compose(p, n.end), base_to_laser_);
+  }
+  return m.grid();
+}
+
+void Slam::rebuildLocalMap() {
+  const int last = static_cast<int>(nodes_.size()) - 1;
+  filter_.updateTrackingMap(buildGrid(std::max(0, last - opts_.local_map_nodes + 1), last), true);
+}
+
+void Slam::addNode(const mbot_mapping::LaserScanData& scan, const Pose2D& pose, const Pose2D& odom_start,
+                   const Pose2D& odom_end) {
+  Node n;
+  n.scan = scan;
+  n.end = relativePose(odom_start, odom_end);
+  SensorModelOptions so = opts_.filter.sensor;
+  so.beam_stride = 1;
+  for (const PreparedBeam& b : prepareScan(scan, odom_start, odom_end, base_to_laser_, so)) {
+    if (!b.max_range) n.points.emplace_back(b.ex, b.ey);
+  }
+  const int id = graph_.addNode(pose);
+  if (id > 0) {
+    const int prev = id - 1;
+    n.path = nodes_.back().path + std::hypot(pose.x - graph_.pose(prev).x, pose.y - graph_.pose(prev).y);
+    PoseGraphEdge e;
+    e.from = prev;
+    e.to = id;
+    e.measurement = relativePose(graph_.pose(prev), pose);
+    e.information = {1.0 / (opts_.odom_sigma_xy * opts_.odom_sigma_xy), 1.0 / (opts_.odom_sigma_xy * opts_.odom_sigma_xy),
+                     1.0 / (opts_.odom_sigma_theta * opts_.odom_sigma_theta)};
+    graph_.addEdge(e);
+  }
+  nodes_.push_back(std::move(n));
+  ++inserted_;
+}
+
+bool Slam::tryLoopClosure(int k) {
+  const Node& nk = nodes_[static_cast<size_t>(k)];
+  if (nk.points.size() < 20) return false;
+  const Pose2D pk = graph_.pose(k);
+  // The nearest older node outside the local map, far enough back along the path.
+  int best = -1;
+  double best_d = opts_.loop_search_radius;
+  for (int j = 0; j <= k - opts_.local_map_nodes; ++j) {
+    const Node& nj = nodes_[static_cast<size_t>(j)];
+    if (nk.path - nj.path < opts_.loop_min_path) continue;
+    const double d = std::hypot(graph_.pose(j).x - pk.x, graph_.pose(j).y - pk.y);
+    if (d < best_d) {
+      best_d = d;
+      best = j;
+    }
+  }
+  if (best < 0) return false;
+  ++loop_attempts_;
+  // The submap: the eligible old nodes nearest the new one (what earlier passes saw here).
+  std::vector<std::pair<double, int>> near;
+  for (int j = 0; j <= k - opts_.local_map_nodes; ++j) {
+    if (nk.path - nodes_[static_cast<size_t>(j)].path < opts_.loop_min_path) continue;
+    const double d = std::hypot(graph_.pose(j).x - pk.x, graph_.pose(j).y - pk.y);
+    if (d <= opts_.loop_search_radius) near.emplace_back(d, j);
+  }
+  const size_t keep = std::min(near.size(), static_cast<size_t>(opts_.loop_submap_nodes));
+  std::partial_sort(near.begin(), near.begin() + static_cast<long>(keep), near.end());
+  std::vector<int> sub;
+  for (size_t q = 0; q < keep; ++q) sub.push_back(near[q].second);
+  matcher_.setGrid(buildGrid(sub));
+  // The search window grows with the distance travelled since the candidate (odometry and
+  // local-map drift), up to the matcher's window.
+  const double window = std::min(opts_.matcher.window_xy,
+                                 opts_.loop_window_base + opts_.loop_window_per_m * (nk.path - nodes_[static_cast<size_t>(best)].path));
+  const ScanMatch m = matcher_.match(nk.points, pk, window);
+  if (!m.ok || m.score < opts_.loop_min_score || m.second_score > opts_.matcher.ambiguity_ratio * m.score) return false;
+  PoseGraphEdge e;
+  e.from = best;
+  e.to = k;
+  e.measurement = relativePose(graph_.pose(best), m.pose);
+  e.information = {1.0 / (opts_.loop_sigma_xy * opts_.loop_sigma_xy), 1.0 / (opts_.loop_sigma_xy * opts_.loop_sigma_xy),
+                   1.0 / (opts_.loop_sigma_theta * opts_.loop_sigma_theta)};
+  e.robust = true;
+  const std::vector<Pose2D> before = graph_.poses();
+  double others_before = 0.0, others_after = 0.0;
+  for (const PoseGraphEdge& x : graph_.edges()) others_before += graph_.edgeChi2(x);
+  graph_.addEdge(e);
+  graph_.optimize();
+  for (size_t q = 0; q + 1 < graph_.edges().size(); ++q) others_after += graph_.edgeChi2(graph_.edges()[q]);
+  if (graph_.edgeChi2(graph_.edges().back()) > opts_.loop_max_chi2 ||
+      others_after - others_before > opts_.loop_max_chi2_increase) {
+    // Inconsistent with the rest of the graph: undo.
+    graph_.removeEdge(graph_.edges().size() - 1);
+    PoseGraph restored(opts_.pose_graph);
+    for (const Pose2D& p : before) restored.addNode(p);
+    for (const PoseGraphEdge& x : graph_.edges()) restored.addEdge(x);
+    graph_ = std::move(restored);
+    ++loops_rejected_;
+    return false;
+  }
+  ++loops_;
+  global_stale_ = true;
+  return true;
+}
+
+SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
+                            const Pose2D& base_to_laser) {
+  SlamStep step;
+  base_to_laser_ = base_to_laser;
+  if (!started_) {
+    // The map frame starts at the first odometry pose.
+    filter_.initialize(odom_start, 0.0, 0.0);
+    started_ = true;
+    addNode(scan, odom_start, odom_start, odom_end);
+    rebuildLocalMap();
+    filter_.update(scan, odom_start, odom_end, base_to_laser);  // consumes the init
+    refs_.push_back({0, Pose2D()});
+    last_map_to_odom_ = filter_.mapToOdom();
+    step.inserted = true;
+    step.pose = odom_start;
+    return step;
+  }
+  const UpdateResult r = filter_.update(scan, odom_start, odom_end, base_to_laser);
+  step.localized_update = r.updated;
+  if (r.updated && opts_.refine) {
+    filter_.refineEstimate(opts_.refine_iterations, opts_.refine_step_xy, opts_.refine_step_theta, opts_.refine_min_step_xy);
+  }
+  Pose2D pose = filter_.poseFromOdom(odom_start);
+  int last = static_cast<int>(nodes_.size()) - 1;
+  const Pose2D from_last = relativePose(graph_.pose(last), pose);
+  if (r.updated && (std::hypot(from_last.x, from_last.y) >= opts_.node_distance ||
+                    std::abs(from_last.theta) >= opts_.node_angle)) {
+    addNode(scan, pose, odom_start, odom_end);
+    last = static_cast<int>(nodes_.size()) - 1;
+    step.inserted = true;
+    if (opts_.loop_closure && last % opts_.loop_every == 0 && tryLoopClosure(last)) {
+      // The graph moved: carry the filter with the newest node.
+      pose = graph_.pose(last);
+      filter_.moveRigidly(pose);
+    }
+    rebuildLocalMap();
+  }
+  refs_.push_back({last, relativePose(graph_.pose(last), pose)});
+  last_map_to_odom_ = filter_.mapToOdom();
+  step.pose = pose;
+  return step;
+}
 
 void Slam::setMap(const mbot_mapping::OccupancyGrid& grid) {
   fixed_map_ = grid;
@@ -79,6 +307,13 @@ void Slam::reset() {
   started_ = false;
   scans_ = inserted_ = map_updates_ = 0;
   last_map_to_odom_ = Pose2D();
+  graph_.clear();
+  nodes_.clear();
+  refs_.clear();
+  loops_ = loop_attempts_ = loops_rejected_ = 0;
+  global_ = mbot_mapping::Mapper(opts_.mapper);
+  global_nodes_ = 0;
+  global_stale_ = false;
 }
 
 Pose2D Slam::mapToOdom() const { return last_map_to_odom_; }
@@ -93,8 +328,10 @@ SlamStep Slam::addScan(const mbot_mapping::LaserScanData& scan, const Pose2D& od
     ++inserted_;
     step.inserted = true;
     step.pose = *given_start;
+    refs_.push_back({-1, step.pose});
     return step;
   }
+  if (opts_.mode == SlamMode::kFull && opts_.graph) return addScanGraph(scan, odom_start, odom_end, base_to_laser);
   if (opts_.mode == SlamMode::kLocalizationOnly && !have_fixed_map_) throw std::logic_error("localization-only SLAM needs a map");
   if (!started_) {
     // The map frame starts at the first odometry pose (full SLAM) or at the given start.
@@ -109,6 +346,7 @@ SlamStep Slam::addScan(const mbot_mapping::LaserScanData& scan, const Pose2D& od
       filter_.update(scan, odom_start, odom_end, base_to_laser);  // consumes the init
       step.pose = start;
       last_map_to_odom_ = filter_.mapToOdom();
+      refs_.push_back({-1, step.pose});
       return step;
     }
   }
@@ -126,6 +364,7 @@ SlamStep Slam::addScan(const mbot_mapping::LaserScanData& scan, const Pose2D& od
     filter_.updateTrackingMap(mapper_.grid(), map_updates_ % static_cast<size_t>(opts_.field_update_interval) == 0);
     step.inserted = true;
   }
+  refs_.push_back({-1, step.pose});
   return step;
 }
 

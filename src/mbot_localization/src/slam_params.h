@@ -29,6 +29,37 @@ bool readSlamOptions(Get&& get, SlamOptions* o, std::string* why) {
   get("miss_odds", &o->mapper.insert.miss_odds);
   get("inf_clears", &o->mapper.insert.inf_clears);
   get("deskew", &o->mapper.deskew);
+  get("graph", &o->graph);
+  get("node_distance", &o->node_distance);
+  get("node_angle", &o->node_angle);
+  get("local_map_nodes", &o->local_map_nodes);
+  get("odom_sigma_xy", &o->odom_sigma_xy);
+  get("odom_sigma_theta", &o->odom_sigma_theta);
+  get("loop_closure", &o->loop_closure);
+  get("loop_search_radius", &o->loop_search_radius);
+  get("loop_min_path", &o->loop_min_path);
+  get("loop_submap_nodes", &o->loop_submap_nodes);
+  get("loop_every", &o->loop_every);
+  get("loop_min_score", &o->loop_min_score);
+  get("loop_sigma_xy", &o->loop_sigma_xy);
+  get("loop_sigma_theta", &o->loop_sigma_theta);
+  get("loop_max_chi2", &o->loop_max_chi2);
+  get("loop_max_chi2_increase", &o->loop_max_chi2_increase);
+  get("loop_window_base", &o->loop_window_base);
+  get("loop_window_per_m", &o->loop_window_per_m);
+  get("loop_window_xy", &o->matcher.window_xy);
+  get("loop_window_theta", &o->matcher.window_theta);
+  get("loop_coarse_sigma", &o->matcher.coarse_sigma);
+  get("loop_fine_sigma", &o->matcher.fine_sigma);
+  get("loop_coarse_step_cells", &o->matcher.coarse_step_cells);
+  get("loop_coarse_step_theta", &o->matcher.coarse_step_theta);
+  get("loop_candidates", &o->matcher.candidates);
+  get("loop_max_points", &o->matcher.max_points);
+  get("loop_ambiguity_distance", &o->matcher.ambiguity_distance);
+  get("loop_ambiguity_ratio", &o->matcher.ambiguity_ratio);
+  get("graph_max_iterations", &o->pose_graph.max_iterations);
+  get("graph_stop_step", &o->pose_graph.stop_step);
+  get("loop_cauchy_scale", &o->pose_graph.cauchy_scale);
   return o->valid(why);
 }
 

@@ -82,7 +82,7 @@ class OfflineToolsTest(unittest.TestCase):
         self.assertLessEqual(r["max_position"], 0.05)
 
     def test_slam_full_and_report_design(self):
-        for name, extra in (("slam", []), ("slam_noref", ["--no-refine"])):
+        for name, extra in (("slam", []), ("slam_report", ["--report-design"])):
             p = os.path.join(self.dir, name + ".txt")
             m = os.path.join(self.dir, name + ".yaml")
             out, _ = tool("slam_offline", "--bag", self.bag, "--out-poses", p, "--out-map", m, *extra)

@@ -4,8 +4,8 @@ the 4 m x 3 m room of mcl_bad_input_test.py).
  - good scans: the latched map arrives with the room's walls, poses are finite and follow the
    robot (the map frame starts at the first odometry pose) within 5 cm;
  - NaN / +Inf / empty scans, 90 and 720 beams, non-finite angle fields: the node keeps running;
- - time going backwards by 30 s: map and filter are cleared (save_map reports the scan count
-   starting again from a handful) and SLAM continues."""
+ - time going backwards by 30 s: map and filter are cleared (save_map reports the count of
+   graph nodes in the map starting again from one or two) and SLAM continues."""
 import math
 import os
 import re
@@ -67,7 +67,8 @@ class SlamBadInputTest(room.BadInputTest):
             self.check_poses(since)
         rospy.wait_for_service("save_map", 10.0)
         before = self.scans_in_map()
-        self.assertGreater(before, 30)
+        # Graph SLAM puts one node per 0.2 m into the map: 0.86 m driven so far.
+        self.assertGreaterEqual(before, 4)
         # Time goes back by 30 s and the robot is back at its start (a bag loop).
         n_poses = len(self.poses)
         self.t -= 30.0
@@ -76,7 +77,7 @@ class SlamBadInputTest(room.BadInputTest):
         time.sleep(0.5)
         after = self.scans_in_map()
         rospy.loginfo("scans in the map: %d before the time jump, %d after", before, after)
-        self.assertLess(after, 10)
+        self.assertLessEqual(after, 2)  # 0.06 m since the jump
         since = self.t
         self.tick(20)
         self.check_poses(since + 0.2, n_poses)

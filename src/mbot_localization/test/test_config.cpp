@@ -88,7 +88,9 @@ TEST(Config, OfflineParamsFileLoads) {
   EXPECT_NO_THROW(yp.checkAllUsed());
   EXPECT_DOUBLE_EQ(o.filter.sensor.max_range, 15.0);
   EXPECT_DOUBLE_EQ(o.mapper.insert.max_range, 15.0);
-  EXPECT_EQ(o.field_update_interval, 5);
+  EXPECT_DOUBLE_EQ(o.matcher.window_xy, 1.0);
+  EXPECT_DOUBLE_EQ(o.loop_window_per_m, 0.05);
+  EXPECT_TRUE(o.graph);
   EXPECT_DOUBLE_EQ(o.filter.sensor.sigma_hit, defaultSlamOptions().filter.sensor.sigma_hit);
 }
 

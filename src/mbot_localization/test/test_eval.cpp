@@ -120,7 +120,7 @@ TEST(Slam, FullSlamBeatsOdometry) {
   const double rms = std::sqrt(s2 / r.truth.size()), odom_rms = std::sqrt(o2 / r.truth.size());
   EXPECT_LT(rms, 0.03) << "odometry RMS " << odom_rms;
   EXPECT_GT(odom_rms, 5 * rms);
-  EXPECT_GT(slam.inserted(), 300u);
+  EXPECT_GT(slam.inserted(), 40u);  // graph nodes: one per 0.2 m or 0.2 rad
   EXPECT_GT(slam.grid().count(mbot_mapping::CellClass::kOccupied), 100u);
 }
 

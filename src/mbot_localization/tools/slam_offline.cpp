@@ -1,6 +1,6 @@
 // slam_offline --bag B.bag --out-poses P.txt [--out-map M.yaml] [--params F.yaml] [--scan-topic /scan]
 //              [--odom-topic /odom] [--mode full|mapping_only|localization_only] [--map M.yaml]
-//              [--pose-topic /ground_truth/odom] [--no-refine]
+//              [--pose-topic /ground_truth/odom] [--no-refine] [--report-design]
 // SLAM over a bag as fast as the CPU allows (no roscore); writes "stamp x y theta" for every
 // scan and optionally the map (map_server YAML+PGM or BotLab .map by extension).
 #include <chrono>
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
       std::cout << "usage: slam_offline --bag B.bag --out-poses P.txt [--out-map M.yaml] [--params F.yaml]\n"
                    "       [--scan-topic /scan] [--odom-topic /odom] [--mode full|mapping_only|localization_only]\n"
                    "       [--map M.yaml (localization_only)] [--pose-topic /ground_truth/odom (mapping_only)]\n"
-                   "       [--no-refine] [--particles N]\n";
+                   "       [--no-refine] [--report-design] [--particles N]\n";
       return argc < 2 ? 1 : 0;
     }
     BagReadOptions bo;
@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
     bo.odom_topic = a.take("--odom-topic", bo.odom_topic);
     const std::string pose_topic = a.take("--pose-topic");
     const bool no_refine = a.flag("--no-refine");
+    const bool report_design = a.flag("--report-design");
     const double particles = a.number("--particles", -1);
     a.done();
     if (bo.bag.empty() || out.empty()) throw std::invalid_argument("--bag and --out-poses are required");
@@ -47,6 +48,10 @@ int main(int argc, char** argv) {
     yp.checkAllUsed();
     if (!mode.empty() && !parseSlamMode(mode, &so.mode)) throw std::invalid_argument("--mode must be full, mapping_only or localization_only");
     if (no_refine) so.refine = false;
+    if (report_design) {  // one growing map, no refinement, no graph: the BotLab report's SLAM
+      so.graph = false;
+      so.refine = false;
+    }
     if (particles > 0) {
       so.filter.num_particles = static_cast<int>(particles);
       so.filter.global_particles = std::max(so.filter.global_particles, so.filter.num_particles);
@@ -61,7 +66,7 @@ int main(int argc, char** argv) {
     Slam slam(so);
     if (so.mode == SlamMode::kLocalizationOnly) slam.setMap(mbot_mapping::loadAnyMap(map_path));
     const auto t1 = std::chrono::steady_clock::now();
-    std::vector<StampedPose> poses;
+    std::vector<double> stamps;
     size_t no_pose = 0;
     for (size_t i = 0; i < data.scans.size(); ++i) {
       const auto& s = data.scans[i];
@@ -75,31 +80,37 @@ int main(int argc, char** argv) {
         ++no_pose;
         continue;
       }
-      const SlamStep st = slam.addScan(s, o0, o1, data.base_to_laser, given ? &g0 : nullptr, given ? &g1 : nullptr);
-      poses.push_back({s.stamp, st.pose});
+      slam.addScan(s, o0, o1, data.base_to_laser, given ? &g0 : nullptr, given ? &g1 : nullptr);
+      stamps.push_back(s.stamp);
       if (i % 50 == 0 || i + 1 == data.scans.size()) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-        std::fprintf(stderr, "\rscan %zu / %zu  inserted %zu  map %d x %d  %.1f s", i + 1, data.scans.size(), slam.inserted(),
-                     slam.grid().width(), slam.grid().height(), el);
+        std::fprintf(stderr, "\rscan %zu / %zu  inserted %zu  loops %zu  %.1f s", i + 1, data.scans.size(), slam.inserted(),
+                     slam.loopClosures(), el);
       }
     }
     std::fprintf(stderr, "\n");
+    const auto& g = slam.grid();  // graph mode: builds the map from the optimised nodes
     const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     const double read_s = std::chrono::duration<double>(t1 - t0).count();
+    // The final trajectory: in graph mode every pose through the optimised graph.
+    const std::vector<mbot_mapping::Pose2D> traj = slam.trajectory();
+    std::vector<StampedPose> poses;
+    for (size_t i = 0; i < traj.size() && i < stamps.size(); ++i) poses.push_back({stamps[i], traj[i]});
     writePoseFile(out, poses);
     if (!out_map.empty()) {
       mbot_mapping::saveAnyMap(so.mode == SlamMode::kLocalizationOnly ? slam.localizationMap() : slam.grid(), out_map);
     }
     const double span = data.scans.back().stamp - data.scans.front().stamp;
-    const auto& g = slam.grid();
     std::printf(
         "slam_offline: %s -> %s%s%s\n  mode %s, model %s, %d particles, refine %s, odometry from %s, laser %s\n"
         "  scans %zu, poses %zu, inserted %zu, skipped (no pose) %zu; map %d x %d at %.3f m\n"
+        "  graph %s: %zu nodes, loop closures %zu accepted of %zu tried (%zu undone as inconsistent)\n"
         "  time: read %.2f s, SLAM %.2f s (%.2f ms per scan), %.1fx real time over %.1f s of data\n",
         bo.bag.c_str(), out.c_str(), out_map.empty() ? "" : ", ", out_map.c_str(), slamModeName(so.mode),
         sensorModelTypeName(so.filter.sensor.type), so.filter.num_particles, so.refine ? "on" : "off",
         data.odom_source.c_str(), data.laser_from_tf ? "from tf" : "at base_link (no tf)", data.scans.size(),
-        poses.size(), slam.inserted(), no_pose, g.width(), g.height(), g.resolution(), read_s, run_s,
+        poses.size(), slam.inserted(), no_pose, g.width(), g.height(), g.resolution(), so.graph ? "on" : "off",
+        slam.poseGraph().size(), slam.loopClosures(), slam.loopAttempts(), slam.loopsRejected(), read_s, run_s,
         poses.empty() ? 0.0 : 1000.0 * run_s / poses.size(), run_s > 0 ? span / run_s : 0.0, span);
     return poses.empty() ? 2 : 0;
   } catch (const std::exception& e) {

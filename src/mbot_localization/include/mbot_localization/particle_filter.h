@@ -68,6 +68,9 @@ class ParticleFilter {
   /// the last update, likelihood field or beam model as configured) from the estimate, then
   /// moves every particle rigidly by the correction. Returns the refined pose.
   Pose2D refineEstimate(int max_iterations, double step_xy, double step_theta, double min_step_xy);
+  /// Moves the estimate to `target` and every particle rigidly with it (p' = target * est^-1 * p):
+  /// SLAM applies a pose-graph correction this way.
+  void moveRigidly(const Pose2D& target);
   /// Beams of the last sensor update (robot frame).
   const std::vector<PreparedBeam>& lastBeams() const { return beams_; }
   bool hasMap() const { return sensor_.hasMap(); }

@@ -5,8 +5,12 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mbot_localization/particle_filter.h"
+#include "mbot_localization/pose_graph.h"
+#include "mbot_localization/scan_matcher.h"
 #include "mbot_mapping/mapper.h"
 
 namespace mbot_localization {
@@ -24,7 +28,31 @@ struct SlamOptions {
   double refine_step_xy = 0.02;   ///< initial step [m], > 0
   double refine_step_theta = 0.01;  ///< initial step [rad], > 0
   double refine_min_step_xy = 0.001;  ///< stop below this step [m], > 0
-  int field_update_interval = 1;  ///< rebuild the likelihood field every n map updates, >= 1
+  int field_update_interval = 1;  ///< rebuild the likelihood field every n map updates, >= 1 (graph: false)
+  // Pose-graph SLAM (graph: true): the filter tracks against a local map of the last nodes; a
+  // node every node_distance / node_angle; loop closures by correlative matching of a node's
+  // scan against a submap around an older node; Gauss-Newton on the graph. graph: false is one
+  // growing map that the filter tracks against (the report's design, with refine: false).
+  bool graph = true;
+  double node_distance = 0.2;     ///< new node after this translation [m], > 0
+  double node_angle = 0.2;        ///< ... or this rotation [rad], > 0
+  int local_map_nodes = 30;       ///< the front end's local map holds the last n nodes, >= 1
+  double odom_sigma_xy = 0.02;    ///< std of a node-to-node edge in x and y [m], > 0
+  double odom_sigma_theta = 0.01;  ///< ... in heading [rad], > 0
+  bool loop_closure = true;
+  double loop_search_radius = 3.0;  ///< older nodes within this of the new node are candidates [m], > 0
+  double loop_min_path = 5.0;     ///< ... when the robot travelled at least this between them [m], >= 0
+  int loop_submap_nodes = 30;     ///< the closure's submap: the n candidates nearest the new node, >= 1
+  int loop_every = 1;             ///< try a closure at every n-th node, >= 1
+  double loop_min_score = 0.55;   ///< accept a match with at least this fine score, (0, 1]
+  double loop_sigma_xy = 0.03;    ///< std of a loop edge in x and y [m], > 0
+  double loop_sigma_theta = 0.01;  ///< ... in heading [rad], > 0
+  double loop_max_chi2 = 30.0;    ///< undo a loop edge whose own chi^2 after optimising exceeds this, > 0
+  double loop_max_chi2_increase = 30.0;  ///< ... or that raises the other edges' chi^2 by more, > 0
+  double loop_window_base = 0.15;  ///< search half-width in x, y for a closure [m] ...
+  double loop_window_per_m = 0.01;  ///< ... plus this per metre travelled between the nodes, up to matcher.window_xy
+  ScanMatcherOptions matcher;
+  PoseGraphOptions pose_graph;
   bool valid(std::string* why) const;
 };
 
@@ -51,7 +79,9 @@ class Slam {
   /// `given_end` (robot poses in the map frame at the first and last beam) must be non-null.
   SlamStep addScan(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
                    const Pose2D& base_to_laser, const Pose2D* given_start = nullptr, const Pose2D* given_end = nullptr);
-  const mbot_mapping::OccupancyGrid& grid() const { return mapper_.grid(); }
+  /// The map (graph mode: built from every node at its optimised pose, rebuilt lazily after
+  /// an optimisation).
+  const mbot_mapping::OccupancyGrid& grid() const;
   const mbot_mapping::OccupancyGrid& localizationMap() const { return fixed_map_; }
   const ParticleFilter& filter() const { return filter_; }
   /// map -> odom after the last scan (identity in mapping-only mode).
@@ -60,6 +90,13 @@ class Slam {
   size_t inserted() const { return inserted_; }
   /// Clears map and filter (e.g. time jump).
   void reset();
+  /// The robot pose at every scan given to addScan so far, in order; in graph mode through the
+  /// optimised graph (the pose of the scan's node composed with the scan's offset from it).
+  std::vector<Pose2D> trajectory() const;
+  const PoseGraph& poseGraph() const { return graph_; }
+  size_t loopClosures() const { return loops_; }
+  size_t loopAttempts() const { return loop_attempts_; }
+  size_t loopsRejected() const { return loops_rejected_; }
 
  private:
   SlamOptions opts_;
@@ -70,6 +107,36 @@ class Slam {
   bool started_ = false;
   size_t scans_ = 0, inserted_ = 0, map_updates_ = 0;
   Pose2D last_map_to_odom_;
+
+  // Graph mode.
+  struct Node {
+    mbot_mapping::LaserScanData scan;
+    Pose2D end;          ///< robot pose at the last beam in the frame of the first
+    std::vector<std::pair<float, float>> points;  ///< hit end points, robot frame
+    double path = 0.0;   ///< distance travelled up to this node [m]
+  };
+  struct ScanRef {
+    int node;    ///< -1: `rel` is the pose itself (not graph mode)
+    Pose2D rel;  ///< pose in the frame of the node
+  };
+  SlamStep addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
+                        const Pose2D& base_to_laser);
+  void addNode(const mbot_mapping::LaserScanData& scan, const Pose2D& pose, const Pose2D& odom_start, const Pose2D& odom_end);
+  bool tryLoopClosure(int node);
+  /// A grid of nodes [first, last] at their graph poses.
+  mbot_mapping::OccupancyGrid buildGrid(int first, int last) const;
+  mbot_mapping::OccupancyGrid buildGrid(const std::vector<int>& ids) const;
+  void rebuildLocalMap();
+  PoseGraph graph_;
+  ScanMatcher matcher_;
+  std::vector<Node> nodes_;
+  std::vector<ScanRef> refs_;
+  Pose2D base_to_laser_;
+  Pose2D last_pose_;  ///< last estimate (graph frame), for the travelled distance
+  size_t loops_ = 0, loop_attempts_ = 0, loops_rejected_ = 0;
+  mutable mbot_mapping::Mapper global_;
+  mutable size_t global_nodes_ = 0;  ///< nodes in global_ (graph mode)
+  mutable bool global_stale_ = false;  ///< the graph moved since global_ was built
 };
 
 }  // namespace mbot_localization

@@ -1,0 +1,62 @@
+// A 2D pose graph (SE(2) nodes, relative-pose edges with an information matrix) and its
+// Gauss-Newton optimiser (sparse Cholesky, Eigen). Loop-closure edges can carry a Cauchy robust
+// kernel so that a wrong closure is down-weighted instead of bending the whole map.
+// Error of an edge i -> j with measurement z: e = t2v(z^-1 * (x_i^-1 * x_j)) (Grisetti et al.,
+// "A tutorial on graph-based SLAM", 2010). Core library: no ROS headers.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "mbot_localization/particle.h"
+
+namespace mbot_localization {
+
+struct PoseGraphEdge {
+  int from = 0, to = 0;
+  Pose2D measurement;                  ///< pose of `to` in the frame of `from`
+  std::array<double, 3> information{};  ///< diagonal information (1/sigma^2) of x, y, theta
+  bool robust = false;                 ///< Cauchy kernel on this edge
+};
+
+struct PoseGraphOptions {
+  int max_iterations = 20;     ///< Gauss-Newton iterations per optimisation, >= 1
+  double stop_step = 1e-5;     ///< stop when the largest update is below this (m or rad), > 0
+  double cauchy_scale = 3.0;   ///< Cauchy kernel width on the normalised error (chi), > 0
+  bool valid(std::string* why) const;
+};
+
+struct PoseGraphStats {
+  int iterations = 0;
+  double chi2_before = 0.0, chi2_after = 0.0;  ///< sum of e^T Omega e (robust edges unweighted)
+};
+
+class PoseGraph {
+ public:
+  explicit PoseGraph(const PoseGraphOptions& opts = PoseGraphOptions());
+  /// Adds a node at an initial pose; returns its index. Node 0 is held fixed.
+  int addNode(const Pose2D& pose);
+  /// Adds an edge between existing nodes (throws std::out_of_range otherwise).
+  void addEdge(const PoseGraphEdge& e);
+  /// Removes the edge at `index` (as returned by edges()).
+  void removeEdge(size_t index);
+  size_t size() const { return poses_.size(); }
+  const Pose2D& pose(int i) const { return poses_[static_cast<size_t>(i)]; }
+  const std::vector<Pose2D>& poses() const { return poses_; }
+  const std::vector<PoseGraphEdge>& edges() const { return edges_; }
+  /// chi^2 = e^T Omega e of one edge at the current poses.
+  double edgeChi2(const PoseGraphEdge& e) const;
+  /// Gauss-Newton on every node but node 0.
+  PoseGraphStats optimize();
+  void clear();
+
+ private:
+  PoseGraphOptions opts_;
+  std::vector<Pose2D> poses_;
+  std::vector<PoseGraphEdge> edges_;
+};
+
+/// z^-1-free helper: the pose of b in the frame of a (a^-1 * b).
+Pose2D relativePose(const Pose2D& a, const Pose2D& b);
+
+}  // namespace mbot_localization

@@ -1,0 +1,67 @@
+// Correlative scan matching of a scan's end points against an occupancy grid (Olson, "Real-time
+// correlative scan matching", ICRA 2009, in a coarse-to-fine form): every rotation in a window is
+// tried, and for each every cell offset in a translation window; the score of a pose is the mean
+// over the points of exp(-d^2 / (2 sigma^2)), d the distance from the point's cell to the nearest
+// occupied cell. A coarse pass with a wide sigma finds candidate poses, a fine pass with a narrow
+// sigma ranks them. Used by SLAM for loop closures. Core library: no ROS headers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mbot_localization/particle.h"
+#include "mbot_mapping/occupancy_grid.h"
+
+namespace mbot_localization {
+
+struct ScanMatcherOptions {
+  double window_xy = 0.5;       ///< search half-width in x and y [m], >= 0
+  double window_theta = 0.35;   ///< search half-width in heading [rad], >= 0
+  double coarse_sigma = 0.15;   ///< score width of the coarse pass [m], > 0
+  double fine_sigma = 0.05;     ///< score width of the fine pass and the final score [m], > 0
+  int coarse_step_cells = 2;    ///< translation step of the coarse pass [cells], >= 1
+  double coarse_step_theta = 0.02;  ///< heading step of the coarse pass [rad], > 0
+  int candidates = 6;           ///< coarse candidates refined by the fine pass, >= 1
+  int max_points = 200;         ///< scan points used (evenly subsampled), >= 10
+  /// A second candidate farther than this [m] from the best ...
+  double ambiguity_distance = 0.3;
+  /// ... with a fine score above this fraction of the best makes the match ambiguous, (0, 1].
+  double ambiguity_ratio = 0.95;
+  bool valid(std::string* why) const;
+};
+
+struct ScanMatch {
+  bool ok = false;            ///< a pose was found (false: no points or no map)
+  Pose2D pose;                ///< best robot pose
+  double score = 0.0;         ///< fine score of the best pose, [0, 1]
+  double second_score = 0.0;  ///< best fine score of a distinct candidate (ambiguity)
+  int points = 0;
+};
+
+class ScanMatcher {
+ public:
+  explicit ScanMatcher(const ScanMatcherOptions& opts = ScanMatcherOptions());
+  const ScanMatcherOptions& options() const { return opts_; }
+  /// The grid to match against (cells with log-odds > 0 are obstacles).
+  void setGrid(const mbot_mapping::OccupancyGrid& grid);
+  bool hasGrid() const { return width_ > 0; }
+  /// Matches points given in the robot frame around `guess` (the robot pose in the grid frame)
+  /// within +- window_xy [m] (negative: the options' window_xy) and +- window_theta.
+  ScanMatch match(const std::vector<std::pair<float, float>>& points, const Pose2D& guess, double window_xy = -1.0) const;
+  /// Fine score of one pose.
+  double score(const std::vector<std::pair<float, float>>& points, const Pose2D& pose) const;
+
+ private:
+  struct Candidate {
+    double score;
+    int ix, iy, it;
+  };
+  double scoreAt(const std::vector<float>& table, const std::vector<std::pair<float, float>>& pts, double x, double y,
+                 double theta) const;
+  ScanMatcherOptions opts_;
+  int width_ = 0, height_ = 0;
+  double res_ = 0.05, origin_x_ = 0.0, origin_y_ = 0.0;
+  std::vector<float> coarse_, fine_;  ///< per-cell scores
+};
+
+}  // namespace mbot_localization

@@ -1,0 +1,203 @@
+#include "mbot_localization/scan_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "mbot_localization/distance_field.h"
+
+namespace mbot_localization {
+
+using mbot_mapping::wrapAngle;
+
+bool ScanMatcherOptions::valid(std::string* why) const {
+  if (!(window_xy >= 0.0) || !(window_theta >= 0.0)) {
+    *why = "loop_window_xy and loop_window_theta must be >= 0";
+    return false;
+  }
+  if (!(coarse_sigma > 0.0) || !(fine_sigma > 0.0)) {
+    *why = "loop_coarse_sigma and loop_fine_sigma must be > 0";
+    return false;
+  }
+  if (coarse_step_cells < 1 || !(coarse_step_theta > 0.0) || candidates < 1 || max_points < 10) {
+    *why = "scan matcher: coarse_step_cells >= 1, coarse_step_theta > 0, candidates >= 1, max_points >= 10";
+    return false;
+  }
+  if (!(ambiguity_distance >= 0.0) || !(ambiguity_ratio > 0.0 && ambiguity_ratio <= 1.0)) {
+    *why = "loop_ambiguity_distance must be >= 0 and loop_ambiguity_ratio in (0, 1]";
+    return false;
+  }
+  return true;
+}
+
+ScanMatcher::ScanMatcher(const ScanMatcherOptions& opts) : opts_(opts) {
+  std::string why;
+  if (!opts_.valid(&why)) throw std::invalid_argument(why);
+}
+
+void ScanMatcher::setGrid(const mbot_mapping::OccupancyGrid& grid) {
+  width_ = grid.width();
+  height_ = grid.height();
+  res_ = grid.resolution();
+  origin_x_ = grid.originX();
+  origin_y_ = grid.originY();
+  const ObstacleDistanceField field(grid, 3.0 * std::max(opts_.coarse_sigma, opts_.fine_sigma));
+  const size_t n = static_cast<size_t>(width_) * height_;
+  coarse_.assign(n, 0.0f);
+  fine_.assign(n, 0.0f);
+  const double kc = -0.5 / (opts_.coarse_sigma * opts_.coarse_sigma), kf = -0.5 / (opts_.fine_sigma * opts_.fine_sigma);
+  const double cap = field.maxDistance() * 0.999;
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const double d = field.at(x, y);
+      if (d >= cap) continue;  // nothing near: score 0
+      const size_t i = static_cast<size_t>(y) * width_ + x;
+      coarse_[i] = static_cast<float>(std::exp(kc * d * d));
+      fine_[i] = static_cast<float>(std::exp(kf * d * d));
+    }
+  }
+}
+
+// Mean bilinear-interpolated score of the points at a continuous pose.
+double ScanMatcher::scoreAt(const std::vector<float>& table, const std::vector<std::pair<float, float>>& pts, double x,
+                            double y, double theta) const {
+  if (pts.empty() || width_ < 2 || height_ < 2) return 0.0;
+  const double c = std::cos(theta), s = std::sin(theta);
+  double sum = 0.0;
+  for (const auto& p : pts) {
+    const double gx = (x + c * p.first - s * p.second - origin_x_) / res_ - 0.5;
+    const double gy = (y + s * p.first + c * p.second - origin_y_) / res_ - 0.5;
+    const int ix = static_cast<int>(std::floor(gx)), iy = static_cast<int>(std::floor(gy));
+    if (ix < 0 || iy < 0 || ix + 1 >= width_ || iy + 1 >= height_) continue;
+    const double fx = gx - ix, fy = gy - iy;
+    const size_t i = static_cast<size_t>(iy) * width_ + ix;
+    const double v0 = table[i] * (1.0 - fx) + table[i + 1] * fx;
+    const double v1 = table[i + width_] * (1.0 - fx) + table[i + width_ + 1] * fx;
+    sum += v0 * (1.0 - fy) + v1 * fy;
+  }
+  return sum / static_cast<double>(pts.size());
+}
+
+double ScanMatcher::score(const std::vector<std::pair<float, float>>& points, const Pose2D& pose) const {
+  return scoreAt(fine_, points, pose.x, pose.y, pose.theta);
+}
+
+ScanMatch ScanMatcher::match(const std::vector<std::pair<float, float>>& points, const Pose2D& guess,
+                             double window_xy) const {
+  ScanMatch out;
+  if (!hasGrid() || points.empty()) return out;
+  // Evenly subsampled points.
+  std::vector<std::pair<float, float>> pts;
+  const size_t step = (points.size() + opts_.max_points - 1) / static_cast<size_t>(opts_.max_points);
+  for (size_t i = 0; i < points.size(); i += std::max<size_t>(step, 1)) pts.push_back(points[i]);
+  out.points = static_cast<int>(pts.size());
+  const double inv_n = 1.0 / static_cast<double>(pts.size());
+
+  const int wc = static_cast<int>(std::ceil((window_xy < 0.0 ? opts_.window_xy : window_xy) / res_));
+  const int sc = opts_.coarse_step_cells;
+  const int nt = static_cast<int>(std::ceil(opts_.window_theta / opts_.coarse_step_theta));
+  std::vector<int> cx(pts.size()), cy(pts.size());
+  // Cell-offset scoring of one heading: the points' cells at the guess translation, shifted by
+  // whole cells.
+  auto cellsAt = [&](double theta) {
+    const double c = std::cos(theta), s = std::sin(theta);
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const double wx = guess.x + c * pts[k].first - s * pts[k].second;
+      const double wy = guess.y + s * pts[k].first + c * pts[k].second;
+      cx[k] = static_cast<int>(std::floor((wx - origin_x_) / res_));
+      cy[k] = static_cast<int>(std::floor((wy - origin_y_) / res_));
+    }
+  };
+  auto offsetScore = [&](const std::vector<float>& table, int ox, int oy) {
+    double sum = 0.0;
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const int x = cx[k] + ox, y = cy[k] + oy;
+      if (x >= 0 && y >= 0 && x < width_ && y < height_) sum += table[static_cast<size_t>(y) * width_ + x];
+    }
+    return sum * inv_n;
+  };
+
+  std::vector<Candidate> coarse;
+  coarse.reserve(static_cast<size_t>(2 * nt + 1) * (2 * wc / sc + 1) * (2 * wc / sc + 1));
+  for (int it = -nt; it <= nt; ++it) {
+    cellsAt(guess.theta + it * opts_.coarse_step_theta);
+    for (int oy = -wc; oy <= wc; oy += sc) {
+      for (int ox = -wc; ox <= wc; ox += sc) coarse.push_back({offsetScore(coarse_, ox, oy), ox, oy, it});
+    }
+  }
+  std::sort(coarse.begin(), coarse.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  // Distinct coarse candidates (non-maximum suppression in xy: a heading variant at the same
+  // place is not an alternative explanation of the scan).
+  std::vector<Candidate> picked;
+  const double sep_cells = std::max(1.0, opts_.ambiguity_distance / res_);
+  for (const Candidate& c : coarse) {
+    if (static_cast<int>(picked.size()) >= opts_.candidates) break;
+    bool near = false;
+    for (const Candidate& p : picked) {
+      const double dxy = std::hypot(c.ix - p.ix, c.iy - p.iy);
+      if (dxy < sep_cells) {
+        near = true;
+        break;
+      }
+    }
+    if (!near) picked.push_back(c);
+  }
+  // Fine pass around each: every cell within the coarse step, headings at a quarter of the step.
+  struct Fine {
+    double score;
+    Pose2D pose;
+  };
+  std::vector<Fine> fine;
+  const double fine_dt = opts_.coarse_step_theta / 4.0;
+  for (const Candidate& c : picked) {
+    Fine best{-1.0, {}};
+    for (int kt = -4; kt <= 4; ++kt) {
+      const double theta = guess.theta + c.it * opts_.coarse_step_theta + kt * fine_dt;
+      cellsAt(theta);
+      for (int oy = c.iy - sc; oy <= c.iy + sc; ++oy) {
+        for (int ox = c.ix - sc; ox <= c.ix + sc; ++ox) {
+          const double s = offsetScore(fine_, ox, oy);
+          if (s > best.score) best = {s, {guess.x + ox * res_, guess.y + oy * res_, wrapAngle(theta)}};
+        }
+      }
+    }
+    // Sub-cell polish on the interpolated fine score.
+    double step_xy = 0.5 * res_, step_t = 0.5 * fine_dt;
+    double bs = scoreAt(fine_, pts, best.pose.x, best.pose.y, best.pose.theta);
+    for (int k = 0; k < 30 && step_xy > 0.02 * res_; ++k) {
+      const Pose2D& b = best.pose;
+      const Pose2D cand[6] = {{b.x + step_xy, b.y, b.theta}, {b.x - step_xy, b.y, b.theta}, {b.x, b.y + step_xy, b.theta},
+                              {b.x, b.y - step_xy, b.theta}, {b.x, b.y, b.theta + step_t},  {b.x, b.y, b.theta - step_t}};
+      int arg = -1;
+      for (int q = 0; q < 6; ++q) {
+        const double s = scoreAt(fine_, pts, cand[q].x, cand[q].y, cand[q].theta);
+        if (s > bs) {
+          bs = s;
+          arg = q;
+        }
+      }
+      if (arg >= 0) {
+        best.pose = cand[arg];
+      } else {
+        step_xy *= 0.5;
+        step_t *= 0.5;
+      }
+    }
+    best.pose.theta = wrapAngle(best.pose.theta);
+    best.score = bs;
+    fine.push_back(best);
+  }
+  std::sort(fine.begin(), fine.end(), [](const Fine& a, const Fine& b) { return a.score > b.score; });
+  out.ok = true;
+  out.pose = fine.front().pose;
+  out.score = fine.front().score;
+  for (size_t k = 1; k < fine.size(); ++k) {
+    const double d = std::hypot(fine[k].pose.x - out.pose.x, fine[k].pose.y - out.pose.y);
+    if (d > opts_.ambiguity_distance) {
+      out.second_score = std::max(out.second_score, fine[k].score);
+    }
+  }
+  return out;
+}
+
+}  // namespace mbot_localization
