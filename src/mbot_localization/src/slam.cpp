@@ -96,6 +96,7 @@ Slam::Slam(const SlamOptions& opts)
       filter_(opts.filter),
       graph_(opts.pose_graph),
       matcher_(opts.matcher),
+      track_(opts.mapper),
       global_(opts.mapper) {}
 
 const mbot_mapping::OccupancyGrid& Slam::grid() const {
@@ -157,7 +158,13 @@ mbot_mapping::OccupancyGrid Slam::buildGrid(const std::vector<int>& ids) const {
 
 void Slam::rebuildLocalMap() {
   const int last = static_cast<int>(nodes_.size()) - 1;
-  filter_.updateTrackingMap(buildGrid(std::max(0, last - opts_.local_map_nodes + 1), last), true);
+  track_ = mbot_mapping::Mapper(opts_.mapper);  // growing, cells aligned with every earlier grid
+  for (int i = std::max(0, last - opts_.local_map_nodes + 1); i <= last; ++i) {
+    const Node& n = nodes_[static_cast<size_t>(i)];
+    const Pose2D& p = graph_.pose(i);
+    track_.addScan(n.scan, p, compose(p, n.end), base_to_laser_);
+  }
+  filter_.updateTrackingMap(track_.grid(), true);
 }
 
 void Slam::addNode(const mbot_mapping::LaserScanData& scan, const Pose2D& pose, const Pose2D& odom_start,
@@ -276,17 +283,28 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
   Pose2D pose = filter_.poseFromOdom(odom_start);
   int last = static_cast<int>(nodes_.size()) - 1;
   const Pose2D from_last = relativePose(graph_.pose(last), pose);
+  bool moved = false;
   if (r.updated && (std::hypot(from_last.x, from_last.y) >= opts_.node_distance ||
                     std::abs(from_last.theta) >= opts_.node_angle)) {
     addNode(scan, pose, odom_start, odom_end);
     last = static_cast<int>(nodes_.size()) - 1;
     step.inserted = true;
     if (opts_.loop_closure && last % opts_.loop_every == 0 && tryLoopClosure(last)) {
-      // The graph moved: carry the filter with the newest node.
+      // The graph moved: carry the filter with the newest node, and rebuild the tracking map
+      // from the last nodes at their new poses.
       pose = graph_.pose(last);
       filter_.moveRigidly(pose);
+      step.loop_closed = true;
+      rebuildLocalMap();
+      moved = true;
     }
-    rebuildLocalMap();
+  }
+  if (r.updated && !moved) {
+    // Every updated scan goes into the tracking map (a map of keyframes alone is too sparse to
+    // track against in a maze).
+    track_.addScan(scan, pose, carry(pose, odom_start, odom_end), base_to_laser);
+    ++map_updates_;
+    filter_.updateTrackingMap(track_.grid(), map_updates_ % static_cast<size_t>(opts_.field_update_interval) == 0);
   }
   refs_.push_back({last, relativePose(graph_.pose(last), pose)});
   last_map_to_odom_ = filter_.mapToOdom();
@@ -312,6 +330,7 @@ void Slam::reset() {
   refs_.clear();
   loops_ = loop_attempts_ = loops_rejected_ = 0;
   global_ = mbot_mapping::Mapper(opts_.mapper);
+  track_ = mbot_mapping::Mapper(opts_.mapper);
   global_nodes_ = 0;
   global_stale_ = false;
 }

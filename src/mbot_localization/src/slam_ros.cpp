@@ -51,6 +51,7 @@ SlamNode::SlamNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
   scan_sub_ = nh_.subscribe("scan", 5, &SlamNode::scanCallback, this);
   save_srv_ = nh_.advertiseService("save_map", &SlamNode::onSave, this);
   map_timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.map_publish_rate), &SlamNode::publishMap, this);
+  pending_timer_ = nh_.createTimer(ros::Duration(0.01), [this](const ros::TimerEvent&) { processPending(); });
   ROS_INFO("slam_node: mode %s, %s model, %d particles, refine %s", slamModeName(slam_opts_.mode),
            sensorModelTypeName(slam_opts_.filter.sensor.type), slam_opts_.filter.num_particles, slam_opts_.refine ? "on" : "off");
   ok_ = true;
@@ -67,6 +68,7 @@ void SlamNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
              last_scan_stamp_.toSec(), msg->header.stamp.toSec());
     tf_buffer_.clear();
     slam_->reset();
+    pending_.clear();
     ++map_version_;
   }
   last_scan_stamp_ = msg->header.stamp;
@@ -75,6 +77,42 @@ void SlamNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "slam_node: empty scan or non-finite angle / time / range fields: dropped");
     return;
   }
+  // Odometry usually arrives after the scan (and a scan's last beam is up to scan_time later
+  // than its stamp): queue it instead of blocking the callback.
+  if (pending_.size() >= 20) {
+    ROS_WARN_THROTTLE(5.0, "slam_node: 20 scans wait for odometry %s -> %s: dropping the oldest", opts_.odom_frame.c_str(),
+                      opts_.base_frame.c_str());
+    pending_.pop_front();
+  }
+  pending_.push_back(msg);
+  processPending();
+}
+
+void SlamNode::processPending() {
+  while (!pending_.empty()) {
+    const sensor_msgs::LaserScan::ConstPtr msg = pending_.front();
+    const double span = msg->ranges.size() > 1 ? std::max(0.0, static_cast<double>(msg->time_increment) * (msg->ranges.size() - 1)) : 0.0;
+    const ros::Time end = msg->header.stamp + ros::Duration(span);
+    mbot_mapping::Pose2D o0, o1;
+    std::string err;
+    if (tf_buffer_.canTransform(opts_.odom_frame, opts_.base_frame, end, ros::Duration(0.0), &err) &&
+        lookupPose(opts_.odom_frame, opts_.base_frame, msg->header.stamp, 0.0, &o0) &&
+        lookupPose(opts_.odom_frame, opts_.base_frame, end, 0.0, &o1)) {
+      pending_.pop_front();
+      processScan(*msg, o0, o1);
+      continue;
+    }
+    if (ros::Time::now() - end <= ros::Duration(opts_.tf_timeout)) return;  // wait for it
+    // Waited long enough: say what is missing (lookupPose warns, throttled) and drop it.
+    ROS_WARN_THROTTLE(5.0, "slam_node: no odometry %s -> %s at the scan's first and last beam (%.3f .. %.3f) within "
+                      "tf_timeout %.2f s: scan dropped", opts_.odom_frame.c_str(), opts_.base_frame.c_str(),
+                      msg->header.stamp.toSec(), end.toSec(), opts_.tf_timeout);
+    pending_.pop_front();
+  }
+}
+
+void SlamNode::processScan(const sensor_msgs::LaserScan& m, const mbot_mapping::Pose2D& o0, const mbot_mapping::Pose2D& o1) {
+  const sensor_msgs::LaserScan* msg = &m;
   const std::string laser = strip(msg->header.frame_id);
   auto it = laser_poses_.find(laser);
   if (it == laser_poses_.end()) {
@@ -84,9 +122,7 @@ void SlamNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
   }
   const mbot_mapping::LaserScanData scan = mbot_mapping::fromRos(*msg);
   const ros::Time end = msg->header.stamp + ros::Duration(std::max(0.0, scan.endTime() - scan.stamp));
-  mbot_mapping::Pose2D o0, o1, g0, g1;
-  if (!lookupPose(opts_.odom_frame, opts_.base_frame, msg->header.stamp, opts_.tf_timeout, &o0)) return;
-  if (!lookupPose(opts_.odom_frame, opts_.base_frame, end, opts_.tf_timeout, &o1)) o1 = o0;
+  mbot_mapping::Pose2D g0, g1;
   const bool given = slam_opts_.mode == SlamMode::kMappingOnly;
   if (given) {
     if (!lookupPose(opts_.global_frame, opts_.base_frame, msg->header.stamp, opts_.tf_timeout, &g0)) return;
@@ -100,6 +136,10 @@ void SlamNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
     return;
   }
   if (st.inserted) ++map_version_;
+  if (st.loop_closed) {
+    ROS_INFO_THROTTLE(5.0, "slam_node: loop closure (%zu accepted of %zu tried, %zu undone; %zu graph nodes)",
+                      slam_->loopClosures(), slam_->loopAttempts(), slam_->loopsRejected(), slam_->poseGraph().size());
+  }
   if (!std::isfinite(st.pose.x) || !std::isfinite(st.pose.y) || !std::isfinite(st.pose.theta)) return;
   if (!given) {
     geometry_msgs::TransformStamped t;

@@ -9,6 +9,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -25,6 +26,10 @@ class SlamNode {
 
  private:
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+  /// Processes the queued scans whose odometry at the first and last beam has arrived; drops
+  /// those that waited longer than tf_timeout after their last beam.
+  void processPending();
+  void processScan(const sensor_msgs::LaserScan& msg, const mbot_mapping::Pose2D& o0, const mbot_mapping::Pose2D& o1);
   void publishMap(const ros::TimerEvent&);
   bool onSave(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   bool lookupPose(const std::string& target, const std::string& source, const ros::Time& t, double timeout,
@@ -41,7 +46,8 @@ class SlamNode {
   ros::Subscriber scan_sub_;
   ros::Publisher map_pub_, pose_pub_, cloud_pub_;
   ros::ServiceServer save_srv_;
-  ros::Timer map_timer_;
+  ros::Timer map_timer_, pending_timer_;
+  std::deque<sensor_msgs::LaserScan::ConstPtr> pending_;  ///< scans waiting for their odometry
   std::map<std::string, mbot_mapping::Pose2D> laser_poses_;
   ros::Time last_scan_stamp_;
   size_t map_version_ = 0, published_version_ = 0;

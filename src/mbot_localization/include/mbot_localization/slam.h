@@ -64,7 +64,8 @@ SlamOptions defaultSlamOptions();
 /// What one scan did.
 struct SlamStep {
   bool localized_update = false;  ///< the filter's sensor model ran
-  bool inserted = false;          ///< the scan went into the map
+  bool inserted = false;          ///< the scan went into the map (graph mode: became a node)
+  bool loop_closed = false;       ///< graph mode: a loop closure moved the graph
   Pose2D pose;                    ///< robot pose at the scan's first beam (map frame)
 };
 
@@ -134,6 +135,7 @@ class Slam {
   Pose2D base_to_laser_;
   Pose2D last_pose_;  ///< last estimate (graph frame), for the travelled distance
   size_t loops_ = 0, loop_attempts_ = 0, loops_rejected_ = 0;
+  mbot_mapping::Mapper track_;  ///< the filter's map: the last nodes after a closure, then every scan
   mutable mbot_mapping::Mapper global_;
   mutable size_t global_nodes_ = 0;  ///< nodes in global_ (graph mode)
   mutable bool global_stale_ = false;  ///< the graph moved since global_ was built
