@@ -18,4 +18,6 @@ bags=$(cd "$here/../../.." 2>/dev/null && pwd)/bags
 if [ ! -f "$bags/maze_turns.bag" ]; then
   bags=$(cd "$(rospack find mbot_localization)/../.." && pwd)/bags
 fi
-exec taskset -c 0 "$bin" "$bags/maze_turns.bag" "$bags/maze_world.yaml" "${1:-600000}"
+taskset -c 0 "$bin" "$bags/maze_turns.bag" "$bags/maze_world.yaml" "${1:-600000}"
+# SLAM on the real datasets (skipped when they are absent).
+"$here/slam_datasets.sh"

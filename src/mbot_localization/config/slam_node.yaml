@@ -16,7 +16,7 @@ refine_iterations: 40       # hill-climbing steps; >= 1
 refine_step_xy: 0.02        # [m] initial step; > 0
 refine_step_theta: 0.01     # [rad] initial step; > 0
 refine_min_step_xy: 0.001   # [m] stop below this step; > 0
-field_update_interval: 1    # graph false: rebuild the likelihood field every n map updates; >= 1
+field_update_interval: 1    # rebuild the tracking map's likelihood field every n map updates; >= 1
 map_resolution: 0.05        # [m] map cell size
 map_max_range: 5.5          # [m] insertion range (longer beams clear up to it, no hit)
 hit_odds: 3                 # log-odds added at a beam end; [1, 127]
@@ -27,7 +27,7 @@ deskew: true                # per-beam de-skew when inserting
 graph: true                 # pose-graph SLAM: local-map front end, loop closures, optimisation (false: one growing map, the report's design)
 node_distance: 0.2          # [m] a new graph node after this translation ...; > 0
 node_angle: 0.2             # [rad] ... or this rotation; > 0
-local_map_nodes: 30         # the filter tracks against a map of the last n nodes; >= 1
+local_map_nodes: 30         # after a loop closure the tracking map is rebuilt from the last n nodes; >= 1
 odom_sigma_xy: 0.02         # [m] std of a node-to-node edge in x and y; > 0
 odom_sigma_theta: 0.01      # [rad] std of a node-to-node edge in heading; > 0
 loop_closure: true          # search loop closures
@@ -70,6 +70,15 @@ localized_std_xy: 0.10      # [m] localized when the estimate's x and y std are 
 localized_std_theta: 0.15   # [rad] ... and its heading std is below this; > 0
 localized_cluster_weight: 0.6  # ... and the dominant cluster holds more than this weight fraction; (0, 1]
 lost_fast_slow_ratio: 0.5   # ... and w_fast / w_slow is at least this; [0, 1]
+lost_fit_drop: 0.1          # ... and the update's fit (posterior-weighted per-beam log-likelihood scaled to [0, 1]) is not more than this below its long-run mean; [0, 1], 1 = off
+lost_mean_fit_drop: 0.03    # ... and the fit's fast average (alpha_fast) is not more than this below it; [0, 1], 1 = off
+kld_sampling: false         # true: each resampling draws until the KLD bound for the occupied bins is met
+kld_epsilon: 0.05           # KL divergence bound; > 0
+kld_z: 2.326                # upper standard normal quantile (1 - delta = 0.99); > 0
+kld_bin_xy: 0.1             # [m] bin size in x and y; > 0
+kld_bin_theta: 0.1745       # [rad] heading bin (10 deg); > 0
+min_particles: 100          # KLD lower limit; [1, max_particles]
+max_particles: 5000         # KLD upper limit; [min_particles, 1000000]
 seed: 1                     # random seed; 0 = from std::random_device
 cluster_cell_size: 0.25     # [m] xy bin of the dominant-cluster search; > 0
 # --- action model (odometry rot1-trans-rot2) ---

@@ -158,11 +158,12 @@ mbot_mapping::OccupancyGrid Slam::buildGrid(const std::vector<int>& ids) const {
 
 void Slam::rebuildLocalMap() {
   const int last = static_cast<int>(nodes_.size()) - 1;
+  const int first = std::max(0, last - opts_.local_map_nodes + 1);
+  while (!track_scans_.empty() && track_scans_.front().node < first) track_scans_.pop_front();
   track_ = mbot_mapping::Mapper(opts_.mapper);  // growing, cells aligned with every earlier grid
-  for (int i = std::max(0, last - opts_.local_map_nodes + 1); i <= last; ++i) {
-    const Node& n = nodes_[static_cast<size_t>(i)];
-    const Pose2D& p = graph_.pose(i);
-    track_.addScan(n.scan, p, compose(p, n.end), base_to_laser_);
+  for (const TrackScan& t : track_scans_) {
+    const Pose2D p = compose(graph_.pose(t.node), t.rel);
+    track_.addScan(t.scan, p, compose(p, t.end), base_to_laser_);
   }
   filter_.updateTrackingMap(track_.grid(), true);
 }
@@ -197,7 +198,7 @@ bool Slam::tryLoopClosure(int k) {
   const Node& nk = nodes_[static_cast<size_t>(k)];
   if (nk.points.size() < 20) return false;
   const Pose2D pk = graph_.pose(k);
-  // The nearest older node outside the local map, far enough back along the path.
+  // The nearest older node (not among the last local_map_nodes), far enough back along the path.
   int best = -1;
   double best_d = opts_.loop_search_radius;
   for (int j = 0; j <= k - opts_.local_map_nodes; ++j) {
@@ -267,6 +268,7 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
     filter_.initialize(odom_start, 0.0, 0.0);
     started_ = true;
     addNode(scan, odom_start, odom_start, odom_end);
+    track_scans_.push_back({scan, 0, Pose2D(), relativePose(odom_start, odom_end)});
     rebuildLocalMap();
     filter_.update(scan, odom_start, odom_end, base_to_laser);  // consumes the init
     refs_.push_back({0, Pose2D()});
@@ -283,28 +285,33 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
   Pose2D pose = filter_.poseFromOdom(odom_start);
   int last = static_cast<int>(nodes_.size()) - 1;
   const Pose2D from_last = relativePose(graph_.pose(last), pose);
-  bool moved = false;
+  bool new_node = false;
   if (r.updated && (std::hypot(from_last.x, from_last.y) >= opts_.node_distance ||
                     std::abs(from_last.theta) >= opts_.node_angle)) {
     addNode(scan, pose, odom_start, odom_end);
     last = static_cast<int>(nodes_.size()) - 1;
     step.inserted = true;
+    new_node = true;
     if (opts_.loop_closure && last % opts_.loop_every == 0 && tryLoopClosure(last)) {
-      // The graph moved: carry the filter with the newest node, and rebuild the tracking map
-      // from the last nodes at their new poses.
+      // The graph moved: carry the filter with the newest node.
       pose = graph_.pose(last);
       filter_.moveRigidly(pose);
       step.loop_closed = true;
-      rebuildLocalMap();
-      moved = true;
     }
   }
-  if (r.updated && !moved) {
-    // Every updated scan goes into the tracking map (a map of keyframes alone is too sparse to
-    // track against in a maze).
-    track_.addScan(scan, pose, carry(pose, odom_start, odom_end), base_to_laser);
-    ++map_updates_;
-    filter_.updateTrackingMap(track_.grid(), map_updates_ % static_cast<size_t>(opts_.field_update_interval) == 0);
+  if (r.updated) {
+    // The tracking map holds every updated scan of the last local_map_nodes nodes (a map of the
+    // nodes alone is too sparse to track against in a maze), each placed through its node's
+    // graph pose; it is rebuilt at each new node (dropping the oldest node's scans and
+    // following any closure) and grows scan by scan in between.
+    track_scans_.push_back({scan, last, relativePose(graph_.pose(last), pose), relativePose(odom_start, odom_end)});
+    if (new_node) {
+      rebuildLocalMap();
+    } else {
+      track_.addScan(scan, pose, carry(pose, odom_start, odom_end), base_to_laser);
+      ++map_updates_;
+      filter_.updateTrackingMap(track_.grid(), map_updates_ % static_cast<size_t>(opts_.field_update_interval) == 0);
+    }
   }
   refs_.push_back({last, relativePose(graph_.pose(last), pose)});
   last_map_to_odom_ = filter_.mapToOdom();
@@ -331,6 +338,7 @@ void Slam::reset() {
   loops_ = loop_attempts_ = loops_rejected_ = 0;
   global_ = mbot_mapping::Mapper(opts_.mapper);
   track_ = mbot_mapping::Mapper(opts_.mapper);
+  track_scans_.clear();
   global_nodes_ = 0;
   global_stale_ = false;
 }

@@ -4,6 +4,7 @@
 // full SLAM. Core library: no ROS headers.
 #pragma once
 
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,15 +29,16 @@ struct SlamOptions {
   double refine_step_xy = 0.02;   ///< initial step [m], > 0
   double refine_step_theta = 0.01;  ///< initial step [rad], > 0
   double refine_min_step_xy = 0.001;  ///< stop below this step [m], > 0
-  int field_update_interval = 1;  ///< rebuild the likelihood field every n map updates, >= 1 (graph: false)
-  // Pose-graph SLAM (graph: true): the filter tracks against a local map of the last nodes; a
-  // node every node_distance / node_angle; loop closures by correlative matching of a node's
-  // scan against a submap around an older node; Gauss-Newton on the graph. graph: false is one
-  // growing map that the filter tracks against (the report's design, with refine: false).
+  int field_update_interval = 1;  ///< rebuild the tracking map's likelihood field every n map updates, >= 1
+  // Pose-graph SLAM (graph: true): the filter tracks against a map of every scan, rebuilt from
+  // the last nodes after each loop closure; a node every node_distance / node_angle; loop
+  // closures by correlative matching of a node's scan against a submap of nearby older nodes;
+  // Gauss-Newton on the graph. graph: false is one growing map that the filter tracks against
+  // (the report's design, with refine: false).
   bool graph = true;
   double node_distance = 0.2;     ///< new node after this translation [m], > 0
   double node_angle = 0.2;        ///< ... or this rotation [rad], > 0
-  int local_map_nodes = 30;       ///< the front end's local map holds the last n nodes, >= 1
+  int local_map_nodes = 30;       ///< the tracking map holds the scans of the last n nodes, >= 1
   double odom_sigma_xy = 0.02;    ///< std of a node-to-node edge in x and y [m], > 0
   double odom_sigma_theta = 0.01;  ///< ... in heading [rad], > 0
   bool loop_closure = true;
@@ -135,7 +137,14 @@ class Slam {
   Pose2D base_to_laser_;
   Pose2D last_pose_;  ///< last estimate (graph frame), for the travelled distance
   size_t loops_ = 0, loop_attempts_ = 0, loops_rejected_ = 0;
-  mbot_mapping::Mapper track_;  ///< the filter's map: the last nodes after a closure, then every scan
+  struct TrackScan {
+    mbot_mapping::LaserScanData scan;
+    int node;     ///< the node the scan is placed through
+    Pose2D rel;   ///< its pose in the node's frame
+    Pose2D end;   ///< robot pose at the last beam in the frame of the first
+  };
+  std::deque<TrackScan> track_scans_;  ///< every updated scan of the last local_map_nodes nodes
+  mbot_mapping::Mapper track_;  ///< the filter's map, built from track_scans_
   mutable mbot_mapping::Mapper global_;
   mutable size_t global_nodes_ = 0;  ///< nodes in global_ (graph mode)
   mutable bool global_stale_ = false;  ///< the graph moved since global_ was built
