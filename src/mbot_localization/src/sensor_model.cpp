@@ -4,6 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace mbot_localization {
 
 namespace {
@@ -158,43 +162,85 @@ void SensorModel::buildCellLog() {
 
 void SensorModel::ensureRayTable() const {
   if (ray_table_ok_) return;
-  // Sphere tracing on the distance field: from a point whose cell centre lies d from the nearest
-  // occupied cell centre, no obstacle is nearer than d - 1.5 cells (the cell diagonal, with
-  // margin), so the ray may advance by that much, or by half a cell near obstacles; an occupied
-  // cell stops it. One table lookup per step. The table has a border of one cell all round
-  // marking "outside the map" (coordinates are clamped onto it), so no bounds test is needed.
+  // Per cell the clearance of the whole cell square: the smallest distance [cells] from any point
+  // of the cell to any point of an occupied cell. For cells whose centres are (dx, dy) apart that
+  // is hypot(max(|dx| - 1, 0), max(|dy| - 1, 0)), i.e. the centre distance to the nearest cell of
+  // the occupied set dilated by one cell (3 x 3), an exact Euclidean distance transform of the
+  // dilated grid (capped at field_max_distance, a lower bound beyond it). A ray from any point
+  // of the cell may advance that far without entering an occupied cell. Occupied cells are
+  // marked, and a border of one cell all round marks "outside the map" (coordinates are clamped
+  // onto it), so the cast needs no bounds test.
   const int w = grid_.width(), h = grid_.height(), pw = w + 2;
   const double inv = 1.0 / grid_.resolution();
   const auto& cells = grid_.cells();
+  mbot_mapping::OccupancyGrid dilated = grid_;
+  for (int cy = 0; cy < h; ++cy) {
+    for (int cx = 0; cx < w; ++cx) {
+      if (cells[static_cast<size_t>(cy) * w + cx] <= 0) continue;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) dilated.set(cx + dx, cy + dy, 1);  // false (ignored) outside
+    }
+  }
+  const ObstacleDistanceField clearance(dilated, opts_.field_max_distance);
   ray_step_.assign(static_cast<size_t>(pw) * (h + 2), kRayOutside);
   for (int cy = 0; cy < h; ++cy) {
     for (int cx = 0; cx < w; ++cx) {
       const size_t i = static_cast<size_t>(cy) * w + cx;
       ray_step_[static_cast<size_t>(cy + 1) * pw + cx + 1] =
-          cells[i] > 0 ? kRayOccupied : static_cast<float>(std::max(0.5, field_.at(cx, cy) * inv - 1.5));
+          cells[i] > 0 ? kRayOccupied : static_cast<float>(clearance.at(cx, cy) * inv);
     }
   }
   ray_table_ok_ = true;
 }
 
+namespace {
+// Exact cell walk: a ray at (fx, fy) in cell (ix, iy) leaves the cell after
+// min((ix + bx - fx) kx, (iy + by - fy) ky) more: bx = 1, kx = 1 / c when c >= 0 (the cell's right
+// edge), bx = 0, kx = 1 / c when c < 0 (its left edge); the same in y. Relative to the position
+// the lookup used, so the edge found is that cell's. A (nearly) zero component gets
+// k = +-1e30 (never the nearer edge).
+struct WalkSetup {
+  float bx, by, kx, ky;
+};
+inline WalkSetup walkSetup(float c, float s) {
+  WalkSetup w;
+  w.bx = c >= 0.0f ? 1.0f : 0.0f;
+  w.by = s >= 0.0f ? 1.0f : 0.0f;
+  w.kx = std::fabs(c) > 1e-12f ? 1.0f / c : (c >= 0.0f ? 1e30f : -1e30f);
+  w.ky = std::fabs(s) > 1e-12f ? 1.0f / s : (s >= 0.0f ? 1e30f : -1e30f);
+  return w;
+}
+// Every step goes this much [cells] further than the clearance or the cell's edge, so that the
+// walk always advances and the next lookup lands in the next cell. The found entry into the
+// first occupied cell is therefore up to this late, and a ray that cuts an occupied cell's
+// corner by less than this misses it.
+constexpr float kEdgeStep = 1e-3f;
+}  // namespace
+
 float SensorModel::castCells(float gx0, float gy0, float c, float s, float limit) const {
+  // Sphere tracing by the cell clearance where it is large, else an exact cell walk: each step
+  // goes to the larger of the clearance and the exit from the current cell (+ kEdgeStep).
   const float* step = ray_step_.data();
   const int pw = grid_.width() + 2;
   const float xmax = static_cast<float>(pw) - 0.5f, ymax = static_cast<float>(grid_.height() + 2) - 0.5f;
+  const float gx = gx0 + 1.0f, gy = gy0 + 1.0f;  // +1: the border
+  const WalkSetup ws = walkSetup(c, s);
   for (float t = 0.0f; t <= limit;) {
-    // +1: the border; clamped coordinates outside the map land on it.
-    const int ix = static_cast<int>(std::min(std::max(gx0 + t * c + 1.0f, 0.0f), xmax));
-    const int iy = static_cast<int>(std::min(std::max(gy0 + t * s + 1.0f, 0.0f), ymax));
+    // Clamped coordinates outside the map land on the border.
+    const float fx = std::min(std::max(gx + t * c, 0.0f), xmax);
+    const float fy = std::min(std::max(gy + t * s, 0.0f), ymax);
+    const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
     const float v = step[static_cast<size_t>(iy) * pw + ix];
     if (v == kRayOccupied) return t;
     if (v < 0.0f) return -1.0f;  // left the map: no obstacle
-    t += v;
+    const float exit = std::min((static_cast<float>(ix) + ws.bx - fx) * ws.kx, (static_cast<float>(iy) + ws.by - fy) * ws.ky);
+    t += std::max(v, exit) + kEdgeStep;
   }
   return -1.0f;
 }
 
 double SensorModel::castRay(double x, double y, double c, double s, double limit) const {
-  // The first occupied cell is found to within half a cell.
+  // Exact: the distance at which the ray enters the first occupied cell (to kEdgeStep).
   if (!have_map_) throw std::logic_error("SensorModel: no map");
   ensureRayTable();
   const double inv = 1.0 / grid_.resolution();
@@ -253,80 +299,106 @@ void SensorModel::prepareRays(const std::vector<PreparedBeam>& beams) const {
   }
 }
 
-double SensorModel::beamLog(const Pose2D& pose) const {
-  // Per beam: cast from the beam's origin in the map; only the first obstacle up to range + tol
-  // matters (hit before range - tol: "after"; within tol of range: "on"; none: "before"), and for
-  // a max-range reading only up to max_range - tol (hit before: "after"; else "on").
-  // The rays of one pose are traced together, one sphere-tracing step per ray and pass (the same
-  // steps as castCells): a single ray's steps wait on each other's table lookups, independent
-  // rays overlap. Finished rays drop out of the active list without a branch.
+double SensorModel::beamScore(const RayBeam& b, float hit, float inv, float tol, float max_cells) const {
+  // Only the first obstacle up to range + tol matters (hit before range - tol: "after"; within
+  // tol of range: "on"; none: "before"); for a max-range reading only up to max_range - tol
+  // (hit before: "after"; else "on").
+  if (b.max_range) return (hit < 0.0f || hit >= max_cells - tol) ? beam_on_ : beam_after_;
+  if (hit < 0.0f) return beam_before_;  // no obstacle up to range + tol: the beam ends before it
+  const float e = b.range * inv - hit;
+  return std::fabs(e) <= tol ? beam_on_ : (e < 0.0f ? beam_before_ : beam_after_);
+}
+
+void SensorModel::beamLog4(const Pose2D* poses, int count, double* out) const {
+  // Per beam: cast from the beam's origin in the map to the first obstacle (castCells), only as
+  // far as the score needs (range + tol, or max_range - tol for a max-range reading). Up to four
+  // poses are cast together, one lane per pose and the same beam in all lanes: the particles of
+  // a filter lie close together, so their rays for one beam take about the same number of
+  // steps. With SSE2 the lanes are one vector (the same float operations, in the same order, as
+  // castCells, so the hits are identical); elsewhere castCells per lane.
   const float inv = static_cast<float>(1.0 / grid_.resolution());
-  const float c = static_cast<float>(std::cos(pose.theta)), s = static_cast<float>(std::sin(pose.theta));
-  const float px = static_cast<float>((pose.x - grid_.originX()) * inv), py = static_cast<float>((pose.y - grid_.originY()) * inv);
   const float tol = static_cast<float>(opts_.beam_on_tolerance * inv);
   const float max_cells = static_cast<float>(opts_.max_range * inv);
-  const size_t n = rays_.size();
-  trace_.resize(n);
-  active_.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const RayBeam& b = rays_[i];
-    RayTrace& r = trace_[i];
-    r.gx = px + (c * b.ox - s * b.oy) * inv;
-    r.gy = py + (s * b.ox + c * b.oy) * inv;
-    r.c = c * b.ux - s * b.uy;
-    r.s = s * b.ux + c * b.uy;
-    r.limit = b.max_range ? max_cells - tol : b.range * inv + tol;
-    r.t = 0.0f;
-    r.hit = -1.0f;
-    active_[i] = static_cast<uint32_t>(i);
+  float pc[4], ps[4], px[4], py[4];
+  for (int l = 0; l < 4; ++l) {
+    const Pose2D& p = poses[l < count ? l : 0];  // unused lanes repeat the first pose
+    pc[l] = static_cast<float>(std::cos(p.theta));
+    ps[l] = static_cast<float>(std::sin(p.theta));
+    px[l] = static_cast<float>((p.x - grid_.originX()) * inv);
+    py[l] = static_cast<float>((p.y - grid_.originY()) * inv);
   }
+  double sum[4] = {0.0, 0.0, 0.0, 0.0};
+#if defined(__SSE2__)
   const float* step = ray_step_.data();
   const int pw = grid_.width() + 2;
-  const float xmax = static_cast<float>(pw) - 0.5f, ymax = static_cast<float>(grid_.height() + 2) - 0.5f;
-  size_t m = 0;
-  for (size_t i = 0; i < n; ++i) {  // a ray whose limit is negative casts nothing
-    trace_[i].gx += 1.0f;  // into the bordered table's coordinates
-    trace_[i].gy += 1.0f;
-    active_[m] = static_cast<uint32_t>(i);
-    m += trace_[i].limit >= 0.0f;
-  }
-  while (m > 0) {
-    size_t k = 0;
-    for (size_t j = 0; j < m; ++j) {
-      const uint32_t i = active_[j];
-      RayTrace& r = trace_[i];
-      const int ix = static_cast<int>(std::min(std::max(r.gx + r.t * r.c, 0.0f), xmax));
-      const int iy = static_cast<int>(std::min(std::max(r.gy + r.t * r.s, 0.0f), ymax));
-      const float v = step[static_cast<size_t>(iy) * pw + ix];
-      const bool go = v > 0.0f;
-      r.hit = (v < 0.0f) & (v > kRayOutside) ? r.t : -1.0f;  // occupied (-1): the first obstacle
-      r.t += go ? v : 0.0f;
-      active_[k] = i;
-      k += static_cast<size_t>(go & (r.t <= r.limit));
+  const __m128 vc = _mm_loadu_ps(pc), vs = _mm_loadu_ps(ps), vpx = _mm_loadu_ps(px), vpy = _mm_loadu_ps(py);
+  const __m128 vinv = _mm_set1_ps(inv), one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
+  const __m128 xmax = _mm_set1_ps(static_cast<float>(pw) - 0.5f), ymax = _mm_set1_ps(static_cast<float>(grid_.height() + 2) - 0.5f);
+  const __m128 vpw = _mm_set1_ps(static_cast<float>(pw)), edge = _mm_set1_ps(kEdgeStep);
+  const __m128 occupied = _mm_set1_ps(kRayOccupied), tiny = _mm_set1_ps(1e-12f), big = _mm_set1_ps(1e30f);
+  const __m128 sign = _mm_set1_ps(-0.0f);
+  alignas(16) int32_t idx[4];
+  // The vector code computes table indices in float: exact below 2^24 cells.
+  const bool simd = ray_step_.size() < (size_t{1} << 24);
+#endif
+  alignas(16) float hits[4];
+  for (const RayBeam& b : rays_) {
+    const float limit = b.max_range ? max_cells - tol : b.range * inv + tol;
+#if defined(__SSE2__)
+    if (simd) {
+    const __m128 box = _mm_set1_ps(b.ox), boy = _mm_set1_ps(b.oy), bux = _mm_set1_ps(b.ux), buy = _mm_set1_ps(b.uy);
+    const __m128 gx = _mm_add_ps(_mm_add_ps(vpx, _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(vc, box), _mm_mul_ps(vs, boy)), vinv)), one);
+    const __m128 gy = _mm_add_ps(_mm_add_ps(vpy, _mm_mul_ps(_mm_add_ps(_mm_mul_ps(vs, box), _mm_mul_ps(vc, boy)), vinv)), one);
+    const __m128 dc = _mm_sub_ps(_mm_mul_ps(vc, bux), _mm_mul_ps(vs, buy));
+    const __m128 ds = _mm_add_ps(_mm_mul_ps(vs, bux), _mm_mul_ps(vc, buy));
+    // walkSetup per lane: b = 1 where the component is >= 0; k = 1 / component, or +-1e30.
+    const __m128 cpos = _mm_cmpge_ps(dc, zero), spos = _mm_cmpge_ps(ds, zero);
+    const __m128 bx = _mm_and_ps(cpos, one), by = _mm_and_ps(spos, one);
+    const __m128 cbig = _mm_cmpgt_ps(_mm_andnot_ps(sign, dc), tiny), sbig = _mm_cmpgt_ps(_mm_andnot_ps(sign, ds), tiny);
+    const __m128 kx = _mm_or_ps(_mm_and_ps(cbig, _mm_div_ps(one, dc)),
+                                _mm_andnot_ps(cbig, _mm_or_ps(big, _mm_andnot_ps(cpos, sign))));
+    const __m128 ky = _mm_or_ps(_mm_and_ps(sbig, _mm_div_ps(one, ds)),
+                                _mm_andnot_ps(sbig, _mm_or_ps(big, _mm_andnot_ps(spos, sign))));
+    const __m128 vlimit = _mm_set1_ps(limit);
+    __m128 t = zero, hit = _mm_set1_ps(-1.0f);
+    __m128 active = limit >= 0.0f ? _mm_castsi128_ps(_mm_set1_epi32(-1)) : zero;  // a negative limit casts nothing
+    while (_mm_movemask_ps(active) != 0) {
+      // Clamped coordinates outside the map land on the border.
+      const __m128 fx = _mm_min_ps(xmax, _mm_max_ps(zero, _mm_add_ps(gx, _mm_mul_ps(t, dc))));
+      const __m128 fy = _mm_min_ps(ymax, _mm_max_ps(zero, _mm_add_ps(gy, _mm_mul_ps(t, ds))));
+      const __m128 ixf = _mm_cvtepi32_ps(_mm_cvttps_epi32(fx)), iyf = _mm_cvtepi32_ps(_mm_cvttps_epi32(fy));
+      // iy * pw + ix, exact in float (the table has fewer than 2^24 cells, see weigh()).
+      _mm_store_si128(reinterpret_cast<__m128i*>(idx), _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(iyf, vpw), ixf)));
+      const __m128 v = _mm_setr_ps(step[idx[0]], step[idx[1]], step[idx[2]], step[idx[3]]);
+      const __m128 found = _mm_and_ps(active, _mm_cmpeq_ps(v, occupied));  // the first obstacle
+      hit = _mm_or_ps(_mm_and_ps(found, t), _mm_andnot_ps(found, hit));
+      const __m128 go = _mm_and_ps(active, _mm_cmpge_ps(v, zero));
+      const __m128 ex = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(ixf, bx), fx), kx);
+      const __m128 ey = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(iyf, by), fy), ky);
+      t = _mm_add_ps(t, _mm_and_ps(go, _mm_add_ps(_mm_max_ps(_mm_min_ps(ey, ex), v), edge)));
+      active = _mm_and_ps(go, _mm_cmple_ps(t, vlimit));
     }
-    m = k;
-  }
-  double sum = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const RayBeam& b = rays_[i];
-    const float hit = trace_[i].hit;
-    if (b.max_range) {
-      sum += (hit < 0.0f || hit >= max_cells - tol) ? beam_on_ : beam_after_;
-    } else if (hit < 0.0f) {
-      sum += beam_before_;  // no obstacle up to range + tol: the beam ends before it
-    } else {
-      const float e = b.range * inv - hit;
-      sum += std::fabs(e) <= tol ? beam_on_ : (e < 0.0f ? beam_before_ : beam_after_);
+    _mm_store_ps(hits, hit);
+    } else  // NOLINT
+#endif
+    {
+      for (int l = 0; l < 4; ++l) {
+        const float gx0 = px[l] + (pc[l] * b.ox - ps[l] * b.oy) * inv, gy0 = py[l] + (ps[l] * b.ox + pc[l] * b.oy) * inv;
+        hits[l] = castCells(gx0, gy0, pc[l] * b.ux - ps[l] * b.uy, ps[l] * b.ux + pc[l] * b.uy, limit);
+      }
     }
+    for (int l = 0; l < 4; ++l) sum[l] += beamScore(b, hits[l], inv, tol, max_cells);
   }
-  return sum;
+  for (int l = 0; l < count; ++l) out[l] = sum[l];
 }
 
 double SensorModel::logLikelihood(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const {
   if (!have_map_) throw std::logic_error("SensorModel: no map");
   if (opts_.type == SensorModelType::kBeam) {
     prepareRays(beams);
-    return beamLog(pose) * opts_.log_likelihood_scale;
+    double l = 0.0;
+    beamLog4(&pose, 1, &l);
+    return l * opts_.log_likelihood_scale;
   }
   return fieldLog(beams, pose) * opts_.log_likelihood_scale;
 }
@@ -335,13 +407,28 @@ double SensorModel::weigh(const std::vector<PreparedBeam>& beams, ParticleSet* p
   if (!have_map_) throw std::logic_error("SensorModel: no map");
   if (beams.empty() || particles->empty()) return 0.0;
   const bool beam = opts_.type == SensorModelType::kBeam;
-  if (beam) prepareRays(beams);
   const double inv_n = 1.0 / static_cast<double>(beams.size());
   double mean = 0.0;
-  for (Particle& p : *particles) {
-    const double l = beam ? beamLog(p.pose()) : fieldLog(beams, p.pose());
-    p.log_w += l * opts_.log_likelihood_scale;
-    mean += std::exp(l * inv_n);
+  if (beam) {
+    prepareRays(beams);
+    const size_t n = particles->size();
+    Pose2D poses[4];
+    double l[4];
+    for (size_t i = 0; i < n; i += 4) {
+      const int count = static_cast<int>(std::min<size_t>(4, n - i));
+      for (int k = 0; k < count; ++k) poses[k] = (*particles)[i + k].pose();
+      beamLog4(poses, count, l);
+      for (int k = 0; k < count; ++k) {
+        (*particles)[i + k].log_w += l[k] * opts_.log_likelihood_scale;
+        mean += std::exp(l[k] * inv_n);
+      }
+    }
+  } else {
+    for (Particle& p : *particles) {
+      const double l = fieldLog(beams, p.pose());
+      p.log_w += l * opts_.log_likelihood_scale;
+      mean += std::exp(l * inv_n);
+    }
   }
   return mean / static_cast<double>(particles->size());
 }

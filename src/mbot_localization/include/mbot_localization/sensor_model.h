@@ -94,8 +94,11 @@ class SensorModel {
     bool max_range;
   };
   void prepareRays(const std::vector<PreparedBeam>& beams) const;
-  double beamLog(const Pose2D& pose) const;
-  /// Sphere tracing in cell units from (gx0, gy0) along (c, s): the distance [cells] to the first
+  /// Beam-model log-likelihood (unscaled) of `count` (1..4) poses, cast together.
+  void beamLog4(const Pose2D* poses, int count, double* out) const;
+  double beamScore(const RayBeam& b, float hit, float inv, float tol, float max_cells) const;
+  /// Cast in cell units from (gx0, gy0) along (c, s), sphere tracing by the cell clearance and an
+  /// exact cell walk near obstacles: the distance [cells] at which the ray enters the first
   /// occupied cell, or a negative value when there is none within `limit` [cells] (or the ray
   /// leaves the map first).
   float castCells(float gx0, float gy0, float c, float s, float limit) const;
@@ -114,17 +117,13 @@ class SensorModel {
   void buildCellLog();
   double log_max_ = 0.0;        ///< log p of a max-range reading (likelihood field)
   double beam_on_ = 0.0, beam_before_ = 0.0, beam_after_ = 0.0;
-  // Beam model ray casting (built lazily on the first cast after a map change): per cell the
-  // safe sphere-tracing step in cells, max(0.5, distance / resolution - 1.5), or -1 when the cell
-  // is occupied; and the beams of the current weigh() as rays.
+  // Beam model ray casting (built lazily on the first cast after a map change): per cell its
+  // clearance in cells (distance from the cell square to the nearest occupied cell square), -1
+  // when the cell is occupied, -3 on the border outside the map; and the beams of the current
+  // weigh() as rays.
   mutable std::vector<float> ray_step_;
   mutable bool ray_table_ok_ = false;
   mutable std::vector<RayBeam> rays_;
-  struct RayTrace {
-    float gx, gy, c, s, limit, t, hit;  ///< origin and direction [cells], limit, position, first hit (-1: none)
-  };
-  mutable std::vector<RayTrace> trace_;
-  mutable std::vector<uint32_t> active_;
 };
 
 }  // namespace mbot_localization
