@@ -309,85 +309,111 @@ double SensorModel::beamScore(const RayBeam& b, float hit, float inv, float tol,
   return std::fabs(e) <= tol ? beam_on_ : (e < 0.0f ? beam_before_ : beam_after_);
 }
 
-void SensorModel::beamLog4(const Pose2D* poses, int count, double* out) const {
+#if defined(__SSE2__)
+namespace {
+// Four rays (one per lane) of the vectorised cast: castCells' float operations, in its order.
+struct Ray4 {
+  __m128 gx, gy, dc, ds, bx, by, kx, ky, t, hit, active;
+};
+inline Ray4 setupRay4(__m128 vc, __m128 vs, __m128 vpx, __m128 vpy, __m128 vinv, float ox, float oy, float ux,
+                      float uy, bool cast) {
+  const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps(), sign = _mm_set1_ps(-0.0f);
+  const __m128 tiny = _mm_set1_ps(1e-12f), big = _mm_set1_ps(1e30f);
+  const __m128 box = _mm_set1_ps(ox), boy = _mm_set1_ps(oy), bux = _mm_set1_ps(ux), buy = _mm_set1_ps(uy);
+  Ray4 r;
+  r.gx = _mm_add_ps(_mm_add_ps(vpx, _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(vc, box), _mm_mul_ps(vs, boy)), vinv)), one);
+  r.gy = _mm_add_ps(_mm_add_ps(vpy, _mm_mul_ps(_mm_add_ps(_mm_mul_ps(vs, box), _mm_mul_ps(vc, boy)), vinv)), one);
+  r.dc = _mm_sub_ps(_mm_mul_ps(vc, bux), _mm_mul_ps(vs, buy));
+  r.ds = _mm_add_ps(_mm_mul_ps(vs, bux), _mm_mul_ps(vc, buy));
+  // walkSetup per lane: b = 1 where the component is >= 0; k = 1 / component, or +-1e30.
+  const __m128 cpos = _mm_cmpge_ps(r.dc, zero), spos = _mm_cmpge_ps(r.ds, zero);
+  r.bx = _mm_and_ps(cpos, one);
+  r.by = _mm_and_ps(spos, one);
+  const __m128 cbig = _mm_cmpgt_ps(_mm_andnot_ps(sign, r.dc), tiny), sbig = _mm_cmpgt_ps(_mm_andnot_ps(sign, r.ds), tiny);
+  r.kx = _mm_or_ps(_mm_and_ps(cbig, _mm_div_ps(one, r.dc)), _mm_andnot_ps(cbig, _mm_or_ps(big, _mm_andnot_ps(cpos, sign))));
+  r.ky = _mm_or_ps(_mm_and_ps(sbig, _mm_div_ps(one, r.ds)), _mm_andnot_ps(sbig, _mm_or_ps(big, _mm_andnot_ps(spos, sign))));
+  r.t = zero;
+  r.hit = _mm_set1_ps(-1.0f);
+  r.active = cast ? _mm_castsi128_ps(_mm_set1_epi32(-1)) : zero;  // a negative limit casts nothing
+  return r;
+}
+// One step of every active lane (castCells' loop body).
+inline void stepRay4(Ray4* r, const float* step, __m128 xmax, __m128 ymax, __m128 vpw, __m128 vlimit) {
+  const __m128 zero = _mm_setzero_ps();
+  alignas(16) int32_t idx[4];
+  // Clamped coordinates outside the map land on the border.
+  const __m128 fx = _mm_min_ps(xmax, _mm_max_ps(zero, _mm_add_ps(r->gx, _mm_mul_ps(r->t, r->dc))));
+  const __m128 fy = _mm_min_ps(ymax, _mm_max_ps(zero, _mm_add_ps(r->gy, _mm_mul_ps(r->t, r->ds))));
+  const __m128 ixf = _mm_cvtepi32_ps(_mm_cvttps_epi32(fx)), iyf = _mm_cvtepi32_ps(_mm_cvttps_epi32(fy));
+  // iy * pw + ix, exact in float (the table has fewer than 2^24 cells: see beamLogGroup).
+  _mm_store_si128(reinterpret_cast<__m128i*>(idx), _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(iyf, vpw), ixf)));
+  const __m128 v = _mm_setr_ps(step[idx[0]], step[idx[1]], step[idx[2]], step[idx[3]]);
+  const __m128 found = _mm_and_ps(r->active, _mm_cmpeq_ps(v, _mm_set1_ps(kRayOccupied)));  // the first obstacle
+  r->hit = _mm_or_ps(_mm_and_ps(found, r->t), _mm_andnot_ps(found, r->hit));
+  const __m128 go = _mm_and_ps(r->active, _mm_cmpge_ps(v, zero));
+  const __m128 ex = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(ixf, r->bx), fx), r->kx);
+  const __m128 ey = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(iyf, r->by), fy), r->ky);
+  r->t = _mm_add_ps(r->t, _mm_and_ps(go, _mm_add_ps(_mm_max_ps(_mm_min_ps(ey, ex), v), _mm_set1_ps(kEdgeStep))));
+  r->active = _mm_and_ps(go, _mm_cmple_ps(r->t, vlimit));
+}
+}  // namespace
+#endif
+
+void SensorModel::beamLogGroup(const Pose2D* poses, int count, double* out) const {
   // Per beam: cast from the beam's origin in the map to the first obstacle (castCells), only as
-  // far as the score needs (range + tol, or max_range - tol for a max-range reading). Up to four
-  // poses are cast together, one lane per pose and the same beam in all lanes: the particles of
-  // a filter lie close together, so their rays for one beam take about the same number of
-  // steps. With SSE2 the lanes are one vector (the same float operations, in the same order, as
-  // castCells, so the hits are identical); elsewhere castCells per lane.
+  // far as the score needs (range + tol, or max_range - tol for a max-range reading). Up to
+  // kGroup poses are cast together, one lane per pose and the same beam in all lanes: the
+  // particles of a filter lie close together, so their rays for one beam take about the same
+  // number of steps. With SSE2 the lanes are two vectors of four, stepped in turn so that their
+  // table lookups overlap (the same float operations, in the same order, as castCells, so the
+  // hits are identical); elsewhere castCells per lane.
   const float inv = static_cast<float>(1.0 / grid_.resolution());
   const float tol = static_cast<float>(opts_.beam_on_tolerance * inv);
   const float max_cells = static_cast<float>(opts_.max_range * inv);
-  float pc[4], ps[4], px[4], py[4];
-  for (int l = 0; l < 4; ++l) {
+  alignas(16) float pc[kGroup], ps[kGroup], px[kGroup], py[kGroup];
+  for (int l = 0; l < kGroup; ++l) {
     const Pose2D& p = poses[l < count ? l : 0];  // unused lanes repeat the first pose
     pc[l] = static_cast<float>(std::cos(p.theta));
     ps[l] = static_cast<float>(std::sin(p.theta));
     px[l] = static_cast<float>((p.x - grid_.originX()) * inv);
     py[l] = static_cast<float>((p.y - grid_.originY()) * inv);
   }
-  double sum[4] = {0.0, 0.0, 0.0, 0.0};
+  double sum[kGroup] = {};
+  alignas(16) float hits[kGroup];
 #if defined(__SSE2__)
+  static_assert(kGroup == 8, "two vectors of four lanes");
   const float* step = ray_step_.data();
   const int pw = grid_.width() + 2;
-  const __m128 vc = _mm_loadu_ps(pc), vs = _mm_loadu_ps(ps), vpx = _mm_loadu_ps(px), vpy = _mm_loadu_ps(py);
-  const __m128 vinv = _mm_set1_ps(inv), one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
+  const __m128 vinv = _mm_set1_ps(inv);
   const __m128 xmax = _mm_set1_ps(static_cast<float>(pw) - 0.5f), ymax = _mm_set1_ps(static_cast<float>(grid_.height() + 2) - 0.5f);
-  const __m128 vpw = _mm_set1_ps(static_cast<float>(pw)), edge = _mm_set1_ps(kEdgeStep);
-  const __m128 occupied = _mm_set1_ps(kRayOccupied), tiny = _mm_set1_ps(1e-12f), big = _mm_set1_ps(1e30f);
-  const __m128 sign = _mm_set1_ps(-0.0f);
-  alignas(16) int32_t idx[4];
+  const __m128 vpw = _mm_set1_ps(static_cast<float>(pw));
+  const __m128 vc0 = _mm_load_ps(pc), vs0 = _mm_load_ps(ps), vpx0 = _mm_load_ps(px), vpy0 = _mm_load_ps(py);
+  const __m128 vc1 = _mm_load_ps(pc + 4), vs1 = _mm_load_ps(ps + 4), vpx1 = _mm_load_ps(px + 4), vpy1 = _mm_load_ps(py + 4);
   // The vector code computes table indices in float: exact below 2^24 cells.
   const bool simd = ray_step_.size() < (size_t{1} << 24);
 #endif
-  alignas(16) float hits[4];
   for (const RayBeam& b : rays_) {
     const float limit = b.max_range ? max_cells - tol : b.range * inv + tol;
 #if defined(__SSE2__)
     if (simd) {
-    const __m128 box = _mm_set1_ps(b.ox), boy = _mm_set1_ps(b.oy), bux = _mm_set1_ps(b.ux), buy = _mm_set1_ps(b.uy);
-    const __m128 gx = _mm_add_ps(_mm_add_ps(vpx, _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(vc, box), _mm_mul_ps(vs, boy)), vinv)), one);
-    const __m128 gy = _mm_add_ps(_mm_add_ps(vpy, _mm_mul_ps(_mm_add_ps(_mm_mul_ps(vs, box), _mm_mul_ps(vc, boy)), vinv)), one);
-    const __m128 dc = _mm_sub_ps(_mm_mul_ps(vc, bux), _mm_mul_ps(vs, buy));
-    const __m128 ds = _mm_add_ps(_mm_mul_ps(vs, bux), _mm_mul_ps(vc, buy));
-    // walkSetup per lane: b = 1 where the component is >= 0; k = 1 / component, or +-1e30.
-    const __m128 cpos = _mm_cmpge_ps(dc, zero), spos = _mm_cmpge_ps(ds, zero);
-    const __m128 bx = _mm_and_ps(cpos, one), by = _mm_and_ps(spos, one);
-    const __m128 cbig = _mm_cmpgt_ps(_mm_andnot_ps(sign, dc), tiny), sbig = _mm_cmpgt_ps(_mm_andnot_ps(sign, ds), tiny);
-    const __m128 kx = _mm_or_ps(_mm_and_ps(cbig, _mm_div_ps(one, dc)),
-                                _mm_andnot_ps(cbig, _mm_or_ps(big, _mm_andnot_ps(cpos, sign))));
-    const __m128 ky = _mm_or_ps(_mm_and_ps(sbig, _mm_div_ps(one, ds)),
-                                _mm_andnot_ps(sbig, _mm_or_ps(big, _mm_andnot_ps(spos, sign))));
-    const __m128 vlimit = _mm_set1_ps(limit);
-    __m128 t = zero, hit = _mm_set1_ps(-1.0f);
-    __m128 active = limit >= 0.0f ? _mm_castsi128_ps(_mm_set1_epi32(-1)) : zero;  // a negative limit casts nothing
-    while (_mm_movemask_ps(active) != 0) {
-      // Clamped coordinates outside the map land on the border.
-      const __m128 fx = _mm_min_ps(xmax, _mm_max_ps(zero, _mm_add_ps(gx, _mm_mul_ps(t, dc))));
-      const __m128 fy = _mm_min_ps(ymax, _mm_max_ps(zero, _mm_add_ps(gy, _mm_mul_ps(t, ds))));
-      const __m128 ixf = _mm_cvtepi32_ps(_mm_cvttps_epi32(fx)), iyf = _mm_cvtepi32_ps(_mm_cvttps_epi32(fy));
-      // iy * pw + ix, exact in float (the table has fewer than 2^24 cells, see weigh()).
-      _mm_store_si128(reinterpret_cast<__m128i*>(idx), _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(iyf, vpw), ixf)));
-      const __m128 v = _mm_setr_ps(step[idx[0]], step[idx[1]], step[idx[2]], step[idx[3]]);
-      const __m128 found = _mm_and_ps(active, _mm_cmpeq_ps(v, occupied));  // the first obstacle
-      hit = _mm_or_ps(_mm_and_ps(found, t), _mm_andnot_ps(found, hit));
-      const __m128 go = _mm_and_ps(active, _mm_cmpge_ps(v, zero));
-      const __m128 ex = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(ixf, bx), fx), kx);
-      const __m128 ey = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(iyf, by), fy), ky);
-      t = _mm_add_ps(t, _mm_and_ps(go, _mm_add_ps(_mm_max_ps(_mm_min_ps(ey, ex), v), edge)));
-      active = _mm_and_ps(go, _mm_cmple_ps(t, vlimit));
-    }
-    _mm_store_ps(hits, hit);
+      Ray4 r0 = setupRay4(vc0, vs0, vpx0, vpy0, vinv, b.ox, b.oy, b.ux, b.uy, limit >= 0.0f);
+      Ray4 r1 = setupRay4(vc1, vs1, vpx1, vpy1, vinv, b.ox, b.oy, b.ux, b.uy, limit >= 0.0f && count > 4);
+      const __m128 vlimit = _mm_set1_ps(limit);
+      while (_mm_movemask_ps(_mm_or_ps(r0.active, r1.active)) != 0) {
+        stepRay4(&r0, step, xmax, ymax, vpw, vlimit);
+        stepRay4(&r1, step, xmax, ymax, vpw, vlimit);
+      }
+      _mm_store_ps(hits, r0.hit);
+      _mm_store_ps(hits + 4, r1.hit);
     } else  // NOLINT
 #endif
     {
-      for (int l = 0; l < 4; ++l) {
+      for (int l = 0; l < count; ++l) {
         const float gx0 = px[l] + (pc[l] * b.ox - ps[l] * b.oy) * inv, gy0 = py[l] + (ps[l] * b.ox + pc[l] * b.oy) * inv;
         hits[l] = castCells(gx0, gy0, pc[l] * b.ux - ps[l] * b.uy, ps[l] * b.ux + pc[l] * b.uy, limit);
       }
     }
-    for (int l = 0; l < 4; ++l) sum[l] += beamScore(b, hits[l], inv, tol, max_cells);
+    for (int l = 0; l < count; ++l) sum[l] += beamScore(b, hits[l], inv, tol, max_cells);
   }
   for (int l = 0; l < count; ++l) out[l] = sum[l];
 }
@@ -397,7 +423,7 @@ double SensorModel::logLikelihood(const std::vector<PreparedBeam>& beams, const 
   if (opts_.type == SensorModelType::kBeam) {
     prepareRays(beams);
     double l = 0.0;
-    beamLog4(&pose, 1, &l);
+    beamLogGroup(&pose, 1, &l);
     return l * opts_.log_likelihood_scale;
   }
   return fieldLog(beams, pose) * opts_.log_likelihood_scale;
@@ -412,12 +438,12 @@ double SensorModel::weigh(const std::vector<PreparedBeam>& beams, ParticleSet* p
   if (beam) {
     prepareRays(beams);
     const size_t n = particles->size();
-    Pose2D poses[4];
-    double l[4];
-    for (size_t i = 0; i < n; i += 4) {
-      const int count = static_cast<int>(std::min<size_t>(4, n - i));
+    Pose2D poses[kGroup];
+    double l[kGroup];
+    for (size_t i = 0; i < n; i += kGroup) {
+      const int count = static_cast<int>(std::min<size_t>(kGroup, n - i));
       for (int k = 0; k < count; ++k) poses[k] = (*particles)[i + k].pose();
-      beamLog4(poses, count, l);
+      beamLogGroup(poses, count, l);
       for (int k = 0; k < count; ++k) {
         (*particles)[i + k].log_w += l[k] * opts_.log_likelihood_scale;
         mean += std::exp(l[k] * inv_n);

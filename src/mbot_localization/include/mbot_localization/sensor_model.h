@@ -94,8 +94,9 @@ class SensorModel {
     bool max_range;
   };
   void prepareRays(const std::vector<PreparedBeam>& beams) const;
-  /// Beam-model log-likelihood (unscaled) of `count` (1..4) poses, cast together.
-  void beamLog4(const Pose2D* poses, int count, double* out) const;
+  /// Beam-model log-likelihood (unscaled) of `count` (1..kGroup) poses, cast together.
+  static constexpr int kGroup = 8;
+  void beamLogGroup(const Pose2D* poses, int count, double* out) const;
   double beamScore(const RayBeam& b, float hit, float inv, float tol, float max_cells) const;
   /// Cast in cell units from (gx0, gy0) along (c, s), sphere tracing by the cell clearance and an
   /// exact cell walk near obstacles: the distance [cells] at which the ray enters the first
