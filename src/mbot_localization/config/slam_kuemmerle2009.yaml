@@ -7,3 +7,4 @@ loop_window_xy: 1.0        # [m] largest closure search half-width (default 0.5)
 loop_window_base: 0.3      # [m] closure search half-width ... (default 0.15)
 loop_window_per_m: 0.05    # [m/m] ... plus this per metre travelled (default 0.01)
 field_update_interval: 5   # rebuild the tracking map's likelihood field every 5th scan between nodes (default 1): 15 m beams make large maps
+sigma_hit: 0.03           # [m] likelihood field hit std (default 0.05): SICK ranges are more precise than the MBot's lidar

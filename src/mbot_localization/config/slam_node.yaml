@@ -27,7 +27,7 @@ deskew: true                # per-beam de-skew when inserting
 graph: true                 # pose-graph SLAM: local-map front end, loop closures, optimisation (false: one growing map, the report's design)
 node_distance: 0.2          # [m] a new graph node after this translation ...; > 0
 node_angle: 0.2             # [rad] ... or this rotation; > 0
-local_map_nodes: 30         # after a loop closure the tracking map is rebuilt from the last n nodes; >= 1
+local_map_nodes: 30         # the tracking map holds every updated scan of the last n nodes; >= 1
 odom_sigma_xy: 0.02         # [m] std of a node-to-node edge in x and y; > 0
 odom_sigma_theta: 0.01      # [rad] std of a node-to-node edge in heading; > 0
 loop_closure: true          # search loop closures

@@ -49,6 +49,11 @@ void PoseGraph::removeEdge(size_t index) {
   edges_.erase(edges_.begin() + static_cast<long>(index));
 }
 
+void PoseGraph::setPoses(const std::vector<Pose2D>& poses) {
+  if (poses.size() != poses_.size()) throw std::invalid_argument("pose graph: setPoses with a different node count");
+  poses_ = poses;
+}
+
 void PoseGraph::clear() {
   poses_.clear();
   edges_.clear();

@@ -121,12 +121,6 @@ std::vector<Pose2D> Slam::trajectory() const {
   return out;
 }
 
-mbot_mapping::OccupancyGrid Slam::buildGrid(int first, int last) const {
-  std::vector<int> ids;
-  for (int i = first; i <= last; ++i) ids.push_back(i);
-  return buildGrid(ids);
-}
-
 mbot_mapping::OccupancyGrid Slam::buildGrid(const std::vector<int>& ids) const {
   const double margin = opts_.mapper.insert.max_range + 1.0;
   double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
@@ -198,29 +192,20 @@ bool Slam::tryLoopClosure(int k) {
   const Node& nk = nodes_[static_cast<size_t>(k)];
   if (nk.points.size() < 20) return false;
   const Pose2D pk = graph_.pose(k);
-  // The nearest older node (not among the last local_map_nodes), far enough back along the path.
-  int best = -1;
-  double best_d = opts_.loop_search_radius;
-  for (int j = 0; j <= k - opts_.local_map_nodes; ++j) {
-    const Node& nj = nodes_[static_cast<size_t>(j)];
-    if (nk.path - nj.path < opts_.loop_min_path) continue;
-    const double d = std::hypot(graph_.pose(j).x - pk.x, graph_.pose(j).y - pk.y);
-    if (d < best_d) {
-      best_d = d;
-      best = j;
-    }
-  }
-  if (best < 0) return false;
-  ++loop_attempts_;
-  // The submap: the eligible old nodes nearest the new one (what earlier passes saw here).
+  // Candidates: older nodes (not among the last local_map_nodes), far enough back along the path
+  // and near the new node. The nearest anchors the edge; the submap holds the nearest few (what
+  // earlier passes saw here).
   std::vector<std::pair<double, int>> near;
   for (int j = 0; j <= k - opts_.local_map_nodes; ++j) {
     if (nk.path - nodes_[static_cast<size_t>(j)].path < opts_.loop_min_path) continue;
     const double d = std::hypot(graph_.pose(j).x - pk.x, graph_.pose(j).y - pk.y);
     if (d <= opts_.loop_search_radius) near.emplace_back(d, j);
   }
+  if (near.empty()) return false;
+  ++loop_attempts_;
   const size_t keep = std::min(near.size(), static_cast<size_t>(opts_.loop_submap_nodes));
   std::partial_sort(near.begin(), near.begin() + static_cast<long>(keep), near.end());
+  const int best = near.front().second;
   std::vector<int> sub;
   for (size_t q = 0; q < keep; ++q) sub.push_back(near[q].second);
   matcher_.setGrid(buildGrid(sub));
@@ -247,10 +232,7 @@ bool Slam::tryLoopClosure(int k) {
       others_after - others_before > opts_.loop_max_chi2_increase) {
     // Inconsistent with the rest of the graph: undo.
     graph_.removeEdge(graph_.edges().size() - 1);
-    PoseGraph restored(opts_.pose_graph);
-    for (const Pose2D& p : before) restored.addNode(p);
-    for (const PoseGraphEdge& x : graph_.edges()) restored.addEdge(x);
-    graph_ = std::move(restored);
+    graph_.setPoses(before);
     ++loops_rejected_;
     return false;
   }

@@ -91,7 +91,7 @@ TEST(Config, OfflineParamsFileLoads) {
   EXPECT_DOUBLE_EQ(o.matcher.window_xy, 1.0);
   EXPECT_DOUBLE_EQ(o.loop_window_per_m, 0.05);
   EXPECT_TRUE(o.graph);
-  EXPECT_DOUBLE_EQ(o.filter.sensor.sigma_hit, defaultSlamOptions().filter.sensor.sigma_hit);
+  EXPECT_DOUBLE_EQ(o.filter.sensor.sigma_hit, 0.03);
 }
 
 TEST(Config, EveryParameterInReadme) {

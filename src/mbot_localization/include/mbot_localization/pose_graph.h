@@ -43,6 +43,9 @@ class PoseGraph {
   size_t size() const { return poses_.size(); }
   const Pose2D& pose(int i) const { return poses_[static_cast<size_t>(i)]; }
   const std::vector<Pose2D>& poses() const { return poses_; }
+  /// Replaces every pose (e.g. to undo an optimisation); throws std::invalid_argument when the
+  /// count differs.
+  void setPoses(const std::vector<Pose2D>& poses);
   const std::vector<PoseGraphEdge>& edges() const { return edges_; }
   /// chi^2 = e^T Omega e of one edge at the current poses.
   double edgeChi2(const PoseGraphEdge& e) const;
@@ -56,7 +59,7 @@ class PoseGraph {
   std::vector<PoseGraphEdge> edges_;
 };
 
-/// z^-1-free helper: the pose of b in the frame of a (a^-1 * b).
+/// The pose of b in the frame of a (a^-1 * b).
 Pose2D relativePose(const Pose2D& a, const Pose2D& b);
 
 }  // namespace mbot_localization

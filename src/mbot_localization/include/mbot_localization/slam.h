@@ -126,8 +126,7 @@ class Slam {
                         const Pose2D& base_to_laser);
   void addNode(const mbot_mapping::LaserScanData& scan, const Pose2D& pose, const Pose2D& odom_start, const Pose2D& odom_end);
   bool tryLoopClosure(int node);
-  /// A grid of nodes [first, last] at their graph poses.
-  mbot_mapping::OccupancyGrid buildGrid(int first, int last) const;
+  /// A fixed grid of the nodes `ids` at their graph poses.
   mbot_mapping::OccupancyGrid buildGrid(const std::vector<int>& ids) const;
   void rebuildLocalMap();
   PoseGraph graph_;
