@@ -94,7 +94,7 @@ class MazeFollow(unittest.TestCase):
         self.wait(lambda: self.goal_pub.get_num_connections() > 0, 10.0, "the planner's goal subscriber")
         tf = tf2_ros.Buffer()
         tf2_ros.TransformListener(tf)
-        self.wait(lambda: tf.can_transform("map", "base_link", rospy.Time(0)), 30.0, "tf map -> base_link")
+        self.wait(lambda: tf.can_transform("map", "base_link", rospy.Time(0)), 120.0, "tf map -> base_link")  # 20 s wall at 6x: Python nodes start slowly on a busy machine
         rospy.sleep(1.0)  # the nodes' tf buffers fill too
 
         # 1. Unreachable goal: NoPath, empty plan, robot still.
