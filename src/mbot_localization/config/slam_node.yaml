@@ -28,6 +28,10 @@ graph: true                 # pose-graph SLAM: local-map front end, loop closure
 node_distance: 0.2          # [m] a new graph node after this translation ...; > 0
 node_angle: 0.2             # [rad] ... or this rotation; > 0
 local_map_nodes: 30         # the tracking map holds every updated scan of the last n nodes; >= 1
+polish: true                # graph: after the refinement, hill-climb the interpolated score of the hit points on the tracking map (sub-cell)
+polish_sigma: 0.05          # [m] width of that score exp(-d^2 / 2 sigma^2); > 0
+polish_step_xy: 0.01        # [m] first polish step (halved down to 2% of a cell); > 0
+polish_step_theta: 0.005    # [rad] first polish step in heading; > 0
 odom_sigma_xy: 0.02         # [m] std of a node-to-node edge in x and y; > 0
 odom_sigma_theta: 0.01      # [rad] std of a node-to-node edge in heading; > 0
 loop_closure: true          # search loop closures

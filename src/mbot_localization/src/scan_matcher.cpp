@@ -82,6 +82,34 @@ double ScanMatcher::score(const std::vector<std::pair<float, float>>& points, co
   return scoreAt(fine_, points, pose.x, pose.y, pose.theta);
 }
 
+Pose2D ScanMatcher::polish(const std::vector<std::pair<float, float>>& points, const Pose2D& start, double step_xy,
+                           double step_theta, double* final_score) const {
+  Pose2D b = start;
+  double bs = scoreAt(fine_, points, b.x, b.y, b.theta);
+  const double stop = 0.02 * res_;
+  for (int k = 0; k < 40 && step_xy > stop; ++k) {
+    const Pose2D cand[6] = {{b.x + step_xy, b.y, b.theta}, {b.x - step_xy, b.y, b.theta}, {b.x, b.y + step_xy, b.theta},
+                            {b.x, b.y - step_xy, b.theta}, {b.x, b.y, b.theta + step_theta}, {b.x, b.y, b.theta - step_theta}};
+    int arg = -1;
+    for (int q = 0; q < 6; ++q) {
+      const double v = scoreAt(fine_, points, cand[q].x, cand[q].y, cand[q].theta);
+      if (v > bs) {
+        bs = v;
+        arg = q;
+      }
+    }
+    if (arg >= 0) {
+      b = cand[arg];
+    } else {
+      step_xy *= 0.5;
+      step_theta *= 0.5;
+    }
+  }
+  b.theta = wrapAngle(b.theta);
+  if (final_score) *final_score = bs;
+  return b;
+}
+
 ScanMatch ScanMatcher::match(const std::vector<std::pair<float, float>>& points, const Pose2D& guess,
                              double window_xy) const {
   ScanMatch out;
@@ -162,27 +190,8 @@ ScanMatch ScanMatcher::match(const std::vector<std::pair<float, float>>& points,
       }
     }
     // Sub-cell polish on the interpolated fine score.
-    double step_xy = 0.5 * res_, step_t = 0.5 * fine_dt;
-    double bs = scoreAt(fine_, pts, best.pose.x, best.pose.y, best.pose.theta);
-    for (int k = 0; k < 30 && step_xy > 0.02 * res_; ++k) {
-      const Pose2D& b = best.pose;
-      const Pose2D cand[6] = {{b.x + step_xy, b.y, b.theta}, {b.x - step_xy, b.y, b.theta}, {b.x, b.y + step_xy, b.theta},
-                              {b.x, b.y - step_xy, b.theta}, {b.x, b.y, b.theta + step_t},  {b.x, b.y, b.theta - step_t}};
-      int arg = -1;
-      for (int q = 0; q < 6; ++q) {
-        const double s = scoreAt(fine_, pts, cand[q].x, cand[q].y, cand[q].theta);
-        if (s > bs) {
-          bs = s;
-          arg = q;
-        }
-      }
-      if (arg >= 0) {
-        best.pose = cand[arg];
-      } else {
-        step_xy *= 0.5;
-        step_t *= 0.5;
-      }
-    }
+    double bs = 0.0;
+    best.pose = polish(pts, best.pose, 0.5 * res_, 0.5 * fine_dt, &bs);
     best.pose.theta = wrapAngle(best.pose.theta);
     best.score = bs;
     fine.push_back(best);

@@ -69,6 +69,10 @@ bool SlamOptions::valid(std::string* why) const {
     *why = "loop_window_base and loop_window_per_m must be >= 0";
     return false;
   }
+  if (!(polish_sigma > 0.0) || !(polish_step_xy > 0.0) || !(polish_step_theta > 0.0)) {
+    *why = "polish_sigma, polish_step_xy and polish_step_theta must be > 0";
+    return false;
+  }
   if (!(loop_min_score > 0.0 && loop_min_score <= 1.0)) {
     *why = "loop_min_score must be in (0, 1]";
     return false;
@@ -90,12 +94,21 @@ Pose2D carry(const Pose2D& p, const Pose2D& a, const Pose2D& b) {
 }
 }  // namespace
 
+namespace {
+ScanMatcherOptions polishOptions(const SlamOptions& o) {
+  ScanMatcherOptions m;
+  m.fine_sigma = m.coarse_sigma = o.polish_sigma;
+  return m;
+}
+}  // namespace
+
 Slam::Slam(const SlamOptions& opts)
     : opts_(checked(opts)),
       mapper_(opts.mapper),
       filter_(opts.filter),
       graph_(opts.pose_graph),
       matcher_(opts.matcher),
+      polisher_(polishOptions(opts)),
       track_(opts.mapper),
       global_(opts.mapper) {}
 
@@ -160,6 +173,7 @@ void Slam::rebuildLocalMap() {
     track_.addScan(t.scan, p, compose(p, t.end), base_to_laser_);
   }
   filter_.updateTrackingMap(track_.grid(), true);
+  if (opts_.polish) polisher_.setGrid(track_.grid());
 }
 
 void Slam::addNode(const mbot_mapping::LaserScanData& scan, const Pose2D& pose, const Pose2D& odom_start,
@@ -264,6 +278,20 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
   if (r.updated && opts_.refine) {
     filter_.refineEstimate(opts_.refine_iterations, opts_.refine_step_xy, opts_.refine_step_theta, opts_.refine_min_step_xy);
   }
+  if (r.updated && opts_.polish && polisher_.hasGrid()) {
+    // Sub-cell polish of the estimate on the interpolated score of the hit points.
+    std::vector<std::pair<float, float>> pts;
+    for (const PreparedBeam& b : filter_.lastBeams()) {
+      if (!b.max_range) pts.emplace_back(b.ex, b.ey);
+    }
+    const Pose2D& e = filter_.estimate().pose;
+    const Pose2D p = polisher_.polish(pts, e, opts_.polish_step_xy, opts_.polish_step_theta);
+    // Only a sub-cell correction: a polish that walks farther left the refinement's basin.
+    if (std::hypot(p.x - e.x, p.y - e.y) <= 0.5 * opts_.mapper.grid.resolution &&
+        std::abs(mbot_mapping::wrapAngle(p.theta - e.theta)) <= opts_.polish_step_theta * 4.0) {
+      filter_.moveRigidly(p);
+    }
+  }
   Pose2D pose = filter_.poseFromOdom(odom_start);
   int last = static_cast<int>(nodes_.size()) - 1;
   const Pose2D from_last = relativePose(graph_.pose(last), pose);
@@ -292,7 +320,9 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
     } else {
       track_.addScan(scan, pose, carry(pose, odom_start, odom_end), base_to_laser);
       ++map_updates_;
-      filter_.updateTrackingMap(track_.grid(), map_updates_ % static_cast<size_t>(opts_.field_update_interval) == 0);
+      const bool rebuild = map_updates_ % static_cast<size_t>(opts_.field_update_interval) == 0;
+      filter_.updateTrackingMap(track_.grid(), rebuild);
+      if (rebuild && opts_.polish) polisher_.setGrid(track_.grid());
     }
   }
   refs_.push_back({last, relativePose(graph_.pose(last), pose)});

@@ -33,6 +33,10 @@ bool readSlamOptions(Get&& get, SlamOptions* o, std::string* why) {
   get("node_distance", &o->node_distance);
   get("node_angle", &o->node_angle);
   get("local_map_nodes", &o->local_map_nodes);
+  get("polish", &o->polish);
+  get("polish_sigma", &o->polish_sigma);
+  get("polish_step_xy", &o->polish_step_xy);
+  get("polish_step_theta", &o->polish_step_theta);
   get("odom_sigma_xy", &o->odom_sigma_xy);
   get("odom_sigma_theta", &o->odom_sigma_theta);
   get("loop_closure", &o->loop_closure);

@@ -162,6 +162,32 @@ TEST(ScanMatcher, FindsTheTruePoseFromAnOffsetGuess) {
   EXPECT_FALSE(ScanMatcher().match(pts, truth).ok);
 }
 
+TEST(ScanMatcher, PolishClimbsToASubCellMaximum) {
+  // From 3 cm / 0.03 rad off, the polish on the interpolated score ends closer to the truth, at
+  // a higher score, and at a maximum at millimetre scale (a per-cell score has no such maximum:
+  // it is flat within a cell).
+  const auto room = test_world::room();
+  const Pose2D truth{1.7, 1.3, 0.4};
+  mbot_mapping::Mapper mapper{mbot_mapping::MapperOptions()};
+  for (const Pose2D& q : {truth, Pose2D{1.0, 1.5, 0.0}, Pose2D{2.0, 1.0, 1.5}}) {
+    mapper.addScan(test_world::scanFrom(room, q), q, q, Pose2D());
+  }
+  ScanMatcher m;
+  m.setGrid(mapper.grid());
+  const auto pts = hitPoints(test_world::scanFrom(room, truth));
+  const Pose2D start{truth.x + 0.03, truth.y - 0.03, truth.theta + 0.03};
+  double s = 0.0;
+  const Pose2D p = m.polish(pts, start, 0.01, 0.005, &s);
+  EXPECT_LT(std::hypot(p.x - truth.x, p.y - truth.y), std::hypot(start.x - truth.x, start.y - truth.y));
+  EXPECT_LT(std::abs(mbot_mapping::wrapAngle(p.theta - truth.theta)), 0.02);
+  EXPECT_GT(s, m.score(pts, start));
+  EXPECT_DOUBLE_EQ(s, m.score(pts, p));
+  for (const Pose2D& d : {Pose2D{0.001, 0, 0}, Pose2D{-0.001, 0, 0}, Pose2D{0, 0.001, 0}, Pose2D{0, -0.001, 0},
+                          Pose2D{0, 0, 0.0005}, Pose2D{0, 0, -0.0005}}) {
+    EXPECT_LE(m.score(pts, Pose2D{p.x + d.x, p.y + d.y, p.theta + d.theta}), s + 1e-6);
+  }
+}
+
 TEST(ScanMatcher, ACorridorIsAmbiguous) {
   // Two long parallel walls and nothing else within range: sliding along the corridor scores
   // the same, so the best and the distinct second candidate are close.

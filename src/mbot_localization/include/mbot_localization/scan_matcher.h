@@ -48,8 +48,12 @@ class ScanMatcher {
   /// Matches points given in the robot frame around `guess` (the robot pose in the grid frame)
   /// within +- window_xy [m] (negative: the options' window_xy) and +- window_theta.
   ScanMatch match(const std::vector<std::pair<float, float>>& points, const Pose2D& guess, double window_xy = -1.0) const;
-  /// Fine score of one pose.
+  /// Fine score of one pose (bilinear interpolation between cell centres).
   double score(const std::vector<std::pair<float, float>>& points, const Pose2D& pose) const;
+  /// Hill-climbs the fine score from `start` (steps halve from step_xy [m] / step_theta [rad]
+  /// down to 2% of a cell): sub-cell precision, which a per-cell likelihood field lacks.
+  Pose2D polish(const std::vector<std::pair<float, float>>& points, const Pose2D& start, double step_xy,
+                double step_theta, double* final_score = nullptr) const;
 
  private:
   struct Candidate {

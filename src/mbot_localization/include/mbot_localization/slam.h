@@ -39,6 +39,13 @@ struct SlamOptions {
   double node_distance = 0.2;     ///< new node after this translation [m], > 0
   double node_angle = 0.2;        ///< ... or this rotation [rad], > 0
   int local_map_nodes = 30;       ///< the tracking map holds the scans of the last n nodes, >= 1
+  /// After the refinement, hill-climb the interpolated score exp(-d^2 / 2 polish_sigma^2) of the
+  /// scan's hit points on the tracking map (sub-cell precision; the likelihood field is
+  /// constant within a cell).
+  bool polish = true;
+  double polish_sigma = 0.05;     ///< [m], > 0
+  double polish_step_xy = 0.01;   ///< first step [m], > 0
+  double polish_step_theta = 0.005;  ///< first step [rad], > 0
   double odom_sigma_xy = 0.02;    ///< std of a node-to-node edge in x and y [m], > 0
   double odom_sigma_theta = 0.01;  ///< ... in heading [rad], > 0
   bool loop_closure = true;
@@ -131,6 +138,7 @@ class Slam {
   void rebuildLocalMap();
   PoseGraph graph_;
   ScanMatcher matcher_;
+  ScanMatcher polisher_;  ///< the tracking map's interpolated score (polish)
   std::vector<Node> nodes_;
   std::vector<ScanRef> refs_;
   Pose2D base_to_laser_;
