@@ -95,6 +95,25 @@ Pose2D carry(const Pose2D& p, const Pose2D& a, const Pose2D& b) {
 }  // namespace
 
 namespace {
+// The end points of the beams that hit something (robot frame), for the matcher.
+std::vector<std::pair<float, float>> hitPoints(const std::vector<PreparedBeam>& beams) {
+  std::vector<std::pair<float, float>> pts;
+  for (const PreparedBeam& b : beams) {
+    if (!b.max_range) pts.emplace_back(b.ex, b.ey);
+  }
+  return pts;
+}
+
+PoseGraphEdge makeEdge(int from, int to, const Pose2D& z, double sigma_xy, double sigma_theta, bool robust) {
+  PoseGraphEdge e;
+  e.from = from;
+  e.to = to;
+  e.measurement = z;
+  e.information = {1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_theta * sigma_theta)};
+  e.robust = robust;
+  return e;
+}
+
 ScanMatcherOptions polishOptions(const SlamOptions& o) {
   ScanMatcherOptions m;
   m.fine_sigma = m.coarse_sigma = o.polish_sigma;
@@ -183,20 +202,12 @@ void Slam::addNode(const mbot_mapping::LaserScanData& scan, const Pose2D& pose, 
   n.end = relativePose(odom_start, odom_end);
   SensorModelOptions so = opts_.filter.sensor;
   so.beam_stride = 1;
-  for (const PreparedBeam& b : prepareScan(scan, odom_start, odom_end, base_to_laser_, so)) {
-    if (!b.max_range) n.points.emplace_back(b.ex, b.ey);
-  }
+  n.points = hitPoints(prepareScan(scan, odom_start, odom_end, base_to_laser_, so));
   const int id = graph_.addNode(pose);
   if (id > 0) {
     const int prev = id - 1;
     n.path = nodes_.back().path + std::hypot(pose.x - graph_.pose(prev).x, pose.y - graph_.pose(prev).y);
-    PoseGraphEdge e;
-    e.from = prev;
-    e.to = id;
-    e.measurement = relativePose(graph_.pose(prev), pose);
-    e.information = {1.0 / (opts_.odom_sigma_xy * opts_.odom_sigma_xy), 1.0 / (opts_.odom_sigma_xy * opts_.odom_sigma_xy),
-                     1.0 / (opts_.odom_sigma_theta * opts_.odom_sigma_theta)};
-    graph_.addEdge(e);
+    graph_.addEdge(makeEdge(prev, id, relativePose(graph_.pose(prev), pose), opts_.odom_sigma_xy, opts_.odom_sigma_theta, false));
   }
   nodes_.push_back(std::move(n));
   ++inserted_;
@@ -229,13 +240,8 @@ bool Slam::tryLoopClosure(int k) {
                                  opts_.loop_window_base + opts_.loop_window_per_m * (nk.path - nodes_[static_cast<size_t>(best)].path));
   const ScanMatch m = matcher_.match(nk.points, pk, window);
   if (!m.ok || m.score < opts_.loop_min_score || m.second_score > opts_.matcher.ambiguity_ratio * m.score) return false;
-  PoseGraphEdge e;
-  e.from = best;
-  e.to = k;
-  e.measurement = relativePose(graph_.pose(best), m.pose);
-  e.information = {1.0 / (opts_.loop_sigma_xy * opts_.loop_sigma_xy), 1.0 / (opts_.loop_sigma_xy * opts_.loop_sigma_xy),
-                   1.0 / (opts_.loop_sigma_theta * opts_.loop_sigma_theta)};
-  e.robust = true;
+  const PoseGraphEdge e =
+      makeEdge(best, k, relativePose(graph_.pose(best), m.pose), opts_.loop_sigma_xy, opts_.loop_sigma_theta, true);
   const std::vector<Pose2D> before = graph_.poses();
   double others_before = 0.0, others_after = 0.0;
   for (const PoseGraphEdge& x : graph_.edges()) others_before += graph_.edgeChi2(x);
@@ -280,10 +286,7 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
   }
   if (r.updated && opts_.polish && polisher_.hasGrid()) {
     // Sub-cell polish of the estimate on the interpolated score of the hit points.
-    std::vector<std::pair<float, float>> pts;
-    for (const PreparedBeam& b : filter_.lastBeams()) {
-      if (!b.max_range) pts.emplace_back(b.ex, b.ey);
-    }
+    const auto pts = hitPoints(filter_.lastBeams());
     const Pose2D& e = filter_.estimate().pose;
     const Pose2D p = polisher_.polish(pts, e, opts_.polish_step_xy, opts_.polish_step_theta);
     // Only a sub-cell correction: a polish that walks farther left the refinement's basin.
