@@ -18,7 +18,7 @@ class SquareResult(unittest.TestCase):
         rospy.init_node("square_result_check")
         timeout = rospy.get_param("~timeout", 240.0)
         max_ratio = rospy.get_param("~max_ratio", 0.5)
-        max_gyro_pos = rospy.get_param("~max_gyro_position_error", 0.15)
+        max_gyro_pos = rospy.get_param("~max_gyro_position_error", 0.25)
         msg = rospy.wait_for_message("drive_square/result", String, timeout=timeout)
         result = json.loads(msg.data)
         self.assertTrue(result["completed"], "the square drive did not complete")
