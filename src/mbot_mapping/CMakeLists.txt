@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
+  mbot_common
   nav_msgs
   rosbag
   roscpp
@@ -24,7 +25,7 @@ find_package(mrpt-ros1bridge REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS geometry_msgs nav_msgs rosbag roscpp sensor_msgs std_srvs tf2 tf2_msgs tf2_ros
+  CATKIN_DEPENDS geometry_msgs mbot_common nav_msgs rosbag roscpp sensor_msgs std_srvs tf2 tf2_msgs tf2_ros
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
@@ -38,11 +39,10 @@ add_library(${PROJECT_NAME}_core
   src/mapper.cpp
   src/miss_runs.cpp
   src/occupancy_grid.cpp
-  src/pose.cpp
   src/ray_traversal.cpp
   src/scan_inserter.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core mbot_common_core ${YAML_CPP_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 

@@ -5,6 +5,7 @@ find_package(catkin REQUIRED COMPONENTS
   actionlib_msgs
   geometry_msgs
   message_generation
+  nav_msgs
   std_msgs
 )
 
@@ -14,12 +15,15 @@ add_message_files(FILES
   Cone.msg
   ConeArray.msg
   ExplorationStatus.msg
+  FollowStatus.msg
   ForkliftState.msg
+  LocalizationStatus.msg
+  PlanStatus.msg
   WheelPwm.msg
   WheelState.msg
 )
-add_service_files(FILES ResetOdometry.srv)
+add_service_files(FILES PlanPath.srv ResetOdometry.srv)
 add_action_files(FILES Forklift.action)
-generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs nav_msgs std_msgs)
 
-catkin_package(CATKIN_DEPENDS actionlib_msgs geometry_msgs message_runtime std_msgs)
+catkin_package(CATKIN_DEPENDS actionlib_msgs geometry_msgs message_runtime nav_msgs std_msgs)

@@ -11,12 +11,6 @@ namespace mbot_localization {
 
 using mbot_mapping::wrapAngle;
 
-Pose2D between(const Pose2D& a, const Pose2D& b) {
-  const double c = std::cos(a.theta), s = std::sin(a.theta);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return {c * dx + s * dy, -s * dx + c * dy, wrapAngle(b.theta - a.theta)};
-}
-
 namespace {
 template <typename F>
 void readLines(const std::string& path, F on_line) {

@@ -60,7 +60,4 @@ struct RelationError {
 RelationError evaluateRelations(const std::vector<StampedPose>& estimate, const std::vector<Relation>& relations,
                                 double stamp_tolerance = 1e-3);
 
-/// a^-1 * b.
-Pose2D between(const Pose2D& a, const Pose2D& b);
-
 }  // namespace mbot_localization

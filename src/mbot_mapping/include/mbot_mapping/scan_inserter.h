@@ -8,26 +8,13 @@
 #include <vector>
 
 #include "mbot_mapping/occupancy_grid.h"
+#include "mbot_common/laser_scan.h"
 #include "mbot_mapping/pose.h"
 #include "mbot_mapping/ray_traversal.h"
 
 namespace mbot_mapping {
 
-/// The fields of a sensor_msgs/LaserScan that mapping uses (ROS-free copy).
-struct LaserScanData {
-  double stamp = 0.0;            ///< time of the first beam [s]
-  double angle_min = 0.0;        ///< angle of the first beam in the laser frame [rad]
-  double angle_increment = 0.0;  ///< [rad]
-  double time_increment = 0.0;   ///< time between beams [s]; 0 = all at once
-  double scan_time = 0.0;        ///< time between scans [s]
-  double range_min = 0.0;        ///< [m]
-  double range_max = 0.0;        ///< [m]
-  std::vector<float> ranges;     ///< [m]; NaN, +-Inf as in REP 117
-  /// Time of beam i [s].
-  double beamTime(size_t i) const { return stamp + static_cast<double>(i) * time_increment; }
-  /// Time of the last beam [s].
-  double endTime() const { return ranges.empty() ? stamp : beamTime(ranges.size() - 1); }
-};
+using mbot_common::LaserScanData;  // the scan type of the base layer
 
 struct ScanInserterOptions {
   int hit_odds = 3;        ///< log-odds added to the cell where a beam ends, [1, 127]

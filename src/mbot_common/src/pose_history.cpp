@@ -1,11 +1,12 @@
-#include "mbot_mapping/pose.h"
+#include "mbot_common/pose_history.h"
 
 #include <algorithm>
+#include <cmath>
 
-namespace mbot_mapping {
+namespace mbot_common {
 
 bool PoseHistory::add(double t, const Pose2D& p) {
-  if (!std::isfinite(t) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) return false;
+  if (!std::isfinite(t) || !isFinite(p)) return false;
   if (!samples_.empty() && t <= samples_.back().t) return false;
   samples_.push_back({t, p});
   if (keep_ > 0.0) {
@@ -34,4 +35,4 @@ bool PoseHistory::at(double t, Pose2D* p, double tolerance) const {
   return true;
 }
 
-}  // namespace mbot_mapping
+}  // namespace mbot_common
