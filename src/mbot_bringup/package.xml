@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>roslaunch</build_depend>
   <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>mbot_common</exec_depend>
   <exec_depend>mbot_firmware_bridge</exec_depend>
   <exec_depend>mbot_sim</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
@@ -17,6 +18,7 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
+  <test_depend>mbot_common</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-yaml</test_depend>

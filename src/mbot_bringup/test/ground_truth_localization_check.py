@@ -10,8 +10,7 @@ import tf2_ros
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 
-from mbot_bringup.drive_node import yaw_of
-from mbot_bringup.square import wrap
+from mbot_common import wrap_angle, yaw_from_quaternion
 
 
 class GroundTruthLocalization(unittest.TestCase):
@@ -44,7 +43,7 @@ class GroundTruthLocalization(unittest.TestCase):
             p = m.pose.pose
             dp = math.hypot(t.transform.translation.x - p.position.x,
                             t.transform.translation.y - p.position.y)
-            dyaw = abs(wrap(yaw_of(t.transform.rotation) - yaw_of(p.orientation)))
+            dyaw = abs(wrap_angle(yaw_from_quaternion(t.transform.rotation) - yaw_from_quaternion(p.orientation)))
             worst_pos, worst_yaw = max(worst_pos, dp), max(worst_yaw, dyaw)
             checked += 1
         self.assertGreaterEqual(checked, 5, "no map -> base_link tf at the ground-truth stamps: " + last_error + "; frames: " + buf.all_frames_as_string())
@@ -52,7 +51,7 @@ class GroundTruthLocalization(unittest.TestCase):
         self.assertLess(worst_yaw, 0.01)
         # And the correction is not the identity: odometry did drift.
         t = buf.lookup_transform("map", "odom", rospy.Time(0))
-        self.assertGreater(abs(yaw_of(t.transform.rotation)) + abs(t.transform.translation.x), 1e-3)
+        self.assertGreater(abs(yaw_from_quaternion(t.transform.rotation)) + abs(t.transform.translation.x), 1e-3)
 
 
 if __name__ == "__main__":

@@ -59,21 +59,11 @@ CONFIG = os.path.join(HERE, "..", "config")
 
 @pytest.mark.parametrize("name", sorted(os.listdir(CONFIG)))
 def test_every_shipped_config_parses_and_is_documented(name):
-    """Each config yaml parses, and each of its keys appears in the README's parameter tables."""
+    """Each config yaml parses, and each of its keys is a row of the README's parameter tables.
+    (That each yaml states its node's real defaults is test_params.py's job, from the tables.)"""
     import yaml
     cfg = yaml.safe_load(open(os.path.join(CONFIG, name)))
     assert isinstance(cfg, dict) and cfg, name
     readme = open(os.path.join(HERE, "..", "README.md")).read()
     for key in cfg:
-        assert "`~%s`" % key in readme, "%s: ~%s is not in README.md" % (name, key)
-
-
-def test_drive_defaults_match_the_code():
-    """config/drive_square.yaml states the node's real defaults."""
-    import json
-    import yaml
-    src = open(os.path.join(HERE, "..", "src", "mbot_bringup", "drive_node.py")).read()
-    cfg = yaml.safe_load(open(os.path.join(CONFIG, "drive_square.yaml")))
-    for key, value in cfg.items():
-        literal = repr(value) if isinstance(value, bool) else json.dumps(value)
-        assert 'get_param("~%s", %s)' % (key, literal) in src, key
+        assert "| `%s` |" % key in readme, "%s: %s is not a row of README.md's parameter tables" % (name, key)

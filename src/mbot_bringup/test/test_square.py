@@ -3,8 +3,9 @@ import math
 
 import pytest
 
-from mbot_bringup.square import (SquareDriver, compose, inverse, odometry_error,
-                                 square_waypoints, wrap)
+from mbot_common import compose, inverse, parse_waypoints, wrap_angle
+
+from mbot_bringup.square import SquareDriver, odometry_error, square_waypoints
 
 
 def simulate(driver, dt=0.01, t_max=300.0, pose=(0.0, 0.0, 0.0), bias_w=0.0):
@@ -19,7 +20,7 @@ def simulate(driver, dt=0.01, t_max=300.0, pose=(0.0, 0.0, 0.0), bias_w=0.0):
         w += bias_w
         x += v * math.cos(th) * dt
         y += v * math.sin(th) * dt
-        th = wrap(th + w * dt)
+        th = wrap_angle(th + w * dt)
         path.append((x, y))
         t += dt
     return (x, y, th), path, t
@@ -78,7 +79,6 @@ def test_odometry_error_aligns_start_poses():
 
 
 def test_parse_waypoints():
-    from mbot_bringup.square import parse_waypoints
     assert parse_waypoints([[0, 1], [2.5, -1]]) == [(0.0, 1.0), (2.5, -1.0)]
     for bad in ([], [[1]], [[1, "a"]], [[float("nan"), 0]], "1,2", [[1, 2, 3]]):
         with pytest.raises(ValueError):
@@ -91,4 +91,4 @@ def test_drives_arbitrary_waypoints():
     (x, y, th), path, _ = simulate(d)
     assert d.done
     assert math.hypot(x - 1.5, y + 0.4) < 0.01
-    assert abs(wrap(th - math.pi / 2)) < 0.02
+    assert abs(wrap_angle(th - math.pi / 2)) < 0.02

@@ -13,16 +13,10 @@ from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
 
-from mbot_bringup.square import SquareDriver, odometry_error, parse_waypoints, square_waypoints
+from mbot_common import parse_waypoints, pose_from_msg
 
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def pose_of(msg):
-    p = msg.pose.pose
-    return (p.position.x, p.position.y, yaw_of(p.orientation))
+from mbot_bringup.params import DRIVE_PARAMS, read_private_params
+from mbot_bringup.square import SquareDriver, odometry_error, square_waypoints
 
 
 class Recorder:
@@ -35,7 +29,7 @@ class Recorder:
         self.sub = rospy.Subscriber(topic, Odometry, self.callback, queue_size=50)
 
     def callback(self, msg):
-        pose = pose_of(msg)
+        pose = pose_from_msg(msg)
         if not all(math.isfinite(v) for v in pose):
             rospy.logwarn_throttle(2.0, "drive_square: non-finite pose on %s ignored", self.topic)
             return
@@ -46,37 +40,31 @@ class Recorder:
 
 def main(node_name="drive_square"):
     rospy.init_node(node_name)
-    side = rospy.get_param("~side", 1.0)
-    laps = rospy.get_param("~laps", 4)
-    speed = rospy.get_param("~speed", 0.25)
-    turn_rate = rospy.get_param("~turn_rate", 1.5)
-    rate_hz = rospy.get_param("~rate", 50.0)
-    clockwise = rospy.get_param("~clockwise", False)
-    pose_topic = rospy.get_param("~pose_topic", "odom")
-    compare = rospy.get_param("~compare_topics", ["odom"])
-    gt_topic = rospy.get_param("~ground_truth_topic", "ground_truth/odom")
-    timeout = rospy.get_param("~timeout", 600.0)
-    if side <= 0 or laps < 1 or speed <= 0 or turn_rate <= 0 or rate_hz <= 0:
+    p = read_private_params(DRIVE_PARAMS, node_name)
+    if p is None:
+        return 2
+    laps, rate_hz = p["laps"], p["rate"]
+    if p["side"] <= 0 or laps < 1 or p["speed"] <= 0 or p["turn_rate"] <= 0 or rate_hz <= 0:
         rospy.logfatal("%s: ~side, ~speed, ~turn_rate, ~rate must be > 0 and ~laps >= 1", node_name)
         return 2
 
-    waypoints_param = rospy.get_param("~waypoints", None)
-    if waypoints_param is not None:
+    if p["waypoints"] is not None:
         try:
-            waypoints = parse_waypoints(waypoints_param) * laps
+            waypoints = parse_waypoints(p["waypoints"], name="~waypoints") * laps
         except ValueError as e:
-            rospy.logfatal("%s: ~waypoints is invalid: %s", node_name, e)
+            rospy.logfatal("%s: %s", node_name, e)
             return 2
         description = "%d lap(s) of %d waypoints" % (laps, len(waypoints) // laps)
     else:
-        waypoints = square_waypoints(side, laps, clockwise)
-        description = "%d lap(s) of a %.2f m square" % (laps, side)
-    driver = SquareDriver(waypoints, speed=speed, turn_rate=turn_rate,
-                          final_heading=rospy.get_param("~final_heading", 0.0))
+        waypoints = square_waypoints(p["side"], laps, p["clockwise"])
+        description = "%d lap(s) of a %.2f m square" % (laps, p["side"])
+    driver = SquareDriver(waypoints, speed=p["speed"], turn_rate=p["turn_rate"],
+                          final_heading=p["final_heading"])
+    pose_topic, gt_topic, timeout = p["pose_topic"], p["ground_truth_topic"], p["timeout"]
     cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
     result_pub = rospy.Publisher("~result", String, queue_size=1, latch=True)
     follow = Recorder(pose_topic)
-    recorders = {t: (follow if t == pose_topic else Recorder(t)) for t in compare}
+    recorders = {t: (follow if t == pose_topic else Recorder(t)) for t in p["compare_topics"]}
     gt = Recorder(gt_topic)
 
     rospy.loginfo("%s: waiting for %s and %s", node_name, pose_topic, gt_topic)
@@ -117,7 +105,7 @@ def main(node_name="drive_square"):
         lines.append("  %-22s %12.4f %14.2f" % (topic, pos, math.degrees(head)))
     print("\n".join(lines), flush=True)
     result_pub.publish(String(data=json.dumps(result)))
-    rospy.sleep(rospy.get_param("~linger", 2.0))
+    rospy.sleep(p["linger"])
     return 0 if driver.done else 1
 
 

@@ -1,14 +1,11 @@
 """Driving a square with a go-to-point controller, and scoring odometry against ground truth.
 
 Pure Python (no rospy) so it can be tested without a roscore; the ROS node is
-scripts/drive_square.
+scripts/drive_square. Pose algebra and angle wrapping are mbot_common's.
 """
 import math
 
-
-def wrap(angle):
-    """Wraps an angle to (-pi, pi]."""
-    return math.atan2(math.sin(angle), math.cos(angle))
+from mbot_common import compose, inverse, wrap_angle
 
 
 def square_waypoints(side, laps, clockwise=False):
@@ -68,7 +65,7 @@ class SquareDriver:
             self.v = self.w = 0.0
             return 0.0, 0.0, True
         if self.state == self.FINAL_TURN:
-            err = wrap(self.final_heading - theta)
+            err = wrap_angle(self.final_heading - theta)
             if abs(err) < self.ang_tol and abs(self.w) < 0.2:
                 self.state = self.DONE
                 self.v = self.w = 0.0
@@ -80,7 +77,7 @@ class SquareDriver:
         sx, sy = self.segment_start
         seg_heading = math.atan2(ty - sy, tx - sx)
         if self.state == self.TURN:
-            err = wrap(seg_heading - theta)
+            err = wrap_angle(seg_heading - theta)
             if abs(err) < self.ang_tol and abs(self.w) < 0.2:
                 self.state = self.DRIVE
                 self.w = 0.0
@@ -98,26 +95,12 @@ class SquareDriver:
             self.v = 0.0
             return 0.0, 0.0, False
         cross = -(tx - x) * uy + (ty - y) * ux  # lateral offset of the corner, left positive
-        heading_err = wrap(seg_heading - theta) + math.atan2(cross, max(along, 0.2))
+        heading_err = wrap_angle(seg_heading - theta) + math.atan2(cross, max(along, 0.2))
         v_stop = math.sqrt(2.0 * self.accel * along)
         v_want = min(self.speed, v_stop, 0.02 + 2.0 * along)
         w_want = max(-self.turn_rate, min(self.turn_rate, 3.0 * heading_err))
         v, w = self._ramp(v_want, w_want, dt)
         return v, w, False
-
-
-def compose(a, b):
-    """Pose composition a * b for 2D poses (x, y, theta)."""
-    ax, ay, at = a
-    bx, by, bt = b
-    c, s = math.cos(at), math.sin(at)
-    return (ax + c * bx - s * by, ay + s * bx + c * by, wrap(at + bt))
-
-
-def inverse(a):
-    x, y, t = a
-    c, s = math.cos(t), math.sin(t)
-    return (-c * x - s * y, s * x - c * y, wrap(-t))
 
 
 def odometry_error(odom_start, odom_end, gt_start, gt_end):
@@ -127,22 +110,4 @@ def odometry_error(odom_start, odom_end, gt_start, gt_end):
     """
     aligned = compose(gt_start, compose(inverse(odom_start), odom_end))
     dx, dy = aligned[0] - gt_end[0], aligned[1] - gt_end[1]
-    return math.hypot(dx, dy), wrap(aligned[2] - gt_end[2])
-
-
-def parse_waypoints(value):
-    """[[x, y], ...] (numbers) -> list of (x, y) tuples; ValueError on anything else."""
-    if not isinstance(value, (list, tuple)) or not value:
-        raise ValueError("expected a non-empty list of [x, y] pairs")
-    out = []
-    for i, p in enumerate(value):
-        if not isinstance(p, (list, tuple)) or len(p) != 2:
-            raise ValueError("waypoint %d is not an [x, y] pair: %r" % (i, p))
-        try:
-            x, y = float(p[0]), float(p[1])
-        except (TypeError, ValueError):
-            raise ValueError("waypoint %d has a non-numeric coordinate: %r" % (i, p)) from None
-        if not (math.isfinite(x) and math.isfinite(y)):
-            raise ValueError("waypoint %d is not finite: %r" % (i, p))
-        out.append((x, y))
-    return out
+    return math.hypot(dx, dy), wrap_angle(aligned[2] - gt_end[2])
