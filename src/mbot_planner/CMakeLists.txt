@@ -6,12 +6,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
+  mbot_common
   mbot_mapping
+  mbot_msgs
   nav_msgs
   roscpp
-  std_msgs
-  tf2
-  tf2_geometry_msgs
   tf2_ros
 )
 find_package(mrpt-maps REQUIRED)
@@ -20,38 +19,41 @@ find_package(mrpt-nav REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_mapping nav_msgs roscpp std_msgs tf2 tf2_geometry_msgs tf2_ros
+  CATKIN_DEPENDS geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp tf2_ros
 )
-
-include_directories(include ${catkin_INCLUDE_DIRS})
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
 
-# Core library: no ROS.
+# Core library: no ROS. Built with its own include directory and mbot_common_core's only.
 add_library(${PROJECT_NAME}_core
   src/astar_planner.cpp
   src/obstacle_distance_grid.cpp
   src/pure_pursuit.cpp
 )
+target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+target_link_libraries(${PROJECT_NAME}_core mbot_common_core)
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
 # ROS glue shared by the nodes, and the nodes: <node>_ros.cpp (glue) + <node>_node.cpp (main).
 add_library(${PROJECT_NAME}_ros src/ros_glue.cpp)
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_ros PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core mbot_common_ros ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})
 add_executable(planner_node src/planner_node.cpp src/planner_ros.cpp)
 add_executable(motion_controller_node src/motion_controller_node.cpp src/motion_controller_ros.cpp)
 foreach(t planner_node motion_controller_node)
-  target_link_libraries(${t} ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+  target_include_directories(${t} PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${t} ${PROJECT_NAME}_ros ${PROJECT_NAME}_core mbot_common_ros ${catkin_LIBRARIES})
   add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   target_compile_options(${t} PRIVATE ${OWN_WARNINGS})
 endforeach()
 
 # Batch planning CLI (no roscore): map files through mbot_mapping's core loaders.
 add_executable(astar_cli src/astar_cli.cpp)
-target_link_libraries(astar_cli ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_include_directories(astar_cli PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(astar_cli ${PROJECT_NAME}_core mbot_common_core ${catkin_LIBRARIES})
 add_dependencies(astar_cli ${catkin_EXPORTED_TARGETS})
 target_compile_options(astar_cli PRIVATE ${OWN_WARNINGS})
 
@@ -78,12 +80,15 @@ install(DIRECTORY config launch
 install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # Core and config tests: no roscore, no catkin include directories.
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_astar.cpp
+    test/test_config.cpp
     test/test_distance_grid.cpp
     test/test_pure_pursuit.cpp
   )
-  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
+  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core mbot_common_core gtest_main)
+  target_compile_definitions(test_${PROJECT_NAME} PRIVATE PACKAGE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
 
   find_package(rostest REQUIRED)

@@ -24,7 +24,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 struct Maze {
-  mp::GridGeometry geom;
+  mbot_common::GridGeometry geom;
   std::vector<int8_t> values;
   int cells = 0;           // maze cells per side
   double pitch = 0.6;      // [m]
@@ -123,11 +123,14 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 4; ++k) {
       queries.push_back({m.cellCentre(rng() % m.cells, rng() % m.cells), m.cellCentre(rng() % m.cells, rng() % m.cells)});
     }
-    mp::ObstacleDistanceGrid grid;
+    mp::ObstacleDistanceGridOptions go;
+    go.distance_cap = 0.0;  // exact distances everywhere
+    mp::ObstacleDistanceGrid grid(go);
     int reps = 0;
     const double edt_us = timeUs([&] { grid.build(m.geom, m.values); }, min_time, &reps);
     mp::AStarOptions ao;
     ao.robot_radius = radius;
+    ao.max_time_s = 0.0;  // no wall-clock budget: every query runs to the end
     mp::AStarPlanner planner(ao);
     mp::AStarOptions ao0 = ao;
     ao0.cost_factor = 0.0;  // shortest safe path: the problem MRPT's planner solves

@@ -5,7 +5,7 @@ max_distance_with_cost: 0.3     # default 0.3 m: cells closer than this to an ob
 cost_factor: 5.0                # default 5.0: cost per metre = 1 + cost_factor * (max_distance_with_cost - d)^cost_exponent, [0, 1e6)
 cost_exponent: 1.0              # default 1.0: exponent of the clearance cost, (0, 10]
 max_expansions: 0               # default 0 (unlimited): Timeout after this many expanded cells, >= 0
-max_planning_time: 0.5          # default 0.5 s: Timeout after this wall time, >= 0 (0 = unlimited)
+max_time_s: 0.5                 # default 0.5 s: Timeout after this wall time, >= 0 (0 = unlimited)
 max_start_adjust: 0.3           # default 0.3 m: a start inside the inflated zone plans from the nearest safe cell within this, [0, 100)
 allow_goal_adjust: false        # default false: a goal that is not safe uses the nearest safe cell (within max_goal_adjust) instead of GoalNotSafe
 max_goal_adjust: 0.3            # default 0.3 m: search radius for allow_goal_adjust, [0, 100)

@@ -6,13 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "mbot_common/tool_args.h"
 #include "mbot_mapping/map_io.h"
 #include "mbot_planner/astar_planner.h"
 #include "mbot_planner/obstacle_distance_grid.h"
@@ -33,18 +33,17 @@ int badInput(const std::string& why) {
   return 2;
 }
 
-bool parseDouble(const char* s, double* v) {
-  char* end = nullptr;
-  *v = std::strtod(s, &end);
-  return end != s && *end == '\0' && std::isfinite(*v);
+// A finite number (non-finite values are bad input, as before ToolArgs).
+double finiteNumber(double v, const std::string& name) {
+  if (!std::isfinite(v)) throw mbot_common::ArgError(name + " needs a finite number");
+  return v;
 }
 
-bool parseInt(const char* s, int* v) {
-  char* end = nullptr;
-  const long l = std::strtol(s, &end, 10);
-  if (end == s || *end != '\0' || l < 0 || l > 1000000000L) return false;
-  *v = static_cast<int>(l);
-  return true;
+// An integer in [lo, 1e9].
+int boundedInteger(mbot_common::ToolArgs& args, const std::string& name, int def, int lo) {
+  const int v = args.integer(name, def);
+  if (v < lo || v > 1000000000) throw mbot_common::ArgError(name + " needs an integer >= " + std::to_string(lo));
+  return v;
 }
 
 double prepare_ms = 0.0;
@@ -73,55 +72,40 @@ std::string jsonResult(const mp::PlanResult& r, double time_us_mean) {
 int main(int argc, char** argv) {
   std::string map_path, cases_path;
   double radius = -1.0;
-  double start[2] = {NAN, NAN}, goal[2] = {NAN, NAN};
+  std::vector<double> start, goal;
   int repeat = 1;
   mp::AStarOptions opts;
+  opts.max_time_s = 0.0;  // no wall-clock budget: --max-expansions is the CLI's budget
   mp::ObstacleDistanceGridOptions dopts;
-  bool have_start = false, have_goal = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto need = [&](int n) { return i + n < argc; };
-    if (a == "--map" && need(1)) {
-      map_path = argv[++i];
-    } else if (a == "--cases" && need(1)) {
-      cases_path = argv[++i];
-    } else if (a == "--robot-radius" && need(1)) {
-      if (!parseDouble(argv[++i], &radius)) return badInput("--robot-radius needs a number");
-    } else if (a == "--start" && need(2)) {
-      if (!parseDouble(argv[i + 1], &start[0]) || !parseDouble(argv[i + 2], &start[1]))
-        return badInput("--start needs two numbers");
-      i += 2;
-      have_start = true;
-    } else if (a == "--goal" && need(2)) {
-      if (!parseDouble(argv[i + 1], &goal[0]) || !parseDouble(argv[i + 2], &goal[1]))
-        return badInput("--goal needs two numbers");
-      i += 2;
-      have_goal = true;
-    } else if (a == "--repeat" && need(1)) {
-      if (!parseInt(argv[++i], &repeat) || repeat < 1) return badInput("--repeat needs an integer >= 1");
-    } else if (a == "--margin" && need(1)) {
-      if (!parseDouble(argv[++i], &opts.safety_margin)) return badInput("--margin needs a number");
-    } else if (a == "--max-distance-with-cost" && need(1)) {
-      if (!parseDouble(argv[++i], &opts.max_distance_with_cost)) return badInput("--max-distance-with-cost needs a number");
-    } else if (a == "--cost-factor" && need(1)) {
-      if (!parseDouble(argv[++i], &opts.cost_factor)) return badInput("--cost-factor needs a number");
-    } else if (a == "--cost-exponent" && need(1)) {
-      if (!parseDouble(argv[++i], &opts.cost_exponent)) return badInput("--cost-exponent needs a number");
-    } else if (a == "--max-expansions" && need(1)) {
-      if (!parseInt(argv[++i], &opts.max_expansions)) return badInput("--max-expansions needs an integer >= 0");
-    } else if (a == "--allow-goal-adjust") {
-      opts.allow_goal_adjust = true;
-    } else if (a == "--unknown-free") {
-      dopts.unknown_is_obstacle = false;
-    } else if (a == "--no-simplify") {
-      opts.simplify = false;
-    } else if (a == "--help" || a == "-h") {
+  dopts.distance_cap = 0.0;  // exact distances everywhere (min_clearance_m is reported)
+  try {
+    mbot_common::ToolArgs args(argc, argv);
+    if (args.flag("--help") || args.flag("-h")) {
       std::cout << kUsage;
       return 0;
-    } else {
-      return badInput("unknown or incomplete argument '" + a + "'");
     }
+    map_path = args.take("--map");
+    cases_path = args.take("--cases");
+    radius = finiteNumber(args.number("--robot-radius", radius), "--robot-radius");
+    start = args.numbers("--start", 2);
+    goal = args.numbers("--goal", 2);
+    for (double v : start) finiteNumber(v, "--start");
+    for (double v : goal) finiteNumber(v, "--goal");
+    repeat = boundedInteger(args, "--repeat", repeat, 1);
+    opts.safety_margin = finiteNumber(args.number("--margin", opts.safety_margin), "--margin");
+    opts.max_distance_with_cost =
+        finiteNumber(args.number("--max-distance-with-cost", opts.max_distance_with_cost), "--max-distance-with-cost");
+    opts.cost_factor = finiteNumber(args.number("--cost-factor", opts.cost_factor), "--cost-factor");
+    opts.cost_exponent = finiteNumber(args.number("--cost-exponent", opts.cost_exponent), "--cost-exponent");
+    opts.max_expansions = boundedInteger(args, "--max-expansions", opts.max_expansions, 0);
+    if (args.flag("--allow-goal-adjust")) opts.allow_goal_adjust = true;
+    if (args.flag("--unknown-free")) dopts.unknown_is_obstacle = false;
+    if (args.flag("--no-simplify")) opts.simplify = false;
+    args.done();
+  } catch (const mbot_common::ArgError& e) {
+    return badInput(e.what());
   }
+  const bool have_start = !start.empty(), have_goal = !goal.empty();
   if (map_path.empty()) return badInput("--map is required");
   if (!(radius > 0.0)) return badInput("--robot-radius R (> 0 m) is required");
   if (cases_path.empty() && !(have_start && have_goal)) return badInput("--start X Y and --goal X Y (or --cases FILE) are required");
@@ -130,7 +114,7 @@ int main(int argc, char** argv) {
   if (!opts.valid(&why)) return badInput(why);
 
   // Map: map_server YAML (values -1/0..100) or BotLab .map (log-odds > 0 occupied, 0 unknown).
-  mp::GridGeometry geom;
+  mbot_common::GridGeometry geom;
   std::vector<int8_t> values;
   try {
     mbot_mapping::OccupancyMap m;

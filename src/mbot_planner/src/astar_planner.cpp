@@ -8,6 +8,8 @@
 
 namespace mbot_planner {
 
+using mbot_common::GridGeometry;
+
 namespace {
 // A minimal string builder (std::ostringstream costs a locale per plan).
 struct MessageBuilder {
@@ -218,8 +220,10 @@ void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
       lm = farthest(nearest);
     }
     num_landmarks_ = k;
+    landmark_searches_ += static_cast<uint64_t>(k) + 1;
   }
   cost_version_ = grid.version();
+  ++preparations_;
 }
 
 void AStarPlanner::dijkstra(int32_t src, int width, double res, std::vector<double>* out) {
@@ -250,6 +254,8 @@ void AStarPlanner::dijkstra(int32_t src, int width, double res, std::vector<doub
 bool AStarPlanner::nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int cy, double radius_m, int* ox,
                                    int* oy) const {
   const GridGeometry& g = grid.geometry();
+  // No cell of the grid is farther than its diagonal (keeps a huge radius from overflowing).
+  radius_m = std::min(radius_m, std::hypot(g.width + 1.0, g.height + 1.0) * g.resolution);
   const double r_cells = radius_m / g.resolution;
   const int kmax = static_cast<int>(std::floor(r_cells));
   long best = -1;
@@ -277,6 +283,19 @@ bool AStarPlanner::nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int
 }
 
 PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal) {
+  return planWithGoalRule(grid, start, goal, opts_.allow_goal_adjust, opts_.max_goal_adjust);
+}
+
+PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal,
+                              double goal_tolerance) {
+  if (goal_tolerance > 0.0 && std::isfinite(goal_tolerance)) {
+    return planWithGoalRule(grid, start, goal, true, goal_tolerance);
+  }
+  return plan(grid, start, goal);
+}
+
+PlanResult AStarPlanner::planWithGoalRule(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal,
+                                          bool allow_goal_adjust, double max_goal_adjust) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   PlanResult r;
@@ -315,14 +334,14 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
   if (!traversable(grid.at(gx, gy))) {
     const bool obstacle = grid.isObstacle(gx, gy);
     int ax, ay;
-    if (!opts_.allow_goal_adjust || !nearestSafeCell(grid, gx, gy, opts_.max_goal_adjust, &ax, &ay)) {
+    if (!allow_goal_adjust || !nearestSafeCell(grid, gx, gy, max_goal_adjust, &ax, &ay)) {
       r.error = PlanError::kGoalNotSafe;
       if (obstacle) {
         msg << "goal is in an obstacle or unknown cell";
       } else {
         msg << "goal is " << grid.at(gx, gy) << " m from an obstacle (< " << opts_.safeDistance() << " m)";
       }
-      if (opts_.allow_goal_adjust) msg << " and no safe cell is within " << opts_.max_goal_adjust << " m";
+      if (allow_goal_adjust) msg << " and no safe cell is within " << max_goal_adjust << " m";
       r.message = msg.str();
       return r;
     }

@@ -1,20 +1,41 @@
 #include "motion_controller_ros.h"
 
 #include <cmath>
+#include <sstream>
 
 #include <geometry_msgs/Twist.h>
-#include <std_msgs/String.h>
+#include <mbot_msgs/FollowStatus.h>
 
+#include "mbot_common/ros/ros_params.h"
 #include "ros_glue.h"
 
 namespace mbot_planner {
 
+using mbot_msgs::FollowStatus;
+
+namespace {
+uint8_t followStatusState(FollowState s) {
+  switch (s) {
+    case FollowState::kIdle: return FollowStatus::IDLE;
+    case FollowState::kTurning: return FollowStatus::TURNING;
+    case FollowState::kTracking: return FollowStatus::TRACKING;
+    case FollowState::kArrived: return FollowStatus::ARRIVED;
+  }
+  return FollowStatus::IDLE;
+}
+}  // namespace
+
 MotionControllerRos::MotionControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), tf_listener_(tf_) {
-  if (!readParameters()) return;
+    : nh_(nh), pnh_(pnh), tf_listener_(tf_), tf_lookup_(tf_, "motion_controller_node", 2.0) {
+  if (!mbot_common::readRosParams(pnh_, "motion_controller_node", &opts_,
+                                  [](auto& get, MotionControllerNodeOptions* o, std::string* why) {
+                                    return readMotionControllerNodeOptions(get, o, why);
+                                  })) {
+    return;
+  }
   pursuit_ = std::make_unique<PurePursuit>(opts_.pursuit);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
-  state_pub_ = nh_.advertise<std_msgs::String>("follow_status", 10, true);
+  state_pub_ = nh_.advertise<FollowStatus>("follow_status", 10, true);
   plan_sub_ = nh_.subscribe("plan", 1, &MotionControllerRos::planCallback, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.rate), &MotionControllerRos::timerCallback, this);
   publishState();
@@ -23,68 +44,35 @@ MotionControllerRos::MotionControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh
            opts_.pursuit.lookahead, opts_.pursuit.max_linear, opts_.pursuit.max_angular, opts_.pursuit.goal_tolerance);
 }
 
-bool MotionControllerRos::readParameters() {
-  PurePursuitOptions& p = opts_.pursuit;
-  pnh_.param("lookahead", p.lookahead, p.lookahead);
-  pnh_.param("linear_gain", p.linear_gain, p.linear_gain);
-  pnh_.param("angular_gain", p.angular_gain, p.angular_gain);
-  pnh_.param("max_linear", p.max_linear, p.max_linear);
-  pnh_.param("min_linear", p.min_linear, p.min_linear);
-  pnh_.param("max_angular", p.max_angular, p.max_angular);
-  pnh_.param("max_linear_accel", p.max_linear_accel, p.max_linear_accel);
-  pnh_.param("max_angular_accel", p.max_angular_accel, p.max_angular_accel);
-  pnh_.param("turn_in_place_angle", p.turn_in_place_angle, p.turn_in_place_angle);
-  pnh_.param("turn_in_place_exit", p.turn_in_place_exit, p.turn_in_place_exit);
-  pnh_.param("turn_gain", p.turn_gain, p.turn_gain);
-  pnh_.param("goal_tolerance", p.goal_tolerance, p.goal_tolerance);
-  pnh_.param("search_window", p.search_window, p.search_window);
-  pnh_.param("rate", opts_.rate, opts_.rate);
-  pnh_.param("pose_timeout", opts_.pose_timeout, opts_.pose_timeout);
-  pnh_.param("map_frame", opts_.map_frame, opts_.map_frame);
-  pnh_.param("base_frame", opts_.base_frame, opts_.base_frame);
-  std::string why;
-  if (!p.valid(&why)) {
-    ROS_FATAL_STREAM("motion_controller_node: invalid parameter: ~" << why);
-    return false;
-  }
-  if (!(opts_.rate >= 1.0 && opts_.rate <= 1000.0)) {
-    ROS_FATAL("motion_controller_node: invalid parameter: ~rate must be in [1, 1000] Hz");
-    return false;
-  }
-  if (!(opts_.pose_timeout > 0.0 && opts_.pose_timeout <= 10.0)) {
-    ROS_FATAL("motion_controller_node: invalid parameter: ~pose_timeout must be in (0, 10] s");
-    return false;
-  }
-  if (opts_.map_frame.empty() || opts_.base_frame.empty()) {
-    ROS_FATAL("motion_controller_node: invalid parameter: ~map_frame and ~base_frame must not be empty");
-    return false;
-  }
-  return true;
+void MotionControllerRos::rejectPlan(const std::string& why) {
+  pursuit_->clear();
+  stale_ = false;
+  message_ = why;
+  publishState();
 }
 
 void MotionControllerRos::planCallback(const nav_msgs::Path::ConstPtr& msg) {
   if (msg->poses.empty()) {
     if (pursuit_->hasPath()) ROS_INFO("motion_controller_node: empty plan: stopping");
-    pursuit_->clear();
-    publishState();
+    rejectPlan("");
     return;
   }
   if (msg->header.frame_id != opts_.map_frame) {
-    ROS_WARN_STREAM_THROTTLE(1.0, "motion_controller_node: rejecting a plan in frame '"
-                                      << msg->header.frame_id << "' (expected '" << opts_.map_frame << "'): stopping");
-    pursuit_->clear();
-    publishState();
+    const std::string why = "rejected a plan in frame '" + msg->header.frame_id + "' (expected '" + opts_.map_frame + "')";
+    ROS_WARN_STREAM_THROTTLE(1.0, "motion_controller_node: " << why << ": stopping");
+    rejectPlan(why);
     return;
   }
   std::vector<Point2> path;
   std::string why;
   if (!pathFromMsg(*msg, &path, &why)) {
     ROS_WARN_STREAM_THROTTLE(1.0, "motion_controller_node: rejecting a plan: " << why << ": stopping");
-    pursuit_->clear();
-    publishState();
+    rejectPlan("rejected a plan: " + why);
     return;
   }
   pursuit_->setPath(path);
+  stale_ = false;
+  message_.clear();
   ROS_INFO("motion_controller_node: following a plan of %zu waypoints (%.2f m)", path.size(), pathLength(path));
   publishState();
 }
@@ -98,13 +86,18 @@ void MotionControllerRos::publish(const Command& c) {
 }
 
 void MotionControllerRos::publishState() {
-  const FollowState s = pursuit_->state();
-  if (state_published_ && s == last_state_) return;
-  std_msgs::String m;
-  m.data = followStateName(s);
+  const uint8_t state = stale_ ? static_cast<uint8_t>(FollowStatus::STALE_POSE) : followStatusState(pursuit_->state());
+  if (last_state_ == state && last_message_ == message_) return;
+  FollowStatus m;
+  m.header.stamp = ros::Time::now();
+  m.header.frame_id = opts_.map_frame;
+  m.state = state;
+  m.state_name = stale_ ? "stale_pose" : followStateName(pursuit_->state());
+  m.distance_to_go = pursuit_->hasPath() ? pursuit_->distanceToGo() : 0.0;
+  m.message = message_;
   state_pub_.publish(m);
-  last_state_ = s;
-  state_published_ = true;
+  last_state_ = state;
+  last_message_ = message_;
 }
 
 void MotionControllerRos::timerCallback(const ros::TimerEvent& e) {
@@ -118,20 +111,36 @@ void MotionControllerRos::timerCallback(const ros::TimerEvent& e) {
     publishState();
     return;
   }
-  Pose2 pose;
-  ros::Time stamp;
-  if (!lookupPose(tf_, opts_.map_frame, opts_.base_frame, ros::Time(0), &pose, &stamp) ||
-      (now - stamp).toSec() > opts_.pose_timeout) {
+  const mbot_common::TfPoseResult pose = tf_lookup_.lookup(opts_.map_frame, opts_.base_frame, ros::Time(0));
+  const double age = pose ? (now - pose.stamp).toSec() : 0.0;
+  if (!pose || age > opts_.pose_timeout) {
     ROS_WARN_THROTTLE(2.0, "motion_controller_node: pose %s -> %s is stale or missing: stopping",
                       opts_.map_frame.c_str(), opts_.base_frame.c_str());
     publish(pursuit_->stop(dt));
+    if (!stale_) {
+      std::ostringstream why;
+      why.precision(3);
+      if (pose) {
+        why << "pose " << opts_.map_frame << " -> " << opts_.base_frame << " is " << age << " s old (> pose_timeout "
+            << opts_.pose_timeout << " s): stopped";
+      } else {
+        why << "no pose " << opts_.map_frame << " -> " << opts_.base_frame << ": " << pose.message << ": stopped";
+      }
+      stale_ = true;
+      message_ = why.str();
+      publishState();
+    }
     return;
   }
-  publish(pursuit_->update(pose, dt));
+  if (stale_) {
+    stale_ = false;
+    message_.clear();
+  }
+  publish(pursuit_->update(pose.pose, dt));
   publishState();
   if (pursuit_->state() == FollowState::kArrived) {
     ROS_INFO("motion_controller_node: arrived (%.3f m from the last waypoint)",
-             std::hypot(pursuit_->path().back().x - pose.x, pursuit_->path().back().y - pose.y));
+             std::hypot(pursuit_->path().back().x - pose.pose.x, pursuit_->path().back().y - pose.pose.y));
   }
 }
 

@@ -1,5 +1,5 @@
-// motion_controller_node glue: follows `plan` with Pure Pursuit on tf map -> base_link and
-// publishes cmd_vel.
+// motion_controller_node glue: follows `plan` with Pure Pursuit on tf map -> base_link,
+// publishes cmd_vel and the typed follow_status (mbot_msgs/FollowStatus).
 #pragma once
 
 #include <memory>
@@ -9,17 +9,11 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "mbot_common/ros/tf_lookup.h"
 #include "mbot_planner/pure_pursuit.h"
+#include "motion_controller_node_options.h"
 
 namespace mbot_planner {
-
-struct MotionControllerNodeOptions {
-  PurePursuitOptions pursuit;
-  double rate = 20.0;          ///< [Hz] control rate
-  double pose_timeout = 0.5;   ///< [s] older poses stop the robot
-  std::string map_frame = "map";
-  std::string base_frame = "base_link";
-};
 
 class MotionControllerRos {
  public:
@@ -27,10 +21,12 @@ class MotionControllerRos {
   bool ok() const { return ok_; }
 
  private:
-  bool readParameters();
   void planCallback(const nav_msgs::Path::ConstPtr& msg);
   void timerCallback(const ros::TimerEvent& e);
   void publish(const Command& c);
+  /// Drops the path (a rejected or empty plan): stops; `why` goes into the status.
+  void rejectPlan(const std::string& why);
+  /// Publishes follow_status when the state or its message changed.
   void publishState();
 
   ros::NodeHandle nh_, pnh_;
@@ -39,13 +35,16 @@ class MotionControllerRos {
   std::unique_ptr<PurePursuit> pursuit_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
+  mbot_common::TfPoseLookup tf_lookup_;
   ros::Subscriber plan_sub_;
   ros::Publisher cmd_pub_, state_pub_;
   ros::Timer timer_;
   ros::Time last_tick_;
   Command last_cmd_;
-  FollowState last_state_ = FollowState::kIdle;
-  bool state_published_ = false;
+  bool stale_ = false;        ///< has a path but no recent pose: stopped
+  std::string message_;       ///< the reason of the current state (a rejected plan, a stale pose)
+  int last_state_ = -1;       ///< FollowStatus state last published (-1: none yet)
+  std::string last_message_;  ///< its message
 };
 
 }  // namespace mbot_planner

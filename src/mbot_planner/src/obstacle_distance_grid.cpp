@@ -7,22 +7,11 @@
 
 namespace mbot_planner {
 
+using mbot_common::GridGeometry;
+
 namespace {
 constexpr double kFar = 1e20;  // "no obstacle" in the squared transform
 std::atomic<uint64_t> g_version{0};
-}
-
-bool GridGeometry::worldToCell(double x, double y, int* cx, int* cy) const {
-  const double gx = std::floor((x - origin_x) / resolution);
-  const double gy = std::floor((y - origin_y) / resolution);
-  if (!std::isfinite(gx) || !std::isfinite(gy)) {
-    *cx = *cy = -1;
-    return false;
-  }
-  constexpr double kBig = 1e9;
-  *cx = static_cast<int>(std::max(-kBig, std::min(kBig, gx)));
-  *cy = static_cast<int>(std::max(-kBig, std::min(kBig, gy)));
-  return inside(*cx, *cy);
 }
 
 bool ObstacleDistanceGridOptions::valid(std::string* why) const {
@@ -30,8 +19,8 @@ bool ObstacleDistanceGridOptions::valid(std::string* why) const {
     if (why) *why = "occupied_threshold must be in 1..100";
     return false;
   }
-  if (!(max_distance > 0.0)) {
-    if (why) *why = "max_distance must be > 0 (inf allowed)";
+  if (!(distance_cap >= 0.0)) {
+    if (why) *why = "distance_cap must be >= 0 m (0 = no cap)";
     return false;
   }
   return true;
@@ -96,7 +85,7 @@ void ObstacleDistanceGrid::updateRegion(const std::vector<int8_t>& values, int x
   if (values.size() != geom_.size()) {
     throw std::invalid_argument("ObstacleDistanceGrid::updateRegion: values.size() != width*height");
   }
-  if (!std::isfinite(opts_.max_distance)) {
+  if (!std::isfinite(opts_.cap())) {
     build(geom_, values);
     return;
   }
@@ -111,7 +100,7 @@ void ObstacleDistanceGrid::updateRegion(const std::vector<int8_t>& values, int x
       obstacle_[i] = isObstacleValue(values[i]) ? 1 : 0;
     }
   }
-  const int c = static_cast<int>(std::ceil(opts_.max_distance / geom_.resolution)) + 1;
+  const int c = static_cast<int>(std::ceil(opts_.cap() / geom_.resolution)) + 1;
   const int wx0 = std::max(0, x0 - c), wy0 = std::max(0, y0 - c);
   const int wx1 = std::min(geom_.width - 1, x1 + c), wy1 = std::min(geom_.height - 1, y1 + c);
   transformWindow(std::max(0, x0 - 2 * c), std::max(0, y0 - 2 * c), std::min(geom_.width - 1, x1 + 2 * c),
@@ -136,7 +125,7 @@ void ObstacleDistanceGrid::transformWindow(int x0, int y0, int x1, int y1, int w
   }
   // Rows (only the rows written back are needed).
   const double res = geom_.resolution;
-  const float cap = static_cast<float>(opts_.max_distance);
+  const float cap = static_cast<float>(opts_.cap());
   for (int y = wy0 - y0; y <= wy1 - y0; ++y) {
     double* row = &col_[static_cast<size_t>(y) * w];
     distanceTransform1d(row, w, d_.data(), v_.data(), z_.data());

@@ -1,30 +1,27 @@
-// planner_node glue: map -> ObstacleDistanceGrid, plan_path service, move_base_simple/goal,
-// plan publication and replanning when the map makes the current path unsafe.
+// planner_node glue: map -> ObstacleDistanceGrid, the plan_path (mbot_msgs/PlanPath) and
+// make_plan (nav_msgs/GetPlan) services, move_base_simple/goal, plan publication, the typed
+// plan_status and replanning when the map makes the current path unsafe.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/PoseStamped.h>
+#include <mbot_msgs/PlanPath.h>
+#include <mbot_msgs/PlanStatus.h>
 #include <nav_msgs/GetPlan.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "mbot_common/ros/tf_lookup.h"
 #include "mbot_planner/astar_planner.h"
 #include "mbot_planner/obstacle_distance_grid.h"
+#include "planner_node_options.h"
 
 namespace mbot_planner {
-
-struct PlannerNodeOptions {
-  AStarOptions astar;
-  ObstacleDistanceGridOptions grid;
-  std::string map_frame = "map";
-  std::string base_frame = "base_link";
-  bool publish_distance_grid = true;
-  double distance_grid_display_max = 0.5;  ///< [m]
-  double tf_timeout = 0.5;                 ///< [s] wait for the robot pose this long
-};
 
 class PlannerRos {
  public:
@@ -33,15 +30,24 @@ class PlannerRos {
   bool ok() const { return ok_; }
 
  private:
-  bool readParameters();
   void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void goalCallback(const geometry_msgs::PoseStamped::ConstPtr& msg);
-  bool planService(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res);
+  bool planPathService(mbot_msgs::PlanPath::Request& req, mbot_msgs::PlanPath::Response& res);
+  bool makePlanService(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res);
+  /// Both services: plans from `start` (an empty frame: the robot's pose) to `goal`; the plan is
+  /// empty on failure; the status is published and returned.
+  mbot_msgs::PlanStatus answer(const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
+                               double tolerance, nav_msgs::Path* plan);
   /// Plans and publishes the status; the path is empty on failure.
-  PlanResult runPlan(const Point2& start, const Point2& goal, const std::string& source, double goal_tolerance);
-  bool robotPosition(Point2* p);
-  bool checkPose(const geometry_msgs::PoseStamped& pose, const char* what, Point2* p);
-  void publishStatus(const std::string& source, const PlanResult& r, double time_ms);
+  PlanResult runPlan(const Point2& start, const Point2& goal, const std::string& source, double goal_tolerance,
+                     mbot_msgs::PlanStatus* status = nullptr);
+  /// A request the node cannot plan: warns, publishes and returns the status.
+  mbot_msgs::PlanStatus fail(uint8_t error, const std::string& message, const std::string& source,
+                             const Point2& start, const Point2& goal);
+  /// The robot's position from tf; false with the reason.
+  bool robotPosition(Point2* p, std::string* why);
+  /// The position of a pose in map_frame; false (with the reason) in another frame.
+  bool inMapFrame(const geometry_msgs::PoseStamped& pose, const char* what, Point2* p, std::string* why) const;
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
@@ -55,9 +61,10 @@ class PlannerRos {
   std::vector<Point2> current_path_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
+  mbot_common::TfPoseLookup tf_lookup_;
   ros::Subscriber map_sub_, goal_sub_;
   ros::Publisher plan_pub_, status_pub_, distance_pub_;
-  ros::ServiceServer plan_srv_;
+  ros::ServiceServer plan_srv_, make_plan_srv_;
 };
 
 }  // namespace mbot_planner

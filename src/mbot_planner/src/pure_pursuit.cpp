@@ -7,7 +7,6 @@
 namespace mbot_planner {
 
 namespace {
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 double clampAbs(double v, double m) { return std::max(-m, std::min(m, v)); }
 }  // namespace
 
@@ -84,7 +83,7 @@ Command PurePursuit::limit(double v, double w, double dt) {
 
 Command PurePursuit::stop(double dt) { return limit(0.0, 0.0, dt); }
 
-Command PurePursuit::update(const Pose2& pose, double dt) {
+Command PurePursuit::update(const mbot_common::Pose2D& pose, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) dt = 1e-3;
   if (path_.empty() || state_ == FollowState::kArrived || state_ == FollowState::kIdle) return stop(dt);
   const Point2& end = path_.back();
@@ -122,7 +121,7 @@ Command PurePursuit::update(const Pose2& pose, double dt) {
   const double alpha = std::atan2(yl, xl);
   if (state_ == FollowState::kTracking && std::abs(alpha) > opts_.turn_in_place_angle) state_ = FollowState::kTurning;
   if (state_ == FollowState::kTurning && std::abs(alpha) < opts_.turn_in_place_exit) state_ = FollowState::kTracking;
-  if (state_ == FollowState::kTurning) return limit(0.0, opts_.turn_gain * wrapAngle(alpha), dt);
+  if (state_ == FollowState::kTurning) return limit(0.0, opts_.turn_gain * mbot_common::wrapAngle(alpha), dt);
   // Forward speed from the distance to go; never faster than the robot can stop in.
   double v = opts_.linear_gain * remaining;
   v = std::min(v, std::sqrt(2.0 * opts_.max_linear_accel * remaining));

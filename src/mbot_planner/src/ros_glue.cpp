@@ -1,39 +1,22 @@
 #include "ros_glue.h"
 
+#include <algorithm>
 #include <cmath>
 
-#include <ros/ros.h>
-#include <tf2/LinearMath/Quaternion.h>
-#include <tf2/utils.h>
+#include "mbot_common/ros/msg_conversion.h"
 
 namespace mbot_planner {
 
-bool gridGeometryFromMsg(const nav_msgs::OccupancyGrid& msg, GridGeometry* g, std::string* why) {
-  const auto& info = msg.info;
-  const double yaw = yawFromQuaternion(info.origin.orientation);
-  if (!(info.resolution > 0.0f) || !std::isfinite(info.resolution)) {
-    *why = "resolution must be > 0";
-    return false;
-  }
-  if (std::abs(yaw) > 1e-6) {
-    *why = "maps with a rotated origin are not supported";
-    return false;
-  }
-  if (msg.data.size() != static_cast<size_t>(info.width) * info.height) {
-    *why = "data size " + std::to_string(msg.data.size()) + " != width * height";
-    return false;
-  }
-  if (!std::isfinite(info.origin.position.x) || !std::isfinite(info.origin.position.y)) {
-    *why = "origin is not finite";
-    return false;
-  }
-  g->width = static_cast<int>(info.width);
-  g->height = static_cast<int>(info.height);
-  g->resolution = info.resolution;
-  g->origin_x = info.origin.position.x;
-  g->origin_y = info.origin.position.y;
-  return true;
+using mbot_common::GridGeometry;
+
+namespace {
+geometry_msgs::Point pointMsg(const Point2& p) {
+  geometry_msgs::Point m;
+  m.x = std::isfinite(p.x) ? p.x : 0.0;
+  m.y = std::isfinite(p.y) ? p.y : 0.0;
+  return m;
 }
+}  // namespace
 
 nav_msgs::Path pathToMsg(const std::vector<Point2>& path, const std::string& frame, const ros::Time& stamp) {
   nav_msgs::Path msg;
@@ -49,12 +32,7 @@ nav_msgs::Path pathToMsg(const std::vector<Point2>& path, const std::string& fra
     p.header = msg.header;
     p.pose.position.x = path[i].x;
     p.pose.position.y = path[i].y;
-    tf2::Quaternion q;
-    q.setRPY(0.0, 0.0, yaw);
-    p.pose.orientation.x = q.x();
-    p.pose.orientation.y = q.y();
-    p.pose.orientation.z = q.z();
-    p.pose.orientation.w = q.w();
+    p.pose.orientation = mbot_common::quaternionFromYaw(yaw);
     msg.poses.push_back(p);
   }
   return msg;
@@ -76,45 +54,82 @@ bool pathFromMsg(const nav_msgs::Path& msg, std::vector<Point2>* path, std::stri
 
 nav_msgs::OccupancyGrid distanceGridToMsg(const ObstacleDistanceGrid& grid, double display_max,
                                           const std::string& frame, const ros::Time& stamp) {
-  const GridGeometry& g = grid.geometry();
-  nav_msgs::OccupancyGrid msg;
-  msg.header.frame_id = frame;
-  msg.header.stamp = stamp;
-  msg.info.map_load_time = stamp;
-  msg.info.resolution = static_cast<float>(g.resolution);
-  msg.info.width = static_cast<uint32_t>(g.width);
-  msg.info.height = static_cast<uint32_t>(g.height);
-  msg.info.origin.position.x = g.origin_x;
-  msg.info.origin.position.y = g.origin_y;
-  msg.info.origin.orientation.w = 1.0;
-  msg.data.resize(g.size());
   const auto& d = grid.distances();
+  std::vector<int8_t> data(d.size());
   for (size_t i = 0; i < d.size(); ++i) {
     const double v = 100.0 * (1.0 - std::min(1.0, d[i] / display_max));
-    msg.data[i] = static_cast<int8_t>(std::lround(v));
+    data[i] = static_cast<int8_t>(std::lround(v));
   }
-  return msg;
+  return mbot_common::gridToRos(grid.geometry(), data, frame, stamp);
 }
 
-double yawFromQuaternion(const geometry_msgs::Quaternion& q) {
-  const double n = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
-  if (!(n > 1e-12) || !std::isfinite(n)) return 0.0;
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), q.w * q.w + q.x * q.x - q.y * q.y - q.z * q.z);
+uint8_t planStatusError(PlanError e) {
+  using S = mbot_msgs::PlanStatus;
+  switch (e) {
+    case PlanError::kNone: return S::NONE;
+    case PlanError::kStartOutsideMap: return S::START_OUTSIDE_MAP;
+    case PlanError::kGoalOutsideMap: return S::GOAL_OUTSIDE_MAP;
+    case PlanError::kStartNotSafe: return S::START_NOT_SAFE;
+    case PlanError::kGoalNotSafe: return S::GOAL_NOT_SAFE;
+    case PlanError::kNoPath: return S::NO_PATH;
+    case PlanError::kTimeout: return S::TIMEOUT;
+  }
+  return S::NO_PATH;
 }
 
-bool lookupPose(const tf2_ros::Buffer& tf, const std::string& fixed, const std::string& base, const ros::Time& stamp,
-                Pose2* pose, ros::Time* pose_stamp, const ros::Duration& timeout) {
-  try {
-    const geometry_msgs::TransformStamped t = tf.lookupTransform(fixed, base, stamp, timeout);
-    pose->x = t.transform.translation.x;
-    pose->y = t.transform.translation.y;
-    pose->theta = tf2::getYaw(t.transform.rotation);
-    if (pose_stamp) *pose_stamp = t.header.stamp;
-    return std::isfinite(pose->x) && std::isfinite(pose->y) && std::isfinite(pose->theta);
-  } catch (const tf2::TransformException& e) {
-    ROS_WARN_STREAM_THROTTLE(2.0, "no transform " << fixed << " -> " << base << " at " << stamp << ": " << e.what());
-    return false;
+std::string planStatusErrorName(uint8_t error) {
+  using S = mbot_msgs::PlanStatus;
+  switch (error) {
+    case S::NONE: return "";
+    case S::START_OUTSIDE_MAP: return planErrorName(PlanError::kStartOutsideMap);
+    case S::GOAL_OUTSIDE_MAP: return planErrorName(PlanError::kGoalOutsideMap);
+    case S::START_NOT_SAFE: return planErrorName(PlanError::kStartNotSafe);
+    case S::GOAL_NOT_SAFE: return planErrorName(PlanError::kGoalNotSafe);
+    case S::NO_PATH: return planErrorName(PlanError::kNoPath);
+    case S::TIMEOUT: return planErrorName(PlanError::kTimeout);
+    case S::NO_MAP: return "NoMap";
+    case S::NO_ROBOT_POSE: return "NoRobotPose";
+    case S::WRONG_FRAME: return "WrongFrame";
   }
+  return "Unknown";
+}
+
+mbot_msgs::PlanStatus planStatusToMsg(const PlanResult& r, const std::string& source, double time_ms,
+                                      const std::string& frame, const ros::Time& stamp) {
+  mbot_msgs::PlanStatus s;
+  s.header.frame_id = frame;
+  s.header.stamp = stamp;
+  s.source = source;
+  s.found = r.found();
+  s.error = planStatusError(r.error);
+  s.error_name = planStatusErrorName(s.error);
+  s.message = r.message;
+  s.start = pointMsg(r.start);
+  s.goal = pointMsg(r.goal);
+  s.waypoints = static_cast<uint32_t>(r.path.size());
+  s.length_m = r.length_m;
+  s.min_clearance_m = r.found() ? r.min_clearance_m : 0.0;
+  s.expansions = static_cast<uint32_t>(std::max(0, r.expansions));
+  s.time_ms = time_ms;
+  s.start_adjusted = r.start_adjusted;
+  s.goal_adjusted = r.goal_adjusted;
+  return s;
+}
+
+mbot_msgs::PlanStatus nodeFailureStatus(uint8_t error, const std::string& message, const std::string& source,
+                                        const Point2& start, const Point2& goal, const std::string& frame,
+                                        const ros::Time& stamp) {
+  mbot_msgs::PlanStatus s;
+  s.header.frame_id = frame;
+  s.header.stamp = stamp;
+  s.source = source;
+  s.found = false;
+  s.error = error;
+  s.error_name = planStatusErrorName(error);
+  s.message = message;
+  s.start = pointMsg(start);
+  s.goal = pointMsg(goal);
+  return s;
 }
 
 }  // namespace mbot_planner

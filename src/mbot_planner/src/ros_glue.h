@@ -1,23 +1,20 @@
-// ROS glue shared by the planner and the controller: message conversion and one tf helper.
+// ROS glue shared by the planner and the controller: path and distance-grid messages, and the
+// typed plan status. Poses, quaternions, map geometry and tf come from mbot_common_ros.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
-#include <geometry_msgs/PoseStamped.h>
+#include <mbot_msgs/PlanStatus.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
-#include <tf2_ros/buffer.h>
+#include <ros/time.h>
 
 #include "mbot_planner/astar_planner.h"
 #include "mbot_planner/obstacle_distance_grid.h"
-#include "mbot_planner/pure_pursuit.h"
 
 namespace mbot_planner {
-
-/// Geometry of an OccupancyGrid message; false (with the reason) when it cannot be planned
-/// on: rotated origin, non-positive resolution, data size != width * height.
-bool gridGeometryFromMsg(const nav_msgs::OccupancyGrid& msg, GridGeometry* g, std::string* why);
 
 /// Waypoints -> nav_msgs/Path (orientation of each pose along the next segment).
 nav_msgs::Path pathToMsg(const std::vector<Point2>& path, const std::string& frame, const ros::Time& stamp);
@@ -29,12 +26,18 @@ bool pathFromMsg(const nav_msgs::Path& msg, std::vector<Point2>* path, std::stri
 nav_msgs::OccupancyGrid distanceGridToMsg(const ObstacleDistanceGrid& grid, double display_max,
                                           const std::string& frame, const ros::Time& stamp);
 
-double yawFromQuaternion(const geometry_msgs::Quaternion& q);
+/// The mbot_msgs/PlanStatus constant of a planner failure (NONE for kNone).
+uint8_t planStatusError(PlanError e);
+/// The CamelCase name of a PlanStatus constant ("NoPath", "NoMap", ...; "" for NONE).
+std::string planStatusErrorName(uint8_t error);
 
-/// The pose of `base` in `fixed` at the latest time (or `stamp`), waiting up to `timeout`; false
-/// with a throttled warning naming the frames when tf cannot answer. `pose_stamp` receives the
-/// transform's stamp.
-bool lookupPose(const tf2_ros::Buffer& tf, const std::string& fixed, const std::string& base, const ros::Time& stamp,
-                Pose2* pose, ros::Time* pose_stamp, const ros::Duration& timeout = ros::Duration(0));
+/// The status of one plan of the planner (found or one of its typed failures). Non-finite
+/// start / goal coordinates are written as 0 (the message says why).
+mbot_msgs::PlanStatus planStatusToMsg(const PlanResult& r, const std::string& source, double time_ms,
+                                      const std::string& frame, const ros::Time& stamp);
+/// The status of a request the node could not plan (NO_MAP, NO_ROBOT_POSE, WRONG_FRAME).
+mbot_msgs::PlanStatus nodeFailureStatus(uint8_t error, const std::string& message, const std::string& source,
+                                        const Point2& start, const Point2& goal, const std::string& frame,
+                                        const ros::Time& stamp);
 
 }  // namespace mbot_planner

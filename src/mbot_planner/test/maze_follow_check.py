@@ -2,14 +2,16 @@
 """rostest: plan and follow in the simulated maze (ground-truth localization).
 
 1. A goal outside the maze's outer wall (free, but unreachable) sent on move_base_simple/goal:
-   plan_status reports NoPath, an empty plan is published and the robot stays still.
-2. Two goals through the plan_path service (start = the robot's pose), each plan published on
-   `plan` for the controller; one goal sent as a move_base_simple/goal message.
+   plan_status (mbot_msgs/PlanStatus) reports NO_PATH, an empty plan is published and the robot
+   stays still.
+2. Two goals through the plan_path service (mbot_msgs/PlanPath, start = the robot's pose), each
+   plan published on `plan` for the controller; one goal sent as a move_base_simple/goal message.
+   Arrival is follow_status (mbot_msgs/FollowStatus) ARRIVED.
    Each: arrival within ~goal_tolerance (+ ~arrival_slack) of the goal, from ground truth.
 Throughout: the ground truth never comes closer than ~robot_radius to a wall (distance from the
 robot centre to the nearest occupied cell centre of ground_truth/map).
 """
-import json
+import copy
 import math
 import sys
 import unittest
@@ -19,9 +21,17 @@ import rospy
 import rostest
 import tf2_ros
 from geometry_msgs.msg import PoseStamped
+from mbot_common import quaternion_msg_from_yaw
+from mbot_msgs.msg import FollowStatus, PlanStatus
+from mbot_msgs.srv import PlanPath, PlanPathRequest
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
-from nav_msgs.srv import GetPlan, GetPlanRequest
-from std_msgs.msg import String
+
+
+def without_seq(msg):
+    """A copy with header.seq 0: the published status carries the publisher's sequence number."""
+    m = copy.deepcopy(msg)
+    m.header.seq = 0
+    return m
 
 
 class MazeFollow(unittest.TestCase):
@@ -40,8 +50,8 @@ class MazeFollow(unittest.TestCase):
         self.plans = []
         rospy.Subscriber("ground_truth/map", OccupancyGrid, self.on_map)
         rospy.Subscriber("ground_truth/odom", Odometry, self.on_odom)
-        rospy.Subscriber("plan_status", String, lambda m: self.statuses.append(json.loads(m.data)))
-        rospy.Subscriber("follow_status", String, self.on_follow)
+        rospy.Subscriber("plan_status", PlanStatus, lambda m: self.statuses.append(m))
+        rospy.Subscriber("follow_status", FollowStatus, self.on_follow)
         rospy.Subscriber("plan", Path, lambda m: self.plans.append(m))
         self.goal_pub = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1)
         self.plan_pub = rospy.Publisher("plan", Path, queue_size=1, latch=True)
@@ -62,7 +72,7 @@ class MazeFollow(unittest.TestCase):
                 self.min_wall, self.min_wall_at = d, (p.x, p.y)
 
     def on_follow(self, m):
-        self.follow = m.data
+        self.follow = m.state
 
     def wait(self, cond, timeout, what):
         end = rospy.Time.now() + rospy.Duration(timeout)
@@ -76,12 +86,12 @@ class MazeFollow(unittest.TestCase):
         g.header.frame_id = "map"
         g.header.stamp = rospy.Time.now()
         g.pose.position.x, g.pose.position.y = x, y
-        g.pose.orientation.w = 1.0
+        g.pose.orientation = quaternion_msg_from_yaw(0.0)
         return g
 
     def wait_arrival(self, goal, timeout):
         rospy.sleep(0.5)
-        self.wait(lambda: self.follow == "arrived", timeout, "arrival at %s" % (goal,))
+        self.wait(lambda: self.follow == FollowStatus.ARRIVED, timeout, "arrival at %s" % (goal,))
         rospy.sleep(1.0)  # come to rest
         err = math.hypot(self.pose[0] - goal[0], self.pose[1] - goal[1])
         rospy.loginfo("arrived at (%.3f, %.3f): %.3f m from the goal %s", self.pose[0], self.pose[1], err, goal)
@@ -90,7 +100,7 @@ class MazeFollow(unittest.TestCase):
     def test_maze(self):
         self.wait(lambda: self.tree is not None and self.pose is not None, 30.0, "the world map and ground truth")
         rospy.wait_for_service("plan_path", 30.0)
-        plan_path = rospy.ServiceProxy("plan_path", GetPlan)
+        plan_path = rospy.ServiceProxy("plan_path", PlanPath)
         self.wait(lambda: self.goal_pub.get_num_connections() > 0, 10.0, "the planner's goal subscriber")
         tf = tf2_ros.Buffer()
         tf2_ros.TransformListener(tf)
@@ -103,8 +113,10 @@ class MazeFollow(unittest.TestCase):
         self.goal_pub.publish(self.goal_msg(*self.unreachable))
         self.wait(lambda: len(self.statuses) > n_status, 10.0, "plan_status after the unreachable goal")
         st = self.statuses[-1]
-        self.assertFalse(st["found"])
-        self.assertEqual(st["error"], "NoPath", st)
+        self.assertFalse(st.found)
+        self.assertEqual(st.error, PlanStatus.NO_PATH, st)
+        self.assertEqual(st.error_name, "NoPath")
+        self.assertEqual(st.source, "goal")
         self.wait(lambda: len(self.plans) > n_plans, 5.0, "the empty plan")
         self.assertEqual(len(self.plans[-1].poses), 0)
         rospy.sleep(3.0)
@@ -114,18 +126,20 @@ class MazeFollow(unittest.TestCase):
         # 2. Goals through the service, the last one as a move_base_simple/goal message.
         for i, goal in enumerate(self.goals):
             if i < len(self.goals) - 1:
-                req = GetPlanRequest()
+                req = PlanPathRequest()
                 req.start.header.frame_id = ""  # the robot's pose
                 req.goal = self.goal_msg(*goal)
                 n_status = len(self.statuses)
                 res = plan_path(req)
                 self.wait(lambda: len(self.statuses) > n_status, 5.0, "plan_status after plan_path")
-                self.assertGreater(len(res.plan.poses), 1, "no plan to %s: %s" % (goal, self.statuses[-1]))
+                self.assertGreater(len(res.plan.poses), 1, "no plan to %s: %s" % (goal, res.status))
+                self.assertTrue(res.status.found)
+                self.assertEqual(without_seq(res.status), without_seq(self.statuses[-1]))
                 self.assertEqual(res.plan.header.frame_id, "map")
                 last = res.plan.poses[-1].pose.position
                 self.assertAlmostEqual(last.x, goal[0], places=6)
                 self.assertAlmostEqual(last.y, goal[1], places=6)
-                self.assertGreaterEqual(self.statuses[-1]["min_clearance_m"], self.radius)
+                self.assertGreaterEqual(self.statuses[-1].min_clearance_m, self.radius)
                 self.plan_pub.publish(res.plan)
             else:
                 n_plans, n_status = len(self.plans), len(self.statuses)
@@ -133,8 +147,9 @@ class MazeFollow(unittest.TestCase):
                 self.wait(lambda: len(self.plans) > n_plans and len(self.plans[-1].poses) > 1, 10.0,
                           "a plan for the move_base_simple/goal message")
                 self.wait(lambda: len(self.statuses) > n_status, 5.0, "plan_status after the goal")
-                self.assertEqual(self.statuses[-1]["source"], "goal")
-                self.assertGreaterEqual(self.statuses[-1]["min_clearance_m"], self.radius)
+                self.assertEqual(self.statuses[-1].source, "goal")
+                self.assertTrue(self.statuses[-1].found)
+                self.assertGreaterEqual(self.statuses[-1].min_clearance_m, self.radius)
             self.wait_arrival(goal, 90.0)
         rospy.loginfo("closest approach of the ground truth to a wall: %.3f m at %s", self.min_wall, self.min_wall_at)
         self.assertGreaterEqual(self.min_wall, self.radius,

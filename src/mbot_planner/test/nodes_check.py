@@ -3,16 +3,19 @@
 
 - every key of the shipped config/*.yaml is loaded on the parameter server with its value and
   documented in the README's parameter tables;
-- bad input keeps the nodes running with a typed status: NaN / outside-map / in-obstacle goals,
-  wrong frames, a start outside the map, a malformed map;
+- plan_path (mbot_msgs/PlanPath) and make_plan (nav_msgs/GetPlan) before a map: NO_MAP;
+- bad input keeps the nodes running with a typed status (mbot_msgs/PlanStatus on plan_status and
+  in the PlanPath response): NaN / outside-map / in-obstacle goals, wrong frames, a start outside
+  the map, no robot pose from tf, a malformed map; make_plan answers nav_msgs/GetPlan;
 - plan_path's tolerance adjusts an unsafe goal; a map update that blocks the current plan makes
   the planner replan around the new wall;
 - the controller rejects NaN / wrong-frame plans, drives on a fresh pose, stops when the pose is
-  stale and on an empty plan;
+  stale (follow_status STALE_POSE) and on an empty plan (mbot_msgs/FollowStatus);
 - invalid parameters stop each node with a FATAL naming the parameter;
 - astar_cli: the maze case file passes, exit codes 0 / 3 / 2, a BotLab .map with a narrow and a
   wide gap.
 """
+import copy
 import json
 import math
 import os
@@ -27,9 +30,11 @@ import rostest
 import tf2_ros
 import yaml
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from mbot_common import quaternion_msg_from_yaw
+from mbot_msgs.msg import FollowStatus, PlanStatus
+from mbot_msgs.srv import PlanPath, PlanPathRequest
 from nav_msgs.msg import OccupancyGrid, Path
 from nav_msgs.srv import GetPlan, GetPlanRequest
-from std_msgs.msg import String
 
 PKG = rospkg.RosPack().get_path("mbot_planner")
 RES = 0.05
@@ -62,7 +67,7 @@ def pose(x, y, frame="map"):
     p.header.frame_id = frame
     p.header.stamp = rospy.Time.now()
     p.pose.position.x, p.pose.position.y = x, y
-    p.pose.orientation.w = 1.0
+    p.pose.orientation = quaternion_msg_from_yaw(0.0)
     return p
 
 
@@ -74,14 +79,21 @@ def path_msg(points, frame="map"):
     return m
 
 
+def without_seq(msg):
+    """A copy with header.seq 0: the published status carries the publisher's sequence number."""
+    m = copy.deepcopy(msg)
+    m.header.seq = 0
+    return m
+
+
 class Nodes(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.statuses, cls.plans, cls.cmds, cls.follow = [], [], [], []
-        rospy.Subscriber("plan_status", String, lambda m: cls.statuses.append(json.loads(m.data)))
+        rospy.Subscriber("plan_status", PlanStatus, lambda m: cls.statuses.append(m))
         rospy.Subscriber("plan", Path, lambda m: cls.plans.append(m))
         rospy.Subscriber("cmd_vel", Twist, lambda m: cls.cmds.append((rospy.get_time(), m.linear.x, m.angular.z)))
-        rospy.Subscriber("follow_status", String, lambda m: cls.follow.append(m.data))
+        rospy.Subscriber("follow_status", FollowStatus, lambda m: cls.follow.append(m))
         cls.dgrid = []
         rospy.Subscriber("planner/distance_grid", OccupancyGrid, lambda m: cls.dgrid.append(m))
         cls.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
@@ -91,7 +103,18 @@ class Nodes(unittest.TestCase):
         cls.robot = None  # (x, y, yaw) broadcast by the tf timer while set
         rospy.Timer(rospy.Duration(0.05), cls.tick)
         rospy.wait_for_service("plan_path", 20.0)
-        cls.plan_path = rospy.ServiceProxy("plan_path", GetPlan)
+        rospy.wait_for_service("make_plan", 20.0)
+        cls.plan_path = rospy.ServiceProxy("plan_path", PlanPath)
+        cls.make_plan = rospy.ServiceProxy("make_plan", GetPlan)
+        # Before any map: both services answer with an empty plan and NO_MAP (checked in test_0).
+        req = PlanPathRequest()
+        req.start, req.goal = pose(0.5, 0.5), pose(2.5, 1.5)
+        cls.before_map = cls.plan_path(req)
+        rospy.sleep(0.5)
+        cls.before_map_topic = cls.statuses[-1] if cls.statuses else None
+        greq = GetPlanRequest()
+        greq.start, greq.goal = pose(0.5, 0.5), pose(2.5, 1.5)
+        cls.before_map_get_plan = cls.make_plan(greq)
         cls.map_pub.publish(make_map())
         rospy.sleep(1.0)
 
@@ -103,18 +126,37 @@ class Nodes(unittest.TestCase):
         t.header.stamp = rospy.Time.now()
         t.header.frame_id, t.child_frame_id = "map", "base_link"
         t.transform.translation.x, t.transform.translation.y = cls.robot[0], cls.robot[1]
-        t.transform.rotation.z, t.transform.rotation.w = math.sin(cls.robot[2] / 2), math.cos(cls.robot[2] / 2)
+        t.transform.rotation = quaternion_msg_from_yaw(cls.robot[2])
         cls.tf.sendTransform(t)
 
     def call(self, start, goal, tol=0.0):
+        """plan_path: the plan and the status, which must also be published on plan_status."""
         n = len(self.statuses)
-        req = GetPlanRequest()
+        req = PlanPathRequest()
         req.start, req.goal, req.tolerance = start, goal, tol
         res = self.plan_path(req)
         end = rospy.Time.now() + rospy.Duration(3.0)
         while len(self.statuses) == n and rospy.Time.now() < end:
             rospy.sleep(0.02)
-        return res.plan, (self.statuses[-1] if len(self.statuses) > n else None)
+        st = self.statuses[-1] if len(self.statuses) > n else None
+        self.assertIsNotNone(st, "no plan_status after plan_path")
+        self.assertEqual(without_seq(st), without_seq(res.status))  # roscpp numbers published headers
+        self.assertEqual(st.source, "service")
+        self.assertEqual(st.found, len(res.plan.poses) > 0)
+        self.assertEqual(st.found, st.error == PlanStatus.NONE)
+        self.assertEqual(res.plan.header.frame_id, "map")
+        return res.plan, st
+
+    def test_0_before_the_map_no_map(self):
+        res = self.before_map
+        self.assertEqual(len(res.plan.poses), 0)
+        self.assertFalse(res.status.found)
+        self.assertEqual(res.status.error, PlanStatus.NO_MAP)
+        self.assertEqual(res.status.error_name, "NoMap")
+        self.assertEqual(res.status.source, "service")
+        self.assertIsNotNone(self.before_map_topic, "no plan_status before the map")
+        self.assertEqual(self.before_map_topic.error, PlanStatus.NO_MAP)
+        self.assertEqual(len(self.before_map_get_plan.plan.poses), 0)
 
     def test_1_configs_loaded_and_documented(self):
         readme = open(os.path.join(PKG, "README.md")).read()
@@ -123,7 +165,7 @@ class Nodes(unittest.TestCase):
             self.assertGreater(len(values), 5)
             for key, value in values.items():
                 self.assertEqual(rospy.get_param("/%s/%s" % (node, key)), value, "%s: %s" % (cfg, key))
-                self.assertIn("| `~%s` |" % key, readme, "%s not documented in README.md" % key)
+                self.assertIn("| `%s` |" % key, readme, "%s not documented in README.md" % key)
 
     def test_1b_distance_grid_for_rviz(self):
         self.assertTrue(self.dgrid, "no ~distance_grid")
@@ -141,27 +183,50 @@ class Nodes(unittest.TestCase):
         ok_start = pose(0.5, 0.5)
         plan, st = self.call(ok_start, pose(2.5, 1.5))
         self.assertGreater(len(plan.poses), 1)
-        self.assertTrue(st["found"])
+        self.assertTrue(st.found)
+        self.assertEqual((st.error, st.error_name), (PlanStatus.NONE, ""))
+        self.assertEqual(st.waypoints, len(plan.poses))
+        self.assertGreater(st.length_m, math.hypot(2.0, 1.0) - 1e-6)
+        self.assertGreaterEqual(st.min_clearance_m, 0.12 - 1e-6)
+        self.assertGreater(st.expansions, 0)
+        self.assertEqual((st.start.x, st.start.y, st.goal.x, st.goal.y), (0.5, 0.5, 2.5, 1.5))
+        self.assertEqual(st.header.frame_id, "map")
         cases = [
-            (ok_start, pose(float("nan"), 1.0), "GoalOutsideMap"),
-            (ok_start, pose(5.0, 1.0), "GoalOutsideMap"),
-            (pose(-1.0, 0.5), pose(2.5, 1.5), "StartOutsideMap"),
-            (ok_start, pose(0.025, 1.0), "GoalNotSafe"),  # in the border wall
-            (ok_start, pose(0.1, 1.0), "GoalNotSafe"),    # inside the inflated zone
+            (ok_start, pose(float("nan"), 1.0), PlanStatus.GOAL_OUTSIDE_MAP, "GoalOutsideMap"),
+            (ok_start, pose(5.0, 1.0), PlanStatus.GOAL_OUTSIDE_MAP, "GoalOutsideMap"),
+            (pose(-1.0, 0.5), pose(2.5, 1.5), PlanStatus.START_OUTSIDE_MAP, "StartOutsideMap"),
+            (ok_start, pose(0.025, 1.0), PlanStatus.GOAL_NOT_SAFE, "GoalNotSafe"),  # in the border wall
+            (ok_start, pose(0.1, 1.0), PlanStatus.GOAL_NOT_SAFE, "GoalNotSafe"),    # inside the inflated zone
+            (ok_start, pose(2.5, 1.5, "odom"), PlanStatus.WRONG_FRAME, "WrongFrame"),  # goal in another frame
+            (pose(0.5, 0.5, "odom"), pose(2.5, 1.5), PlanStatus.WRONG_FRAME, "WrongFrame"),  # start
+            (pose(0.5, 0.5, ""), pose(2.5, 1.5), PlanStatus.NO_ROBOT_POSE, "NoRobotPose"),  # no tf yet
         ]
-        for start, goal, err in cases:
+        for start, goal, err, name in cases:
             plan, st = self.call(start, goal)
-            self.assertEqual(len(plan.poses), 0, err)
-            self.assertIsNotNone(st, err)
-            self.assertEqual(st["error"], err)
-        # Wrong frame: rejected before planning (no status), empty plan, node alive.
-        plan, st = self.call(ok_start, pose(2.5, 1.5, "odom"))
-        self.assertEqual(len(plan.poses), 0)
+            self.assertEqual(len(plan.poses), 0, name)
+            self.assertFalse(st.found, name)
+            self.assertEqual((st.error, st.error_name), (err, name))
+            self.assertTrue(st.message, name)
+            for v in (st.start.x, st.start.y, st.goal.x, st.goal.y, st.length_m, st.min_clearance_m):
+                self.assertTrue(math.isfinite(v), "%s: a non-finite value in the status" % name)
+        # make_plan answers nav_msgs/GetPlan with the same planner.
+        greq = GetPlanRequest()
+        greq.start, greq.goal = ok_start, pose(2.5, 1.5)
+        self.assertGreater(len(self.make_plan(greq).plan.poses), 1)
+        greq.goal = pose(0.025, 1.0)
+        n = len(self.statuses)
+        self.assertEqual(len(self.make_plan(greq).plan.poses), 0)
+        end = rospy.Time.now() + rospy.Duration(3.0)
+        while len(self.statuses) == n and rospy.Time.now() < end:
+            rospy.sleep(0.02)
+        self.assertGreater(len(self.statuses), n, "no plan_status after make_plan")
+        self.assertEqual(self.statuses[-1].error, PlanStatus.GOAL_NOT_SAFE)
         # The service's tolerance moves an unsafe goal to the nearest safe cell.
         plan, st = self.call(ok_start, pose(0.1, 1.0), tol=0.2)
         self.assertGreater(len(plan.poses), 1)
-        self.assertTrue(st["goal_adjusted"])
+        self.assertTrue(st.goal_adjusted)
         self.assertGreaterEqual(plan.poses[-1].pose.position.x, 0.1 + 0.02 - 1e-6)
+        self.assertAlmostEqual(st.goal.x, plan.poses[-1].pose.position.x, places=9)
         # A malformed map (data size != width * height) is ignored: planning still works.
         bad = make_map()
         bad.data = bad.data[:-5]
@@ -194,8 +259,8 @@ class Nodes(unittest.TestCase):
         while len(self.statuses) == n_s and rospy.Time.now() < end:
             rospy.sleep(0.02)
         self.assertGreater(len(self.statuses), n_s)
-        self.assertEqual(self.statuses[-1]["source"], "replan")
-        self.assertTrue(self.statuses[-1]["found"])
+        self.assertEqual(self.statuses[-1].source, "replan")
+        self.assertTrue(self.statuses[-1].found)
         replanned = [(p.pose.position.x, p.pose.position.y) for p in self.plans[-1].poses]
         self.assertGreater(max(y for _, y in replanned), 1.5, "the new plan does not go through the gap")
         # An unchanged map does not replan.
@@ -211,33 +276,46 @@ class Nodes(unittest.TestCase):
         self.plan_pub.publish(Path())  # stop whatever earlier tests left
         self.__class__.robot = (0.5, 0.5, 0.0)
         rospy.sleep(1.5)
-        self.assertEqual(self.follow[-1], "idle")
-        for bad in (path_msg([(0.5, 0.5), (float("nan"), 1.0)]), path_msg([(0.5, 0.5), (1.5, 0.5)], "odom")):
+        self.assertEqual(self.follow[-1].state, FollowStatus.IDLE)
+        self.assertEqual(self.follow[-1].state_name, "idle")
+        self.assertEqual(self.follow[-1].distance_to_go, 0.0)
+        for bad, why in ((path_msg([(0.5, 0.5), (float("nan"), 1.0)]), "not finite"),
+                         (path_msg([(0.5, 0.5), (1.5, 0.5)], "odom"), "frame 'odom'")):
             n = len(self.cmds)
             self.plan_pub.publish(bad)
             rospy.sleep(0.5)
             self.assertTrue(all(v == 0.0 and w == 0.0 for _, v, w in self.cmds[n:]), "moved on a bad plan")
-            self.assertNotEqual(self.follow[-1], "tracking")
+            self.assertNotEqual(self.follow[-1].state, FollowStatus.TRACKING)
+            self.assertEqual(self.follow[-1].state, FollowStatus.IDLE)
+            self.assertIn(why, self.follow[-1].message)
         # A good plan ahead: forward commands within the limits.
         self.plan_pub.publish(path_msg([(0.5, 0.5), (2.5, 0.5)]))
         rospy.sleep(1.0)
-        self.assertEqual(self.follow[-1], "tracking")
+        self.assertEqual(self.follow[-1].state, FollowStatus.TRACKING)
+        self.assertEqual(self.follow[-1].state_name, "tracking")
+        self.assertEqual(self.follow[-1].message, "")
+        self.assertGreater(self.follow[-1].distance_to_go, 0.0)
+        self.assertLessEqual(self.follow[-1].distance_to_go, 2.0 + 1e-9)
         recent = [v for t, v, w in self.cmds if t > rospy.get_time() - 0.3]
         self.assertTrue(recent and max(recent) > 0.1, recent)
         self.assertLessEqual(max(recent), rospy.get_param("/motion_controller/max_linear") + 1e-9)
-        # Stale pose: the tf stops; the commands decelerate to zero.
+        # Stale pose: the tf stops; the commands decelerate to zero; follow_status says why.
         self.__class__.robot = None
         rospy.sleep(2.0)
         v_last = self.cmds[-1][1]
         self.assertEqual(v_last, 0.0, "still moving %.3f m/s on a stale pose" % v_last)
+        self.assertEqual(self.follow[-1].state, FollowStatus.STALE_POSE)
+        self.assertEqual(self.follow[-1].state_name, "stale_pose")
+        self.assertIn("map -> base_link", self.follow[-1].message)
         # Fresh pose again, then an empty plan stops it.
         self.__class__.robot = (0.5, 0.5, 0.0)
         rospy.sleep(1.0)
         self.assertGreater(self.cmds[-1][1], 0.0)
+        self.assertIn(self.follow[-1].state, (FollowStatus.TRACKING, FollowStatus.TURNING))
         self.plan_pub.publish(Path())
         rospy.sleep(1.5)
         self.assertEqual(self.cmds[-1][1], 0.0)
-        self.assertEqual(self.follow[-1], "idle")
+        self.assertEqual(self.follow[-1].state, FollowStatus.IDLE)
         self.__class__.robot = None
 
     def test_5_invalid_parameters_are_fatal(self):

@@ -8,6 +8,7 @@
 #include "mbot_planner/astar_planner.h"
 
 using namespace mbot_planner;
+using mbot_common::GridGeometry;
 
 namespace {
 
@@ -23,6 +24,7 @@ struct Map {
   ObstacleDistanceGrid grid(bool unknown_obstacle = true) const {
     ObstacleDistanceGridOptions o;
     o.unknown_is_obstacle = unknown_obstacle;
+    o.distance_cap = 0.0;  // exact distances everywhere
     ObstacleDistanceGrid d(o);
     d.build(g, v);
     return d;
@@ -73,6 +75,7 @@ AStarOptions baseOptions() {
   AStarOptions o;
   o.robot_radius = 0.1;
   o.safety_margin = 0.0;
+  o.max_time_s = 0.0;  // no wall-clock budget: results never depend on the machine's load
   return o;
 }
 
@@ -236,6 +239,82 @@ TEST(AStar, StartInInflatedZoneAndGoalAdjust) {
   o.max_goal_adjust = 0.05;
   AStarPlanner pn(o);
   EXPECT_EQ(pn.plan(grid, m.centre(10, 30), m.centre(22, 22)).error, PlanError::kGoalNotSafe);
+}
+
+TEST(AStar, GoalToleranceReusesThePreparedPlanner) {
+  // A per-call goal tolerance gives what a planner built with allow_goal_adjust and
+  // max_goal_adjust = tolerance gives, on the planner prepared once (no landmark search redone).
+  Map m(60, 50);
+  m.fill(0, 0, 59, 0);
+  m.fill(20, 10, 26, 40);      // a block: goals inside or next to it are not safe
+  m.fill(40, 20, 59, 21);      // a wall from the east edge
+  m.fill(45, 35, 47, 37, -1);  // an unknown patch
+  const auto grid = m.grid();
+  AStarOptions o = baseOptions();
+  o.landmarks = 4;
+  AStarPlanner p(o);
+  p.prepare(grid);
+  ASSERT_EQ(p.preparations(), 1u);
+  const uint64_t searches = p.landmarkSearches();
+  EXPECT_EQ(searches, 5u);  // a seed search and one per landmark
+  const Point2 start = m.centre(5, 25);
+  const std::vector<Point2> goals{m.centre(23, 25), m.centre(21, 25), m.centre(27, 30), m.centre(46, 36),
+                                  m.centre(50, 20), m.centre(10, 45), {2.0, 0.06}};
+  int adjusted = 0, failed = 0;
+  for (const Point2& goal : goals) {
+    for (double tol : {0.0, 0.05, 0.1, 0.2, 0.3, 1.0}) {
+      SCOPED_TRACE("goal (" + std::to_string(goal.x) + ", " + std::to_string(goal.y) + ") tolerance " +
+                   std::to_string(tol));
+      const PlanResult r = p.plan(grid, start, goal, tol);
+      AStarOptions ref_opts = o;
+      if (tol > 0.0) {
+        ref_opts.allow_goal_adjust = true;
+        ref_opts.max_goal_adjust = tol;
+      }
+      AStarPlanner ref(ref_opts);
+      const PlanResult e = ref.plan(grid, start, goal);
+      EXPECT_EQ(r.error, e.error);
+      EXPECT_EQ(r.message, e.message);
+      EXPECT_EQ(r.goal_adjusted, e.goal_adjusted);
+      EXPECT_EQ(r.start_adjusted, e.start_adjusted);
+      EXPECT_EQ(r.expansions, e.expansions);
+      EXPECT_DOUBLE_EQ(r.cost, e.cost);
+      EXPECT_DOUBLE_EQ(r.length_m, e.length_m);
+      EXPECT_DOUBLE_EQ(r.min_clearance_m, e.min_clearance_m);
+      EXPECT_DOUBLE_EQ(r.goal.x, e.goal.x);
+      EXPECT_DOUBLE_EQ(r.goal.y, e.goal.y);
+      ASSERT_EQ(r.path.size(), e.path.size());
+      for (size_t i = 0; i < r.path.size(); ++i) {
+        EXPECT_DOUBLE_EQ(r.path[i].x, e.path[i].x);
+        EXPECT_DOUBLE_EQ(r.path[i].y, e.path[i].y);
+      }
+      if (tol == 0.0) {
+        // No tolerance: the options' own rule (no adjustment), as plan() without one.
+        EXPECT_FALSE(r.goal_adjusted);
+        EXPECT_EQ(r.error, p.plan(grid, start, goal).error);
+      }
+      adjusted += r.goal_adjusted;
+      failed += !r.found();
+    }
+  }
+  EXPECT_GT(adjusted, 8);  // the comparison covers adjusted goals ...
+  EXPECT_GT(failed, 8);    // ... and goals still not safe within the tolerance
+  // Non-finite or negative tolerances: the options' own rule.
+  EXPECT_EQ(p.plan(grid, start, goals[0], NAN).error, PlanError::kGoalNotSafe);
+  EXPECT_EQ(p.plan(grid, start, goals[0], INFINITY).error, PlanError::kGoalNotSafe);
+  EXPECT_EQ(p.plan(grid, start, goals[0], -0.3).error, PlanError::kGoalNotSafe);
+  // A tolerance far beyond the map still finds the nearest safe cell.
+  const PlanResult huge = p.plan(grid, start, goals[0], 1e12);
+  EXPECT_TRUE(huge.found()) << huge.message;
+  EXPECT_TRUE(huge.goal_adjusted);
+  // Nothing was prepared again on the same grid.
+  EXPECT_EQ(p.preparations(), 1u);
+  EXPECT_EQ(p.landmarkSearches(), searches);
+  // A new grid version is prepared once more (on the first query that reaches the search).
+  const auto grid2 = m.grid();
+  EXPECT_TRUE(p.plan(grid2, start, goals[5], 0.2).found());
+  EXPECT_EQ(p.preparations(), 2u);
+  EXPECT_EQ(p.landmarkSearches(), 2 * searches);
 }
 
 TEST(AStar, StraightPathsAndClearanceCost) {

@@ -8,6 +8,7 @@
 #include "mbot_planner/obstacle_distance_grid.h"
 
 using namespace mbot_planner;
+using mbot_common::GridGeometry;
 
 namespace {
 
@@ -69,6 +70,7 @@ TEST(ObstacleDistanceGrid, ExactAgainstBruteForceOnRandomGrids) {
     const auto values = randomValues(rng, g, densities[trial % 4], 0.05);
     ObstacleDistanceGridOptions o;
     o.unknown_is_obstacle = unknown_obstacle;
+    o.distance_cap = 0.0;  // no cap: exact everywhere
     ObstacleDistanceGrid grid(o);
     grid.build(g, values);
     for (int y = 0; y < g.height; ++y) {
@@ -95,6 +97,7 @@ TEST(ObstacleDistanceGrid, UnknownCellsAreObstaclesByDefault) {
   EXPECT_NEAR(a.at(4, 0), 0.4, 1e-6);
   ObstacleDistanceGridOptions o;
   o.unknown_is_obstacle = false;
+  o.distance_cap = 0.0;  // no cap: no obstacle at all is +inf
   ObstacleDistanceGrid b(o);
   b.build(g, v);
   EXPECT_TRUE(std::isinf(b.at(4, 0)));
@@ -108,6 +111,24 @@ TEST(ObstacleDistanceGrid, UnknownCellsAreObstaclesByDefault) {
   EXPECT_NEAR(c.atWorld(0.05, 0.05), 0.3, 1e-6);
 }
 
+TEST(ObstacleDistanceGrid, DistanceCap) {
+  // Default: capped at distance_cap (1 m); 0 = no cap.
+  GridGeometry g{60, 1, 0.05, 0.0, 0.0};
+  std::vector<int8_t> v(60, 0);
+  v[0] = 100;
+  ObstacleDistanceGrid capped;
+  EXPECT_DOUBLE_EQ(capped.options().distance_cap, 1.0);
+  capped.build(g, v);
+  EXPECT_NEAR(capped.at(10, 0), 0.5, 1e-6);
+  EXPECT_FLOAT_EQ(capped.at(40, 0), 1.0f);
+  ObstacleDistanceGridOptions o;
+  o.distance_cap = 0.0;
+  ObstacleDistanceGrid exact(o);
+  exact.build(g, v);
+  EXPECT_NEAR(exact.at(40, 0), 2.0, 1e-6);
+  EXPECT_TRUE(std::isinf(exact.options().cap()));
+}
+
 TEST(ObstacleDistanceGrid, RejectsBadInput) {
   ObstacleDistanceGrid g;
   EXPECT_THROW(g.build(GridGeometry{3, 3, 0.05, 0, 0}, std::vector<int8_t>(8, 0)), std::invalid_argument);
@@ -115,7 +136,7 @@ TEST(ObstacleDistanceGrid, RejectsBadInput) {
   o.occupied_threshold = 0;
   EXPECT_THROW(ObstacleDistanceGrid{o}, std::invalid_argument);
   o.occupied_threshold = 50;
-  o.max_distance = -1.0;
+  o.distance_cap = -1.0;
   EXPECT_THROW(ObstacleDistanceGrid{o}, std::invalid_argument);
 }
 
@@ -124,7 +145,7 @@ TEST(ObstacleDistanceGrid, IncrementalUpdateEqualsRebuildWithCap) {
   std::uniform_int_distribution<int> pick(0, 79);
   GridGeometry g{80, 70, 0.05, 0.0, 0.0};
   ObstacleDistanceGridOptions o;
-  o.max_distance = 0.4;
+  o.distance_cap = 0.4;
   auto values = randomValues(rng, g, 0.01, 0.0);
   ObstacleDistanceGrid inc(o);
   inc.build(g, values);

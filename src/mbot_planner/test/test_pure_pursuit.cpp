@@ -10,11 +10,11 @@ using namespace mbot_planner;
 namespace {
 
 struct Sim {
-  Pose2 pose;
+  mbot_common::Pose2D pose;
   void step(const Command& c, double dt) {
     pose.x += c.v * std::cos(pose.theta) * dt;
     pose.y += c.v * std::sin(pose.theta) * dt;
-    pose.theta = std::atan2(std::sin(pose.theta + c.w * dt), std::cos(pose.theta + c.w * dt));
+    pose.theta = mbot_common::wrapAngle(pose.theta + c.w * dt);
   }
 };
 

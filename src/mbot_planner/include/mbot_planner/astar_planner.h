@@ -29,7 +29,7 @@ struct AStarOptions {
   double cost_factor = 5.0;             ///< >= 0; cost per metre = 1 + factor * (max - d)^exponent
   double cost_exponent = 1.0;           ///< > 0
   int max_expansions = 0;               ///< 0 = unlimited, else Timeout after this many expansions
-  double max_time_s = 0.0;              ///< [s] 0 = unlimited, else Timeout after this wall time
+  double max_time_s = 0.5;              ///< [s] 0 = unlimited, else Timeout after this wall time
   double max_start_adjust = 0.3;        ///< [m] >= 0; how far to look for a safe cell near an unsafe start
   bool allow_goal_adjust = false;       ///< goal not safe: use the nearest safe cell instead of failing
   double max_goal_adjust = 0.3;         ///< [m] >= 0; how far to look for it
@@ -89,6 +89,12 @@ class AStarPlanner {
   /// Plans from start to goal [m] on `grid`. Never throws for a bad query: the error is in the
   /// result.
   PlanResult plan(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal);
+  /// The same with a goal tolerance for this call only [m]: when > 0 (and finite) an unsafe goal
+  /// moves to the nearest safe cell within it, as with allow_goal_adjust and max_goal_adjust =
+  /// goal_tolerance; otherwise the options' own goal rule. Uses the prepared costs and
+  /// landmarks (no preparation is redone): the result equals that of a planner built with those
+  /// two options.
+  PlanResult plan(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal, double goal_tolerance);
 
   /// Cost of moving `length` metres into a cell with obstacle distance d [m].
   double stepCost(double length, double d) const {
@@ -103,8 +109,14 @@ class AStarPlanner {
   /// version (plan() calls it; call it ahead to keep the first plan of a new map fast).
   void prepare(const ObstacleDistanceGrid& grid);
   int numLandmarks() const { return num_landmarks_; }
+  /// How often prepare() rebuilt the per-grid data (costs, moves, landmarks) so far.
+  uint64_t preparations() const { return preparations_; }
+  /// How many Dijkstra searches the landmark placement ran so far (landmarks + 1 per preparation).
+  uint64_t landmarkSearches() const { return landmark_searches_; }
 
  private:
+  PlanResult planWithGoalRule(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal,
+                              bool allow_goal_adjust, double max_goal_adjust);
   /// Costs [m-equivalent] from `src` to every cell over the allowed moves (+inf unreachable).
   void dijkstra(int32_t src, int width, double res, std::vector<double>* out);
   /// Nearest cell (Euclidean, centre to centre) to (cx, cy) with distance >= safe within
@@ -126,6 +138,8 @@ class AStarPlanner {
   std::vector<float> lm_;       ///< per cell, num_landmarks_ consecutive: d(L_i, cell), +inf unreachable
   int num_landmarks_ = 0;
   uint64_t cost_version_ = 0;
+  uint64_t preparations_ = 0;
+  uint64_t landmark_searches_ = 0;
   /// Open cells keyed by f in micrometres << 16 | straight-line deviation (tie-breaker); lazy
   /// deletion (a cell may be queued more than once, the first pop closes it).
   RadixHeap open_;

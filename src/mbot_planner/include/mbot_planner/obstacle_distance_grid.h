@@ -7,42 +7,28 @@
 #include <string>
 #include <vector>
 
+#include "mbot_common/grid_geometry.h"
+
 namespace mbot_planner {
-
-/// A grid of occupancy values in the nav_msgs/OccupancyGrid convention: -1 unknown, 0..100
-/// occupancy; row-major from the lowest row (y); origin = lower-left corner of cell (0, 0).
-struct GridGeometry {
-  int width = 0;
-  int height = 0;
-  double resolution = 0.05;  ///< [m]
-  double origin_x = 0.0;     ///< [m]
-  double origin_y = 0.0;     ///< [m]
-
-  bool inside(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width && cy < height; }
-  /// Cell containing (x, y) (floor); true when inside. Indices are written even when outside
-  /// (clamped to int range); NaN is never inside.
-  bool worldToCell(double x, double y, int* cx, int* cy) const;
-  double cellCentreX(int cx) const { return origin_x + (cx + 0.5) * resolution; }
-  double cellCentreY(int cy) const { return origin_y + (cy + 0.5) * resolution; }
-  size_t index(int cx, int cy) const { return static_cast<size_t>(cy) * width + cx; }
-  size_t size() const { return static_cast<size_t>(width) * height; }
-  bool operator==(const GridGeometry& o) const {
-    return width == o.width && height == o.height && resolution == o.resolution &&
-           origin_x == o.origin_x && origin_y == o.origin_y;
-  }
-};
 
 struct ObstacleDistanceGridOptions {
   /// A cell is an obstacle when its value is >= this (0..100 scale), 1..100.
   int occupied_threshold = 50;
   /// Unknown cells (value < 0) count as obstacles.
   bool unknown_is_obstacle = true;
-  /// Distances are capped at this value [m] (> 0; +inf = exact everywhere). A finite cap makes
-  /// updateRegion() exact with work proportional to the changed region.
-  double max_distance = std::numeric_limits<double>::infinity();
+  /// Distances are capped at this value [m] (>= 0; 0 = no cap, exact everywhere). A cap makes
+  /// updateRegion() exact with work proportional to the changed region. It must not be below
+  /// the distances the planner looks at (robot radius + margin, the clearance cost's range).
+  double distance_cap = 1.0;
+  /// The cap as a distance: +inf when distance_cap is 0.
+  double cap() const { return distance_cap > 0.0 ? distance_cap : std::numeric_limits<double>::infinity(); }
   bool valid(std::string* why) const;
 };
 
+/// Occupancy values in the nav_msgs/OccupancyGrid convention (-1 unknown, 0..100) on an
+/// mbot_common::GridGeometry (row-major from the lowest row, origin = lower-left corner of
+/// cell (0, 0)).
+///
 /// Distances [m] between cell centres: a cell's value is the distance from its centre to the
 /// centre of the nearest obstacle cell (0 for an obstacle cell; min(cap, +inf) when the grid has
 /// no obstacle). Cells outside the grid are not obstacles and have no distance (see at()).
@@ -51,13 +37,13 @@ class ObstacleDistanceGrid {
   explicit ObstacleDistanceGrid(const ObstacleDistanceGridOptions& opts = ObstacleDistanceGridOptions());
 
   /// Builds from occupancy values (size must be width*height; throws std::invalid_argument).
-  void build(const GridGeometry& geometry, const std::vector<int8_t>& values);
+  void build(const mbot_common::GridGeometry& geometry, const std::vector<int8_t>& values);
   /// Recomputes after the values changed only inside cells [x0, x1] x [y0, y1] (inclusive,
   /// clipped to the grid). `values` is the whole new grid (same geometry). Exact for capped
   /// distances; with an infinite cap it rebuilds everything. Throws std::invalid_argument.
   void updateRegion(const std::vector<int8_t>& values, int x0, int y0, int x1, int y1);
 
-  const GridGeometry& geometry() const { return geom_; }
+  const mbot_common::GridGeometry& geometry() const { return geom_; }
   const ObstacleDistanceGridOptions& options() const { return opts_; }
   bool empty() const { return geom_.size() == 0; }
   /// Distance of a cell [m]; 0 outside the grid (the outside is never safe to plan in).
@@ -78,7 +64,7 @@ class ObstacleDistanceGrid {
   void transformWindow(int x0, int y0, int x1, int y1, int wx0, int wy0, int wx1, int wy1);
 
   ObstacleDistanceGridOptions opts_;
-  GridGeometry geom_;
+  mbot_common::GridGeometry geom_;
   std::vector<uint8_t> obstacle_;
   std::vector<float> dist_;
   uint64_t version_ = 0;

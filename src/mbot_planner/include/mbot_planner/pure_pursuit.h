@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mbot_common/pose2d.h"
 #include "mbot_planner/astar_planner.h"
 
 namespace mbot_planner {
@@ -26,10 +27,6 @@ struct PurePursuitOptions {
   bool valid(std::string* why) const;
 };
 
-struct Pose2 {
-  double x = 0.0, y = 0.0, theta = 0.0;
-};
-
 struct Command {
   double v = 0.0;  ///< [m/s]
   double w = 0.0;  ///< [rad/s]
@@ -49,7 +46,7 @@ class PurePursuit {
   void setPath(const std::vector<Point2>& path);
   void clear();
   /// One control step: the pose now and the time since the previous step [s] (> 0).
-  Command update(const Pose2& pose, double dt);
+  Command update(const mbot_common::Pose2D& pose, double dt);
   /// Command a stop (decelerating within the limits); used on a stale pose.
   Command stop(double dt);
 
