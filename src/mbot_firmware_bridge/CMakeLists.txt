@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
+  mbot_common
   mbot_msgs
   nav_msgs
   roscpp
@@ -20,14 +21,12 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS geometry_msgs mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_ros
+  CATKIN_DEPENDS geometry_msgs mbot_common mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_ros
 )
-
-include_directories(include ${catkin_INCLUDE_DIRS})
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
 
-# Core library: no ROS.
+# Core library: no ROS (built with its own include directory and mbot_common's core only).
 add_library(${PROJECT_NAME}_core
   src/diff_drive_odometry.cpp
   src/firmware_conversions.cpp
@@ -37,30 +36,30 @@ add_library(${PROJECT_NAME}_core
   src/wheel_calibration_fit.cpp
   src/wheel_controller.cpp
 )
+target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+target_link_libraries(${PROJECT_NAME}_core mbot_common_core)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
-# ROS glue shared by this package's nodes and the simulator.
+# ROS glue shared by this package's nodes and the simulator (include/mbot_firmware_bridge/ros/):
+# the wheel_state, imu and odometry messages.
 add_library(${PROJECT_NAME}_ros
-  src/ros_params.cpp
+  src/msg_conversion.cpp
 )
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_ros PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core mbot_common_ros ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})
 
+# Nodes: <node>_ros.cpp (glue, parameters through src/<node>_options.h) + <node>_node.cpp (main).
 add_executable(odometry_node src/odometry_node.cpp src/odometry_ros.cpp)
-target_link_libraries(odometry_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-add_dependencies(odometry_node ${catkin_EXPORTED_TARGETS})
-target_compile_options(odometry_node PRIVATE ${OWN_WARNINGS})
-
 add_executable(mbot_bridge_node src/bridge_node.cpp src/bridge_ros.cpp)
-target_link_libraries(mbot_bridge_node ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-add_dependencies(mbot_bridge_node ${catkin_EXPORTED_TARGETS})
-target_compile_options(mbot_bridge_node PRIVATE ${OWN_WARNINGS})
-
 add_executable(calibrate_wheels src/calibrate_wheels_node.cpp src/calibrate_wheels_ros.cpp)
-target_link_libraries(calibrate_wheels ${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-add_dependencies(calibrate_wheels ${catkin_EXPORTED_TARGETS})
-target_compile_options(calibrate_wheels PRIVATE ${OWN_WARNINGS})
+foreach(node odometry_node mbot_bridge_node calibrate_wheels)
+  target_include_directories(${node} PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${node} ${PROJECT_NAME}_ros ${PROJECT_NAME}_core mbot_common_ros ${catkin_LIBRARIES})
+  add_dependencies(${node} ${catkin_EXPORTED_TARGETS})
+  target_compile_options(${node} PRIVATE ${OWN_WARNINGS})
+endforeach()
 
 # Benchmark (bench/run_bench.sh runs it; not a test).
 add_executable(bench_core bench/bench_core.cpp)
@@ -83,7 +82,12 @@ if(CATKIN_ENABLE_TESTING)
     test/test_serial_protocol.cpp
     test/test_wheel_calibration_fit.cpp
     test/test_wheel_controller.cpp
+    test/test_config.cpp
   )
+  # test_config.cpp: the nodes' parameter tables (src/*_options.h, no ROS) against the shipped
+  # config files and the README.
+  target_include_directories(test_${PROJECT_NAME} PRIVATE src)
+  target_compile_definitions(test_${PROJECT_NAME} PRIVATE PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
 

@@ -8,6 +8,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>geometry_msgs</depend>
+  <depend>mbot_common</depend>
   <depend>mbot_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>roscpp</depend>

@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
+  mbot_common
   mbot_firmware_bridge
   mbot_msgs
   nav_msgs
@@ -20,23 +21,13 @@ pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_firmware_bridge mbot_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
+  CATKIN_DEPENDS geometry_msgs mbot_common mbot_firmware_bridge mbot_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
 )
-
-include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
 
-# The firmware bridge's ROS-free core (wheel calibration, wheel controller): the simulator's
-# core links only this one, never the ROS glue.
-set(FIRMWARE_CORE_LIBRARIES "")
-foreach(lib ${mbot_firmware_bridge_LIBRARIES})
-  if(lib MATCHES "mbot_firmware_bridge_core")
-    list(APPEND FIRMWARE_CORE_LIBRARIES ${lib})
-  endif()
-endforeach()
-
-# Core library: no ROS.
+# Core library: no ROS. Built with its own include directory; it links only the ROS-free cores
+# of mbot_firmware_bridge (wheel calibration, wheel controller) and mbot_common, never glue.
 add_library(${PROJECT_NAME}_core
   src/diff_drive.cpp
   src/imu_model.cpp
@@ -45,17 +36,19 @@ add_library(${PROJECT_NAME}_core
   src/simulator.cpp
   src/world.cpp
 )
-target_link_libraries(${PROJECT_NAME}_core ${FIRMWARE_CORE_LIBRARIES} ${YAML_CPP_LIBRARIES})
-add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
+target_include_directories(${PROJECT_NAME}_core PUBLIC include PRIVATE ${YAML_CPP_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_core mbot_firmware_bridge_core mbot_common_core ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
-# Node: ROS glue + main.
+# Node: ROS glue + main (parameters through src/sim_node_options.h; messages through
+# mbot_firmware_bridge's and mbot_common's glue).
 add_executable(${PROJECT_NAME}_node
   src/msg_conversion.cpp
   src/sim_node.cpp
   src/sim_ros.cpp
 )
-target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_node PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core mbot_firmware_bridge_ros mbot_common_ros ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${OWN_WARNINGS})
 
@@ -81,11 +74,16 @@ if(CATKIN_ENABLE_TESTING)
     test/test_world.cpp
     test/test_models.cpp
     test/test_simulator.cpp
+    test/test_config.cpp
   )
+  # test_config.cpp: the node's parameter table (src/sim_node_options.h, no ROS) against
+  # config/sim.yaml and the README.
+  target_include_directories(test_${PROJECT_NAME} PRIVATE src)
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE
-    MBOT_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+    MBOT_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_install_python(PROGRAMS test/sim_drive_tester.py test/config_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -13,4 +13,4 @@ min_yaw_rate: 0.05       # the polarity test needs at least this turn rate [rad/
 command_rate: 50.0       # motor_pwm_cmd rate (keeps the receiver's watchdog fed) [Hz], default 50, [5, 1000]
 data_timeout: 10.0       # wait this long (wall time) for wheel_state, imu and a subscriber [s], default 10, > 0
 ticks_per_rev: 3744      # encoder counts per wheel revolution [counts], default 3744, > 0
-# output: ~/.ros/mbot_calibration.yaml   # calibration YAML written at the end [path], default $ROS_HOME/mbot_calibration.yaml
+output: ""               # calibration YAML written at the end; empty: $ROS_HOME/mbot_calibration.yaml (~/.ros without ROS_HOME) [path], default ""

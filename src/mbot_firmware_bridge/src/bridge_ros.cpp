@@ -6,70 +6,19 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
-#include "mbot_firmware_bridge/ros_params.h"
+#include "mbot_common/ros/ros_params.h"
+#include "mbot_firmware_bridge/ros/msg_conversion.h"
 
 namespace mbot_firmware_bridge {
 
-bool BridgeOptions::valid(std::string* why) const {
-  std::ostringstream m;
-  if (port.empty()) m << "port must be a device path";
-  else if (baud <= 0) m << "baud must be > 0, got " << baud;
-  else if (!(reconnect_period > 0.0)) m << "reconnect_period must be > 0 s, got " << reconnect_period;
-  else if (!(read_rate >= 10.0 && read_rate <= 5000.0)) m << "read_rate must be in [10, 5000] Hz, got " << read_rate;
-  else if (control_mode != "firmware" && control_mode != "host")
-    m << "control_mode must be 'firmware' or 'host', got '" << control_mode << "'";
-  else if (!(cmd_timeout > 0.0)) m << "cmd_timeout must be > 0 s, got " << cmd_timeout;
-  else if (!(limits.max_linear > 0.0 && std::isfinite(limits.max_linear)))
-    m << "max_linear must be > 0 m/s, got " << limits.max_linear;
-  else if (!(limits.max_angular > 0.0 && std::isfinite(limits.max_angular)))
-    m << "max_angular must be > 0 rad/s, got " << limits.max_angular;
-  else if (!(timesync_rate >= 2.0 && timesync_rate <= 1000.0))
-    m << "timesync_rate must be in [2, 1000] Hz (the firmware's watchdog is 1 s), got " << timesync_rate;
-  else if (imu_frame.empty() || odom_frame.empty() || base_frame.empty()) m << "frame names must not be empty";
-  else if (!(gyro_variance >= 0.0) || !(accel_variance >= 0.0) || !(orientation_variance >= 0.0))
-    m << "gyro_variance, accel_variance and orientation_variance must be >= 0";
-  else if (ticks_per_rev <= 0) m << "ticks_per_rev must be > 0, got " << ticks_per_rev;
-  else if (!(stats_period > 0.0)) m << "stats_period must be > 0 s, got " << stats_period;
-  else return true;
-  *why = m.str();
-  return false;
-}
-
 BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  BridgeOptions& o = opts_;
-  pnh_.param("port", o.port, o.port);
-  pnh_.param("baud", o.baud, o.baud);
-  pnh_.param("reconnect_period", o.reconnect_period, o.reconnect_period);
-  pnh_.param("read_rate", o.read_rate, o.read_rate);
-  pnh_.param("control_mode", o.control_mode, o.control_mode);
-  pnh_.param("cmd_timeout", o.cmd_timeout, o.cmd_timeout);
-  pnh_.param("max_linear", o.limits.max_linear, o.limits.max_linear);
-  pnh_.param("max_angular", o.limits.max_angular, o.limits.max_angular);
-  pnh_.param("timesync_rate", o.timesync_rate, o.timesync_rate);
-  pnh_.param("imu_frame", o.imu_frame, o.imu_frame);
-  pnh_.param("odom_frame", o.odom_frame, o.odom_frame);
-  pnh_.param("base_frame", o.base_frame, o.base_frame);
-  pnh_.param("gyro_variance", o.gyro_variance, o.gyro_variance);
-  pnh_.param("accel_variance", o.accel_variance, o.accel_variance);
-  pnh_.param("orientation_variance", o.orientation_variance, o.orientation_variance);
-  pnh_.param("ticks_per_rev", o.ticks_per_rev, o.ticks_per_rev);
-  pnh_.param("stats_period", o.stats_period, o.stats_period);
-  std::string why;
-  if (!o.valid(&why)) {
-    ROS_FATAL("mbot_bridge: invalid parameter ~%s", why.c_str());
-    return;
-  }
-  if (!readCalibration(pnh_, "calibration", &cal_, &why)) {
-    ROS_FATAL("mbot_bridge: %s", why.c_str());
-    return;
-  }
-  WheelControllerOptions copts;
-  if (!readControllerOptions(pnh_, "controller", &copts, &why)) {
-    ROS_FATAL("mbot_bridge: %s", why.c_str());
-    return;
-  }
+  BridgeNodeConfig config;
+  if (!mbot_common::readRosParams(pnh_, "mbot_bridge", &config, readBridgeNodeConfig<mbot_common::RosParams&>)) return;
+  opts_ = config.bridge;
+  cal_ = config.calibration;
+  const BridgeOptions& o = opts_;
+  const WheelControllerOptions& copts = config.controller;
   host_mode_ = o.control_mode == "host";
   controller_ = std::make_unique<WheelController>(copts, cal_);
 
@@ -221,17 +170,9 @@ void BridgeRos::handleEncoders(const serial::Encoders& e) {
                         e.delta_time_us);
     }
   }
-  mbot_msgs::WheelState w;
-  w.header.stamp = ros::Time::now();
-  for (int i = 0; i < 2; ++i) {
-    w.ticks[i] = t.ticks[i];
-    w.delta_ticks[i] = static_cast<int32_t>(t.delta_ticks[i]);
-    w.velocity[i] = static_cast<float>(t.velocity[i]);
-    w.command_velocity[i] = static_cast<float>(command_velocity_[i]);
-    w.pwm[i] = static_cast<float>(t.pwm[i]);
-  }
-  w.delta_time = static_cast<float>(t.delta_time);
-  wheel_pub_.publish(w);
+  WheelTelemetry out = t;
+  out.command_velocity = command_velocity_;
+  wheel_pub_.publish(wheelStateToMsg(out, ros::Time::now()));
 }
 
 void BridgeRos::handleImu(const serial::Imu& m) {
@@ -244,32 +185,20 @@ void BridgeRos::handleImu(const serial::Imu& m) {
     return;
   }
   gyro_z_ = m.gyro[2];
-  sensor_msgs::Imu imu;
-  imu.header.stamp = ros::Time::now();
-  imu.header.frame_id = opts_.imu_frame;
+  sensor_msgs::Imu imu = imuToMsg(ros::Time::now(), opts_.imu_frame, {{m.gyro[0], m.gyro[1], m.gyro[2]}},
+                                  {{m.accel[0], m.accel[1], m.accel[2]}}, opts_.gyro_variance, opts_.accel_variance);
   // angles_quat is [w, x, y, z].
   const double qw = m.angles_quat[0], qx = m.angles_quat[1], qy = m.angles_quat[2], qz = m.angles_quat[3];
   const double norm = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
   if (std::isfinite(norm) && norm > 0.5 && norm < 1.5) {
-    imu.orientation.w = qw / norm;
-    imu.orientation.x = qx / norm;
-    imu.orientation.y = qy / norm;
-    imu.orientation.z = qz / norm;
-    for (int i = 0; i < 3; ++i) imu.orientation_covariance[4 * i] = opts_.orientation_variance;
-  } else {
-    imu.orientation.w = 1.0;
-    imu.orientation_covariance[0] = -1.0;  // REP 145: no orientation estimate
-  }
-  imu.angular_velocity.x = m.gyro[0];
-  imu.angular_velocity.y = m.gyro[1];
-  imu.angular_velocity.z = m.gyro[2];
-  imu.linear_acceleration.x = m.accel[0];
-  imu.linear_acceleration.y = m.accel[1];
-  imu.linear_acceleration.z = m.accel[2];
-  for (int i = 0; i < 3; ++i) {
-    imu.angular_velocity_covariance[4 * i] = opts_.gyro_variance;
-    imu.linear_acceleration_covariance[4 * i] = opts_.accel_variance;
-  }
+    geometry_msgs::Quaternion q;
+    q.w = qw / norm;
+    q.x = qx / norm;
+    q.y = qy / norm;
+    q.z = qz / norm;
+    const double ov = opts_.orientation_variance;
+    setImuOrientation(q, {{ov, ov, ov}}, &imu);
+  }  // else no orientation estimate (REP 145), as imuToMsg leaves it
   imu_pub_.publish(imu);
 }
 
@@ -279,21 +208,10 @@ void BridgeRos::publishFirmwareOdom(const serial::Pose2D& p) {
     ROS_WARN_THROTTLE(5.0, "mbot_bridge: ODOMETRY frame with non-finite pose dropped");
     return;
   }
-  nav_msgs::Odometry o;
-  o.header.stamp = ros::Time::now();
-  o.header.frame_id = opts_.odom_frame;
-  o.child_frame_id = opts_.base_frame;
-  o.pose.pose.position.x = p.x;
-  o.pose.pose.position.y = p.y;
-  o.pose.pose.orientation.z = std::sin(0.5 * p.theta);
-  o.pose.pose.orientation.w = std::cos(0.5 * p.theta);
-  o.twist.twist.linear.x = std::isfinite(vel_.vx) ? vel_.vx : 0.0;
-  o.twist.twist.angular.z = std::isfinite(vel_.wz) ? vel_.wz : 0.0;
+  nav_msgs::Odometry o = odometryToMsg(ros::Time::now(), opts_.odom_frame, opts_.base_frame, {p.x, p.y, p.theta},
+                                       std::isfinite(vel_.vx) ? vel_.vx : 0.0, std::isfinite(vel_.wz) ? vel_.wz : 0.0);
   // The firmware reports no uncertainty: a fixed, documented guess.
-  for (int i = 0; i < 6; ++i) {
-    o.pose.covariance[7 * i] = 1e-3;
-    o.twist.covariance[7 * i] = 1e-3;
-  }
+  setDiagonalCovariance(1e-3, 1e-3, &o);
   odom_pub_.publish(o);
 }
 

@@ -11,32 +11,13 @@
 #include <memory>
 #include <string>
 
+#include "bridge_options.h"
 #include "mbot_firmware_bridge/firmware_conversions.h"
 #include "mbot_firmware_bridge/serial_port.h"
 #include "mbot_firmware_bridge/serial_protocol.h"
 #include "mbot_firmware_bridge/wheel_controller.h"
 
 namespace mbot_firmware_bridge {
-
-struct BridgeOptions {
-  std::string port = "/dev/mbot_lcm";
-  int baud = 115200;
-  double reconnect_period = 1.0;  ///< [s]
-  double read_rate = 500.0;       ///< [Hz]
-  std::string control_mode = "firmware";  ///< "firmware" (VEL_CMD) or "host" (MOTOR_PWM_CMD)
-  double cmd_timeout = 0.5;       ///< [s]
-  TwistLimits limits;
-  double timesync_rate = 10.0;    ///< [Hz]
-  std::string imu_frame = "imu_link";
-  std::string odom_frame = "odom";
-  std::string base_frame = "base_link";
-  double gyro_variance = 1e-5;         ///< [(rad/s)^2]
-  double accel_variance = 1e-3;        ///< [(m/s^2)^2]
-  double orientation_variance = 1e-3;  ///< [rad^2]
-  int ticks_per_rev = 3744;
-  double stats_period = 10.0;     ///< [s]
-  bool valid(std::string* why) const;
-};
 
 class BridgeRos {
  public:

@@ -9,58 +9,17 @@
 #include <iomanip>
 #include <sstream>
 
-#include "mbot_firmware_bridge/ros_params.h"
+#include "mbot_common/ros/ros_params.h"
 
 namespace mbot_firmware_bridge {
 
-bool CalibrateWheelsOptions::valid(std::string* why) const {
-  std::ostringstream m;
-  if (runs < 1 || runs > 100) m << "runs must be in [1, 100], got " << runs;
-  else if (!(step_duration >= 0.1)) m << "step_duration must be >= 0.1 s, got " << step_duration;
-  else if (!(duty_step > 0.0 && duty_step <= 0.5)) m << "duty_step must be in (0, 0.5], got " << duty_step;
-  else if (!(max_duty > 0.0 && max_duty <= 1.0)) m << "max_duty must be in (0, 1], got " << max_duty;
-  else if (!(polarity_duty > 0.0 && polarity_duty <= 1.0)) m << "polarity_duty must be in (0, 1], got " << polarity_duty;
-  else if (!(polarity_duration >= 0.2)) m << "polarity_duration must be >= 0.2 s, got " << polarity_duration;
-  else if (!(pause >= 0.0)) m << "pause must be >= 0 s, got " << pause;
-  else if (!(min_speed > 0.0)) m << "min_speed must be > 0 rad/s, got " << min_speed;
-  else if (!(min_yaw_rate > 0.0)) m << "min_yaw_rate must be > 0 rad/s, got " << min_yaw_rate;
-  else if (!(command_rate >= 5.0 && command_rate <= 1000.0)) m << "command_rate must be in [5, 1000] Hz, got " << command_rate;
-  else if (!(data_timeout > 0.0)) m << "data_timeout must be > 0 s, got " << data_timeout;
-  else if (ticks_per_rev <= 0) m << "ticks_per_rev must be > 0, got " << ticks_per_rev;
-  else if (output.empty()) m << "output must be a file path";
-  else return true;
-  *why = m.str();
-  return false;
-}
-
 CalibrateWheelsRos::CalibrateWheelsRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  CalibrateWheelsOptions& o = opts_;
-  const char* home = std::getenv("ROS_HOME");
-  const char* user_home = std::getenv("HOME");
-  o.output = std::string(home ? home : (user_home ? std::string(user_home) + "/.ros" : "/tmp")) +
-             "/mbot_calibration.yaml";
-  pnh_.param("runs", o.runs, o.runs);
-  pnh_.param("step_duration", o.step_duration, o.step_duration);
-  pnh_.param("duty_step", o.duty_step, o.duty_step);
-  pnh_.param("max_duty", o.max_duty, o.max_duty);
-  pnh_.param("polarity_duty", o.polarity_duty, o.polarity_duty);
-  pnh_.param("polarity_duration", o.polarity_duration, o.polarity_duration);
-  pnh_.param("pause", o.pause, o.pause);
-  pnh_.param("min_speed", o.min_speed, o.min_speed);
-  pnh_.param("min_yaw_rate", o.min_yaw_rate, o.min_yaw_rate);
-  pnh_.param("command_rate", o.command_rate, o.command_rate);
-  pnh_.param("data_timeout", o.data_timeout, o.data_timeout);
-  pnh_.param("ticks_per_rev", o.ticks_per_rev, o.ticks_per_rev);
-  pnh_.param("output", o.output, o.output);
-  std::string why;
-  if (!o.valid(&why)) {
-    ROS_FATAL("calibrate_wheels: invalid parameter ~%s", why.c_str());
+  CalibrateWheelsConfig config;
+  if (!mbot_common::readRosParams(pnh_, "calibrate_wheels", &config, readCalibrateWheelsConfig<mbot_common::RosParams&>))
     return;
-  }
-  if (!readCalibration(pnh_, "calibration", &start_, &why)) {
-    ROS_FATAL("calibrate_wheels: %s", why.c_str());
-    return;
-  }
+  opts_ = config.tool;
+  output_ = opts_.outputPath();
+  start_ = config.calibration;
   pwm_pub_ = nh_.advertise<mbot_msgs::WheelPwm>("motor_pwm_cmd", 10);
   wheel_sub_ = nh_.subscribe("wheel_state", 500, &CalibrateWheelsRos::onWheelState, this,
                              ros::TransportHints().tcpNoDelay());
@@ -196,7 +155,7 @@ bool CalibrateWheelsRos::run() {
   const int n = static_cast<int>(std::floor(opts_.max_duty / opts_.duty_step + 1e-9));
   total_steps_ = opts_.runs * 2 * (n + 1);
   ROS_INFO("calibrate_wheels: polarity test, then %d runs of %d steps of %.2f s; output %s",
-           opts_.runs, 2 * (n + 1), opts_.step_duration, opts_.output.c_str());
+           opts_.runs, 2 * (n + 1), opts_.step_duration, output_.c_str());
   bool ok = true;
   Measurement m;
   // (i) Polarity, one wheel at a time at +polarity_duty.
@@ -260,7 +219,7 @@ bool CalibrateWheelsRos::run() {
   std::ostringstream comment;
   comment << "Wheel calibration written by calibrate_wheels: mean of " << fits.size()
           << " runs.\nEach key is [left, right]; speeds rad/s, duties [-1..1], forward positive.";
-  const std::string tmp = opts_.output + ".tmp";
+  const std::string tmp = output_ + ".tmp";
   {
     std::ofstream f(tmp);
     f << calibrationToYaml(out, comment.str());
@@ -269,13 +228,13 @@ bool CalibrateWheelsRos::run() {
       return false;
     }
   }
-  if (std::rename(tmp.c_str(), opts_.output.c_str()) != 0) {
-    ROS_ERROR("calibrate_wheels: cannot rename %s to %s", tmp.c_str(), opts_.output.c_str());
+  if (std::rename(tmp.c_str(), output_.c_str()) != 0) {
+    ROS_ERROR("calibrate_wheels: cannot rename %s to %s", tmp.c_str(), output_.c_str());
     return false;
   }
   ROS_INFO("calibrate_wheels: done. polarities motor [%d, %d] encoder [%d, %d]; wrote %s",
            out[0].motor_polarity, out[1].motor_polarity, out[0].encoder_polarity,
-           out[1].encoder_polarity, opts_.output.c_str());
+           out[1].encoder_polarity, output_.c_str());
   return true;
 }
 

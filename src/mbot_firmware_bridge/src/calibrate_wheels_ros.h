@@ -11,27 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "calibrate_wheels_options.h"
 #include "mbot_firmware_bridge/wheel_calibration.h"
 #include "mbot_firmware_bridge/wheel_calibration_fit.h"
 
 namespace mbot_firmware_bridge {
-
-struct CalibrateWheelsOptions {
-  int runs = 3;                   ///< repeated sweeps
-  double step_duration = 0.5;     ///< [s] per duty step
-  double duty_step = 0.05;        ///< sweep increment [duty]
-  double max_duty = 1.0;          ///< sweep end [duty]
-  double polarity_duty = 0.4;     ///< duty for the polarity test [duty]
-  double polarity_duration = 1.0; ///< [s] per wheel
-  double pause = 0.5;             ///< [s] stopped between phases
-  double min_speed = 0.1;         ///< points slower than this are dead-band [rad/s]
-  double min_yaw_rate = 0.05;     ///< polarity test needs at least this turn rate [rad/s]
-  double command_rate = 50.0;     ///< motor_pwm_cmd rate [Hz]
-  double data_timeout = 10.0;     ///< wait this long for wheel_state and imu [s]
-  int ticks_per_rev = 3744;
-  std::string output;             ///< calibration YAML to write
-  bool valid(std::string* why) const;
-};
 
 class CalibrateWheelsRos {
  public:
@@ -60,6 +44,7 @@ class CalibrateWheelsRos {
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
   CalibrateWheelsOptions opts_;
+  std::string output_;  ///< the calibration file to write (opts_.outputPath())
   RobotCalibration start_;
   std::array<int, 2> motor_corr_{{1, 1}}, encoder_corr_{{1, 1}};
 

@@ -6,9 +6,12 @@
 #include <sstream>
 
 namespace mbot_firmware_bridge {
+using mbot_common::Pose2D;
+
 namespace {
 
-// sin(h)/h and its derivative, with the series near 0.
+// sin(h)/h and its derivative, with the series near 0 (for the Jacobians of the arc step;
+// the step itself is mbot_common::integrateArc).
 double sinc(double h) { return std::abs(h) < 1e-6 ? 1.0 - h * h / 6.0 : std::sin(h) / h; }
 double sincDerivative(double h) {
   return std::abs(h) < 1e-4 ? -h / 3.0 : (h * std::cos(h) - std::sin(h)) / (h * h);
@@ -27,12 +30,6 @@ Covariance3 sandwich3(const Covariance3& a, const Covariance3& b) {
 }
 
 }  // namespace
-
-double wrapAngle(double a) {
-  a = std::fmod(a + M_PI, 2.0 * M_PI);
-  if (a <= 0.0) a += 2.0 * M_PI;
-  return a - M_PI;
-}
 
 bool DiffDriveOdometryOptions::valid(std::string* why) const {
   std::ostringstream msg;
@@ -72,18 +69,6 @@ double DiffDriveOdometry::ticksToMeters(double ticks) const {
   return 2.0 * M_PI * opts_.wheel_radius * ticks / opts_.ticks_per_rev;
 }
 
-Pose2D DiffDriveOdometry::integrateArc(const Pose2D& p, double distance, double dtheta) {
-  // The chord of an arc of length d and turn dtheta has length d*sinc(dtheta/2) and points
-  // along the mean heading; this is exact and has no singularity on a straight line.
-  const double chord = distance * sinc(0.5 * dtheta);
-  const double mid = p.theta + 0.5 * dtheta;
-  Pose2D out;
-  out.x = p.x + chord * std::cos(mid);
-  out.y = p.y + chord * std::sin(mid);
-  out.theta = wrapAngle(p.theta + dtheta);
-  return out;
-}
-
 std::pair<double, double> DiffDriveOdometry::windowRates(double dt, double enc, double gyro) {
   window_.push_back({dt, enc, gyro});
   window_dt_ += dt;
@@ -106,7 +91,7 @@ std::pair<double, double> DiffDriveOdometry::windowRates(double dt, double enc, 
 
 void DiffDriveOdometry::reset(const Pose2D& pose) {
   pose_ = pose;
-  pose_.theta = wrapAngle(pose.theta);
+  pose_.theta = mbot_common::wrapAngle(pose.theta);
   pose_cov_.fill(0.0);
   window_.clear();
   window_dt_ = window_enc_ = window_gyro_ = 0.0;
@@ -187,7 +172,7 @@ OdometryStepResult DiffDriveOdometry::update(int64_t dl, int64_t dr, double dt, 
     for (int j = i + 1; j < 3; ++j) pose_cov_[3 * j + i] = pose_cov_[3 * i + j] =
         0.5 * (pose_cov_[3 * i + j] + pose_cov_[3 * j + i]);
 
-  pose_ = integrateArc(pose_, d, dtheta);
+  pose_ = mbot_common::integrateArc(pose_, d, dtheta);
   v_ = d / dt;
   w_ = dtheta / dt;
   const double dt2 = dt * dt;

@@ -6,73 +6,28 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mbot_common/ros/msg_conversion.h"
+#include "mbot_common/ros/ros_params.h"
+#include "mbot_firmware_bridge/ros/msg_conversion.h"
+
 namespace mbot_firmware_bridge {
 namespace {
 
 // Variance given to the axes a planar robot does not move in (z, roll, pitch; vy, vz, wx, wy).
 constexpr double kPlanarVariance = 1e-6;
 
-void setYaw(double yaw, geometry_msgs::Quaternion* q) {
-  q->x = 0.0;
-  q->y = 0.0;
-  q->z = std::sin(0.5 * yaw);
-  q->w = std::cos(0.5 * yaw);
-}
-
 }  // namespace
 
 OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  pnh_.param("wheel_radius", opts_.wheel_radius, opts_.wheel_radius);
-  pnh_.param("track", opts_.track, opts_.track);
-  pnh_.param("ticks_per_rev", opts_.ticks_per_rev, opts_.ticks_per_rev);
-  pnh_.param("use_gyro", opts_.use_gyro, opts_.use_gyro);
-  pnh_.param("gyro_threshold", opts_.gyro_threshold, opts_.gyro_threshold);
-  pnh_.param("comparison_window", opts_.comparison_window, opts_.comparison_window);
-  pnh_.param("estimate_gyro_bias", opts_.estimate_gyro_bias, opts_.estimate_gyro_bias);
-  pnh_.param("initial_gyro_bias", opts_.initial_gyro_bias, opts_.initial_gyro_bias);
-  pnh_.param("bias_still_time", opts_.bias_still_time, opts_.bias_still_time);
-  pnh_.param("bias_max_rate", opts_.bias_max_rate, opts_.bias_max_rate);
-  pnh_.param("bias_window", opts_.bias_window, opts_.bias_window);
-  pnh_.param("wheel_variance_per_meter", opts_.wheel_variance_per_meter,
-             opts_.wheel_variance_per_meter);
-  pnh_.param("gyro_variance_rate", opts_.gyro_variance_rate, opts_.gyro_variance_rate);
-  pnh_.param("odom_frame", odom_frame_, odom_frame_);
-  pnh_.param("base_frame", base_frame_, base_frame_);
-  pnh_.param("publish_tf", publish_tf_, publish_tf_);
-  double max_wheel_speed = 60.0;
-  pnh_.param("max_wheel_speed", max_wheel_speed, max_wheel_speed);
-  pnh_.param("gyro_timeout", gyro_timeout_, gyro_timeout_);
-  pnh_.param("gyro_max_latency", gyro_max_latency_, gyro_max_latency_);
-
-  std::string why;
-  if (!opts_.valid(&why)) {
-    ROS_FATAL("odometry: invalid parameter ~%s", why.c_str());
-    return;
-  }
-  if (!(max_wheel_speed > 0.0)) {
-    ROS_FATAL("odometry: invalid parameter ~max_wheel_speed: must be > 0 rad/s, got %g",
-              max_wheel_speed);
-    return;
-  }
-  if (!(gyro_max_latency_ >= 0.0 && gyro_max_latency_ <= 1.0)) {
-    ROS_FATAL("odometry: invalid parameter ~gyro_max_latency: must be in [0, 1] s, got %g",
-              gyro_max_latency_);
-    return;
-  }
-  if (!(gyro_timeout_ >= 0.0)) {
-    ROS_FATAL("odometry: invalid parameter ~gyro_timeout: must be >= 0 s, got %g", gyro_timeout_);
-    return;
-  }
-  if (odom_frame_.empty() || base_frame_.empty() || odom_frame_ == base_frame_) {
-    ROS_FATAL("odometry: ~odom_frame ('%s') and ~base_frame ('%s') must be non-empty and differ",
-              odom_frame_.c_str(), base_frame_.c_str());
-    return;
-  }
-  checker_ = WheelSampleChecker(max_wheel_speed / (2.0 * M_PI) * opts_.ticks_per_rev);
+  OdometryNodeConfig config;
+  if (!mbot_common::readRosParams(pnh_, "odometry", &config, readOdometryNodeConfig<mbot_common::RosParams&>)) return;
+  opts_ = config.odometry;
+  node_opts_ = config.node;
+  checker_ = WheelSampleChecker(node_opts_.max_wheel_speed / (2.0 * M_PI) * opts_.ticks_per_rev);
   odo_ = std::make_unique<DiffDriveOdometry>(opts_);
 
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
-  if (publish_tf_) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  if (node_opts_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   wheel_sub_ = nh_.subscribe("wheel_state", 500, &OdometryRos::onWheelState, this,
                              ros::TransportHints().tcpNoDelay());
   if (opts_.use_gyro) {
@@ -81,14 +36,14 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   }
   reset_srv_ = nh_.advertiseService("reset_odometry", &OdometryRos::onReset, this);
   // Flushes the last wheel samples when the messages stop (nothing else would trigger it).
-  flush_timer_ = nh_.createWallTimer(ros::WallDuration(std::max(gyro_max_latency_, 0.01)),
+  flush_timer_ = nh_.createWallTimer(ros::WallDuration(std::max(node_opts_.gyro_max_latency, 0.01)),
                                      [this](const ros::WallTimerEvent&) { processPending(); });
   ok_ = true;
   ROS_INFO("odometry: %s, wheel radius %.5f m, track %.4f m, %d ticks/rev, threshold %.3f rad/s, "
            "%s -> %s%s, publishing %s",
            opts_.use_gyro ? "gyrodometry" : "encoders only", opts_.wheel_radius, opts_.track,
-           opts_.ticks_per_rev, opts_.gyro_threshold, odom_frame_.c_str(), base_frame_.c_str(),
-           publish_tf_ ? " (tf)" : " (no tf)", odom_pub_.getTopic().c_str());
+           opts_.ticks_per_rev, opts_.gyro_threshold, node_opts_.odom_frame.c_str(), node_opts_.base_frame.c_str(),
+           node_opts_.publish_tf ? " (tf)" : " (no tf)", odom_pub_.getTopic().c_str());
 }
 
 void OdometryRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
@@ -150,15 +105,15 @@ void OdometryRos::processPending() {
     const double t = p.stamp.toSec();
     // Wait for the imu to cover this step's interval, but not longer than the latency bound
     // (a silent imu must not stop the odometry).
-    const bool waited_enough = (now - p.arrived).toSec() > gyro_max_latency_ ||
+    const bool waited_enough = (now - p.arrived).toSec() > node_opts_.gyro_max_latency ||
                                pending_.size() > 64;
     if (opts_.use_gyro && gyro_.covered() < t && !waited_enough) break;
-    const double gyro = opts_.use_gyro ? gyro_.mean(t - p.chk.dt, t, gyro_timeout_)
+    const double gyro = opts_.use_gyro ? gyro_.mean(t - p.chk.dt, t, node_opts_.gyro_timeout)
                                        : std::numeric_limits<double>::quiet_NaN();
     if (opts_.use_gyro && !std::isfinite(gyro)) {
       ROS_WARN_THROTTLE(5.0, "odometry: no valid imu sample within ~gyro_timeout (%.3f s) of "
                              "the wheel_state at %.3f; using the encoders' heading",
-                        gyro_timeout_, t);
+                        node_opts_.gyro_timeout, t);
     }
     const OdometryStepResult r = odo_->update(p.chk.delta[0], p.chk.delta[1], p.chk.dt, gyro);
     const ros::Time stamp = p.stamp;
@@ -175,22 +130,15 @@ void OdometryRos::processPending() {
 }
 
 void OdometryRos::publish(const ros::Time& stamp) {
-  const Pose2D& p = odo_->pose();
-  nav_msgs::Odometry o;
-  o.header.stamp = stamp;
-  o.header.frame_id = odom_frame_;
-  o.child_frame_id = base_frame_;
-  o.pose.pose.position.x = p.x;
-  o.pose.pose.position.y = p.y;
-  setYaw(p.theta, &o.pose.pose.orientation);
+  const mbot_common::Pose2D& p = odo_->pose();
+  nav_msgs::Odometry o = odometryToMsg(stamp, node_opts_.odom_frame, node_opts_.base_frame, p,
+                                       odo_->linearVelocity(), odo_->angularVelocity());
   const Covariance3& c = odo_->poseCovariance();
   const int idx[3] = {0, 1, 5};  // x, y, yaw in the 6x6 (x y z roll pitch yaw)
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) o.pose.covariance[6 * idx[i] + idx[j]] = c[3 * i + j];
   o.pose.covariance[6 * 2 + 2] = o.pose.covariance[6 * 3 + 3] = o.pose.covariance[6 * 4 + 4] =
       kPlanarVariance;
-  o.twist.twist.linear.x = odo_->linearVelocity();
-  o.twist.twist.angular.z = odo_->angularVelocity();
   const Covariance2& t = odo_->twistCovariance();
   o.twist.covariance[0] = t[0];
   o.twist.covariance[5] = t[1];
@@ -202,10 +150,8 @@ void OdometryRos::publish(const ros::Time& stamp) {
   if (tf_) {
     geometry_msgs::TransformStamped tf;
     tf.header = o.header;
-    tf.child_frame_id = base_frame_;
-    tf.transform.translation.x = p.x;
-    tf.transform.translation.y = p.y;
-    tf.transform.rotation = o.pose.pose.orientation;
+    tf.child_frame_id = node_opts_.base_frame;
+    tf.transform = mbot_common::transformToRos(p);
     tf_->sendTransform(tf);
   }
 }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "mbot_firmware_bridge/diff_drive_odometry.h"
+#include "odometry_options.h"
 
 namespace mbot_firmware_bridge {
 
@@ -32,14 +33,12 @@ class OdometryRos {
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
   DiffDriveOdometryOptions opts_;
+  OdometryNodeOptions node_opts_;
   std::unique_ptr<DiffDriveOdometry> odo_;
   WheelSampleChecker checker_;
-  std::string odom_frame_ = "odom";
-  std::string base_frame_ = "base_link";
-  bool publish_tf_ = true;
 
   /// Integrates the pending wheel samples whose interval the imu has covered (or that waited
-  /// longer than gyro_max_latency_), in stamp order.
+  /// longer than gyro_max_latency), in stamp order.
   void processPending();
   /// A stamp more than kTimeJump before the newest: clear every buffer and restart.
   void restartAfterTimeJump(const char* topic, const ros::Time& stamp);
@@ -47,11 +46,9 @@ class OdometryRos {
   double last_wheel_stamp_ = -std::numeric_limits<double>::infinity();
 
   // Gyro samples by stamp; each wheel_state step takes the mean over its own interval, or
-  // holds the latest sample while it is younger than gyro_timeout_ (the rates differ).
+  // holds the latest sample while it is younger than gyro_timeout (the rates differ).
   GyroBuffer gyro_;
   int64_t gyro_nan_ = 0, gyro_late_ = 0;
-  double gyro_timeout_ = 0.1;
-  double gyro_max_latency_ = 0.05;
   struct PendingStep {
     ros::Time stamp;
     WheelSampleChecker::Result chk;

@@ -1,6 +1,7 @@
 #include "mbot_firmware_bridge/wheel_calibration.h"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace mbot_firmware_bridge {
@@ -48,6 +49,23 @@ bool calibrationValid(const RobotCalibration& cal, std::string* why) {
     }
   }
   return true;
+}
+
+std::string calibrationToYaml(const RobotCalibration& cal, const std::string& comment) {
+  std::ostringstream out;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
+  out << std::setprecision(6);
+  auto pair = [&](const char* name, double l, double r) {
+    out << name << ": [" << l << ", " << r << "]\n";
+  };
+  pair("motor_polarity", cal[kLeft].motor_polarity, cal[kRight].motor_polarity);
+  pair("encoder_polarity", cal[kLeft].encoder_polarity, cal[kRight].encoder_polarity);
+  pair("slope_pos", cal[kLeft].slope_pos, cal[kRight].slope_pos);
+  pair("intercept_pos", cal[kLeft].intercept_pos, cal[kRight].intercept_pos);
+  pair("slope_neg", cal[kLeft].slope_neg, cal[kRight].slope_neg);
+  pair("intercept_neg", cal[kLeft].intercept_neg, cal[kRight].intercept_neg);
+  return out.str();
 }
 
 }  // namespace mbot_firmware_bridge

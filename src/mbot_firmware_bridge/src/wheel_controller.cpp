@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include "mbot_common/params.h"
 
 namespace mbot_firmware_bridge {
 namespace {
@@ -48,30 +49,26 @@ void Pid::reset() {
 }
 
 bool WheelControllerOptions::valid(std::string* why) const {
-  std::ostringstream msg;
-  if (!(wheel_radius > 0.0)) {
-    msg << "wheel_radius must be > 0 m, got " << wheel_radius;
-  } else if (!(track > 0.0)) {
-    msg << "track must be > 0 m, got " << track;
-  } else if (!(max_duty > 0.0 && max_duty <= 1.0)) {
-    msg << "max_duty must be in (0, 1], got " << max_duty;
-  } else if (wheel_speed_filter_tau < 0.0 || yaw_rate_filter_tau < 0.0) {
-    msg << "filter time constants must be >= 0 s";
-  } else if (wheel_pid.kp < 0 || wheel_pid.ki < 0 || wheel_pid.kd < 0 || yaw_pid.kp < 0 ||
-             yaw_pid.ki < 0 || yaw_pid.kd < 0) {
-    msg << "PID gains must be >= 0";
-  } else {
-    return true;
-  }
-  if (why) *why = msg.str();
-  return false;
+  mbot_common::ParamCheck c(why);
+  c.above("wheel_radius", wheel_radius, 0.0, "m")
+      .above("track", track, 0.0, "m")
+      .rangeOpenLow("max_duty", max_duty, 0.0, 1.0, "duty")
+      .atLeast("wheel_speed_filter_tau", wheel_speed_filter_tau, 0.0, "s")
+      .atLeast("yaw_rate_filter_tau", yaw_rate_filter_tau, 0.0, "s")
+      .atLeast("wheel_kp", wheel_kp, 0.0, "duty per rad/s")
+      .atLeast("wheel_ki", wheel_ki, 0.0, "duty per rad")
+      .atLeast("wheel_kd", wheel_kd, 0.0, "duty s per rad")
+      .atLeast("yaw_kp", yaw_kp, 0.0)
+      .atLeast("yaw_ki", yaw_ki, 0.0, "1/s")
+      .atLeast("yaw_kd", yaw_kd, 0.0, "s");
+  return c.ok();
 }
 
 WheelController::WheelController(const WheelControllerOptions& opts, const RobotCalibration& cal)
     : opts_(opts),
       cal_(cal),
-      wheel_pid_{{Pid(opts.wheel_pid), Pid(opts.wheel_pid)}},
-      yaw_pid_(opts.yaw_pid),
+      wheel_pid_{{Pid(opts.wheelGains()), Pid(opts.wheelGains())}},
+      yaw_pid_(opts.yawGains()),
       speed_filter_{{LowPassFilter(opts.wheel_speed_filter_tau),
                      LowPassFilter(opts.wheel_speed_filter_tau)}},
       yaw_filter_(opts.yaw_rate_filter_tau) {}

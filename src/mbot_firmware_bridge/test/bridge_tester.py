@@ -17,6 +17,7 @@ from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import Imu
 from std_srvs.srv import Trigger
 
+from mbot_common import yaw_from_quaternion
 from mbot_firmware_emulator import FirmwareEmulator
 
 R = 0.04185
@@ -109,7 +110,7 @@ class FirmwareModeTest(BridgeTestBase):
             q = m.orientation
             self.assertAlmostEqual(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w, 1.0, places=5)
         q = imus[-1].orientation
-        yaw = math.atan2(2 * q.w * q.z, 1 - 2 * q.z * q.z)
+        yaw = yaw_from_quaternion(q)
         od = self.odom.since(t0)
         self.assertTrue(od, 'no firmware_odom')
         self.assertEqual(od[-1].header.frame_id, 'odom')
@@ -117,7 +118,7 @@ class FirmwareModeTest(BridgeTestBase):
         self.assertAlmostEqual(od[-1].twist.twist.angular.z, wz, places=5)
         self.assertAlmostEqual(od[-1].twist.twist.linear.x, R * (5.0 + 3.0) / 2, places=5)
         oq = od[-1].pose.pose.orientation
-        self.assertLess(abs(math.atan2(2 * oq.w * oq.z, 1 - 2 * oq.z * oq.z) - yaw), 0.05)
+        self.assertLess(abs(yaw_from_quaternion(oq) - yaw), 0.05)
         self.emu.speed_override = None
 
     def test_2_commands_out_and_watchdog(self):

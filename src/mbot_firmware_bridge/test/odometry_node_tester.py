@@ -9,6 +9,7 @@ import unittest
 
 import rospy
 import rostest
+from mbot_common import yaw_from_quaternion
 from mbot_msgs.msg import WheelState
 from mbot_msgs.srv import ResetOdometry
 from nav_msgs.msg import Odometry
@@ -17,10 +18,6 @@ from tf2_msgs.msg import TFMessage
 
 M_PER_TICK = 2 * math.pi * 0.04185 / 3744
 TRACK = 0.1557
-
-
-def yaw_of(q):
-    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
 
 class Collector:
@@ -68,7 +65,7 @@ class OdometryNodeTest(unittest.TestCase):
         with cls.tf_lock:
             for t in msg.transforms:
                 cls.tf_children.append((t.header.frame_id, t.child_frame_id,
-                                        t.transform.translation.x, yaw_of(t.transform.rotation)))
+                                        t.transform.translation.x, yaw_from_quaternion(t.transform.rotation)))
 
     def send(self, dl, dr, gyro, dt=0.01, stamp_step=None, publish=True, imu_count=2):
         """Sends `imu_count` imu samples then one wheel_state of (dl, dr) ticks over dt."""
@@ -107,7 +104,7 @@ class OdometryNodeTest(unittest.TestCase):
 
     def pose(self, col):
         m = col.last()
-        return m.pose.pose.position.x, m.pose.pose.position.y, yaw_of(m.pose.pose.orientation)
+        return m.pose.pose.position.x, m.pose.pose.position.y, yaw_from_quaternion(m.pose.pose.orientation)
 
     def test_1_config_loaded(self):
         # Every key of config/odometry.yaml reached both nodes' private namespaces.

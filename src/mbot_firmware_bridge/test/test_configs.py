@@ -55,4 +55,4 @@ def test_every_parameter_is_documented():
         with open(path) as f:
             data = yaml.safe_load(f)
         for key in flat_keys(data):
-            assert '`~%s`' % key in readme, '%s: ~%s not in README' % (path, key)
+            assert '| `%s` |' % key in readme, '%s: ~%s not in the README\'s parameter tables' % (path, key)

@@ -9,10 +9,10 @@
 
 using mbot_firmware_bridge::DiffDriveOdometry;
 using mbot_firmware_bridge::DiffDriveOdometryOptions;
-using mbot_firmware_bridge::Pose2D;
 using mbot_firmware_bridge::WheelSample;
 using mbot_firmware_bridge::WheelSampleChecker;
-using mbot_firmware_bridge::wrapAngle;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
 
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -99,8 +99,8 @@ TEST(DiffDriveOdometry, SpinInPlace) {
 
 TEST(DiffDriveOdometry, ArcIntegrationStraightLimitIsContinuous) {
   const Pose2D p{0.3, 0.4, 0.5};
-  const Pose2D straight = DiffDriveOdometry::integrateArc(p, 1.0, 0.0);
-  const Pose2D tiny = DiffDriveOdometry::integrateArc(p, 1.0, 1e-9);
+  const Pose2D straight = mbot_common::integrateArc(p, 1.0, 0.0);
+  const Pose2D tiny = mbot_common::integrateArc(p, 1.0, 1e-9);
   EXPECT_NEAR(straight.x, 0.3 + std::cos(0.5), 1e-15);
   EXPECT_NEAR(tiny.x, straight.x, 1e-9);
   EXPECT_NEAR(tiny.y, straight.y, 1e-9);

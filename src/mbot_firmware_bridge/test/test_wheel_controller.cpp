@@ -94,7 +94,7 @@ TEST(WheelController, DefaultGainsSettleAndBeatOpenLoop) {
 
 TEST(WheelController, StrongerIntegralRemovesSteadyStateError) {
   WheelControllerOptions o;
-  o.wheel_pid.ki = 1.0;
+  o.wheel_ki = 1.0;
   WheelController ctl(o);
   std::array<Motor, 2> m;
   m[0].load = 0.8;

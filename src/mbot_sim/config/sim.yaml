@@ -1,6 +1,6 @@
 # Parameters of mbot_sim_node (private namespace). Every value below is the default.
 # The virtual firmware's calibration is loaded separately into ~calibration (see
-# launch/sim_core.launch); the controller gains into ~controller use the bridge's defaults.
+# launch/sim_core.launch); its controller (~controller) is mbot_firmware_bridge's.
 
 # --- world and time ---
 world: maze                # built-in world (empty | convex | maze) or the path of a map_server YAML
@@ -24,6 +24,24 @@ publish_world_map: true    # publish the world on ground_truth/map (latched nav_
 cmd_timeout: 0.5           # stop when the last cmd_vel / motor_pwm_cmd is older [s]
 max_linear: 1.0            # |cmd_vel linear.x| clamp [m/s]
 max_angular: 8.0           # |cmd_vel angular.z| clamp [rad/s]
+
+# --- the virtual firmware's wheel controller (mbot_firmware_bridge's WheelControllerOptions,
+#     the table of the bridge's host mode; the report's gains) ---
+controller:
+  wheel_radius: 0.04185      # wheel radius the firmware assumes [m]
+  track: 0.1557              # track the firmware assumes [m]
+  wheel_kp: 0.1              # wheel-speed PID P [duty per rad/s]
+  wheel_ki: 0.01             # wheel-speed PID I [duty per rad]
+  wheel_kd: 1.0e-8           # wheel-speed PID D [duty s per rad]
+  wheel_integral_limit: 0.3  # bound on the I term [duty]
+  yaw_kp: 0.5                # yaw-rate loop P [1]
+  yaw_ki: 0.0                # yaw-rate loop I [1/s]
+  yaw_kd: 0.001              # yaw-rate loop D [s]
+  wheel_speed_filter_tau: 0.02  # low-pass on the measured wheel speed [s]
+  yaw_rate_filter_tau: 0.01  # low-pass on the gyro [s]
+  use_yaw_loop: true         # correct the turn rate with the gyro
+  use_feedback: true         # false: feedforward only
+  max_duty: 1.0              # output clamp [duty]
 
 # --- the true motors (what calibration should find; the report's calibration is 5-8 % off) ---
 motor_truth:

@@ -6,33 +6,6 @@
 
 namespace mbot_sim {
 
-double wrapAngle(double a) {
-  a = std::fmod(a + M_PI, 2.0 * M_PI);
-  if (a <= 0.0) a += 2.0 * M_PI;
-  return a - M_PI;
-}
-
-Pose2D integrateArc(const Pose2D& p, double v, double w, double dt) {
-  Pose2D q;
-  const double dth = w * dt;
-  if (std::abs(dth) < 1e-9) {
-    const double mid = p.yaw + 0.5 * dth;
-    q.x = p.x + v * dt * std::cos(mid);
-    q.y = p.y + v * dt * std::sin(mid);
-  } else {
-    const double r = v / w;
-    q.x = p.x + r * (std::sin(p.yaw + dth) - std::sin(p.yaw));
-    q.y = p.y - r * (std::cos(p.yaw + dth) - std::cos(p.yaw));
-  }
-  q.yaw = wrapAngle(p.yaw + dth);
-  return q;
-}
-
-Pose2D compose(const Pose2D& f, const Pose2D& l) {
-  const double c = std::cos(f.yaw), s = std::sin(f.yaw);
-  return {f.x + c * l.x - s * l.y, f.y + s * l.x + c * l.y, wrapAngle(f.yaw + l.yaw)};
-}
-
 bool SlipOptions::valid(std::string* why) const {
   std::ostringstream msg;
   if (!(base >= 0.0 && base < 1.0)) {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "mbot_sim/diff_drive.h"
+#include "mbot_common/pose2d.h"
 
 namespace mbot_sim {
 
@@ -41,7 +41,7 @@ ImuSample ImuModel::sample(double stamp, double dt, double true_yaw_rate, double
   s.accel[0] = ax + opts_.accel_noise * normal_(rng_);
   s.accel[1] = ay + opts_.accel_noise * normal_(rng_);
   s.accel[2] = opts_.gravity + opts_.accel_noise * normal_(rng_);
-  yaw_ = wrapAngle(yaw_ + s.gyro[2] * dt);
+  yaw_ = mbot_common::wrapAngle(yaw_ + s.gyro[2] * dt);
   elapsed_ += dt;
   s.yaw = yaw_;
   s.has_orientation = opts_.provide_orientation;

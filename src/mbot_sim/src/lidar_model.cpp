@@ -5,6 +5,7 @@
 #include <sstream>
 
 namespace mbot_sim {
+using mbot_common::Pose2D;
 
 bool LidarOptions::valid(std::string* why) const {
   std::ostringstream msg;
@@ -18,7 +19,7 @@ bool LidarOptions::valid(std::string* why) const {
     msg << "range_noise must be in [0, 1] m, got " << range_noise;
   } else if (!(dropout_probability >= 0.0 && dropout_probability <= 1.0)) {
     msg << "dropout_probability must be in [0, 1], got " << dropout_probability;
-  } else if (!(std::isfinite(mount.x) && std::isfinite(mount.y) && std::isfinite(mount.yaw))) {
+  } else if (!(std::isfinite(mount.x) && std::isfinite(mount.y) && std::isfinite(mount.theta))) {
     msg << "the mount pose must be finite";
   } else {
     return true;
@@ -34,8 +35,8 @@ LidarModel::LidarModel(const LidarOptions& opts, unsigned noise_seed, unsigned d
     : opts_(opts), noise_rng_(noise_seed), dropout_rng_(dropout_seed) {}
 
 double LidarModel::trueRange(const GridWorld& world, const Pose2D& robot, int k) const {
-  const Pose2D laser = compose(robot, opts_.mount);
-  return world.castRay(laser.x, laser.y, laser.yaw + beamAngle(k), opts_.range_max);
+  const Pose2D laser = mbot_common::compose(robot, opts_.mount);
+  return world.castRay(laser.x, laser.y, laser.theta + beamAngle(k), opts_.range_max);
 }
 
 float LidarModel::measure(const GridWorld& world, const Pose2D& robot, int k) {

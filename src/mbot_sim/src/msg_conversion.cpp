@@ -1,16 +1,13 @@
 #include "msg_conversion.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "mbot_common/ros/msg_conversion.h"
+#include "mbot_firmware_bridge/ros/msg_conversion.h"
 
 namespace mbot_sim {
-namespace {
-void yawToQuaternion(double yaw, geometry_msgs::Quaternion* q) {
-  q->x = 0.0;
-  q->y = 0.0;
-  q->z = std::sin(0.5 * yaw);
-  q->w = std::cos(0.5 * yaw);
-}
-}  // namespace
 
 ros::Time toRosTime(double t) {
   ros::Time r;
@@ -19,41 +16,15 @@ ros::Time toRosTime(double t) {
 }
 
 mbot_msgs::WheelState toMsg(const WheelStateSample& s) {
-  mbot_msgs::WheelState m;
-  m.header.stamp = toRosTime(s.stamp);
-  for (int i = 0; i < 2; ++i) {
-    m.ticks[i] = s.ticks[i];
-    m.delta_ticks[i] = s.delta_ticks[i];
-    m.velocity[i] = static_cast<float>(s.velocity[i]);
-    m.command_velocity[i] = static_cast<float>(s.command_velocity[i]);
-    m.pwm[i] = static_cast<float>(s.pwm[i]);
-  }
-  m.delta_time = static_cast<float>(s.delta_time);
-  return m;
+  return mbot_firmware_bridge::wheelStateToMsg(s, toRosTime(s.stamp));
 }
 
 sensor_msgs::Imu toMsg(const ImuSample& s, const std::string& frame) {
-  sensor_msgs::Imu m;
-  m.header.stamp = toRosTime(s.stamp);
-  m.header.frame_id = frame;
+  sensor_msgs::Imu m = mbot_firmware_bridge::imuToMsg(toRosTime(s.stamp), frame, s.gyro, s.accel, s.gyro_variance,
+                                                      s.accel_variance);
+  // Roll and pitch 1e-4: the robot stays level. Without orientation: REP 145 (imuToMsg).
   if (s.has_orientation) {
-    yawToQuaternion(s.yaw, &m.orientation);
-    m.orientation_covariance[0] = 1e-4;  // roll, pitch: the robot stays level
-    m.orientation_covariance[4] = 1e-4;
-    m.orientation_covariance[8] = s.yaw_variance;
-  } else {
-    m.orientation.w = 1.0;
-    m.orientation_covariance[0] = -1.0;  // not provided (sensor_msgs/Imu convention)
-  }
-  m.angular_velocity.x = s.gyro[0];
-  m.angular_velocity.y = s.gyro[1];
-  m.angular_velocity.z = s.gyro[2];
-  m.linear_acceleration.x = s.accel[0];
-  m.linear_acceleration.y = s.accel[1];
-  m.linear_acceleration.z = s.accel[2];
-  for (int i = 0; i < 3; ++i) {
-    m.angular_velocity_covariance[4 * i] = s.gyro_variance;
-    m.linear_acceleration_covariance[4 * i] = s.accel_variance;
+    mbot_firmware_bridge::setImuOrientation(mbot_common::quaternionFromYaw(s.yaw), {{1e-4, 1e-4, s.yaw_variance}}, &m);
   }
   return m;
 }
@@ -75,39 +46,20 @@ sensor_msgs::LaserScan toMsg(const LidarScan& s, const std::string& frame) {
 
 nav_msgs::Odometry toMsg(const GroundTruthSample& s, const std::string& frame,
                          const std::string& child_frame) {
-  nav_msgs::Odometry m;
-  m.header.stamp = toRosTime(s.stamp);
-  m.header.frame_id = frame;
-  m.child_frame_id = child_frame;
-  m.pose.pose.position.x = s.pose.x;
-  m.pose.pose.position.y = s.pose.y;
-  yawToQuaternion(s.pose.yaw, &m.pose.pose.orientation);
-  m.twist.twist.linear.x = s.v;
-  m.twist.twist.angular.z = s.w;
+  nav_msgs::Odometry m =
+      mbot_firmware_bridge::odometryToMsg(toRosTime(s.stamp), frame, child_frame, s.pose, s.v, s.w);
   // Ground truth: exact; a tiny diagonal keeps consumers that invert it happy.
-  for (int i = 0; i < 6; ++i) {
-    m.pose.covariance[7 * i] = 1e-9;
-    m.twist.covariance[7 * i] = 1e-9;
-  }
+  mbot_firmware_bridge::setDiagonalCovariance(1e-9, 1e-9, &m);
   return m;
 }
 
-nav_msgs::OccupancyGrid toMsg(const GridWorld& world, const std::string& frame) {
-  nav_msgs::OccupancyGrid m;
-  m.header.frame_id = frame;
-  m.info.resolution = static_cast<float>(world.resolution());
-  m.info.width = static_cast<uint32_t>(world.width());
-  m.info.height = static_cast<uint32_t>(world.height());
-  m.info.origin.position.x = world.originX();
-  m.info.origin.position.y = world.originY();
-  m.info.origin.orientation.w = 1.0;
-  m.data.resize(static_cast<size_t>(world.width()) * world.height());
-  for (int cy = 0; cy < world.height(); ++cy) {
-    for (int cx = 0; cx < world.width(); ++cx) {
-      m.data[static_cast<size_t>(cy) * world.width() + cx] = world.occupied(cx, cy) ? 100 : 0;
-    }
+nav_msgs::OccupancyGrid toMsg(const GridWorld& world, const std::string& frame, const ros::Time& stamp) {
+  const mbot_common::GridGeometry& g = world.geometry();
+  std::vector<int8_t> data(g.size());
+  for (int cy = 0; cy < g.height; ++cy) {
+    for (int cx = 0; cx < g.width; ++cx) data[g.index(cx, cy)] = world.occupied(cx, cy) ? 100 : 0;
   }
-  return m;
+  return mbot_common::gridToRos(g, data, frame, stamp);
 }
 
 }  // namespace mbot_sim

@@ -1,4 +1,6 @@
-// Conversions between the simulator core's samples and ROS messages (ROS glue).
+// Conversions between the simulator core's samples and ROS messages (ROS glue). wheel_state,
+// imu and odometry are filled by mbot_firmware_bridge's helpers (the same topics as the robot),
+// the world map by mbot_common's gridToRos.
 #pragma once
 
 #include <mbot_msgs/WheelState.h>
@@ -20,7 +22,8 @@ sensor_msgs::Imu toMsg(const ImuSample& s, const std::string& frame);
 sensor_msgs::LaserScan toMsg(const LidarScan& s, const std::string& frame);
 nav_msgs::Odometry toMsg(const GroundTruthSample& s, const std::string& frame,
                          const std::string& child_frame);
-/// The world as an occupancy grid: 100 where occupied, 0 elsewhere (the world has no unknown).
-nav_msgs::OccupancyGrid toMsg(const GridWorld& world, const std::string& frame);
+/// The world as an occupancy grid stamped `stamp`: 100 where occupied, 0 elsewhere (the world
+/// has no unknown).
+nav_msgs::OccupancyGrid toMsg(const GridWorld& world, const std::string& frame, const ros::Time& stamp);
 
 }  // namespace mbot_sim

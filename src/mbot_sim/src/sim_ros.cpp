@@ -1,165 +1,31 @@
 #include "sim_ros.h"
 
 #include <geometry_msgs/Twist.h>
-#include <mbot_firmware_bridge/ros_params.h>
 #include <mbot_msgs/WheelPwm.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Bool.h>
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <thread>
-#include <vector>
 
+#include "mbot_common/ros/ros_params.h"
 #include "msg_conversion.h"
 
 namespace mbot_sim {
-namespace {
-
-// Reads a [left, right] list; absent keeps `value`. False with the reason otherwise.
-template <typename T>
-bool readPair(const ros::NodeHandle& nh, const std::string& key, std::array<T, 2>* value,
-              std::string* why) {
-  if (!nh.hasParam(key)) return true;
-  std::vector<double> v;
-  if (!nh.getParam(key, v) || v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1])) {
-    *why = "parameter '" + nh.resolveName(key) + "' must be a list of two numbers [left, right]";
-    return false;
-  }
-  (*value)[0] = static_cast<T>(v[0]);
-  (*value)[1] = static_cast<T>(v[1]);
-  return true;
-}
-
-}  // namespace
-
-bool readSimParameters(const ros::NodeHandle& pnh, SimulatorOptions* o, SimNodeOptions* n,
-                       std::string* why) {
-  std::string err;
-  pnh.param("world", n->world, n->world);
-  pnh.param("resolution", n->resolution, n->resolution);
-  pnh.param("speedup", n->speedup, n->speedup);
-  pnh.param("clock_rate", n->clock_rate, n->clock_rate);
-  pnh.param("map_frame", n->map_frame, n->map_frame);
-  pnh.param("base_frame", n->base_frame, n->base_frame);
-  pnh.param("laser_frame", n->laser_frame, n->laser_frame);
-  pnh.param("imu_frame", n->imu_frame, n->imu_frame);
-  pnh.param("publish_world_map", n->publish_world_map, n->publish_world_map);
-  if (!(std::isfinite(n->speedup) && n->speedup >= 0.0 && n->speedup <= 10000.0)) {
-    *why = "parameter '~speedup' must be in [0, 10000] (0 = as fast as possible)";
-    return false;
-  }
-  if (!(std::isfinite(n->clock_rate) && n->clock_rate >= 1.0 && n->clock_rate <= 100000.0)) {
-    *why = "parameter '~clock_rate' must be in [1, 100000] Hz";
-    return false;
-  }
-  if (!(n->resolution >= 0.005 && n->resolution <= 0.1)) {
-    *why = "parameter '~resolution' must be in [0.005, 0.1] m";
-    return false;
-  }
-
-  int seed = static_cast<int>(o->seed);
-  pnh.param("seed", seed, seed);
-  if (seed < 0) {
-    *why = "parameter '~seed' must be >= 0";
-    return false;
-  }
-  o->seed = static_cast<unsigned>(seed);
-  pnh.param("physics_rate", o->physics_rate, o->physics_rate);
-  pnh.param("firmware_rate", o->firmware_rate, o->firmware_rate);
-  pnh.param("ground_truth_rate", o->ground_truth_rate, o->ground_truth_rate);
-  pnh.param("cmd_timeout", o->cmd_timeout, o->cmd_timeout);
-  pnh.param("max_linear", o->max_linear, o->max_linear);
-  pnh.param("max_angular", o->max_angular, o->max_angular);
-  pnh.param("start_x", o->start.x, o->start.x);
-  pnh.param("start_y", o->start.y, o->start.y);
-  pnh.param("start_yaw", o->start.yaw, o->start.yaw);
-
-  // The true robot.
-  RobotTruthOptions& t = o->truth;
-  std::array<double, 2> sp{{t.motor[0].slope_pos, t.motor[1].slope_pos}};
-  std::array<double, 2> ip{{t.motor[0].intercept_pos, t.motor[1].intercept_pos}};
-  std::array<double, 2> sn{{t.motor[0].slope_neg, t.motor[1].slope_neg}};
-  std::array<double, 2> in{{t.motor[0].intercept_neg, t.motor[1].intercept_neg}};
-  if (!readPair(pnh, "motor_truth/slope_pos", &sp, why) ||
-      !readPair(pnh, "motor_truth/intercept_pos", &ip, why) ||
-      !readPair(pnh, "motor_truth/slope_neg", &sn, why) ||
-      !readPair(pnh, "motor_truth/intercept_neg", &in, why) ||
-      !readPair(pnh, "motor_truth/motor_wiring", &t.motor_wiring, why) ||
-      !readPair(pnh, "motor_truth/encoder_wiring", &t.encoder_wiring, why) ||
-      !readPair(pnh, "kinematics_truth/wheel_radius", &t.wheel_radius, why)) {
-    return false;
-  }
-  double tau = t.motor[0].time_constant, noise = t.motor[0].speed_noise;
-  pnh.param("motor_truth/time_constant", tau, tau);
-  pnh.param("motor_truth/speed_noise", noise, noise);
-  for (int i = 0; i < 2; ++i) {
-    t.motor[i].slope_pos = sp[i];
-    t.motor[i].intercept_pos = ip[i];
-    t.motor[i].slope_neg = sn[i];
-    t.motor[i].intercept_neg = in[i];
-    t.motor[i].time_constant = tau;
-    t.motor[i].speed_noise = noise;
-  }
-  pnh.param("kinematics_truth/track", t.track, t.track);
-  pnh.param("ticks_per_rev", t.ticks_per_rev, t.ticks_per_rev);
-  pnh.param("slip/base", t.slip.base, t.slip.base);
-  pnh.param("slip/accel_threshold", t.slip.accel_threshold, t.slip.accel_threshold);
-  pnh.param("slip/accel_gain", t.slip.accel_gain, t.slip.accel_gain);
-  pnh.param("slip/turn_scrub", t.slip.turn_scrub, t.slip.turn_scrub);
-  pnh.param("slip/noise", t.slip.noise, t.slip.noise);
-  pnh.param("slip/noise_time_constant", t.slip.noise_time_constant, t.slip.noise_time_constant);
-  pnh.param("slip/max", t.slip.max, t.slip.max);
-  pnh.param("collision/enabled", t.collision, t.collision);
-  pnh.param("collision/robot_radius", t.robot_radius, t.robot_radius);
-
-  // Sensors.
-  ImuOptions& imu = o->imu;
-  pnh.param("imu/rate", imu.rate, imu.rate);
-  pnh.param("imu/gyro_bias", imu.gyro_bias, imu.gyro_bias);
-  pnh.param("imu/gyro_bias_walk", imu.gyro_bias_walk, imu.gyro_bias_walk);
-  pnh.param("imu/gyro_noise", imu.gyro_noise, imu.gyro_noise);
-  pnh.param("imu/accel_noise", imu.accel_noise, imu.accel_noise);
-  pnh.param("imu/gravity", imu.gravity, imu.gravity);
-  pnh.param("imu/provide_orientation", imu.provide_orientation, imu.provide_orientation);
-  LidarOptions& l = o->lidar;
-  pnh.param("lidar/enabled", o->lidar_enabled, o->lidar_enabled);
-  pnh.param("lidar/beams", l.beams, l.beams);
-  pnh.param("lidar/rate", l.rate, l.rate);
-  pnh.param("lidar/range_min", l.range_min, l.range_min);
-  pnh.param("lidar/range_max", l.range_max, l.range_max);
-  pnh.param("lidar/range_noise", l.range_noise, l.range_noise);
-  pnh.param("lidar/dropout_probability", l.dropout_probability, l.dropout_probability);
-  pnh.param("lidar/x", l.mount.x, l.mount.x);
-  pnh.param("lidar/y", l.mount.y, l.mount.y);
-  pnh.param("lidar/yaw", l.mount.yaw, l.mount.yaw);
-
-  // What the virtual firmware believes: the controller and the calibration file.
-  if (!mbot_firmware_bridge::readControllerOptions(pnh, "controller", &o->controller, &err) ||
-      !mbot_firmware_bridge::readCalibration(pnh, "calibration", &o->calibration, &err)) {
-    *why = err;
-    return false;
-  }
-  if (!o->valid(&err)) {
-    *why = "invalid simulator parameter (private namespace '" + pnh.getNamespace() + "'): " + err;
-    return false;
-  }
-  return true;
-}
 
 SimNode::SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   nh_.setCallbackQueue(&queue_);
 }
 
 bool SimNode::init() {
-  SimulatorOptions opts;
-  std::string why;
-  if (!readSimParameters(pnh_, &opts, &node_opts_, &why)) {
-    ROS_FATAL_STREAM("mbot_sim: " << why);
+  SimNodeConfig config;
+  if (!mbot_common::readRosParams(pnh_, "mbot_sim", &config, readSimNodeConfig<mbot_common::RosParams&>)) {
     ros::shutdown();
     return false;
   }
+  node_opts_ = config.node;
+  const SimulatorOptions& opts = config.sim;
   try {
     GridWorld world = makeWorld(node_opts_.world, node_opts_.resolution);
     ROS_INFO_STREAM("mbot_sim: world '" << world.name() << "' " << world.width() << " x "
@@ -185,14 +51,11 @@ bool SimNode::init() {
   if (node_opts_.publish_world_map) {
     // The world itself, for rviz and for scoring maps against it (latched, published once).
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("ground_truth/map", 1, true);
-    nav_msgs::OccupancyGrid map = toMsg(sim_->world(), node_opts_.map_frame);
-    map.header.stamp = toRosTime(0.0);
-    map.info.map_load_time = map.header.stamp;
-    map_pub_.publish(map);
+    map_pub_.publish(toMsg(sim_->world(), node_opts_.map_frame, toRosTime(0.0)));
   }
   ROS_INFO_STREAM("mbot_sim: seed " << opts.seed << ", speedup "
                   << (node_opts_.speedup > 0.0 ? std::to_string(node_opts_.speedup) : "max")
-                  << ", start (" << opts.start.x << ", " << opts.start.y << ", " << opts.start.yaw << ")");
+                  << ", start (" << opts.start.x << ", " << opts.start.y << ", " << opts.start.theta << ")");
   return true;
 }
 

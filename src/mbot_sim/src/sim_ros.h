@@ -11,31 +11,15 @@
 #include <string>
 
 #include "mbot_sim/simulator.h"
+#include "sim_node_options.h"
 
 namespace mbot_sim {
-
-/// Parameters of the node itself (the core's options are read separately).
-struct SimNodeOptions {
-  std::string world = "maze";   ///< built-in world name or map YAML path
-  double resolution = 0.01;     ///< built-in world resolution [m]
-  double speedup = 1.0;         ///< simulated s per wall s; 0 = as fast as possible
-  double clock_rate = 200.0;    ///< /clock publication rate in simulated time [Hz]
-  std::string map_frame = "map";
-  std::string base_frame = "base_link";
-  std::string laser_frame = "laser";
-  std::string imu_frame = "imu_link";
-  bool publish_world_map = true;  ///< latched `ground_truth/map` (the world as an OccupancyGrid)
-};
-
-/// Fills `opts` and `node` from private parameters; false with the parameter, its value and
-/// allowed range in `why` when one is invalid.
-bool readSimParameters(const ros::NodeHandle& pnh, SimulatorOptions* opts, SimNodeOptions* node,
-                       std::string* why);
 
 class SimNode {
  public:
   SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
-  /// Reads parameters, builds the world and the simulator; false (after ROS_FATAL) on error.
+  /// Reads the parameters (readSimNodeConfig), builds the world and the simulator; false
+  /// (after ROS_FATAL) on error.
   bool init();
   /// Steps until shutdown.
   void run();

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 namespace mbot_sim {
+using mbot_common::Pose2D;
+
 namespace {
 
 // Independent seed for noise source `id` (one generator per source).
@@ -80,7 +82,9 @@ bool RobotTruthOptions::valid(std::string* why) const {
 bool SimulatorOptions::valid(std::string* why) const {
   std::ostringstream msg;
   std::string w;
-  if (!finiteIn(physics_rate, 100.0, 100000.0)) {
+  if (seed < 0) {
+    msg << "seed must be >= 0, got " << seed;
+  } else if (!finiteIn(physics_rate, 100.0, 100000.0)) {
     msg << "physics_rate must be in [100, 100000] Hz, got " << physics_rate;
   } else if (!finiteIn(firmware_rate, 1.0, 10000.0)) {
     msg << "firmware_rate must be in [1, 10000] Hz, got " << firmware_rate;
@@ -92,7 +96,7 @@ bool SimulatorOptions::valid(std::string* why) const {
     msg << "max_linear must be in (0, 10] m/s, got " << max_linear;
   } else if (!(finiteIn(max_angular, 0.0, 100.0) && max_angular > 0.0)) {
     msg << "max_angular must be in (0, 100] rad/s, got " << max_angular;
-  } else if (!(std::isfinite(start.x) && std::isfinite(start.y) && std::isfinite(start.yaw))) {
+  } else if (!(std::isfinite(start.x) && std::isfinite(start.y) && std::isfinite(start.theta))) {
     msg << "the start pose must be finite";
   } else if (!truth.valid(&w)) {
     msg << "motor_truth: " << w;
@@ -120,12 +124,12 @@ Simulator::Simulator(const SimulatorOptions& opts, GridWorld world)
       slip_{{WheelSlip(opts.truth.slip, sourceSeed(opts.seed, kSeedSlipLeft)),
              WheelSlip(opts.truth.slip, sourceSeed(opts.seed, kSeedSlipRight))}},
       encoder_{{Encoder(opts.truth.ticks_per_rev), Encoder(opts.truth.ticks_per_rev)}},
-      imu_(opts.imu, sourceSeed(opts.seed, kSeedImu), opts.start.yaw),
+      imu_(opts.imu, sourceSeed(opts.seed, kSeedImu), opts.start.theta),
       lidar_(opts.lidar, sourceSeed(opts.seed, kSeedLidarNoise), sourceSeed(opts.seed, kSeedLidarDropout)),
       controller_(opts.controller, opts.calibration) {
   std::string why;
   if (!opts_.valid(&why)) throw std::invalid_argument("simulator options: " + why);
-  pose_.yaw = wrapAngle(pose_.yaw);
+  pose_.theta = mbot_common::wrapAngle(pose_.theta);
   if (opts_.truth.collision && world_.clearance(pose_.x, pose_.y) < opts_.truth.robot_radius) {
     std::ostringstream msg;
     msg << "start pose (" << pose_.x << ", " << pose_.y << ") is within robot_radius "
@@ -240,7 +244,7 @@ void Simulator::integrate(double dt) {
   for (int i = 0; i < 2; ++i) ground[i] = surface[i] * (1.0 - slip_[i].slip(accel[i], wheel_yaw_rate));
   double v = 0.5 * (ground[0] + ground[1]);
   double w = (ground[1] - ground[0]) / t.track;
-  const Pose2D next = integrateArc(pose_, v, w, dt);
+  const Pose2D next = mbot_common::integrateArc(pose_, v * dt, w * dt);
   if (t.collision) {
     const double c_new = world_.clearance(next.x, next.y);
     const double c_old = world_.clearance(pose_.x, pose_.y);
@@ -249,7 +253,7 @@ void Simulator::integrate(double dt) {
       // Translation into the wall is stopped; the wheels keep turning (and slipping).
       if (!collided_) ++collision_count_;
       collided_ = true;
-      pose_.yaw = next.yaw;
+      pose_.theta = next.theta;
       v = 0.0;
     } else {
       pose_ = next;

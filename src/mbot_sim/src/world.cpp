@@ -255,32 +255,24 @@ GridWorld makeMaze(double res) {
 }  // namespace
 
 GridWorld::GridWorld(int width, int height, double resolution, double origin_x, double origin_y)
-    : width_(width), height_(height), resolution_(resolution), origin_x_(origin_x),
-      origin_y_(origin_y) {
+    : geo_{width, height, resolution, origin_x, origin_y} {
   if (width <= 0 || height <= 0 || !(resolution > 0.0) || !std::isfinite(origin_x) ||
       !std::isfinite(origin_y)) {
     throw WorldError("grid world: width, height and resolution must be > 0");
   }
-  cells_.assign(static_cast<size_t>(width) * height, 0);
+  cells_.assign(geo_.size(), 0);
 }
 
 void GridWorld::setOccupied(int cx, int cy, bool occ) {
   if (!inside(cx, cy)) return;
-  cells_[static_cast<size_t>(cy) * width_ + cx] = occ ? 1 : 0;
+  cells_[static_cast<size_t>(cy) * geo_.width + cx] = occ ? 1 : 0;
   dist_valid_ = false;
 }
 
-bool GridWorld::worldToCell(double x, double y, int* cx, int* cy) const {
-  const double gx = (x - origin_x_) / resolution_;
-  const double gy = (y - origin_y_) / resolution_;
-  if (!(gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_)) return false;
-  *cx = static_cast<int>(gx);
-  *cy = static_cast<int>(gy);
-  return true;
-}
+bool GridWorld::worldToCell(double x, double y, int* cx, int* cy) const { return geo_.worldToCell(x, y, cx, cy); }
 
 std::pair<double, double> GridWorld::cellCentre(int cx, int cy) const {
-  return {origin_x_ + (cx + 0.5) * resolution_, origin_y_ + (cy + 0.5) * resolution_};
+  return {geo_.cellCentreX(cx), geo_.cellCentreY(cy)};
 }
 
 size_t GridWorld::occupiedCount() const {
@@ -288,15 +280,15 @@ size_t GridWorld::occupiedCount() const {
 }
 
 double GridWorld::castRay(double x, double y, double angle, double max_range) const {
-  if (width_ == 0) return kInf;
+  if (geo_.width == 0) return kInf;
   const double dx = std::cos(angle), dy = std::sin(angle);
   // Ray in grid units: p(t) = g + d t, t in cells (the direction is a unit vector).
-  double gx = (x - origin_x_) / resolution_;
-  double gy = (y - origin_y_) / resolution_;
-  const double t_max_cells = max_range / resolution_;
+  double gx = (x - geo_.origin_x) / geo_.resolution;
+  double gy = (y - geo_.origin_y) / geo_.resolution;
+  const double t_max_cells = max_range / geo_.resolution;
   // Clip to the grid's box (slab method) when starting outside.
   double t0 = 0.0, t1 = kInf;
-  const double lo[2] = {0.0, 0.0}, hi[2] = {static_cast<double>(width_), static_cast<double>(height_)};
+  const double lo[2] = {0.0, 0.0}, hi[2] = {static_cast<double>(geo_.width), static_cast<double>(geo_.height)};
   const double p[2] = {gx, gy}, d[2] = {dx, dy};
   for (int a = 0; a < 2; ++a) {
     if (d[a] == 0.0) {
@@ -310,8 +302,8 @@ double GridWorld::castRay(double x, double y, double angle, double max_range) co
   }
   if (t0 > t1 || t0 > t_max_cells) return kInf;
   const double sx = gx + dx * t0, sy = gy + dy * t0;
-  int ix = std::min(std::max(static_cast<int>(std::floor(sx)), 0), width_ - 1);
-  int iy = std::min(std::max(static_cast<int>(std::floor(sy)), 0), height_ - 1);
+  int ix = std::min(std::max(static_cast<int>(std::floor(sx)), 0), geo_.width - 1);
+  int iy = std::min(std::max(static_cast<int>(std::floor(sy)), 0), geo_.height - 1);
   const int step_x = dx > 0.0 ? 1 : -1;
   const int step_y = dy > 0.0 ? 1 : -1;
   const double delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
@@ -321,19 +313,19 @@ double GridWorld::castRay(double x, double y, double angle, double max_range) co
   double t = t0;
   const uint8_t* cells = cells_.data();
   while (true) {
-    if (cells[static_cast<size_t>(iy) * width_ + ix]) {
-      return t > t_max_cells ? kInf : t * resolution_;
+    if (cells[static_cast<size_t>(iy) * geo_.width + ix]) {
+      return t > t_max_cells ? kInf : t * geo_.resolution;
     }
     if (next_x < next_y) {
       t = next_x;
       next_x += delta_x;
       ix += step_x;
-      if (ix < 0 || ix >= width_) return kInf;
+      if (ix < 0 || ix >= geo_.width) return kInf;
     } else {
       t = next_y;
       next_y += delta_y;
       iy += step_y;
-      if (iy < 0 || iy >= height_) return kInf;
+      if (iy < 0 || iy >= geo_.height) return kInf;
     }
     if (t > t_max_cells) return kInf;
   }
@@ -341,21 +333,21 @@ double GridWorld::castRay(double x, double y, double angle, double max_range) co
 
 void GridWorld::updateDistanceField() const {
   const double big = 1e12;  // "no occupied cell": finite so the envelope arithmetic stays exact
-  const size_t n = static_cast<size_t>(width_) * height_;
+  const size_t n = static_cast<size_t>(geo_.width) * geo_.height;
   dist2_.assign(n, big);
   for (size_t i = 0; i < n; ++i) if (cells_[i]) dist2_[i] = 0.0;
-  const int m = std::max(width_, height_);
+  const int m = std::max(geo_.width, geo_.height);
   std::vector<double> f(m), d(m), z(m + 1);
   std::vector<int> v(m);
-  for (int x = 0; x < width_; ++x) {  // columns
-    for (int y = 0; y < height_; ++y) f[y] = dist2_[static_cast<size_t>(y) * width_ + x];
-    distanceTransform1d(f, height_, &d, &v, &z);
-    for (int y = 0; y < height_; ++y) dist2_[static_cast<size_t>(y) * width_ + x] = d[y];
+  for (int x = 0; x < geo_.width; ++x) {  // columns
+    for (int y = 0; y < geo_.height; ++y) f[y] = dist2_[static_cast<size_t>(y) * geo_.width + x];
+    distanceTransform1d(f, geo_.height, &d, &v, &z);
+    for (int y = 0; y < geo_.height; ++y) dist2_[static_cast<size_t>(y) * geo_.width + x] = d[y];
   }
-  for (int y = 0; y < height_; ++y) {  // rows
-    for (int x = 0; x < width_; ++x) f[x] = dist2_[static_cast<size_t>(y) * width_ + x];
-    distanceTransform1d(f, width_, &d, &v, &z);
-    for (int x = 0; x < width_; ++x) dist2_[static_cast<size_t>(y) * width_ + x] = d[x];
+  for (int y = 0; y < geo_.height; ++y) {  // rows
+    for (int x = 0; x < geo_.width; ++x) f[x] = dist2_[static_cast<size_t>(y) * geo_.width + x];
+    distanceTransform1d(f, geo_.width, &d, &v, &z);
+    for (int x = 0; x < geo_.width; ++x) dist2_[static_cast<size_t>(y) * geo_.width + x] = d[x];
   }
   dist_valid_ = true;
 }
@@ -364,13 +356,13 @@ double GridWorld::clearance(double x, double y) const {
   int cx, cy;
   if (!worldToCell(x, y, &cx, &cy)) return kInf;
   if (!dist_valid_) updateDistanceField();
-  const double d2 = dist2_[static_cast<size_t>(cy) * width_ + cx];
+  const double d2 = dist2_[static_cast<size_t>(cy) * geo_.width + cx];
   if (d2 >= 1e11) return kInf;
-  return std::sqrt(d2) * resolution_;
+  return std::sqrt(d2) * geo_.resolution;
 }
 
 void GridWorld::fillConvexPolygon(const std::vector<std::pair<double, double>>& poly) {
-  if (poly.size() < 3 || width_ == 0) return;
+  if (poly.size() < 3 || geo_.width == 0) return;
   double xmin = kInf, ymin = kInf, xmax = -kInf, ymax = -kInf, area2 = 0.0;
   for (size_t i = 0; i < poly.size(); ++i) {
     const auto& a = poly[i];
@@ -380,10 +372,10 @@ void GridWorld::fillConvexPolygon(const std::vector<std::pair<double, double>>& 
     area2 += a.first * b.second - b.first * a.second;
   }
   const double sign = area2 >= 0.0 ? 1.0 : -1.0;
-  const int cx0 = std::max(0, static_cast<int>(std::floor((xmin - origin_x_) / resolution_)));
-  const int cy0 = std::max(0, static_cast<int>(std::floor((ymin - origin_y_) / resolution_)));
-  const int cx1 = std::min(width_ - 1, static_cast<int>(std::floor((xmax - origin_x_) / resolution_)));
-  const int cy1 = std::min(height_ - 1, static_cast<int>(std::floor((ymax - origin_y_) / resolution_)));
+  const int cx0 = std::max(0, static_cast<int>(std::floor((xmin - geo_.origin_x) / geo_.resolution)));
+  const int cy0 = std::max(0, static_cast<int>(std::floor((ymin - geo_.origin_y) / geo_.resolution)));
+  const int cx1 = std::min(geo_.width - 1, static_cast<int>(std::floor((xmax - geo_.origin_x) / geo_.resolution)));
+  const int cy1 = std::min(geo_.height - 1, static_cast<int>(std::floor((ymax - geo_.origin_y) / geo_.resolution)));
   for (int cy = cy0; cy <= cy1; ++cy) {
     for (int cx = cx0; cx <= cx1; ++cx) {
       const auto [px, py] = cellCentre(cx, cy);

@@ -65,7 +65,7 @@ class ConfigTest(unittest.TestCase):
         with open(os.path.join(self.pkg, "README.md")) as fh:
             readme = fh.read()
         for key in sim:
-            self.assertIn("`~%s`" % key, readme, "README lacks the parameter ~%s" % key)
+            self.assertIn("| `%s` |" % key, readme, "README's parameter table lacks ~%s" % key)
         with open(os.path.join(self.pkg, "config", "sim.yaml")) as fh:
             for line in fh:
                 stripped = line.strip()

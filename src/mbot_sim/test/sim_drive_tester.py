@@ -7,18 +7,11 @@ import unittest
 import rospy
 import rostest
 from geometry_msgs.msg import Twist
+from mbot_common import wrap_angle, yaw_from_quaternion
 from mbot_msgs.msg import WheelState
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, LaserScan
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def wrap(a):
-    return math.atan2(math.sin(a), math.cos(a))
 
 
 class SimDriveTest(unittest.TestCase):
@@ -67,7 +60,8 @@ class SimDriveTest(unittest.TestCase):
         dist = math.hypot(p1.position.x - p0.position.x, p1.position.y - p0.position.y)
         rospy.loginfo("straight: %.4f m for 1 m", dist)
         self.assertAlmostEqual(dist, 1.0, delta=0.05, msg="straight: %.3f m for 1 m" % dist)
-        self.assertLess(abs(wrap(yaw_of(p1.orientation) - yaw_of(p0.orientation))), 0.05)
+        dyaw = wrap_angle(yaw_from_quaternion(p1.orientation) - yaw_from_quaternion(p0.orientation))
+        self.assertLess(abs(dyaw), 0.05)
 
         # A NaN command is ignored: the node keeps running.
         bad = Twist()
@@ -83,9 +77,9 @@ class SimDriveTest(unittest.TestCase):
             s = m.header.stamp.to_sec()
             if s < t1 or s > t2:
                 continue
-            y = yaw_of(m.pose.pose.orientation)
+            y = yaw_from_quaternion(m.pose.pose.orientation)
             if prev is not None:
-                turned += wrap(y - prev)
+                turned += wrap_angle(y - prev)
             prev = y
         rospy.loginfo("spin: %.4f rad for 3 rad", turned)
         self.assertAlmostEqual(turned, 3.0, delta=0.15, msg="spin: %.3f rad for 3 rad" % turned)

@@ -12,6 +12,8 @@
 #include "mbot_sim/world.h"
 
 using namespace mbot_sim;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
 
 TEST(Encoder, QuantisesAt3744CountsPerRevolution) {
   const double tick = 2.0 * M_PI / 3744.0;
@@ -99,25 +101,25 @@ TEST(Motor, SteadyStateAndFirstOrderLag) {
 
 TEST(Kinematics, ExactArcIntegration) {
   const Pose2D start{1.0, -2.0, 0.3};
-  const Pose2D s = integrateArc(start, 0.5, 0.0, 2.0);
+  const Pose2D s = mbot_common::integrateArc(start, 0.5 * 2.0, 0.0 * 2.0);
   EXPECT_NEAR(s.x, 1.0 + std::cos(0.3), 1e-12);
   EXPECT_NEAR(s.y, -2.0 + std::sin(0.3), 1e-12);
   // A full circle of radius v / w returns to the start in one step.
-  const Pose2D c = integrateArc(start, 0.2, 1.0, 2.0 * M_PI);
+  const Pose2D c = mbot_common::integrateArc(start, 0.2 * 2.0 * M_PI, 1.0 * 2.0 * M_PI);
   EXPECT_NEAR(c.x, start.x, 1e-12);
   EXPECT_NEAR(c.y, start.y, 1e-12);
-  EXPECT_NEAR(c.yaw, start.yaw, 1e-12);
+  EXPECT_NEAR(c.theta, start.theta, 1e-12);
   // Many small steps agree with one big one (exact, not Euler).
   Pose2D p = start;
-  for (int i = 0; i < 1000; ++i) p = integrateArc(p, 0.3, 0.7, 0.003);
-  const Pose2D q = integrateArc(start, 0.3, 0.7, 3.0);
+  for (int i = 0; i < 1000; ++i) p = mbot_common::integrateArc(p, 0.3 * 0.003, 0.7 * 0.003);
+  const Pose2D q = mbot_common::integrateArc(start, 0.3 * 3.0, 0.7 * 3.0);
   EXPECT_NEAR(p.x, q.x, 1e-9);
   EXPECT_NEAR(p.y, q.y, 1e-9);
-  EXPECT_NEAR(wrapAngle(p.yaw - q.yaw), 0.0, 1e-9);
+  EXPECT_NEAR(wrapAngle(p.theta - q.theta), 0.0, 1e-9);
   // Spin in place.
-  const Pose2D sp = integrateArc(start, 0.0, 2.0, 1.0);
+  const Pose2D sp = mbot_common::integrateArc(start, 0.0 * 1.0, 2.0 * 1.0);
   EXPECT_NEAR(sp.x, start.x, 1e-12);
-  EXPECT_NEAR(sp.yaw, wrapAngle(2.3), 1e-12);
+  EXPECT_NEAR(sp.theta, wrapAngle(2.3), 1e-12);
 }
 
 TEST(Slip, BaseAccelerationAndTurnTerms) {

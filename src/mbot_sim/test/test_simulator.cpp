@@ -9,6 +9,8 @@
 #include "mbot_sim/simulator.h"
 
 using namespace mbot_sim;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
 
 namespace {
 
@@ -47,15 +49,15 @@ TEST(Simulator, StraightDriveMatchesTheCommandAndSlips) {
   const double dist = std::hypot(sim.pose().x, sim.pose().y);
   EXPECT_NEAR(dist, 1.0, 0.05);          // 5 % of the commanded 1 m
   std::printf("straight 1 m: drove %.4f m\n", dist);
-  EXPECT_NEAR(sim.pose().yaw, 0.0, 0.05);
+  EXPECT_NEAR(sim.pose().theta, 0.0, 0.05);
   // With the report's calibration (5-8 % off the true motors) the feedforward is wrong and the
   // report's small integral gain corrects it slowly: the robot curves much more.
   Simulator miscal(SimulatorOptions(), makeBuiltinWorld("empty", 0.01));
   SimOutputs out2;
   drive(&miscal, 0.2, 0.0, 5.0, &out2);
-  EXPECT_GT(std::abs(miscal.pose().yaw), 3.0 * std::abs(sim.pose().yaw) + 0.05);
+  EXPECT_GT(std::abs(miscal.pose().theta), 3.0 * std::abs(sim.pose().theta) + 0.05);
   std::printf("straight 1 m: heading %.4f rad calibrated, %.4f rad with the report's calibration\n",
-              sim.pose().yaw, miscal.pose().yaw);
+              sim.pose().theta, miscal.pose().theta);
   // Encoders see the wheels' rotation, not the ground motion: with slip and the true radii,
   // nominal-radius encoder odometry overestimates the distance a little.
   const auto ticks = sim.reportedTicks();
@@ -87,8 +89,8 @@ TEST(Simulator, SpinInPlaceMatchesTheCommand) {
   double turned = 0.0;
   double prev = 0.0;
   for (const auto& g : out.ground_truth) {
-    turned += wrapAngle(g.pose.yaw - prev);
-    prev = g.pose.yaw;
+    turned += wrapAngle(g.pose.theta - prev);
+    prev = g.pose.theta;
   }
   EXPECT_NEAR(turned, 3.0, 0.15);
   std::printf("spin 3 rad: turned %.4f rad\n", turned);
@@ -161,7 +163,7 @@ TEST(Simulator, PwmModeAndWiringLetACalibrationFindPolarities) {
       sim.commandPwm(0.3, 0.3);
       sim.advance(0.1, &out);
     }
-    EXPECT_LT(sim.pose().yaw, -0.5);
+    EXPECT_LT(sim.pose().theta, -0.5);
     EXPECT_LT(sim.reportedTicks()[1], -500);
   }
   // The calibration's motor_polarity undoes it; encoder wiring needs encoder_polarity.
@@ -174,7 +176,7 @@ TEST(Simulator, PwmModeAndWiringLetACalibrationFindPolarities) {
       sim.commandPwm(0.3, 0.3);
       sim.advance(0.1, &out);
     }
-    EXPECT_NEAR(sim.pose().yaw, 0.0, 0.2);
+    EXPECT_NEAR(sim.pose().theta, 0.0, 0.2);
     EXPECT_GT(sim.pose().x, 0.1);
     EXPECT_LT(sim.reportedTicks()[0], -500);  // encoder_polarity still 1: left counts backwards
     EXPECT_GT(sim.reportedTicks()[1], 500);
@@ -201,11 +203,11 @@ TEST(Simulator, LidarBeamsAreTimedAndSkewedWhileTurning) {
   const GroundTruthSample* at = nullptr;
   for (const auto& g : out.ground_truth) if (std::abs(g.stamp - 1.0) < 1e-12) at = &g;
   ASSERT_NE(at, nullptr);
-  EXPECT_DOUBLE_EQ(s.beam_poses[0].yaw, at->pose.yaw);
+  EXPECT_DOUBLE_EQ(s.beam_poses[0].theta, at->pose.theta);
   // Each beam's pose advanced by the yaw rate over its own time offset.
   const double rate = sim.yawRate();
   EXPECT_NEAR(rate, 2.0, 0.2);
-  const double span = wrapAngle(s.beam_poses[359].yaw - s.beam_poses[0].yaw);
+  const double span = wrapAngle(s.beam_poses[359].theta - s.beam_poses[0].theta);
   EXPECT_NEAR(span, rate * 359 * dt, 0.03);
   // Each range is the ray cast from the pose of its own instant, not from the scan's start.
   LidarModel model(o.lidar, 0, 0);

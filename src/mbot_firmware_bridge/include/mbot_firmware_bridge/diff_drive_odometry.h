@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "mbot_common/pose2d.h"
+
 namespace mbot_firmware_bridge {
 
 struct DiffDriveOdometryOptions {
@@ -41,11 +43,25 @@ struct DiffDriveOdometryOptions {
   bool valid(std::string* why = nullptr) const;
 };
 
-struct Pose2D {
-  double x = 0.0;      ///< [m]
-  double y = 0.0;      ///< [m]
-  double theta = 0.0;  ///< [rad], wrapped to (-pi, pi]
-};
+/// The parameter table of DiffDriveOdometryOptions (mbot_common/params.h): every parameter's
+/// name is its field's name, its default the field's initial value.
+template <typename Get>
+bool readDiffDriveOdometryOptions(Get&& get, DiffDriveOdometryOptions* o, std::string* why) {
+  get("wheel_radius", &o->wheel_radius);
+  get("track", &o->track);
+  get("ticks_per_rev", &o->ticks_per_rev);
+  get("use_gyro", &o->use_gyro);
+  get("gyro_threshold", &o->gyro_threshold);
+  get("comparison_window", &o->comparison_window);
+  get("estimate_gyro_bias", &o->estimate_gyro_bias);
+  get("initial_gyro_bias", &o->initial_gyro_bias);
+  get("bias_still_time", &o->bias_still_time);
+  get("bias_max_rate", &o->bias_max_rate);
+  get("bias_window", &o->bias_window);
+  get("wheel_variance_per_meter", &o->wheel_variance_per_meter);
+  get("gyro_variance_rate", &o->gyro_variance_rate);
+  return o->valid(why);
+}
 
 /// Covariance of (x, y, theta) or of (v, w), row-major.
 using Covariance3 = std::array<double, 9>;
@@ -62,7 +78,8 @@ struct OdometryStepResult {
   double gyro_rate = 0.0;     ///< bias-corrected gyro yaw rate [rad/s] (0 when invalid)
 };
 
-/// Integrates (left, right) encoder increments over exact circular arcs.
+/// Integrates (left, right) encoder increments over exact circular arcs
+/// (mbot_common::integrateArc).
 class DiffDriveOdometry {
  public:
   explicit DiffDriveOdometry(const DiffDriveOdometryOptions& opts = DiffDriveOdometryOptions());
@@ -74,9 +91,9 @@ class DiffDriveOdometry {
                             double gyro_z = std::numeric_limits<double>::quiet_NaN());
 
   /// Sets the pose and clears its covariance (the bias estimate is kept).
-  void reset(const Pose2D& pose = Pose2D());
+  void reset(const mbot_common::Pose2D& pose = mbot_common::Pose2D());
 
-  const Pose2D& pose() const { return pose_; }
+  const mbot_common::Pose2D& pose() const { return pose_; }
   const Covariance3& poseCovariance() const { return pose_cov_; }
   double linearVelocity() const { return v_; }    ///< of the last accepted step [m/s]
   double angularVelocity() const { return w_; }   ///< of the last accepted step [rad/s]
@@ -88,10 +105,6 @@ class DiffDriveOdometry {
 
   /// Metres travelled by a wheel for `ticks` counts.
   double ticksToMeters(double ticks) const;
-
-  /// Advances `pose` along a circular arc of length `distance` with heading change `dtheta`
-  /// (a straight segment when dtheta -> 0). Exact for a constant-curvature step.
-  static Pose2D integrateArc(const Pose2D& pose, double distance, double dtheta);
 
  private:
   void updateBias(int64_t delta_left, int64_t delta_right, double dt, double gyro_z);
@@ -105,7 +118,7 @@ class DiffDriveOdometry {
   double window_dt_ = 0.0, window_enc_ = 0.0, window_gyro_ = 0.0;
 
   DiffDriveOdometryOptions opts_;
-  Pose2D pose_;
+  mbot_common::Pose2D pose_;
   Covariance3 pose_cov_{};
   Covariance2 twist_cov_{};
   double v_ = 0.0;
@@ -175,8 +188,5 @@ class GyroBuffer {
   double covered_ = -std::numeric_limits<double>::infinity();
   std::deque<std::pair<double, double>> samples_;  ///< (stamp, rate), stamps increasing
 };
-
-/// Wraps an angle to (-pi, pi].
-double wrapAngle(double a);
 
 }  // namespace mbot_firmware_bridge

@@ -10,17 +10,19 @@
 
 namespace mbot_firmware_bridge {
 
-/// Wheel telemetry in our convention (index kLeft/kRight, forward positive).
+/// Wheel telemetry in our convention (index kLeft/kRight, forward positive): the content of
+/// an mbot_msgs/WheelState (the bridge's from the firmware, the simulator's from its models).
 struct WheelTelemetry {
   std::array<int64_t, 2> ticks{{0, 0}};
   std::array<int64_t, 2> delta_ticks{{0, 0}};
   double delta_time = 0.0;                  ///< [s]
   std::array<double, 2> velocity{{0, 0}};   ///< [rad/s]
+  std::array<double, 2> command_velocity{{0, 0}};  ///< wheel speeds asked for [rad/s]
   std::array<double, 2> pwm{{0, 0}};        ///< duty
 };
 
 /// Counts and speeds are multiplied by encoder_polarity, duties by motor_polarity.
-/// `vel` and `pwm` may be null (their fields stay 0).
+/// `vel` and `pwm` may be null (their fields stay 0); command_velocity is left 0.
 WheelTelemetry toWheelTelemetry(const serial::Encoders& enc, const serial::MotorVel* vel,
                                 const serial::MotorPwm* pwm, const RobotCalibration& cal);
 

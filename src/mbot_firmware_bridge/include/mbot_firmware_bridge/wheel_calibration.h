@@ -37,4 +37,36 @@ using RobotCalibration = std::array<WheelCalibration, 2>;
 /// True when both wheels are valid; `why` names the wheel and the value otherwise.
 bool calibrationValid(const RobotCalibration& cal, std::string* why = nullptr);
 
+/// Reads the parameter `name`, a [left, right] pair, into `field` of both wheels' structs
+/// (absent: unchanged; integer fields are truncated like the pair's numbers).
+template <typename Get, typename S, typename T>
+void readPerWheel(Get&& get, const std::string& name, std::array<S, 2>* wheels, T S::*field) {
+  std::array<double, 2> v{{static_cast<double>((*wheels)[kLeft].*field), static_cast<double>((*wheels)[kRight].*field)}};
+  get(name, &v);
+  (*wheels)[kLeft].*field = static_cast<T>(v[0]);
+  (*wheels)[kRight].*field = static_cast<T>(v[1]);
+}
+
+/// The calibration's parameter table (mbot_common/params.h) under the namespace `ns`
+/// ("calibration" in the nodes; "" in a calibration YAML): the keys of a calibration file,
+/// each a [left, right] pair. Ends with calibrationValid.
+template <typename Get>
+bool readCalibration(Get&& get, RobotCalibration* cal, std::string* why, const std::string& ns = "") {
+  const std::string p = ns.empty() ? "" : ns + "/";
+  readPerWheel(get, p + "motor_polarity", cal, &WheelCalibration::motor_polarity);
+  readPerWheel(get, p + "encoder_polarity", cal, &WheelCalibration::encoder_polarity);
+  readPerWheel(get, p + "slope_pos", cal, &WheelCalibration::slope_pos);
+  readPerWheel(get, p + "intercept_pos", cal, &WheelCalibration::intercept_pos);
+  readPerWheel(get, p + "slope_neg", cal, &WheelCalibration::slope_neg);
+  readPerWheel(get, p + "intercept_neg", cal, &WheelCalibration::intercept_neg);
+  std::string err;
+  if (calibrationValid(*cal, &err)) return true;
+  if (why) *why = (ns.empty() ? std::string("calibration") : ns) + ": " + err;
+  return false;
+}
+
+/// A calibration as YAML text in the format readCalibration reads (the comment's lines as a
+/// header, then one key per line).
+std::string calibrationToYaml(const RobotCalibration& cal, const std::string& comment);
+
 }  // namespace mbot_firmware_bridge

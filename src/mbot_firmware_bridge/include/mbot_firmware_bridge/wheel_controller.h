@@ -54,19 +54,60 @@ class Pid {
 struct WheelControllerOptions {
   double wheel_radius = 0.04185;  ///< [m]
   double track = 0.1557;          ///< distance between the wheels' contact points [m]
-  /// Wheel-speed PID (duty per rad/s of error); defaults are the report's gains.
-  PidGains wheel_pid{0.1, 0.01, 1e-8, 0.3, 1.0};
-  /// Yaw-rate PID on the gyro (rad/s of correction per rad/s of error); report's gains.
-  PidGains yaw_pid{0.5, 0.0, 1e-3, 1.0, 3.0};
+  // Wheel-speed PID (duty per rad/s of error); defaults are the report's gains. Its output is
+  // bounded by max_duty.
+  double wheel_kp = 0.1;               ///< [duty per rad/s]
+  double wheel_ki = 0.01;              ///< [duty per rad]
+  double wheel_kd = 1e-8;              ///< [duty s per rad]
+  double wheel_integral_limit = 0.3;   ///< bound on |ki * integral| [duty]
+  // Yaw-rate PID on the gyro (rad/s of correction per rad/s of error); report's gains.
+  double yaw_kp = 0.5;                 ///< [1]
+  double yaw_ki = 0.0;                 ///< [1/s]
+  double yaw_kd = 1e-3;                ///< [s]
   double wheel_speed_filter_tau = 0.02;  ///< low-pass on measured wheel speed [s]
   double yaw_rate_filter_tau = 0.01;     ///< low-pass on the gyro's yaw rate [s]
   bool use_yaw_loop = true;              ///< correct the turn rate with the gyro
   bool use_feedback = true;              ///< false: feedforward only (the stock firmware)
   double max_duty = 1.0;                 ///< output clamp [duty]
 
-  /// False (with the reason) when a value is out of range.
+  /// The yaw loop's fixed bounds: |ki * integral| <= 1 rad/s, |output| <= 3 rad/s.
+  static constexpr double kYawIntegralLimit = 1.0;
+  static constexpr double kYawOutputLimit = 3.0;
+  /// The wheel-speed PID's gains (output bounded by max_duty).
+  PidGains wheelGains() const { return {wheel_kp, wheel_ki, wheel_kd, wheel_integral_limit, max_duty}; }
+  /// The yaw-rate PID's gains.
+  PidGains yawGains() const { return {yaw_kp, yaw_ki, yaw_kd, kYawIntegralLimit, kYawOutputLimit}; }
+
+  /// False (with the reason, naming the parameter, its range and the value) when a value is
+  /// out of range.
   bool valid(std::string* why = nullptr) const;
 };
+
+/// The parameter table of WheelControllerOptions (mbot_common/params.h) under the namespace
+/// `ns` ("controller" in the bridge and the simulator; "" for top-level keys). The names are
+/// the fields' names.
+template <typename Get>
+bool readControllerOptions(Get&& get, WheelControllerOptions* o, std::string* why, const std::string& ns = "") {
+  const std::string p = ns.empty() ? "" : ns + "/";
+  get(p + "wheel_radius", &o->wheel_radius);
+  get(p + "track", &o->track);
+  get(p + "wheel_kp", &o->wheel_kp);
+  get(p + "wheel_ki", &o->wheel_ki);
+  get(p + "wheel_kd", &o->wheel_kd);
+  get(p + "wheel_integral_limit", &o->wheel_integral_limit);
+  get(p + "yaw_kp", &o->yaw_kp);
+  get(p + "yaw_ki", &o->yaw_ki);
+  get(p + "yaw_kd", &o->yaw_kd);
+  get(p + "wheel_speed_filter_tau", &o->wheel_speed_filter_tau);
+  get(p + "yaw_rate_filter_tau", &o->yaw_rate_filter_tau);
+  get(p + "use_yaw_loop", &o->use_yaw_loop);
+  get(p + "use_feedback", &o->use_feedback);
+  get(p + "max_duty", &o->max_duty);
+  std::string err;
+  if (o->valid(&err)) return true;
+  if (why) *why = p + err;
+  return false;
+}
 
 /// Turns a body twist into the PWM duty of each wheel.
 class WheelController {

@@ -9,6 +9,8 @@ import threading
 import time
 import tty
 
+from mbot_common import quaternion_from_yaw, wrap_angle
+
 # topic id -> (name, struct format of the payload, little-endian, packed)
 TOPICS = {
     201: ('TIMESYNC', '<q'),
@@ -209,12 +211,13 @@ class FirmwareEmulator:
         wz = self.r * (-wl - wr) / (2 * self.b)
         th = self.pose[2]
         self.pose = [self.pose[0] + vx * dt * math.cos(th), self.pose[1] + vx * dt * math.sin(th),
-                     math.atan2(math.sin(th + wz * dt), math.cos(th + wz * dt))]
+                     wrap_angle(th + wz * dt)]
         self.utime += int(dt * 1e6)
         if not alive:
             return b''
         th = self.pose[2]
-        quat = (math.cos(th / 2), 0.0, 0.0, math.sin(th / 2))  # w, x, y, z
+        qx, qy, qz, qw = quaternion_from_yaw(th)
+        quat = (qw, qx, qy, qz)  # the firmware's order: w, x, y, z
         frames = [
             ('ENCODERS', (self.utime, after[0], after[1], 0, delta[0], delta[1], 0, int(dt * 1e6))),
             ('IMU', (self.utime, 0.001, -0.002, wz, 0.05, -0.03, 9.81, 20.0, 5.0, -40.0,

@@ -1,5 +1,5 @@
-// Ground truth of a differential-drive robot: poses, exact arc integration, wheel slip and
-// quantised encoders. Core library: no ROS headers.
+// Ground truth of a differential-drive robot: wheel slip and quantised encoders (poses, angles
+// and the exact arc step are mbot_common's pose2d.h). Core library: no ROS headers.
 #pragma once
 
 #include <cstdint>
@@ -7,22 +7,6 @@
 #include <string>
 
 namespace mbot_sim {
-
-/// A planar pose in the world frame: position [m] and heading [rad] in (-pi, pi].
-struct Pose2D {
-  double x = 0.0;
-  double y = 0.0;
-  double yaw = 0.0;
-};
-
-double wrapAngle(double a);
-
-/// Exact differential-drive motion over `dt` [s] at constant forward speed `v` [m/s] and yaw
-/// rate `w` [rad/s] (a circular arc; a straight line when w is ~0).
-Pose2D integrateArc(const Pose2D& p, double v, double w, double dt);
-
-/// `local` (given in the frame of `frame`) expressed in the world.
-Pose2D compose(const Pose2D& frame, const Pose2D& local);
 
 /// Wheel slip: the fraction of a wheel's surface speed that does not become ground motion.
 struct SlipOptions {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "mbot_sim/diff_drive.h"
+#include "mbot_common/pose2d.h"
 #include "mbot_sim/world.h"
 
 namespace mbot_sim {
@@ -19,7 +19,7 @@ struct LidarOptions {
   double range_max = 12.0;           ///< [m]; no return within it is reported as +Inf
   double range_noise = 0.01;         ///< std dev of the Gaussian range noise [m]
   double dropout_probability = 0.02; ///< chance a beam gets no return (+Inf) [0..1]
-  Pose2D mount;                      ///< laser pose in base_link (x, y [m], yaw [rad])
+  mbot_common::Pose2D mount;         ///< laser pose in base_link (x, y [m], theta [rad])
 
   bool valid(std::string* why = nullptr) const;
   double angleIncrement() const;     ///< 2 pi / beams [rad]
@@ -37,7 +37,7 @@ struct LidarScan {
   double range_min = 0.0;
   double range_max = 0.0;
   std::vector<float> ranges;        ///< [m]; +Inf no return (REP 117), -Inf closer than range_min
-  std::vector<Pose2D> beam_poses;   ///< true robot (base_link) pose at each beam's time
+  std::vector<mbot_common::Pose2D> beam_poses;  ///< true robot (base_link) pose at each beam's time
 };
 
 class LidarModel {
@@ -47,9 +47,9 @@ class LidarModel {
   double beamAngle(int k) const { return -M_PI + k * opts_.angleIncrement(); }
   /// Noise-free range of beam `k` from the robot pose (laser origin to the wall) [m], +Inf
   /// beyond range_max.
-  double trueRange(const GridWorld& world, const Pose2D& robot, int k) const;
+  double trueRange(const GridWorld& world, const mbot_common::Pose2D& robot, int k) const;
   /// Measured range of beam `k`: true range + noise, dropouts and limits applied.
-  float measure(const GridWorld& world, const Pose2D& robot, int k);
+  float measure(const GridWorld& world, const mbot_common::Pose2D& robot, int k);
   /// An empty scan with the fixed fields set.
   LidarScan makeScan(double stamp) const;
 

@@ -9,9 +9,11 @@
 #include <string>
 #include <vector>
 
+#include <mbot_firmware_bridge/firmware_conversions.h>
 #include <mbot_firmware_bridge/wheel_calibration.h>
 #include <mbot_firmware_bridge/wheel_controller.h>
 
+#include "mbot_common/pose2d.h"
 #include "mbot_sim/diff_drive.h"
 #include "mbot_sim/imu_model.h"
 #include "mbot_sim/lidar_model.h"
@@ -49,8 +51,8 @@ struct SimulatorOptions {
   double cmd_timeout = 0.5;          ///< stop when the last command is older [s]
   double max_linear = 1.0;           ///< |cmd_vel linear.x| clamp [m/s]
   double max_angular = 8.0;          ///< |cmd_vel angular.z| clamp [rad/s]
-  unsigned seed = 1;
-  Pose2D start;                      ///< start pose in the world [m, rad]
+  int seed = 1;                      ///< seed of every noise generator, >= 0
+  mbot_common::Pose2D start;         ///< start pose in the world [m, rad]
   RobotTruthOptions truth;
   ImuOptions imu;
   LidarOptions lidar;
@@ -62,19 +64,16 @@ struct SimulatorOptions {
   bool valid(std::string* why = nullptr) const;
 };
 
-struct WheelStateSample {
-  double stamp = 0.0;
-  std::array<int64_t, 2> ticks{};
-  std::array<int32_t, 2> delta_ticks{};
-  double delta_time = 0.0;
-  std::array<double, 2> velocity{};          ///< from the encoder deltas [rad/s]
-  std::array<double, 2> command_velocity{};  ///< controller targets [rad/s]
-  std::array<double, 2> pwm{};               ///< forward duty [-1, 1]
+/// One wheel_state: the bridge's WheelTelemetry (ticks, delta_ticks, delta_time, velocity from
+/// the encoder deltas [rad/s], command_velocity = the controller's targets [rad/s], pwm =
+/// forward duty [-1, 1]) at `stamp`.
+struct WheelStateSample : mbot_firmware_bridge::WheelTelemetry {
+  double stamp = 0.0;  ///< [s]
 };
 
 struct GroundTruthSample {
   double stamp = 0.0;
-  Pose2D pose;
+  mbot_common::Pose2D pose;
   double v = 0.0;  ///< forward speed [m/s]
   double w = 0.0;  ///< yaw rate [rad/s]
   bool collided = false;
@@ -119,7 +118,7 @@ class Simulator {
   /// Duration of one physics step [ns] (the glue's natural stepping unit).
   int64_t physicsStepNs() const;
 
-  const Pose2D& pose() const { return pose_; }
+  const mbot_common::Pose2D& pose() const { return pose_; }
   double forwardSpeed() const { return v_; }
   double yawRate() const { return w_; }
   bool collided() const { return collided_; }
@@ -148,7 +147,7 @@ class Simulator {
 
   // Truth state.
   int64_t now_ns_ = 0;
-  Pose2D pose_;
+  mbot_common::Pose2D pose_;
   double v_ = 0.0, w_ = 0.0;
   bool collided_ = false;
   uint64_t collision_count_ = 0;

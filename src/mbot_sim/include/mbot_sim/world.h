@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "mbot_common/grid_geometry.h"
+
 namespace mbot_sim {
 
 /// Thrown when a world cannot be built or loaded; the message names the file and the key.
@@ -16,27 +18,28 @@ class WorldError : public std::runtime_error {
   explicit WorldError(const std::string& what) : std::runtime_error(what) {}
 };
 
-/// Occupancy grid in the world frame (`map`). Cell (cx, cy) covers
-/// [origin_x + cx * res, origin_x + (cx + 1) * res) x [origin_y + cy * res, ...). Row 0 is the
-/// lowest y. Cells outside the grid are free (a ray that leaves the grid gets no return).
+/// Occupancy grid in the world frame (`map`) on an mbot_common::GridGeometry: cell (cx, cy)
+/// covers [origin_x + cx * res, origin_x + (cx + 1) * res) x [origin_y + cy * res, ...). Row 0
+/// is the lowest y. Cells outside the grid are free (a ray that leaves the grid gets no return).
 class GridWorld {
  public:
   GridWorld() = default;
   /// An all-free grid; throws WorldError on a non-positive size or resolution.
   GridWorld(int width, int height, double resolution, double origin_x, double origin_y);
 
-  int width() const { return width_; }
-  int height() const { return height_; }
-  double resolution() const { return resolution_; }
-  double originX() const { return origin_x_; }
-  double originY() const { return origin_y_; }
+  const mbot_common::GridGeometry& geometry() const { return geo_; }
+  int width() const { return geo_.width; }
+  int height() const { return geo_.height; }
+  double resolution() const { return geo_.resolution; }
+  double originX() const { return geo_.origin_x; }
+  double originY() const { return geo_.origin_y; }
   const std::string& name() const { return name_; }
   void setName(const std::string& n) { name_ = n; }
 
-  bool inside(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width_ && cy < height_; }
+  bool inside(int cx, int cy) const { return geo_.inside(cx, cy); }
   /// False outside the grid.
   bool occupied(int cx, int cy) const {
-    return inside(cx, cy) && cells_[static_cast<size_t>(cy) * width_ + cx] != 0;
+    return inside(cx, cy) && cells_[geo_.index(cx, cy)] != 0;
   }
   void setOccupied(int cx, int cy, bool occ);
   /// Cell containing (x, y); false when outside the grid.
@@ -64,11 +67,7 @@ class GridWorld {
  private:
   void updateDistanceField() const;
 
-  int width_ = 0;
-  int height_ = 0;
-  double resolution_ = 0.05;
-  double origin_x_ = 0.0;
-  double origin_y_ = 0.0;
+  mbot_common::GridGeometry geo_;
   std::string name_;
   std::vector<uint8_t> cells_;
   mutable std::vector<double> dist2_;  ///< squared distance in cells to the nearest occupied

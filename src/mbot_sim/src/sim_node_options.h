@@ -1,0 +1,66 @@
+// Parameters of mbot_sim_node: the node's own options and its whole parameter table (no ROS,
+// so the config test reads config/sim.yaml through the same tables).
+#pragma once
+
+#include <string>
+
+#include "mbot_common/params.h"
+#include "mbot_firmware_bridge/wheel_calibration.h"
+#include "mbot_sim/simulator.h"
+#include "mbot_sim/simulator_params.h"
+
+namespace mbot_sim {
+
+/// Parameters of the node itself (the core's are SimulatorOptions).
+struct SimNodeOptions {
+  std::string world = "maze";   ///< built-in world name or map YAML path
+  double resolution = 0.01;     ///< built-in world resolution [m]
+  double speedup = 1.0;         ///< simulated s per wall s; 0 = as fast as possible
+  double clock_rate = 200.0;    ///< /clock publication rate in simulated time [Hz]
+  std::string map_frame = "map";
+  std::string base_frame = "base_link";
+  std::string laser_frame = "laser";
+  std::string imu_frame = "imu_link";
+  bool publish_world_map = true;  ///< latched `ground_truth/map` (the world as an OccupancyGrid)
+
+  bool valid(std::string* why) const {
+    mbot_common::ParamCheck c(why);
+    c.require(speedup >= 0.0 && speedup <= 10000.0,
+              "speedup must be in [0, 10000] (0 = as fast as possible), got " + mbot_common::ParamRecorder::number(speedup))
+        .range("clock_rate", clock_rate, 1.0, 100000.0, "Hz")
+        .range("resolution", resolution, 0.005, 0.1, "m");
+    return c.ok();
+  }
+};
+
+template <typename Get>
+bool readSimNodeOptions(Get&& get, SimNodeOptions* o, std::string* why) {
+  get("world", &o->world);
+  get("resolution", &o->resolution);
+  get("speedup", &o->speedup);
+  get("clock_rate", &o->clock_rate);
+  get("map_frame", &o->map_frame);
+  get("base_frame", &o->base_frame);
+  get("laser_frame", &o->laser_frame);
+  get("imu_frame", &o->imu_frame);
+  get("publish_world_map", &o->publish_world_map);
+  return o->valid(why);
+}
+
+/// Everything mbot_sim_node reads.
+struct SimNodeConfig {
+  SimNodeOptions node;
+  SimulatorOptions sim;
+};
+
+/// The node's whole table: its options, ~calibration/* (what the virtual firmware believes,
+/// loaded from a calibration file; the bridge's table) and the simulator's options (everything
+/// else: config/sim.yaml).
+template <typename Get>
+bool readSimNodeConfig(Get&& get, SimNodeConfig* c, std::string* why) {
+  return readSimNodeOptions(get, &c->node, why) &&
+         mbot_firmware_bridge::readCalibration(get, &c->sim.calibration, why, "calibration") &&
+         readSimulatorOptions(get, &c->sim, why);
+}
+
+}  // namespace mbot_sim
