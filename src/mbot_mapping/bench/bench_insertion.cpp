@@ -19,6 +19,9 @@
 #include "mrpt_grid.h"
 
 using namespace mbot_mapping;
+using mbot_common::interpolate;
+using mbot_common::LaserScanData;
+using mbot_common::Pose2D;
 
 namespace {
 

@@ -1,106 +1,41 @@
 #include "bag_scans.h"
 
-#include <geometry_msgs/TransformStamped.h>
-#include <nav_msgs/Odometry.h>
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
-#include <sensor_msgs/LaserScan.h>
-#include <tf2/buffer_core.h>
-#include <tf2/exceptions.h>
-#include <tf2_msgs/TFMessage.h>
-
-#include <memory>
-#include <stdexcept>
-
-#include "mbot_mapping/msg_conversion.h"
+#include "mbot_common/ros/bag_reader.h"
 
 namespace mbot_mapping {
 
-namespace {
-std::string strip(const std::string& f) { return !f.empty() && f[0] == '/' ? f.substr(1) : f; }
-}  // namespace
-
 BagScans readBagScans(const BagScanOptions& opts, const std::function<void(double)>& progress) {
-  rosbag::Bag bag;
-  try {
-    bag.open(opts.bag, rosbag::bagmode::Read);
-  } catch (const rosbag::BagException& e) {
-    throw std::runtime_error("cannot open bag '" + opts.bag + "': " + e.what());
-  }
-  BagScans out;
   const bool use_tf = !opts.pose_tf_frame.empty();
-  std::vector<std::string> topics = {opts.scan_topic, "/tf", "/tf_static"};
-  if (!use_tf) topics.push_back(opts.pose_topic);
-  rosbag::View all(bag);
-  if (all.size() == 0) throw std::runtime_error("bag '" + opts.bag + "' has no messages");
-  out.duration = (all.getEndTime() - all.getBeginTime()).toSec();
-  tf2::BufferCore tf(ros::Duration(out.duration + 60.0));
-  PoseHistory history;
-  std::vector<LaserScanData> scans;
-  std::vector<std::string> scan_frames;
-  rosbag::View view(bag, rosbag::TopicQuery(topics));
-  const size_t total = view.size();
-  size_t k = 0;
-  for (const rosbag::MessageInstance& m : view) {
-    ++k;
-    if (progress && (k % 2000 == 0)) progress(0.9 * static_cast<double>(k) / std::max<size_t>(total, 1));
-    const std::string& topic = m.getTopic();
-    if (topic == opts.scan_topic) {
-      auto s = m.instantiate<sensor_msgs::LaserScan>();
-      if (!s) continue;
-      ++out.scans_in_bag;
-      scans.push_back(fromRos(*s));
-      scan_frames.push_back(strip(s->header.frame_id));
-    } else if (topic == "/tf" || topic == "/tf_static") {
-      auto t = m.instantiate<tf2_msgs::TFMessage>();
-      if (!t) continue;
-      for (const auto& x : t->transforms) {
-        try {
-          tf.setTransform(x, "bag", topic == "/tf_static");
-        } catch (const std::exception&) {
-          // malformed transform: skipped
-        }
-      }
-    } else if (!use_tf && topic == opts.pose_topic) {
-      auto o = m.instantiate<nav_msgs::Odometry>();
-      if (!o) continue;
-      ++out.pose_messages;
-      history.add(o->header.stamp.toSec(), poseFromRos(o->pose.pose));
-    }
-  }
-  if (out.scans_in_bag == 0) throw std::runtime_error("bag '" + opts.bag + "' has no sensor_msgs/LaserScan on '" + opts.scan_topic + "'");
-  if (!use_tf && history.empty()) {
-    throw std::runtime_error("bag '" + opts.bag + "' has no nav_msgs/Odometry on '" + opts.pose_topic + "'");
-  }
-  out.laser_frame = scan_frames.front();
-  try {
-    const auto t = tf.lookupTransform(opts.base_frame, out.laser_frame, ros::Time(0));
-    out.base_to_laser = poseFromRos(t.transform);
-    out.laser_from_tf = true;
-  } catch (const tf2::TransformException&) {
-    out.base_to_laser = Pose2D{};
-  }
-  auto poseAt = [&](double t, Pose2D* p) -> bool {
-    if (!use_tf) return history.at(t, p, opts.pose_tolerance);
-    try {
-      const auto x = tf.lookupTransform(opts.pose_tf_frame, opts.base_frame, ros::Time(t));
-      *p = poseFromRos(x.transform);
-      return true;
-    } catch (const tf2::TransformException&) {
-      return false;
-    }
+  mbot_common::BagReadOptions ro;
+  ro.bag = opts.bag;
+  ro.scan_topic = opts.scan_topic;
+  ro.base_frame = mbot_common::stripSlash(opts.base_frame);
+  // Poses from the topic, or from the bag's tf below: no odom-frame fallback.
+  ro.odom_topic = use_tf ? "" : opts.pose_topic;
+  ro.odom_frame = "";
+  ro.require_odom = !use_tf;
+  mbot_common::BagData data = mbot_common::readBag(ro, progress);
+
+  BagScans out;
+  out.base_to_laser = data.base_to_laser;
+  out.laser_from_tf = data.laser_from_tf;
+  out.laser_frame = data.laser_frame;
+  out.scans_in_bag = data.scans.size();
+  out.pose_messages = use_tf ? 0 : data.odom_messages;
+  out.duration = data.duration;
+  const std::string pose_frame = mbot_common::stripSlash(opts.pose_tf_frame);
+  auto poseAt = [&](double t, mbot_common::Pose2D* p) {
+    return use_tf ? data.tfPose(pose_frame, ro.base_frame, t, p) : data.odom.at(t, p, opts.pose_tolerance);
   };
-  for (size_t i = 0; i < scans.size(); ++i) {
+  for (auto& scan : data.scans) {
     ScanWithPoses s;
-    s.scan = std::move(scans[i]);
+    s.scan = std::move(scan);
     if (poseAt(s.scan.stamp, &s.base_start) && poseAt(s.scan.endTime(), &s.base_end)) {
       out.scans.push_back(std::move(s));
     } else {
       ++out.scans_without_pose;
     }
   }
-  if (use_tf) out.pose_messages = 0;
-  if (progress) progress(1.0);
   return out;
 }
 

@@ -1,23 +1,23 @@
-// convert_map IN OUT [--mode trinary|scale|raw] [--occupied-thresh 0.65] [--free-thresh 0.196]:
-// any map file format to any other, chosen by extension (.yaml/.yml map_server, .map BotLab).
+// convert_map IN OUT [--params map_saver.yaml] [--mode trinary|scale|raw] [--occupied_thresh 0.65]
+//             [--free_thresh 0.196]: any map file format to any other, chosen by extension
+// (.yaml/.yml map_server, .map BotLab); the options are map_saver's parameters.
 #include <cstdio>
 
+#include "mbot_common/tool_args.h"
 #include "mbot_mapping/map_io.h"
-#include "tool_args.h"
+#include "tool_options.h"
 
 using namespace mbot_mapping;
 
 int main(int argc, char** argv) {
   try {
-    ToolArgs a(argc, argv);
-    MapServerSaveOptions so;
-    const std::string mode = a.take("--mode", "trinary");
-    if (!parseMapMode(mode, &so.mode)) throw std::invalid_argument("--mode: expected trinary, scale or raw");
-    so.occupied_thresh = a.takeNumber("--occupied-thresh", so.occupied_thresh);
-    so.free_thresh = a.takeNumber("--free-thresh", so.free_thresh);
+    mbot_common::ToolArgs a(argc, argv);
+    const MapServerSaveOptions so = saveToolOptions(a);
     const auto pos = a.positional();
     if (pos.size() != 2) {
-      std::fprintf(stderr, "usage: convert_map IN OUT [--mode trinary|scale|raw] [--occupied-thresh T] [--free-thresh T]\n");
+      std::fprintf(stderr,
+                   "usage: convert_map IN OUT [--params map_saver.yaml] [--mode trinary|scale|raw] [--occupied_thresh T]\n"
+                   "       [--free_thresh T]\n");
       return 1;
     }
     double yaw = 0.0;

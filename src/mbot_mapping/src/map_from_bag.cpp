@@ -1,37 +1,44 @@
 // map_from_bag --bag B.bag --out M.yaml [--scan-topic /scan] [--pose-topic /ground_truth/odom |
-//              --pose-tf map] [--base-frame base_link] [mapping options, see tool_args.h]
+//              --pose-tf map] [--base-frame base_link] [--params mapping_node.yaml]
+//              [mapping options: mapping_node's parameters as flags, see tool_options.h]
 // Builds the map straight from a bag (no roscore), as fast as the CPU allows.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 
 #include "bag_scans.h"
+#include "mbot_common/tool_args.h"
 #include "mbot_mapping/map_io.h"
 #include "mbot_mapping/mapper.h"
-#include "tool_args.h"
+#include "tool_options.h"
 
 using namespace mbot_mapping;
 
 int main(int argc, char** argv) {
   try {
-    ToolArgs a(argc, argv);
+    mbot_common::ToolArgs a(argc, argv);
     if (a.flag("--help") || argc < 2) {
       std::cout << "usage: map_from_bag --bag B.bag --out M.yaml|M.map [--scan-topic /scan]\n"
                    "       [--pose-topic /ground_truth/odom | --pose-tf map] [--base-frame base_link]\n"
-                   "       [--resolution 0.05] [--max-range 5.5] [--hit 3] [--miss 1] [--ray bresenham|step]\n"
-                   "       [--step 0.5] [--no-deskew] [--inf-clears]\n";
+                   "       [--params mapping_node.yaml] [--resolution 0.05] [--max_range 5.5] [--hit_odds 3]\n"
+                   "       [--miss_odds 1] [--ray_method bresenham|step] [--step_cells 0.5] [--deskew true|false]\n"
+                   "       [--inf_clears true|false] [--width N --height N --origin_x X --origin_y Y --grow true|false\n"
+                   "        --grow_margin N --max_cells N]\n";
       return argc < 2 ? 1 : 0;
     }
+    const MappingNodeOptions no = mappingToolOptions(a);
+    const MapperOptions& mo = no.mapper;
     BagScanOptions bo;
+    bo.base_frame = no.base_frame;
+    bo.pose_tolerance = no.pose_tolerance;
     bo.bag = a.take("--bag");
     const std::string out = a.take("--out");
     bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
     bo.pose_topic = a.take("--pose-topic", bo.pose_topic);
     bo.pose_tf_frame = a.take("--pose-tf");
     bo.base_frame = a.take("--base-frame", bo.base_frame);
-    const MapperOptions mo = a.mapperOptions();
-    if (!a.positional().empty()) throw std::invalid_argument("unexpected argument " + a.positional().front());
-    if (bo.bag.empty() || out.empty()) throw std::invalid_argument("--bag and --out are required");
+    expectNoMoreArgs(a);
+    if (bo.bag.empty() || out.empty()) throw mbot_common::ArgError("--bag and --out are required");
 
     const auto t0 = std::chrono::steady_clock::now();
     auto progress = [](double f) { std::fprintf(stderr, "\rreading bag %5.1f %%", 100.0 * f); };

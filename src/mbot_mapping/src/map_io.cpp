@@ -454,14 +454,24 @@ OccupancyMap toOccupancyMap(const OccupancyGrid& grid, const OccupancyValueOptio
 }
 
 OccupancyGrid fromOccupancyMap(const OccupancyMap& map, double log_odds_scale) {
+  if (!(map.origin_yaw == 0.0)) {
+    throw std::invalid_argument("map origin is rotated (yaw " + exact(map.origin_yaw) +
+                                " rad); a grid is axis-aligned");
+  }
   return fromOccupancyValues(map.data, map.width, map.height, map.resolution, map.origin_x, map.origin_y, log_odds_scale);
 }
 
 OccupancyGrid loadAnyMap(const std::string& path, double* origin_yaw) {
   const std::string e = extensionOf(path);
   if (e == ".yaml" || e == ".yml") {
-    const OccupancyMap m = loadMapServer(path);
-    if (origin_yaw) *origin_yaw = m.origin_yaw;
+    OccupancyMap m = loadMapServer(path);
+    if (origin_yaw) {
+      *origin_yaw = m.origin_yaw;  // the caller keeps it (a file format matter, e.g. convert_map)
+      m.origin_yaw = 0.0;
+    } else if (!(m.origin_yaw == 0.0)) {
+      fail(path, "origin", "the map is rotated (origin yaw " + exact(m.origin_yaw) +
+                               " rad); only axis-aligned maps can be used as a grid");
+    }
     return fromOccupancyMap(m);
   }
   if (e == ".map") {
@@ -482,6 +492,9 @@ void saveAnyMap(const OccupancyGrid& grid, const std::string& path, double origi
     return;
   }
   if (e == ".map") {
+    if (!(origin_yaw == 0.0)) {
+      fail(path, "", "a BotLab .map file has no origin yaw, got " + exact(origin_yaw) + " rad");
+    }
     saveBotlabMap(grid, path);
     return;
   }

@@ -6,15 +6,9 @@
 
 #include <string>
 
-#include "mbot_mapping/map_io.h"
+#include "map_saver_options.h"
 
 namespace mbot_mapping {
-
-struct MapSaverNodeOptions {
-  std::string file = "map.yaml";  ///< output: .yaml (+ .pgm next to it) or .map
-  MapServerSaveOptions save;      ///< mode and thresholds (map_server files)
-  double timeout = 0.0;           ///< give up after this many seconds without a map; 0 = wait forever
-};
 
 class MapSaverNode {
  public:

@@ -2,22 +2,21 @@
 
 #include <nav_msgs/MapMetaData.h>
 
+#include "mbot_common/ros/ros_params.h"
 #include "mbot_mapping/map_io.h"
-#include "mbot_mapping/msg_conversion.h"
+#include "mbot_mapping/ros/msg_conversion.h"
 
 namespace mbot_mapping {
 
 MapServerNode::MapServerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
 
 bool MapServerNode::init() {
-  pnh_.param("map_file", opts_.map_file, opts_.map_file);
-  pnh_.param("frame_id", opts_.frame_id, opts_.frame_id);
-  if (opts_.map_file.empty()) {
-    ROS_FATAL("map_server: parameter ~map_file is required (a map_server .yaml or a BotLab .map file)");
+  if (!mbot_common::readRosParams(pnh_, "map_server", &opts_, readMapServerNodeOptions<mbot_common::RosParams&>)) {
     return false;
   }
-  if (opts_.frame_id.empty()) {
-    ROS_FATAL("map_server: parameter ~frame_id must be a non-empty frame name");
+  std::string why;
+  if (!opts_.complete(&why)) {
+    ROS_FATAL("map_server: invalid parameter: ~%s", why.c_str());
     return false;
   }
   OccupancyMap map;
@@ -33,9 +32,13 @@ bool MapServerNode::init() {
     ROS_FATAL("map_server: cannot load ~map_file: %s", e.what());
     return false;
   }
-  msg_ = toRos(map, opts_.frame_id);
-  msg_.header.stamp = ros::Time::now();
-  msg_.info.map_load_time = msg_.header.stamp;
+  try {
+    msg_ = toRos(map, opts_.frame_id, ros::Time::now());
+  } catch (const mbot_common::GridConversionError& e) {
+    // A rotated origin is valid in a map_server file but cannot be published as a grid.
+    ROS_FATAL("map_server: cannot serve ~map_file %s: %s", opts_.map_file.c_str(), e.what());
+    return false;
+  }
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   meta_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
   service_ = nh_.advertiseService("static_map", &MapServerNode::onGetMap, this);

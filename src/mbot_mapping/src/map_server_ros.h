@@ -7,12 +7,9 @@
 
 #include <string>
 
-namespace mbot_mapping {
+#include "map_server_options.h"
 
-struct MapServerNodeOptions {
-  std::string map_file;          ///< .yaml (map_server) or .map (BotLab); required
-  std::string frame_id = "map";  ///< frame of the published map
-};
+namespace mbot_mapping {
 
 class MapServerNode {
  public:

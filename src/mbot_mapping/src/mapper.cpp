@@ -5,6 +5,10 @@
 
 namespace mbot_mapping {
 
+using mbot_common::compose;
+using mbot_common::LaserScanData;
+using mbot_common::Pose2D;
+
 bool MapperOptions::valid(std::string* why) const { return grid.valid(why) && insert.valid(why); }
 
 Mapper::Mapper(const MapperOptions& opts) : opts_(opts), grid_(opts.grid), inserter_(opts.insert) {}

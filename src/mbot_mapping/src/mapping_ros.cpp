@@ -1,77 +1,21 @@
 #include "mapping_ros.h"
 
-#include <tf2/exceptions.h>
-
 #include <cmath>
-#include <sstream>
 
+#include "mbot_common/ros/msg_conversion.h"
+#include "mbot_common/ros/ros_params.h"
 #include "mbot_mapping/map_io.h"
-#include "mbot_mapping/msg_conversion.h"
+#include "mbot_mapping/ros/msg_conversion.h"
 
 namespace mbot_mapping {
 
-bool readMappingParameters(const ros::NodeHandle& pnh, MappingNodeOptions* o, std::string* why) {
-  auto& g = o->mapper.grid;
-  auto& in = o->mapper.insert;
-  pnh.param("resolution", g.resolution, g.resolution);
-  pnh.param("width", g.width, g.width);
-  pnh.param("height", g.height, g.height);
-  pnh.param("origin_x", g.origin_x, g.origin_x);
-  pnh.param("origin_y", g.origin_y, g.origin_y);
-  pnh.param("grow", g.grow, g.grow);
-  pnh.param("grow_margin", g.grow_margin, g.grow_margin);
-  pnh.param("max_cells", g.max_cells, g.max_cells);
-  pnh.param("hit_odds", in.hit_odds, in.hit_odds);
-  pnh.param("miss_odds", in.miss_odds, in.miss_odds);
-  pnh.param("max_range", in.max_range, in.max_range);
-  pnh.param("inf_clears", in.inf_clears, in.inf_clears);
-  std::string ray = rayMethodName(in.ray_method);
-  pnh.param("ray_method", ray, ray);
-  pnh.param("step_cells", in.step_cells, in.step_cells);
-  pnh.param("deskew", o->mapper.deskew, o->mapper.deskew);
-  pnh.param("pose_source", o->pose_source, o->pose_source);
-  pnh.param("pose_topic", o->pose_topic, o->pose_topic);
-  pnh.param("map_frame", o->map_frame, o->map_frame);
-  pnh.param("base_frame", o->base_frame, o->base_frame);
-  pnh.param("publish_rate", o->publish_rate, o->publish_rate);
-  pnh.param("pose_wait", o->pose_wait, o->pose_wait);
-  pnh.param("pose_tolerance", o->pose_tolerance, o->pose_tolerance);
-  pnh.param("probability", o->values.probability, o->values.probability);
-  pnh.param("log_odds_scale", o->values.log_odds_scale, o->values.log_odds_scale);
-  pnh.param("save_path", o->save_path, o->save_path);
-  std::ostringstream m;
-  std::string w;
-  if (!parseRayMethod(ray, &in.ray_method)) {
-    m << "~ray_method must be bresenham or step, got '" << ray << "'";
-  } else if (!g.valid(&w) || !in.valid(&w)) {
-    m << "~" << w;
-  } else if (o->pose_source != "tf" && o->pose_source != "topic") {
-    m << "~pose_source must be tf or topic, got '" << o->pose_source << "'";
-  } else if (o->pose_source == "topic" && o->pose_topic.empty()) {
-    m << "~pose_topic must be a topic name when ~pose_source is topic";
-  } else if (o->map_frame.empty() || o->base_frame.empty()) {
-    m << "~map_frame and ~base_frame must be non-empty frame names";
-  } else if (!(o->publish_rate > 0.0 && o->publish_rate <= 100.0)) {
-    m << "~publish_rate must be in (0, 100] Hz, got " << o->publish_rate;
-  } else if (!(o->pose_wait >= 0.0 && o->pose_wait <= 10.0)) {
-    m << "~pose_wait must be in [0, 10] s, got " << o->pose_wait;
-  } else if (!(o->pose_tolerance >= 0.0 && o->pose_tolerance <= 1.0)) {
-    m << "~pose_tolerance must be in [0, 1] s, got " << o->pose_tolerance;
-  } else if (!(o->values.log_odds_scale > 0.0 && o->values.log_odds_scale <= 10.0)) {
-    m << "~log_odds_scale must be in (0, 10], got " << o->values.log_odds_scale;
-  } else {
-    return true;
-  }
-  *why = m.str();
-  return false;
-}
+using mbot_common::LaserScanData;
+using mbot_common::Pose2D;
 
 MappingNode::MappingNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
 
 bool MappingNode::init() {
-  std::string why;
-  if (!readMappingParameters(pnh_, &opts_, &why)) {
-    ROS_FATAL("mapping_node: invalid parameter: %s", why.c_str());
+  if (!mbot_common::readRosParams(pnh_, "mapping_node", &opts_, readMappingNodeOptions<mbot_common::RosParams&>)) {
     return false;
   }
   mapper_ = std::make_unique<Mapper>(opts_.mapper);
@@ -92,7 +36,7 @@ bool MappingNode::init() {
 }
 
 void MappingNode::onPose(const nav_msgs::OdometryConstPtr& msg) {
-  const Pose2D p = poseFromRos(msg->pose.pose);
+  const Pose2D p = mbot_common::poseFromRos(msg->pose.pose);
   if (!history_.add(msg->header.stamp.toSec(), p)) {
     ROS_WARN_THROTTLE(5.0, "mapping_node: pose on %s at t = %.3f ignored (non-finite, or not newer than the last)",
                       pose_sub_.getTopic().c_str(), msg->header.stamp.toSec());
@@ -117,15 +61,11 @@ void MappingNode::onScan(const sensor_msgs::LaserScanConstPtr& msg) {
   processPending();
 }
 
-bool MappingNode::poseAt(const ros::Time& t, Pose2D* p) {
+bool MappingNode::poseAt(const ros::Time& t, Pose2D* p, bool warn) {
   if (opts_.pose_source == "topic") return history_.at(t.toSec(), p, opts_.pose_tolerance);
-  try {
-    const auto x = tf_buffer_.lookupTransform(opts_.map_frame, opts_.base_frame, t);
-    *p = poseFromRos(x.transform);
-    return std::isfinite(p->x) && std::isfinite(p->y) && std::isfinite(p->theta);
-  } catch (const tf2::TransformException&) {
-    return false;
-  }
+  const mbot_common::TfPoseResult r = tf_.lookup(opts_.map_frame, opts_.base_frame, t, 0.0, warn);
+  if (r) *p = r.pose;
+  return r.ok();
 }
 
 bool MappingNode::laserPose(const std::string& frame, Pose2D* p) {
@@ -133,30 +73,28 @@ bool MappingNode::laserPose(const std::string& frame, Pose2D* p) {
     *p = base_to_laser_;
     return true;
   }
-  try {
-    const auto x = tf_buffer_.lookupTransform(opts_.base_frame, frame, ros::Time(0));
-    base_to_laser_ = poseFromRos(x.transform);
-    laser_frame_ = frame;
-    have_laser_ = true;
-    *p = base_to_laser_;
-    ROS_INFO("mapping_node: laser %s on %s at (%.3f, %.3f, %.3f rad)", frame.c_str(), opts_.base_frame.c_str(), p->x,
-             p->y, p->theta);
-    return true;
-  } catch (const tf2::TransformException& e) {
-    ROS_WARN_THROTTLE(5.0, "mapping_node: no tf %s -> %s: %s; scan dropped", opts_.base_frame.c_str(), frame.c_str(),
-                      e.what());
-    return false;
-  }
+  const mbot_common::TfPoseResult r = tf_.lookup(opts_.base_frame, frame, ros::Time(0));
+  if (!r) return false;  // warned (throttled) by the lookup; the scan is dropped
+  base_to_laser_ = r.pose;
+  laser_frame_ = frame;
+  have_laser_ = true;
+  *p = base_to_laser_;
+  ROS_INFO("mapping_node: laser %s on %s at (%.3f, %.3f, %.3f rad)", frame.c_str(), opts_.base_frame.c_str(), p->x,
+           p->y, p->theta);
+  return true;
 }
 
 void MappingNode::processPending() {
   while (!pending_.empty()) {
     const auto msg = pending_.front();
-    const LaserScanData scan = fromRos(*msg);
+    const LaserScanData scan = mbot_common::scanFromRos(*msg);
     const ros::Time t0 = msg->header.stamp;
     const ros::Time t1 = t0 + ros::Duration(scan.endTime() - scan.stamp);
+    // While a scan may still wait, a missing pose is normal (tf lags the scan); once it has
+    // waited pose_wait, the failing lookup is logged (throttled) and the scan dropped.
+    const bool give_up = (ros::Time::now() - t1).toSec() > opts_.pose_wait;
     Pose2D a, b, laser;
-    if (poseAt(t0, &a) && poseAt(t1, &b)) {
+    if (poseAt(t0, &a, give_up) && poseAt(t1, &b, give_up)) {
       pending_.pop_front();
       if (!laserPose(msg->header.frame_id, &laser)) {
         ++dropped_;
@@ -168,7 +106,7 @@ void MappingNode::processPending() {
       }
       continue;
     }
-    if ((ros::Time::now() - t1).toSec() > opts_.pose_wait) {
+    if (give_up) {
       pending_.pop_front();
       ++dropped_;
       ROS_WARN_THROTTLE(5.0, "mapping_node: no pose covering the scan at t = %.3f .. %.3f within %.2f s; dropped (%zu so far)",
@@ -180,16 +118,14 @@ void MappingNode::processPending() {
 }
 
 void MappingNode::publishMap() {
-  nav_msgs::OccupancyGrid msg = toRos(toOccupancyMap(mapper_->grid(), opts_.values), opts_.map_frame);
-  msg.header.stamp = ros::Time::now();
-  msg.info.map_load_time = msg.header.stamp;
-  map_pub_.publish(msg);
+  map_pub_.publish(toRos(toOccupancyMap(mapper_->grid(), opts_.values), opts_.map_frame, ros::Time::now()));
 }
 
 bool MappingNode::onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   std::string path = opts_.save_path;
-  pnh_.getParam("save_path", path);
   try {
+    mbot_common::RosParams get(pnh_);
+    get("save_path", &path);  // read at each call: it may change while mapping
     saveAnyMap(mapper_->grid(), path);
     res.success = true;
     res.message = "saved " + std::to_string(mapper_->scanCount()) + " scans' map to " + path;

@@ -1,5 +1,6 @@
 // mrpt_crosscheck --bag B.bag [--pose-topic /ground_truth/odom | --pose-tf map] [--scan-topic /scan]
-//                 [--world W.yaml] [--save-prefix P] [mapping options, see tool_args.h]
+//                 [--world W.yaml] [--save-prefix P] [--params mapping_node.yaml]
+//                 [mapping options: mapping_node's parameters as flags, see tool_options.h]
 // Builds our grid and MRPT COccupancyGridMap2Ds from the same scans and poses, converts MRPT's
 // grids with mrpt-ros1bridge and prints their agreement as one JSON line:
 //  - ours_vs_mrpt: every beam from the pose at the scan's stamp (MRPT's normal scan insertion,
@@ -21,20 +22,29 @@
 #include "mbot_mapping/map_io.h"
 #include "mbot_mapping/mapper.h"
 #include "mbot_mapping/scan_inserter.h"
+#include "mbot_common/tool_args.h"
 #include "mrpt_grid.h"
-#include "tool_args.h"
+#include "tool_options.h"
 
 using namespace mbot_mapping;
+using mbot_common::compose;
+using mbot_common::Pose2D;
 
 int main(int argc, char** argv) {
   try {
-    ToolArgs a(argc, argv);
+    mbot_common::ToolArgs a(argc, argv);
     if (a.flag("--help") || argc < 2) {
       std::cout << "usage: mrpt_crosscheck --bag B.bag [--pose-topic /ground_truth/odom | --pose-tf map]\n"
-                   "       [--scan-topic /scan] [--world W.yaml] [--save-prefix P] [--resolution 0.05] ...\n";
+                   "       [--scan-topic /scan] [--base-frame base_link] [--world W.yaml] [--save-prefix P]\n"
+                   "       [--mrpt-logodds-per-unit 0.0625] [--params mapping_node.yaml] [--resolution 0.05]\n"
+                   "       [--max_range 5.5] [--hit_odds 3] [--miss_odds 1] ... (map_from_bag's mapping options)\n";
       return argc < 2 ? 1 : 0;
     }
+    const MappingNodeOptions no = mappingToolOptions(a);
+    const MapperOptions& mo = no.mapper;
     BagScanOptions bo;
+    bo.base_frame = no.base_frame;
+    bo.pose_tolerance = no.pose_tolerance;
     bo.bag = a.take("--bag");
     bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
     bo.pose_topic = a.take("--pose-topic", bo.pose_topic);
@@ -44,10 +54,9 @@ int main(int argc, char** argv) {
     const std::string save_prefix = a.take("--save-prefix");
     // MRPT int8 cells hold log-odds in units of 1/16 (CLogOddsGridMapLUT::LOGODD_K = 16): with
     // 1/16 our hit / miss odds become exactly the same integer updates in MRPT.
-    const double k = a.takeNumber("--mrpt-logodds-per-unit", 1.0 / 16.0);
-    MapperOptions mo = a.mapperOptions();
-    if (!a.positional().empty()) throw std::invalid_argument("unexpected argument " + a.positional().front());
-    if (bo.bag.empty()) throw std::invalid_argument("--bag is required");
+    const double k = a.number("--mrpt-logodds-per-unit", 1.0 / 16.0);
+    expectNoMoreArgs(a);
+    if (bo.bag.empty()) throw mbot_common::ArgError("--bag is required");
 
     const BagScans data = readBagScans(bo, [](double f) { std::fprintf(stderr, "\rreading bag %5.1f %%", 100.0 * f); });
     std::fprintf(stderr, "\n");

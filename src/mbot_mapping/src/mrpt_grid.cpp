@@ -7,9 +7,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "mbot_mapping/msg_conversion.h"
+#include "mbot_mapping/ros/msg_conversion.h"
 
 namespace mbot_mapping {
+
+using mbot_common::LaserScanData;
+using mbot_common::Pose2D;
 
 void configureMrptGrid(const OccupancyGrid& like, const ScanInserterOptions& ins, mrpt::maps::COccupancyGridMap2D* g,
                        double logodds_per_unit) {

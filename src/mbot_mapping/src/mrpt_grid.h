@@ -7,8 +7,9 @@
 
 #include <vector>
 
+#include "mbot_common/laser_scan.h"
+#include "mbot_common/pose2d.h"
 #include "mbot_mapping/occupancy_grid.h"
-#include "mbot_mapping/pose.h"
 #include "mbot_mapping/scan_inserter.h"
 
 namespace mbot_mapping {
@@ -23,12 +24,12 @@ void configureMrptGrid(const OccupancyGrid& like, const ScanInserterOptions& ins
 /// Our scan as an MRPT 2D range scan: beams from angle_min counter-clockwise, the sensor pose
 /// on the robot = base_to_laser turned to the scan's centre angle; NaN, +-Inf and ranges
 /// outside [range_min, range_max] are invalid.
-void toMrptScan(const LaserScanData& scan, const Pose2D& base_to_laser, mrpt::obs::CObservation2DRangeScan* obs);
+void toMrptScan(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& base_to_laser, mrpt::obs::CObservation2DRangeScan* obs);
 
 /// Inserts one scan into the MRPT grid beam by beam, each beam from its own sensor pose (the
 /// per-beam de-skew poses), as a 3-beam observation whose outer beams are invalid. This gives
 /// MRPT exactly the poses our de-skewed insertion uses.
-void insertPerBeam(const LaserScanData& scan, const std::vector<Pose2D>& sensor_poses,
+void insertPerBeam(const mbot_common::LaserScanData& scan, const std::vector<mbot_common::Pose2D>& sensor_poses,
                    mrpt::maps::COccupancyGridMap2D* grid);
 
 /// MRPT grid -> nav_msgs/OccupancyGrid (mrpt-ros1bridge) -> our grid (0..100 through

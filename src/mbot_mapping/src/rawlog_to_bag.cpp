@@ -23,16 +23,10 @@
 #include <limits>
 #include <sstream>
 
-#include "tool_args.h"
+#include "mbot_common/ros/msg_conversion.h"
+#include "mbot_common/tool_args.h"
 
 namespace {
-
-geometry_msgs::Quaternion yawQuat(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
 
 struct Writer {
   rosbag::Bag bag;
@@ -47,7 +41,7 @@ struct Writer {
     o.child_frame_id = "base_link";
     o.pose.pose.position.x = p.x();
     o.pose.pose.position.y = p.y();
-    o.pose.pose.orientation = yawQuat(p.phi());
+    o.pose.pose.orientation = mbot_common::quaternionFromYaw(p.phi());
     bag.write(topic, t, o);
     if (with_tf) {
       tf2_msgs::TFMessage tf;
@@ -72,7 +66,7 @@ struct Writer {
       x.transform.translation.x = s.sensorPose.x();
       x.transform.translation.y = s.sensorPose.y();
       x.transform.translation.z = s.sensorPose.z();
-      x.transform.rotation = yawQuat(s.sensorPose.yaw());
+      x.transform.rotation = mbot_common::quaternionFromYaw(s.sensorPose.yaw());
       tf.transforms.push_back(x);
       bag.write("/tf_static", t, tf);
       laser_written = true;
@@ -103,7 +97,7 @@ struct Writer {
 
 int main(int argc, char** argv) {
   try {
-    mbot_mapping::ToolArgs a(argc, argv);
+    mbot_common::ToolArgs a(argc, argv);
     const std::string gt_path = a.take("--ground-truth");
     Writer w;
     w.scan_topic = a.take("--scan-topic", w.scan_topic);

@@ -11,6 +11,12 @@
 
 namespace mbot_mapping {
 
+using mbot_common::compose;
+using mbot_common::interpolate;
+using mbot_common::LaserScanData;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
+
 bool ScanInserterOptions::valid(std::string* why) const {
   std::ostringstream m;
   if (hit_odds < 1 || hit_odds > 127) {

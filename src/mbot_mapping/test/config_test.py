@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest: every shipped config/*.yaml parses, every key in it is documented in the package
 README's parameter tables, and the launch files put exactly the file's values on the
-parameter server for the running mapping_node and map_server."""
+parameter server for the running mapping_node and map_server. (test/test_config.cpp, a gtest,
+checks the files against the code defaults through the nodes' parameter tables.)"""
 import os
 import re
 import unittest

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """rostest for map_saver: saving the served maze world as PGM+YAML reproduces every pixel's
 class and the metadata, with the thresholds used written to the YAML; saving as BotLab .map
-keeps occupied / free; a bad parameter or an unwritable path fails with a clear error."""
+keeps occupied / free; a bad parameter, an unwritable path or a rotated map fails with a clear
+error."""
+import math
 import os
 import subprocess
 import tempfile
@@ -11,6 +13,7 @@ import rospkg
 import rospy
 import rostest
 import yaml
+from nav_msgs.msg import OccupancyGrid
 
 
 def read_pgm(path):
@@ -80,6 +83,22 @@ class MapSaverTest(unittest.TestCase):
         res = saver("_file:=/nonexistent_dir/x.yaml", "_timeout:=20.0")
         self.assertNotEqual(res.returncode, 0)
         self.assertIn("cannot write", res.stdout)
+        # A rotated map message breaks the grid rules: not saved, exit code 3, the reason logged.
+        rotated = OccupancyGrid()
+        rotated.header.frame_id = "map"
+        rotated.info.resolution = 0.05
+        rotated.info.width = rotated.info.height = 2
+        rotated.info.origin.orientation.z = math.sin(0.25)
+        rotated.info.origin.orientation.w = math.cos(0.25)
+        rotated.data = [0, 100, 0, -1]
+        pub = rospy.Publisher("/rotated_map", OccupancyGrid, queue_size=1, latch=True)
+        pub.publish(rotated)
+        res = subprocess.run(["rosrun", "mbot_mapping", "map_saver", "__name:=saver_rotated", "map:=/rotated_map",
+                              "_file:=" + os.path.join(self.dir, "r.yaml"), "_timeout:=20.0"],
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=30.0, universal_newlines=True)
+        self.assertEqual(res.returncode, 3, res.stdout)
+        self.assertIn("rotated", res.stdout)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "r.yaml")))
         res = subprocess.run(["rosrun", "mbot_mapping", "map_saver", "__name:=saver2", "map:=/nothing_here",
                               "_file:=" + os.path.join(self.dir, "y.yaml"), "_timeout:=1.0"],
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=20.0, universal_newlines=True)

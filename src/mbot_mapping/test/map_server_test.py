@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest for map_server: the latched map, map_metadata and static_map match the served file
 (the simulator's maze world, 342 x 342 at 0.01 m); a BotLab .map file is served with the right
-values; corrupt files and a missing ~map_file stop the node with an error naming the problem."""
+values; corrupt files, a rotated map and a missing ~map_file stop the node with an error naming the
+problem."""
 import os
 import subprocess
 import tempfile
@@ -79,6 +80,11 @@ class MapServerTest(unittest.TestCase):
             "bad_number.yaml": (good.replace("0.196", "abc"), "key 'free_thresh'"),
             "no_image.yaml": (good.replace("m.pgm", "absent.pgm"), "cannot open the image"),
         }
+        with open(os.path.join(d, "m.pgm"), "wb") as f:
+            f.write(b"P5\n2 2\n255\n\x00\xfe\xfe\x00")
+        # A rotated map is a valid map_server file but cannot be served as a grid (the grid's
+        # cells would be in the wrong place): a clear error naming the file.
+        cases["rotated.yaml"] = (good.replace("origin: [0, 0, 0]", "origin: [0, 0, 0.5]"), "rotated")
         for name, (text, expect) in cases.items():
             path = os.path.join(d, name)
             with open(path, "w") as f:

@@ -7,6 +7,10 @@
    the simulator's world map is >= 0.7 at 0.05 m (measured 0.874), MRPT's de-skewed one too;
    de-skew raises our IoU by at least 0.08 (measured 0.713 -> 0.874).
  - map_from_bag with --pose-tf map gives the same map quality as with the pose topic.
+ - the bag tools' mapping options are mapping_node's parameters: --params config/mapping_node.yaml
+   and the same values as flags named as the parameters (--hit_odds, --deskew, ...) give the
+   default map; --deskew false makes the walls less sharp; an unknown key in the file and an old
+   flag name (--hit) are errors naming them.
  - rawlog_to_bag on MRPT's simul.rawlog + ground truth, then map_from_bag: with ground truth
    >= 90 % of all hits re-projected onto the final map land on occupied cells (sharp walls),
    with the dataset's noisy odometry at least 0.25 fewer.
@@ -29,6 +33,14 @@ def tool(*args, timeout=300):
     if out.returncode != 0:
         raise AssertionError("%s failed (%d): %s" % (" ".join(args), out.returncode, out.stderr[-2000:]))
     return out.stdout
+
+
+def tool_error(*args, timeout=120):
+    out = subprocess.run(["rosrun", "mbot_mapping"] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         timeout=timeout, universal_newlines=True)
+    if out.returncode == 0:
+        raise AssertionError("%s succeeded, expected an error" % " ".join(args))
+    return out.stderr
 
 
 def last_json(text):
@@ -65,6 +77,28 @@ class OfflineToolsTest(unittest.TestCase):
             self.assertGreaterEqual(c["occupied_iou"], 0.7, name)
             self.assertGreaterEqual(c["class_agreement"], 0.95, name)
 
+    def test_map_from_bag_params_and_flags(self):
+        cfg = os.path.join(rospkg.RosPack().get_path("mbot_mapping"), "config", "mapping_node.yaml")
+        out = os.path.join(self.dir, "p.yaml")
+        base = last_json(tool("map_from_bag", "--bag", self.bag, "--out", out))
+        self.assertEqual(last_json(tool("map_from_bag", "--bag", self.bag, "--out", out, "--params", cfg)), base)
+        flags = ["--resolution", "0.05", "--max_range", "5.5", "--hit_odds", "3", "--miss_odds", "1",
+                 "--ray_method", "bresenham", "--step_cells", "0.5", "--deskew", "true", "--inf_clears", "false"]
+        self.assertEqual(last_json(tool("map_from_bag", "--bag", self.bag, "--out", out, *flags)), base)
+        skewed = last_json(tool("map_from_bag", "--bag", self.bag, "--out", out, "--deskew", "false"))
+        print("hit consistency: de-skew on %.4f, off %.4f" % (base["hit_consistency"], skewed["hit_consistency"]))
+        self.assertLessEqual(skewed["hit_consistency"], base["hit_consistency"] - 0.03)  # measured 0.997 / 0.925
+        bad = os.path.join(self.dir, "bad.yaml")
+        with open(bad, "w") as f:
+            f.write("hit_odds: 3\nhit: 3\n")
+        self.assertIn("unknown parameter 'hit'", tool_error("map_from_bag", "--bag", self.bag, "--out", out,
+                                                            "--params", bad))
+        self.assertIn("unknown option --hit", tool_error("map_from_bag", "--bag", self.bag, "--out", out,
+                                                         "--hit", "3"))
+        self.assertIn("hit_odds must be in [1, 127]", tool_error("mrpt_crosscheck", "--bag", self.bag,
+                                                                 "--hit_odds", "0"))
+        self.assertIn("unknown parameter", tool_error("convert_map", self.world, out, "--params", bad))
+
     def test_rawlog_to_bag_and_map(self):
         bag = os.path.join(self.dir, "simul.bag")
         text = tool("rawlog_to_bag", os.path.join(RAWLOG_DIR, "simul.rawlog"), bag, "--ground-truth",
@@ -87,7 +121,8 @@ class OfflineToolsTest(unittest.TestCase):
         m = os.path.join(self.dir, "world.map")
         y = os.path.join(self.dir, "back.yaml")
         tool("convert_map", self.world, m)
-        tool("convert_map", m, y)
+        tool("convert_map", m, y, "--params", os.path.join(rospkg.RosPack().get_path("mbot_mapping"), "config",
+                                                              "map_saver.yaml"), "--occupied_thresh", "0.65")
         c = json.loads(tool("compare_maps", self.world, y))
         self.assertEqual(c["occupied_iou"], 1)
         self.assertEqual(c["class_agreement"], 1)

@@ -11,6 +11,8 @@
 #include "miss_runs.h"
 
 using namespace mbot_mapping;
+using mbot_common::LaserScanData;
+using mbot_common::Pose2D;
 
 namespace {
 

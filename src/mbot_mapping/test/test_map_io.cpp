@@ -231,6 +231,29 @@ TEST(AnyMap, ConvertsBetweenFormatsByExtension) {
   expectError([&] { saveAnyMap(g, d.file("x.txt")); }, {"x.txt", "unknown map file extension"});
 }
 
+TEST(AnyMap, ARotatedFileIsNeverAGrid) {
+  TempDir d;
+  d.write("m.pgm", pgm3x2());
+  std::string yaml = kGoodYaml;
+  yaml.replace(yaml.find("-2.0, 0.0]"), 10, "-2.0, 0.3]");
+  const std::string path = d.write("rotated.yaml", yaml);
+  // The yaw is a file format matter: asked for, it is returned (convert_map writes it back).
+  double yaw = 0.0;
+  const OccupancyGrid g = loadAnyMap(path, &yaw);
+  EXPECT_DOUBLE_EQ(yaw, 0.3);
+  EXPECT_EQ(g.width(), 3);
+  saveAnyMap(g, d.file("back.yaml"), yaw);
+  EXPECT_DOUBLE_EQ(loadMapServer(d.file("back.yaml")).origin_yaw, 0.3);
+  // Not asked for, a rotated map cannot silently become an axis-aligned grid.
+  expectError([&] { loadAnyMap(path); }, {"rotated.yaml", "rotated", "0.3"});
+  OccupancyMap m = loadMapServer(path);
+  EXPECT_THROW(fromOccupancyMap(m), std::invalid_argument);
+  m.origin_yaw = 0.0;
+  EXPECT_NO_THROW(fromOccupancyMap(m));
+  // A BotLab file has no yaw to hold it.
+  expectError([&] { saveAnyMap(g, d.file("r.map"), 0.3); }, {"r.map", "no origin yaw"});
+}
+
 // ---- corrupt map_server files: one test per class ----------------------------------------------
 
 TEST(MapServerCorrupt, MissingYamlFile) {

@@ -24,7 +24,7 @@ struct OccupancyMap {
   double resolution = 0.05;  ///< [m]
   double origin_x = 0.0;     ///< [m]
   double origin_y = 0.0;     ///< [m]
-  double origin_yaw = 0.0;   ///< [rad]
+  double origin_yaw = 0.0;   ///< [rad]: a map_server file's yaw; a grid or a grid message has none
   std::vector<int8_t> data;
 };
 
@@ -72,12 +72,16 @@ void saveMapServer(const OccupancyMap& map, const std::string& yaml_path,
 OccupancyGrid loadBotlabMap(const std::string& path);
 void saveBotlabMap(const OccupancyGrid& grid, const std::string& path);
 
-/// Grid <-> occupancy values (see toOccupancyValues / fromOccupancyValues).
+/// Grid <-> occupancy values (see toOccupancyValues / fromOccupancyValues). A grid is never
+/// rotated: fromOccupancyMap throws std::invalid_argument for a non-zero (or NaN) origin_yaw.
 OccupancyMap toOccupancyMap(const OccupancyGrid& grid, const OccupancyValueOptions& opts = OccupancyValueOptions());
 OccupancyGrid fromOccupancyMap(const OccupancyMap& map, double log_odds_scale = 0.1);
 
-/// By extension: ".yaml"/".yml" (map_server) or ".map" (BotLab). A map_server file's yaw is
-/// returned in `origin_yaw` when given. Throws MapFileError (also for an unknown extension).
+/// By extension: ".yaml"/".yml" (map_server) or ".map" (BotLab). Map files may have a rotated
+/// origin (map_server's yaw), grids may not: with `origin_yaw` the file's yaw is returned there
+/// (the caller keeps it, e.g. to write it back); without, a rotated file is a MapFileError
+/// naming the file. Throws MapFileError (also for an unknown extension). saveAnyMap writes
+/// `origin_yaw` into a map_server file; a .map file has none (non-zero: MapFileError).
 OccupancyGrid loadAnyMap(const std::string& path, double* origin_yaw = nullptr);
 void saveAnyMap(const OccupancyGrid& grid, const std::string& path, double origin_yaw = 0.0,
                 const MapServerSaveOptions& opts = MapServerSaveOptions());

@@ -4,8 +4,9 @@
 
 #include <string>
 
+#include "mbot_common/laser_scan.h"
+#include "mbot_common/pose2d.h"
 #include "mbot_mapping/occupancy_grid.h"
-#include "mbot_mapping/pose.h"
 #include "mbot_mapping/scan_inserter.h"
 
 namespace mbot_mapping {
@@ -25,14 +26,14 @@ class Mapper {
   explicit Mapper(const MapperOptions& opts);
   /// Inserts one scan; `base_at_start` / `base_at_end` are the base_link poses in the map frame
   /// at the scan's first and last beam, `base_to_laser` the laser's mounting pose.
-  InsertStats addScan(const LaserScanData& scan, const Pose2D& base_at_start, const Pose2D& base_at_end,
-                      const Pose2D& base_to_laser);
+  InsertStats addScan(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& base_at_start, const mbot_common::Pose2D& base_at_end,
+                      const mbot_common::Pose2D& base_to_laser);
   /// Wall sharpness check: re-projects the scan's hits (valid beams within max_range) with the
   /// same poses as addScan into the current grid and counts those ending in an occupied cell.
   /// Adds to `in_occupied` and `hits`. With consistent poses nearly every hit of every scan
   /// lands on the final map's thin walls; with drifting poses walls smear and many do not.
-  void countConsistentHits(const LaserScanData& scan, const Pose2D& base_at_start, const Pose2D& base_at_end,
-                           const Pose2D& base_to_laser, size_t* in_occupied, size_t* hits) const;
+  void countConsistentHits(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& base_at_start, const mbot_common::Pose2D& base_at_end,
+                           const mbot_common::Pose2D& base_to_laser, size_t* in_occupied, size_t* hits) const;
   const OccupancyGrid& grid() const { return grid_; }
   const MapperOptions& options() const { return opts_; }
   size_t scanCount() const { return scans_; }

@@ -7,14 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "mbot_mapping/occupancy_grid.h"
 #include "mbot_common/laser_scan.h"
-#include "mbot_mapping/pose.h"
+#include "mbot_common/pose2d.h"
+#include "mbot_mapping/occupancy_grid.h"
 #include "mbot_mapping/ray_traversal.h"
 
 namespace mbot_mapping {
-
-using mbot_common::LaserScanData;  // the scan type of the base layer
 
 struct ScanInserterOptions {
   int hit_odds = 3;        ///< log-odds added to the cell where a beam ends, [1, 127]
@@ -48,14 +46,14 @@ class ScanInserter {
   const ScanInserterOptions& options() const { return opts_; }
 
   /// Inserts a scan taken from one sensor pose (map frame) for every beam.
-  InsertStats insert(const LaserScanData& scan, const Pose2D& sensor_pose, OccupancyGrid* grid) const;
+  InsertStats insert(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& sensor_pose, OccupancyGrid* grid) const;
   /// Inserts a scan with one sensor pose per beam (`beam_poses.size()` must equal the beam
   /// count; otherwise throws std::invalid_argument).
-  InsertStats insert(const LaserScanData& scan, const std::vector<Pose2D>& beam_poses, OccupancyGrid* grid) const;
+  InsertStats insert(const mbot_common::LaserScanData& scan, const std::vector<mbot_common::Pose2D>& beam_poses, OccupancyGrid* grid) const;
   /// The same as insert(scan, deskewBeamPoses(scan, base_at_start, base_at_end, base_to_laser))
   /// without building the pose vector and with one sine/cosine per scan instead of one per beam.
-  InsertStats insertDeskewed(const LaserScanData& scan, const Pose2D& base_at_start, const Pose2D& base_at_end,
-                             const Pose2D& base_to_laser, OccupancyGrid* grid) const;
+  InsertStats insertDeskewed(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& base_at_start, const mbot_common::Pose2D& base_at_end,
+                             const mbot_common::Pose2D& base_to_laser, OccupancyGrid* grid) const;
 
  private:
   /// Sensor origin and heading (cosine, sine) of one beam.
@@ -63,8 +61,8 @@ class ScanInserter {
     double x, y, c, s;
   };
   template <typename OriginOf>
-  InsertStats insertImpl(const LaserScanData& scan, OriginOf origin_of, OccupancyGrid* grid) const;
-  void updateAngleTable(const LaserScanData& scan) const;
+  InsertStats insertImpl(const mbot_common::LaserScanData& scan, OriginOf origin_of, OccupancyGrid* grid) const;
+  void updateAngleTable(const mbot_common::LaserScanData& scan) const;
 
   ScanInserterOptions opts_;
   std::unique_ptr<RayTraversal> traversal_;
@@ -97,7 +95,7 @@ class ScanInserter {
 /// the first and last beam, interpolated at each beam's own time (stamp + i * time_increment),
 /// then composed with the base-to-laser mounting pose. With one beam or time_increment == 0
 /// every beam gets the start pose.
-std::vector<Pose2D> deskewBeamPoses(const LaserScanData& scan, const Pose2D& base_at_start,
-                                    const Pose2D& base_at_end, const Pose2D& base_to_laser);
+std::vector<mbot_common::Pose2D> deskewBeamPoses(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& base_at_start,
+                                    const mbot_common::Pose2D& base_at_end, const mbot_common::Pose2D& base_to_laser);
 
 }  // namespace mbot_mapping
