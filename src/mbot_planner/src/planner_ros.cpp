@@ -124,8 +124,8 @@ bool PlannerRos::inMapFrame(const geometry_msgs::PoseStamped& pose, const char* 
   return true;  // NaN / outside the map are typed failures of the planner
 }
 
-PlanStatus PlannerRos::fail(uint8_t error, const std::string& message, const std::string& source, const Point2& start,
-                            const Point2& goal) {
+PlanStatus PlannerRos::rejectRequest(uint8_t error, const std::string& message, const std::string& source,
+                                     const Point2& start, const Point2& goal) {
   const PlanStatus s = nodeFailureStatus(error, message, source, start, goal, opts_.map_frame, ros::Time::now());
   status_pub_.publish(s);
   return s;
@@ -157,17 +157,17 @@ void PlannerRos::goalCallback(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   std::string why;
   if (!inMapFrame(*msg, "goal", &goal, &why)) {
     ROS_WARN_STREAM_THROTTLE(1.0, "planner_node: rejecting a " << why);
-    fail(PlanStatus::WRONG_FRAME, why, "goal", start, goal);
+    rejectRequest(PlanStatus::WRONG_FRAME, why, "goal", start, goal);
     return;
   }
   if (!have_map_) {
     ROS_WARN_THROTTLE(1.0, "planner_node: no map yet: ignoring the goal");
-    fail(PlanStatus::NO_MAP, "no map yet", "goal", start, goal);
+    rejectRequest(PlanStatus::NO_MAP, "no map yet", "goal", start, goal);
     return;
   }
   if (!robotPosition(&start, &why)) {
     ROS_WARN_STREAM_THROTTLE(1.0, "planner_node: " << why << ": ignoring the goal");
-    fail(PlanStatus::NO_ROBOT_POSE, why, "goal", start, goal);
+    rejectRequest(PlanStatus::NO_ROBOT_POSE, why, "goal", start, goal);
     return;
   }
   const PlanResult r = runPlan(start, goal, "goal", 0.0);
@@ -185,20 +185,20 @@ PlanStatus PlannerRos::answer(const geometry_msgs::PoseStamped& start_msg, const
   if (!start_msg.header.frame_id.empty()) start = {start_msg.pose.position.x, start_msg.pose.position.y};
   if (!have_map_) {
     ROS_WARN_THROTTLE(1.0, "planner_node: plan_path called before a map arrived");
-    return fail(PlanStatus::NO_MAP, "no map yet", "service", start, goal);
+    return rejectRequest(PlanStatus::NO_MAP, "no map yet", "service", start, goal);
   }
   if (start_msg.header.frame_id.empty()) {
     if (!robotPosition(&start, &why)) {
       ROS_WARN_STREAM_THROTTLE(1.0, "planner_node: " << why << ": no plan");
-      return fail(PlanStatus::NO_ROBOT_POSE, why, "service", start, goal);
+      return rejectRequest(PlanStatus::NO_ROBOT_POSE, why, "service", start, goal);
     }
   } else if (!inMapFrame(start_msg, "start", &start, &why)) {
     ROS_WARN_STREAM_THROTTLE(1.0, "planner_node: rejecting a " << why);
-    return fail(PlanStatus::WRONG_FRAME, why, "service", start, goal);
+    return rejectRequest(PlanStatus::WRONG_FRAME, why, "service", start, goal);
   }
   if (!inMapFrame(goal_msg, "goal", &goal, &why)) {
     ROS_WARN_STREAM_THROTTLE(1.0, "planner_node: rejecting a " << why);
-    return fail(PlanStatus::WRONG_FRAME, why, "service", start, goal);
+    return rejectRequest(PlanStatus::WRONG_FRAME, why, "service", start, goal);
   }
   PlanStatus status;
   const PlanResult r = runPlan(start, goal, "service", tolerance, &status);

@@ -42,8 +42,8 @@ class PlannerRos {
   PlanResult runPlan(const Point2& start, const Point2& goal, const std::string& source, double goal_tolerance,
                      mbot_msgs::PlanStatus* status = nullptr);
   /// A request the node cannot plan: warns, publishes and returns the status.
-  mbot_msgs::PlanStatus fail(uint8_t error, const std::string& message, const std::string& source,
-                             const Point2& start, const Point2& goal);
+  mbot_msgs::PlanStatus rejectRequest(uint8_t error, const std::string& message, const std::string& source,
+                                      const Point2& start, const Point2& goal);
   /// The robot's position from tf; false with the reason.
   bool robotPosition(Point2* p, std::string* why);
   /// The position of a pose in map_frame; false (with the reason) in another frame.

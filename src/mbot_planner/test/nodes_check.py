@@ -209,18 +209,19 @@ class Nodes(unittest.TestCase):
             self.assertTrue(st.message, name)
             for v in (st.start.x, st.start.y, st.goal.x, st.goal.y, st.length_m, st.min_clearance_m):
                 self.assertTrue(math.isfinite(v), "%s: a non-finite value in the status" % name)
-        # make_plan answers nav_msgs/GetPlan with the same planner.
+        # make_plan answers nav_msgs/GetPlan with the same planner (and publishes the status).
         greq = GetPlanRequest()
-        greq.start, greq.goal = ok_start, pose(2.5, 1.5)
-        self.assertGreater(len(self.make_plan(greq).plan.poses), 1)
-        greq.goal = pose(0.025, 1.0)
-        n = len(self.statuses)
-        self.assertEqual(len(self.make_plan(greq).plan.poses), 0)
-        end = rospy.Time.now() + rospy.Duration(3.0)
-        while len(self.statuses) == n and rospy.Time.now() < end:
-            rospy.sleep(0.02)
-        self.assertGreater(len(self.statuses), n, "no plan_status after make_plan")
-        self.assertEqual(self.statuses[-1].error, PlanStatus.GOAL_NOT_SAFE)
+        greq.start = ok_start
+        for goal, found, err in ((pose(2.5, 1.5), True, PlanStatus.NONE),
+                                 (pose(0.025, 1.0), False, PlanStatus.GOAL_NOT_SAFE)):
+            n = len(self.statuses)
+            greq.goal = goal
+            self.assertEqual(len(self.make_plan(greq).plan.poses) > 1, found)
+            end = rospy.Time.now() + rospy.Duration(3.0)
+            while len(self.statuses) == n and rospy.Time.now() < end:
+                rospy.sleep(0.02)
+            self.assertEqual(len(self.statuses), n + 1, "no plan_status after make_plan")
+            self.assertEqual(self.statuses[-1].error, err)
         # The service's tolerance moves an unsafe goal to the nearest safe cell.
         plan, st = self.call(ok_start, pose(0.1, 1.0), tol=0.2)
         self.assertGreater(len(plan.poses), 1)

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../src/motion_controller_node_options.h"
 #include "../src/planner_node_options.h"
@@ -53,33 +55,34 @@ TEST(Config, TablesNameEveryFieldOnce) {
   EXPECT_EQ(rm.names().size(), 17u);
 }
 
+namespace {
+// The reason `read` gives for the YAML text (which must be invalid).
+template <typename Options, typename Read>
+std::string whyInvalid(Read read, const std::string& yaml) {
+  Options o;
+  std::string why;
+  auto get = mbot_common::YamlParams::fromString(yaml);
+  EXPECT_FALSE(read(get, &o, &why)) << yaml;
+  return why;
+}
+}  // namespace
+
 TEST(Config, InvalidValuesNameTheParameter) {
-  auto planner = [](const std::string& yaml) {
-    PlannerNodeOptions o;
-    std::string why;
-    auto get = mbot_common::YamlParams::fromString(yaml);
-    EXPECT_FALSE(readPlannerNodeOptions(get, &o, &why)) << yaml;
-    return why;
-  };
-  EXPECT_NE(planner("robot_radius: -0.1").find("robot_radius"), std::string::npos);
-  EXPECT_NE(planner("max_time_s: -1.0").find("max_time_s"), std::string::npos);
-  EXPECT_NE(planner("distance_cap: 0.05").find("distance_cap"), std::string::npos);
-  EXPECT_NE(planner("distance_cap: -1.0").find("distance_cap"), std::string::npos);
-  EXPECT_NE(planner("tf_timeout: 11.0").find("tf_timeout"), std::string::npos);
-  EXPECT_NE(planner("map_frame: ''").find("map_frame"), std::string::npos);
-  EXPECT_NE(planner("distance_grid_display_max: 0.0").find("distance_grid_display_max"), std::string::npos);
-  auto controller = [](const std::string& yaml) {
-    MotionControllerNodeOptions o;
-    std::string why;
-    auto get = mbot_common::YamlParams::fromString(yaml);
-    EXPECT_FALSE(readMotionControllerNodeOptions(get, &o, &why)) << yaml;
-    return why;
-  };
-  EXPECT_NE(controller("lookahead: 0.0").find("lookahead"), std::string::npos);
-  EXPECT_NE(controller("turn_in_place_exit: 3.0").find("turn_in_place_exit"), std::string::npos);
-  EXPECT_NE(controller("rate: 0.5").find("rate"), std::string::npos);
-  EXPECT_NE(controller("pose_timeout: 0.0").find("pose_timeout"), std::string::npos);
-  EXPECT_NE(controller("base_frame: ''").find("base_frame"), std::string::npos);
+  const std::vector<std::pair<std::string, std::string>> planner{
+      {"robot_radius", "robot_radius: -0.1"},  {"max_time_s", "max_time_s: -1.0"},
+      {"distance_cap", "distance_cap: 0.05"},  {"distance_cap", "distance_cap: -1.0"},
+      {"tf_timeout", "tf_timeout: 11.0"},      {"map_frame", "map_frame: ''"},
+      {"distance_grid_display_max", "distance_grid_display_max: 0.0"}};
+  for (const auto& c : planner) {
+    EXPECT_NE(whyInvalid<PlannerNodeOptions>(kPlannerTable, c.second).find(c.first), std::string::npos) << c.second;
+  }
+  const std::vector<std::pair<std::string, std::string>> controller{
+      {"lookahead", "lookahead: 0.0"}, {"turn_in_place_exit", "turn_in_place_exit: 3.0"}, {"rate", "rate: 0.5"},
+      {"pose_timeout", "pose_timeout: 0.0"}, {"base_frame", "base_frame: ''"}};
+  for (const auto& c : controller) {
+    EXPECT_NE(whyInvalid<MotionControllerNodeOptions>(kControllerTable, c.second).find(c.first), std::string::npos)
+        << c.second;
+  }
   // distance_cap 0 = no cap: valid with any planner distances.
   PlannerNodeOptions o;
   std::string why;
