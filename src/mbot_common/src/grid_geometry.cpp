@@ -7,19 +7,6 @@
 
 namespace mbot_common {
 
-bool GridGeometry::worldToCell(double x, double y, int* cx, int* cy) const {
-  const double gx = std::floor((x - origin_x) / resolution);
-  const double gy = std::floor((y - origin_y) / resolution);
-  if (!std::isfinite(gx) || !std::isfinite(gy)) {
-    *cx = *cy = -1;
-    return false;
-  }
-  constexpr double kBig = 1e9;
-  *cx = static_cast<int>(std::max(-kBig, std::min(kBig, gx)));
-  *cy = static_cast<int>(std::max(-kBig, std::min(kBig, gy)));
-  return inside(*cx, *cy);
-}
-
 bool GridGeometry::valid(std::string* why) const {
   std::string err;
   if (width < 0 || height < 0) {

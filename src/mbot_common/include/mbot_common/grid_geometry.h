@@ -2,6 +2,7 @@
 // Core library: no ROS.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <string>
 
@@ -20,7 +21,18 @@ struct GridGeometry {
   bool inside(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width && cy < height; }
   /// Cell containing (x, y) (floor); true when inside. Indices are written even when outside
   /// (clamped to +-1e9); NaN is never inside (indices -1).
-  bool worldToCell(double x, double y, int* cx, int* cy) const;
+  bool worldToCell(double x, double y, int* cx, int* cy) const {
+    const double gx = std::floor((x - origin_x) / resolution);
+    const double gy = std::floor((y - origin_y) / resolution);
+    if (!std::isfinite(gx) || !std::isfinite(gy)) {
+      *cx = *cy = -1;
+      return false;
+    }
+    constexpr double kBig = 1e9;
+    *cx = static_cast<int>(gx < -kBig ? -kBig : (gx > kBig ? kBig : gx));
+    *cy = static_cast<int>(gy < -kBig ? -kBig : (gy > kBig ? kBig : gy));
+    return inside(*cx, *cy);
+  }
   double cellCentreX(int cx) const { return origin_x + (cx + 0.5) * resolution; }
   double cellCentreY(int cy) const { return origin_y + (cy + 0.5) * resolution; }
   size_t index(int cx, int cy) const { return static_cast<size_t>(cy) * width + cx; }

@@ -45,21 +45,20 @@ class RosParams {
 };
 
 /// Runs the table `read(get, options, why)` on the private parameters of `pnh`; on an invalid
-/// or mistyped value logs ROS_FATAL "<node>: invalid parameter: ~<why>" and returns false.
+/// value logs ROS_FATAL "<node>: invalid parameter: ~<why>", on a mistyped one "<node>: invalid
+/// parameter '/<node>/<name>' must be ...", and returns false.
 /// Set but unknown private parameters get one warning each.
 template <typename Options, typename Read>
 bool readRosParams(const ros::NodeHandle& pnh, const std::string& node, Options* options, Read&& read) {
   RosParams get(pnh);
   std::string why;
-  bool ok = false;
   try {
-    ok = read(get, options, &why);
-  } catch (const ParamError& e) {
-    why = e.what();
-    ok = false;
-  }
-  if (!ok) {
-    ROS_FATAL("%s: invalid parameter: ~%s", node.c_str(), why.c_str());
+    if (!read(get, options, &why)) {
+      ROS_FATAL("%s: invalid parameter: ~%s", node.c_str(), why.c_str());
+      return false;
+    }
+  } catch (const ParamError& e) {  // a mistyped value: the message names the resolved parameter
+    ROS_FATAL("%s: invalid %s", node.c_str(), e.what());
     return false;
   }
   for (const auto& k : get.unusedKeys()) ROS_WARN("%s: unknown parameter %s (ignored)", node.c_str(), k.c_str());
