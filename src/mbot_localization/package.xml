@@ -10,20 +10,19 @@
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
   <depend>libopencv-dev</depend>
+  <depend>mbot_common</depend>
   <depend>mbot_mapping</depend>
+  <depend>mbot_msgs</depend>
   <depend>mrpt2</depend>
   <depend>nav_msgs</depend>
-  <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
-  <depend>std_msgs</depend>
   <depend>std_srvs</depend>
-  <depend>tf2</depend>
-  <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
-  <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rosbag</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 </package>

@@ -18,11 +18,13 @@
 #include <string>
 #include <vector>
 
-#include "../src/bag_reader.h"
+#include "mbot_common/pose2d.h"
+#include "mbot_common/ros/bag_reader.h"
 #include "mbot_localization/particle_filter.h"
 #include "mbot_mapping/map_io.h"
 
 using namespace mbot_localization;
+using mbot_common::Pose2D;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -34,7 +36,7 @@ struct Result {
 };
 
 struct Step {
-  const mbot_mapping::LaserScanData* scan;
+  const mbot_common::LaserScanData* scan;
   Pose2D o0, o1, truth;
 };
 
@@ -54,7 +56,7 @@ mrpt::maps::COccupancyGridMap2D::Ptr toMrpt(const mbot_mapping::OccupancyGrid& g
   return m;
 }
 
-void toMrptScan(const mbot_mapping::LaserScanData& s, const Pose2D& b2l, double max_range,
+void toMrptScan(const mbot_common::LaserScanData& s, const Pose2D& b2l, double max_range,
                 mrpt::obs::CObservation2DRangeScan* obs) {
   const size_t n = s.ranges.size();
   obs->resizeScan(n);
@@ -141,15 +143,11 @@ Result runMrpt(const std::vector<Step>& steps, size_t max_updates, const mrpt::m
   double t = 0.0, s2 = 0.0;
   Pose2D last = steps.front().o0;
   bool first = true;
-  Pose2D map_to_odom;  // estimate * odom^-1 at the last update
-  {
-    const Pose2D& o = steps.front().o0;
-    const double dth = mbot_mapping::wrapAngle(s0.theta - o.theta), c = std::cos(dth), s = std::sin(dth);
-    map_to_odom = {s0.x - (c * o.x - s * o.y), s0.y - (s * o.x + c * o.y), dth};
-  }
+  // estimate * odom^-1 at the last update
+  Pose2D map_to_odom = mbot_common::compose(s0, mbot_common::inverse(steps.front().o0));
   for (const Step& s : steps) {
     const double d = std::hypot(s.o0.x - last.x, s.o0.y - last.y);
-    const double rot = std::fabs(mbot_mapping::wrapAngle(s.o0.theta - last.theta));
+    const double rot = std::fabs(mbot_common::wrapAngle(s.o0.theta - last.theta));
     if (first || d >= 0.0025 || rot >= 0.02) {
       mrpt::obs::CActionCollection acts;
       mrpt::obs::CActionRobotMovement2D act;
@@ -165,12 +163,11 @@ Result runMrpt(const std::vector<Step>& steps, size_t max_updates, const mrpt::m
       ++r.updates;
       mrpt::poses::CPose2D mean;
       mcl.getMean(mean);
-      const double dth = mbot_mapping::wrapAngle(mean.phi() - s.o0.theta), c = std::cos(dth), sn = std::sin(dth);
-      map_to_odom = {mean.x() - (c * s.o0.x - sn * s.o0.y), mean.y() - (sn * s.o0.x + c * s.o0.y), dth};
+      map_to_odom = mbot_common::compose(Pose2D{mean.x(), mean.y(), mean.phi()}, mbot_common::inverse(s.o0));
       last = s.o0;
       first = false;
     }
-    const Pose2D est = mbot_mapping::compose(map_to_odom, s.o0);
+    const Pose2D est = mbot_common::compose(map_to_odom, s.o0);
     const double e = err(est, s.truth);
     s2 += e * e;
     ++r.scans;
@@ -190,10 +187,10 @@ int main(int argc, char** argv) {
   }
   try {
     const double budget = argc > 3 ? std::stod(argv[3]) : 600000.0;
-    BagReadOptions bo;
+    mbot_common::BagReadOptions bo;
     bo.bag = argv[1];
     bo.gt_topic = "/ground_truth/odom";
-    const BagData data = readBag(bo);
+    const mbot_common::BagData data = mbot_common::readBag(bo);
     const mbot_mapping::OccupancyGrid map = mbot_mapping::loadAnyMap(argv[2]);
     const auto grid = toMrpt(map);
     std::vector<Step> steps;

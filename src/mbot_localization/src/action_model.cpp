@@ -5,7 +5,8 @@
 
 namespace mbot_localization {
 
-using mbot_mapping::wrapAngle;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
 
 bool ActionModelOptions::valid(std::string* why) const {
   auto nonneg = [&](double v, const char* name, const char* unit) {

@@ -4,6 +4,8 @@
 
 namespace mbot_localization {
 
+using mbot_common::Pose2D;
+
 FreeSpaceSampler::FreeSpaceSampler(const mbot_mapping::OccupancyGrid& grid)
     : width_(grid.width()), res_(grid.resolution()), ox_(grid.originX()), oy_(grid.originY()) {
   const auto& cells = grid.cells();

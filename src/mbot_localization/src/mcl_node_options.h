@@ -1,9 +1,11 @@
-// mcl_node's own parameters (the filter's are in filter_params.h). No ROS headers: the config
-// test reads the shipped YAML through the same table.
+// mcl_node's own parameters (the filter's are in filter_params.h) and the table of everything
+// the node reads. No ROS headers: the config test reads the shipped YAML through the same tables.
 #pragma once
 
-#include <cmath>
 #include <string>
+
+#include "filter_params.h"
+#include "mbot_common/params.h"
 
 namespace mbot_localization {
 
@@ -21,20 +23,14 @@ struct MclNodeOptions {
   int cloud_every = 1;               ///< publish particlecloud every n sensor updates, >= 1
   double time_jump_tolerance = 1.0;  ///< a scan older than the last by more than this resets [s], > 0
   bool valid(std::string* why) const {
-    auto bad = [&](const std::string& m) {
-      *why = m;
-      return false;
-    };
-    if (global_frame.empty() || odom_frame.empty() || base_frame.empty()) return bad("global_frame, odom_frame and base_frame must not be empty");
-    if (!(transform_tolerance >= 0.0 && transform_tolerance <= 10.0)) return bad("transform_tolerance must be in [0, 10] s");
-    if (!(tf_timeout >= 0.0 && tf_timeout <= 5.0)) return bad("tf_timeout must be in [0, 5] s");
-    if (!std::isfinite(initial_pose_x) || !std::isfinite(initial_pose_y) || !std::isfinite(initial_pose_a))
-      return bad("initial_pose_x, initial_pose_y and initial_pose_a must be finite");
-    if (!(initial_std_xy >= 0.0)) return bad("initial_std_xy must be >= 0 m");
-    if (!(initial_std_theta >= 0.0)) return bad("initial_std_theta must be >= 0 rad");
-    if (cloud_every < 1) return bad("cloud_every must be >= 1");
-    if (!(time_jump_tolerance > 0.0)) return bad("time_jump_tolerance must be > 0 s");
-    return true;
+    mbot_common::ParamCheck c(why);
+    c.notEmpty("global_frame", global_frame).notEmpty("odom_frame", odom_frame).notEmpty("base_frame", base_frame);
+    c.range("transform_tolerance", transform_tolerance, 0.0, 10.0, "s").range("tf_timeout", tf_timeout, 0.0, 5.0, "s");
+    c.finite("initial_pose_x", initial_pose_x, "m").finite("initial_pose_y", initial_pose_y, "m");
+    c.finite("initial_pose_a", initial_pose_a, "rad");
+    c.atLeast("initial_std_xy", initial_std_xy, 0.0, "m").atLeast("initial_std_theta", initial_std_theta, 0.0, "rad");
+    c.atLeast("cloud_every", cloud_every, 1).above("time_jump_tolerance", time_jump_tolerance, 0.0, "s");
+    return c.ok();
   }
 };
 
@@ -55,6 +51,17 @@ bool readMclNodeOptions(Get&& get, MclNodeOptions* o, std::string* why) {
   get("cloud_every", &o->cloud_every);
   get("time_jump_tolerance", &o->time_jump_tolerance);
   return o->valid(why);
+}
+
+/// Everything mcl_node reads from its private namespace: its own parameters and the filter's.
+struct MclNodeParams {
+  MclNodeOptions node;
+  ParticleFilterOptions filter;
+};
+
+template <typename Get>
+bool readMclNodeParams(Get&& get, MclNodeParams* p, std::string* why) {
+  return readMclNodeOptions(get, &p->node, why) && readFilterOptions(get, &p->filter, why);
 }
 
 }  // namespace mbot_localization

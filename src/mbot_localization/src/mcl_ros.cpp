@@ -1,33 +1,50 @@
 #include "mcl_ros.h"
 
 #include <geometry_msgs/PoseArray.h>
-#include <geometry_msgs/TransformStamped.h>
-#include <std_msgs/String.h>
-#include <tf2/exceptions.h>
+#include <mbot_msgs/LocalizationStatus.h>
 
 #include <cmath>
 
-#include "filter_params.h"
+#include "estimate_msgs.h"
+#include "mbot_common/ros/bag_reader.h"
+#include "mbot_common/ros/msg_conversion.h"
+#include "mbot_common/ros/ros_params.h"
 #include "mbot_mapping/map_io.h"
-#include "msg_conversion.h"
+#include "mbot_mapping/ros/msg_conversion.h"
 
 namespace mbot_localization {
 
+using mbot_common::Pose2D;
+using mbot_common::stripSlash;
+
 namespace {
-std::string strip(const std::string& f) { return !f.empty() && f[0] == '/' ? f.substr(1) : f; }
+
+uint8_t statusConstant(LocalizationStatus s) {
+  switch (s) {
+    case LocalizationStatus::kUninitialized: return mbot_msgs::LocalizationStatus::UNINITIALIZED;
+    case LocalizationStatus::kGlobal: return mbot_msgs::LocalizationStatus::GLOBAL;
+    case LocalizationStatus::kLocalized: return mbot_msgs::LocalizationStatus::LOCALIZED;
+    case LocalizationStatus::kLost: return mbot_msgs::LocalizationStatus::LOST;
+  }
+  return mbot_msgs::LocalizationStatus::UNINITIALIZED;
+}
+
+float finiteOrZero(double v) { return std::isfinite(v) ? static_cast<float>(v) : 0.0f; }
+
 }  // namespace
 
-
 MclNode::MclNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  if (!readParameters()) {
+  MclNodeParams params;
+  if (!mbot_common::readRosParams(pnh_, "mcl_node", &params, readMclNodeParams<mbot_common::RosParams&>)) {
     ros::shutdown();
     return;
   }
-  pf_ = std::make_unique<ParticleFilter>(filter_opts_);
+  opts_ = params.node;
+  pf_ = std::make_unique<ParticleFilter>(params.filter);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
   cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2);
-  status_pub_ = nh_.advertise<std_msgs::String>("localization_status", 10, true);
+  status_pub_ = nh_.advertise<mbot_msgs::LocalizationStatus>("localization_status", 10, true);
   if (!opts_.map_file.empty()) {
     try {
       pf_->setMap(mbot_mapping::loadAnyMap(opts_.map_file));
@@ -50,20 +67,6 @@ MclNode::MclNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   ok_ = true;
 }
 
-bool MclNode::readParameters() {
-  auto get = [this](const std::string& name, auto* v) { pnh_.param(name, *v, *v); };
-  std::string why;
-  if (!readMclNodeOptions(get, &opts_, &why)) {
-    ROS_FATAL("mcl_node: invalid parameter: ~%s", why.c_str());
-    return false;
-  }
-  if (!readFilterOptions(get, &filter_opts_, &why)) {
-    ROS_FATAL("mcl_node: invalid parameter: ~%s", why.c_str());
-    return false;
-  }
-  return true;
-}
-
 void MclNode::startFilter() {
   if (opts_.use_initial_pose) {
     pf_->initialize({opts_.initial_pose_x, opts_.initial_pose_y, opts_.initial_pose_a}, opts_.initial_std_xy,
@@ -76,18 +79,21 @@ void MclNode::startFilter() {
     ROS_WARN("mcl_node: the map has no free cell: cannot start global localization");
   }
   have_map_to_odom_ = false;
+  last_fit_ = 0.0;
   publishStatus(true);
 }
 
 void MclNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
-  if (strip(msg->header.frame_id) != opts_.global_frame && !msg->header.frame_id.empty()) {
+  if (stripSlash(msg->header.frame_id) != opts_.global_frame && !msg->header.frame_id.empty()) {
     ROS_WARN_THROTTLE(5.0, "mcl_node: map in frame '%s', expected '%s': ignored", msg->header.frame_id.c_str(),
                       opts_.global_frame.c_str());
     return;
   }
   try {
     const bool first = !have_map_;
-    pf_->setMap(gridFromRos(*msg));
+    // mbot_common's grid rules (a rotated or non-finite origin, a bad resolution or size is an
+    // error), the values through mbot_mapping's probability scale (-1 unknown).
+    pf_->setMap(mbot_mapping::gridFromRos(*msg));
     have_map_ = true;
     ROS_INFO("mcl_node: map %u x %u at %.3f m (%zu free cells)", msg->info.width, msg->info.height, msg->info.resolution,
              pf_->freeCells());
@@ -97,22 +103,16 @@ void MclNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   }
 }
 
-bool MclNode::lookupPose(const std::string& target, const std::string& source, const ros::Time& t, double timeout,
-                          mbot_mapping::Pose2D* p) {
-  return lookupPose2D(tf_buffer_, target, source, t, timeout, "mcl_node", p);
-}
-
 void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
-  if (!last_scan_stamp_.isZero() && msg->header.stamp + ros::Duration(opts_.time_jump_tolerance) < last_scan_stamp_) {
+  ros::Time previous;
+  if (time_jump_.jumpedBack(msg->header.stamp, opts_.time_jump_tolerance, &previous)) {
     ROS_WARN("mcl_node: time jumped back from %.3f to %.3f (bag loop?): resetting the filter and tf buffer",
-             last_scan_stamp_.toSec(), msg->header.stamp.toSec());
+             previous.toSec(), msg->header.stamp.toSec());
     tf_buffer_.clear();
     pf_->reset();
-    last_scan_stamp_ = msg->header.stamp;
     if (have_map_) startFilter();
     return;
   }
-  last_scan_stamp_ = msg->header.stamp;
   if (!have_map_) {
     ROS_WARN_THROTTLE(5.0, "mcl_node: no map yet (waiting on %s): scan dropped",
                       map_sub_ ? map_sub_.getTopic().c_str() : "~map_file");
@@ -122,73 +122,53 @@ void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "mcl_node: filter not initialized (no initial pose): scan dropped");
     return;
   }
-  if (msg->ranges.empty()) {
-    ROS_WARN_THROTTLE(5.0, "mcl_node: empty scan (0 beams) dropped");
+  if (const char* why = unusableScanReason(*msg)) {
+    ROS_WARN_THROTTLE(5.0, "mcl_node: %s dropped", why);
     return;
   }
-  if (!std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment) || !std::isfinite(msg->time_increment) ||
-      !std::isfinite(msg->range_min) || !std::isfinite(msg->range_max) || msg->range_max <= 0.0f) {
-    ROS_WARN_THROTTLE(5.0, "mcl_node: scan with non-finite angles, time increment or range limits dropped");
-    return;
-  }
-  const std::string laser = strip(msg->header.frame_id);
-  auto it = laser_poses_.find(laser);
-  if (it == laser_poses_.end()) {
-    mbot_mapping::Pose2D p;
-    if (!lookupPose(opts_.base_frame, laser, ros::Time(0), 0.0, &p)) return;
-    it = laser_poses_.emplace(laser, p).first;
-  }
-  const mbot_mapping::LaserScanData scan = mbot_mapping::fromRos(*msg);
-  mbot_mapping::Pose2D o0, o1;
-  if (!lookupPose(opts_.odom_frame, opts_.base_frame, msg->header.stamp, opts_.tf_timeout, &o0)) return;
-  const ros::Time end = msg->header.stamp + ros::Duration(std::max(0.0, scan.endTime() - scan.stamp));
-  if (!lookupPose(opts_.odom_frame, opts_.base_frame, end, opts_.tf_timeout, &o1)) o1 = o0;
+  Pose2D mount;
+  if (!laser_mounts_.get(tf_, opts_.base_frame, msg->header.frame_id, &mount)) return;
+  const auto start = tf_.lookup(opts_.odom_frame, opts_.base_frame, msg->header.stamp, opts_.tf_timeout);
+  if (!start) return;
+  const Pose2D o0 = start.pose;
+  const auto at_end = tf_.lookup(opts_.odom_frame, opts_.base_frame, lastBeamStamp(*msg), opts_.tf_timeout);
+  const Pose2D o1 = at_end ? at_end.pose : o0;
+  const mbot_common::LaserScanData scan = mbot_common::scanFromRos(*msg);
   UpdateResult r;
   try {
-    r = pf_->update(scan, o0, o1, it->second);
+    r = pf_->update(scan, o0, o1, mount);
   } catch (const std::exception& e) {
     ROS_WARN_THROTTLE(5.0, "mcl_node: update failed: %s", e.what());
     return;
   }
   have_map_to_odom_ = true;
-  if (r.updated) ++updates_;
+  if (r.updated) {
+    ++updates_;
+    last_fit_ = r.fit;
+  }
   if (r.injected > 0) ROS_DEBUG("mcl_node: injected %zu random particles", r.injected);
-  publish(msg->header.stamp, r.updated && updates_ % opts_.cloud_every == 0);
-  publishStatus(false);
+  const bool published = publish(msg->header.stamp, r.updated && updates_ % opts_.cloud_every == 0);
+  publishStatus(published, msg->header.stamp);  // with each estimate; else only a change
 }
 
-void MclNode::publish(const ros::Time& stamp, bool cloud) {
-  const mbot_mapping::Pose2D m2o = pf_->mapToOdom();
-  if (!std::isfinite(m2o.x) || !std::isfinite(m2o.y) || !std::isfinite(m2o.theta)) {
+bool MclNode::publish(const ros::Time& stamp, bool cloud) {
+  const Pose2D m2o = pf_->mapToOdom();
+  if (!mbot_common::isFinite(m2o)) {
     ROS_WARN_THROTTLE(5.0, "mcl_node: non-finite estimate not published");
-    return;
+    return false;
   }
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp + ros::Duration(opts_.transform_tolerance);
-  t.header.frame_id = opts_.global_frame;
-  t.child_frame_id = opts_.odom_frame;
-  t.transform = transformToRos(m2o);
-  tf_broadcaster_.sendTransform(t);
-
+  tf_broadcaster_.sendTransform(
+      mapToOdomToRos(m2o, stamp + ros::Duration(opts_.transform_tolerance), opts_.global_frame, opts_.odom_frame));
+  std_msgs::Header header;
+  header.stamp = stamp;
+  header.frame_id = opts_.global_frame;
   const PoseEstimate& e = pf_->estimate();
-  geometry_msgs::PoseWithCovarianceStamped p;
-  p.header.stamp = stamp;
-  p.header.frame_id = opts_.global_frame;
-  p.pose.pose = poseToRos(e.pose);
-  const int idx[3] = {0, 1, 5};  // x, y, yaw in the 6x6 covariance
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) p.pose.covariance[idx[r] * 6 + idx[c]] = e.covariance[r * 3 + c];
-  pose_pub_.publish(p);
-  if (cloud && cloud_pub_.getNumSubscribers() > 0) {
-    geometry_msgs::PoseArray a;
-    a.header = p.header;
-    a.poses.reserve(pf_->particles().size());
-    for (const Particle& q : pf_->particles()) a.poses.push_back(poseToRos(q.pose()));
-    cloud_pub_.publish(a);
-  }
+  pose_pub_.publish(poseEstimateToRos(e.pose, e.covariance, header));
+  if (cloud && cloud_pub_.getNumSubscribers() > 0) cloud_pub_.publish(particleCloudToRos(pf_->particles(), header));
+  return true;
 }
 
-void MclNode::publishStatus(bool force) {
+void MclNode::publishStatus(bool force, const ros::Time& stamp) {
   const LocalizationStatus s = pf_ ? pf_->status() : LocalizationStatus::kUninitialized;
   if (!force && status_published_ && s == last_status_) return;
   if (status_published_ && s != last_status_) {
@@ -198,21 +178,27 @@ void MclNode::publishStatus(bool force) {
       ROS_INFO("mcl_node: %s -> %s", statusName(last_status_), statusName(s));
     }
   }
-  std_msgs::String m;
-  m.data = statusName(s);
+  mbot_msgs::LocalizationStatus m;
+  m.header.stamp = stamp.isZero() ? ros::Time::now() : stamp;
+  m.header.frame_id = opts_.global_frame;
+  m.state = statusConstant(s);
+  m.state_name = statusName(s);
+  m.fit = finiteOrZero(last_fit_);
+  m.fit_mean = finiteOrZero(pf_ ? pf_->fitSlow() : 0.0);
+  m.particles = pf_ ? static_cast<uint32_t>(pf_->particles().size()) : 0u;
   status_pub_.publish(m);
   last_status_ = s;
   status_published_ = true;
 }
 
 void MclNode::initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
-  if (strip(msg->header.frame_id) != opts_.global_frame) {
+  if (stripSlash(msg->header.frame_id) != opts_.global_frame) {
     ROS_WARN("mcl_node: initialpose in frame '%s', expected '%s': ignored", msg->header.frame_id.c_str(),
              opts_.global_frame.c_str());
     return;
   }
-  const mbot_mapping::Pose2D p = poseFromRos(msg->pose.pose);
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
+  const Pose2D p = mbot_common::poseFromRos(msg->pose.pose);
+  if (!mbot_common::isFinite(p)) {
     ROS_WARN("mcl_node: initialpose with non-finite values ignored");
     return;
   }
@@ -231,6 +217,7 @@ void MclNode::initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped
   const double std_th = std::isfinite(st) && st > 0.0 ? st : opts_.initial_std_theta;
   pf_->initialize(p, std_xy, std_th);
   have_map_to_odom_ = false;
+  last_fit_ = 0.0;
   ROS_INFO("mcl_node: initial pose (%.3f, %.3f, %.3f), std %.3f m %.3f rad", p.x, p.y, p.theta, std_xy, std_th);
   publishStatus(true);
 }
@@ -245,6 +232,7 @@ bool MclNode::globalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Res
     return false;
   }
   have_map_to_odom_ = false;
+  last_fit_ = 0.0;
   ROS_INFO("mcl_node: global localization with %zu particles", pf_->particles().size());
   publishStatus(true);
   return true;

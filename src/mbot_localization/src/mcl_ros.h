@@ -1,5 +1,6 @@
 // ROS glue of mcl_node: parameters, map (topic or file), scans + tf odometry into the particle
-// filter, pose / particlecloud / map -> odom / status out, initialpose and global_localization in.
+// filter, pose / particlecloud / map -> odom / localization_status (mbot_msgs/LocalizationStatus)
+// out, initialpose and global_localization in.
 #pragma once
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -11,15 +12,16 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
-#include <map>
 #include <memory>
 #include <string>
 
+#include "mbot_common/pose2d.h"
+#include "mbot_common/ros/tf_lookup.h"
 #include "mbot_localization/particle_filter.h"
 #include "mcl_node_options.h"
+#include "scan_input.h"
 
 namespace mbot_localization {
-
 
 class MclNode {
  public:
@@ -28,33 +30,34 @@ class MclNode {
   bool ok() const { return ok_; }
 
  private:
-  bool readParameters();
   void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
   void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
   bool globalLocalization(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
-  bool lookupPose(const std::string& target, const std::string& source, const ros::Time& t, double timeout,
-                  mbot_mapping::Pose2D* p);
   void startFilter();
-  void publishStatus(bool force);
-  void publish(const ros::Time& stamp, bool cloud);
+  /// Publishes localization_status when the state changed, or always with `force` (each
+  /// estimate, each (re)initialisation); `stamp` zero: now.
+  void publishStatus(bool force, const ros::Time& stamp = ros::Time());
+  /// Publishes pose, map -> odom and (when `cloud`) particlecloud; false when the estimate is not finite.
+  bool publish(const ros::Time& stamp, bool cloud);
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
   MclNodeOptions opts_;
-  ParticleFilterOptions filter_opts_;
   std::unique_ptr<ParticleFilter> pf_;
   bool have_map_ = false;
   tf2_ros::Buffer tf_buffer_;
+  mbot_common::TfPoseLookup tf_{tf_buffer_, "mcl_node"};
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber map_sub_, scan_sub_, initial_sub_;
   ros::Publisher pose_pub_, cloud_pub_, status_pub_;
   ros::ServiceServer global_srv_;
-  std::map<std::string, mbot_mapping::Pose2D> laser_poses_;  ///< base -> laser per frame id
-  ros::Time last_scan_stamp_;
+  LaserMounts laser_mounts_;
+  TimeJumpDetector time_jump_;
   bool have_map_to_odom_ = false;
   int updates_ = 0;
+  double last_fit_ = 0.0;  ///< fit of the last sensor update (0 after a (re)initialisation)
   LocalizationStatus last_status_ = LocalizationStatus::kUninitialized;
   bool status_published_ = false;
 };

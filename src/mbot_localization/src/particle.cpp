@@ -148,7 +148,7 @@ PoseEstimate estimatePose(const ParticleSet& particles, const ClusterOptions& op
   for (size_t i = 0; i < particles.size(); ++i) {
     if (comp[particle_bin[i]] != best) continue;
     const double dx = particles[i].x - est.pose.x, dy = particles[i].y - est.pose.y;
-    const double dt = mbot_mapping::wrapAngle(particles[i].theta - est.pose.theta);
+    const double dt = mbot_common::wrapAngle(particles[i].theta - est.pose.theta);
     cxx += w[i] * dx * dx;
     cxy += w[i] * dx * dy;
     cyy += w[i] * dy * dy;

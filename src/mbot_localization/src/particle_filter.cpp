@@ -7,7 +7,8 @@
 
 namespace mbot_localization {
 
-using mbot_mapping::wrapAngle;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
 
 bool ParticleFilterOptions::valid(std::string* why) const {
   auto bad = [&](const std::string& m) {
@@ -148,7 +149,7 @@ void ParticleFilter::refineGlobal() {
   normalizeLogWeights(&particles_);
 }
 
-UpdateResult ParticleFilter::update(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_at_start,
+UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, const Pose2D& odom_at_start,
                                     const Pose2D& odom_at_end, const Pose2D& base_to_laser) {
   UpdateResult res;
   if (!hasMap()) throw std::logic_error("ParticleFilter::update: no map");

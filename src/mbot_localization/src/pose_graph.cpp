@@ -8,7 +8,8 @@
 
 namespace mbot_localization {
 
-using mbot_mapping::wrapAngle;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
 
 bool PoseGraphOptions::valid(std::string* why) const {
   if (max_iterations < 1) {
@@ -20,12 +21,6 @@ bool PoseGraphOptions::valid(std::string* why) const {
     return false;
   }
   return true;
-}
-
-Pose2D relativePose(const Pose2D& a, const Pose2D& b) {
-  const double c = std::cos(a.theta), s = std::sin(a.theta);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return {c * dx + s * dy, -s * dx + c * dy, wrapAngle(b.theta - a.theta)};
 }
 
 PoseGraph::PoseGraph(const PoseGraphOptions& opts) : opts_(opts) {
@@ -62,7 +57,7 @@ void PoseGraph::clear() {
 namespace {
 // Error of edge e at poses xi, xj.
 Eigen::Vector3d edgeError(const Pose2D& xi, const Pose2D& xj, const Pose2D& z) {
-  const Pose2D d = relativePose(xi, xj);
+  const Pose2D d = between(xi, xj);
   const double cz = std::cos(z.theta), sz = std::sin(z.theta);
   const double ex = d.x - z.x, ey = d.y - z.y;
   return {cz * ex + sz * ey, -sz * ex + cz * ey, wrapAngle(d.theta - z.theta)};

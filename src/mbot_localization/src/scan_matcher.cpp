@@ -8,7 +8,8 @@
 
 namespace mbot_localization {
 
-using mbot_mapping::wrapAngle;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
 
 bool ScanMatcherOptions::valid(std::string* why) const {
   if (!(window_xy >= 0.0) || !(window_theta >= 0.0)) {

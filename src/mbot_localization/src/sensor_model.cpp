@@ -15,9 +15,10 @@ constexpr float kRayOccupied = -1.0f;  // ray table: occupied cell
 constexpr float kRayOutside = -3.0f;   // ray table: border outside the map
 }  // namespace
 
-using mbot_mapping::compose;
-using mbot_mapping::interpolate;
-using mbot_mapping::wrapAngle;
+using mbot_common::Pose2D;
+using mbot_common::compose;
+using mbot_common::interpolate;
+using mbot_common::wrapAngle;
 
 bool parseSensorModelType(const std::string& s, SensorModelType* t) {
   if (s == "beam") {
@@ -54,7 +55,7 @@ bool SensorModelOptions::valid(std::string* why) const {
   return true;
 }
 
-std::vector<PreparedBeam> prepareScan(const mbot_mapping::LaserScanData& scan, const Pose2D& base_at_start,
+std::vector<PreparedBeam> prepareScan(const mbot_common::LaserScanData& scan, const Pose2D& base_at_start,
                                       const Pose2D& base_at_end, const Pose2D& base_to_laser,
                                       const SensorModelOptions& opts, BeamCounts* counts) {
   std::vector<PreparedBeam> out;

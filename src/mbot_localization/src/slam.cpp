@@ -7,7 +7,8 @@
 
 namespace mbot_localization {
 
-using mbot_mapping::compose;
+using mbot_common::Pose2D;
+using mbot_common::compose;
 
 bool parseSlamMode(const std::string& s, SlamMode* m) {
   if (s == "mapping" || s == "mapping_only") {
@@ -88,9 +89,7 @@ const SlamOptions& checked(const SlamOptions& o) {
 }
 // The relative motion a -> b applied to p.
 Pose2D carry(const Pose2D& p, const Pose2D& a, const Pose2D& b) {
-  const double c = std::cos(a.theta), s = std::sin(a.theta);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return compose(p, Pose2D{c * dx + s * dy, -s * dx + c * dy, mbot_mapping::wrapAngle(b.theta - a.theta)});
+  return compose(p, between(a, b));
 }
 }  // namespace
 
@@ -195,11 +194,11 @@ void Slam::rebuildLocalMap() {
   if (opts_.polish) polisher_.setGrid(track_.grid());
 }
 
-void Slam::addNode(const mbot_mapping::LaserScanData& scan, const Pose2D& pose, const Pose2D& odom_start,
+void Slam::addNode(const mbot_common::LaserScanData& scan, const Pose2D& pose, const Pose2D& odom_start,
                    const Pose2D& odom_end) {
   Node n;
   n.scan = scan;
-  n.end = relativePose(odom_start, odom_end);
+  n.end = between(odom_start, odom_end);
   SensorModelOptions so = opts_.filter.sensor;
   so.beam_stride = 1;
   n.points = hitPoints(prepareScan(scan, odom_start, odom_end, base_to_laser_, so));
@@ -207,7 +206,7 @@ void Slam::addNode(const mbot_mapping::LaserScanData& scan, const Pose2D& pose, 
   if (id > 0) {
     const int prev = id - 1;
     n.path = nodes_.back().path + std::hypot(pose.x - graph_.pose(prev).x, pose.y - graph_.pose(prev).y);
-    graph_.addEdge(makeEdge(prev, id, relativePose(graph_.pose(prev), pose), opts_.odom_sigma_xy, opts_.odom_sigma_theta, false));
+    graph_.addEdge(makeEdge(prev, id, between(graph_.pose(prev), pose), opts_.odom_sigma_xy, opts_.odom_sigma_theta, false));
   }
   nodes_.push_back(std::move(n));
   ++inserted_;
@@ -241,7 +240,7 @@ bool Slam::tryLoopClosure(int k) {
   const ScanMatch m = matcher_.match(nk.points, pk, window);
   if (!m.ok || m.score < opts_.loop_min_score || m.second_score > opts_.matcher.ambiguity_ratio * m.score) return false;
   const PoseGraphEdge e =
-      makeEdge(best, k, relativePose(graph_.pose(best), m.pose), opts_.loop_sigma_xy, opts_.loop_sigma_theta, true);
+      makeEdge(best, k, between(graph_.pose(best), m.pose), opts_.loop_sigma_xy, opts_.loop_sigma_theta, true);
   const std::vector<Pose2D> before = graph_.poses();
   double others_before = 0.0, others_after = 0.0;
   for (const PoseGraphEdge& x : graph_.edges()) others_before += graph_.edgeChi2(x);
@@ -261,7 +260,7 @@ bool Slam::tryLoopClosure(int k) {
   return true;
 }
 
-SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
+SlamStep Slam::addScanGraph(const mbot_common::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
                             const Pose2D& base_to_laser) {
   SlamStep step;
   base_to_laser_ = base_to_laser;
@@ -270,7 +269,7 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
     filter_.initialize(odom_start, 0.0, 0.0);
     started_ = true;
     addNode(scan, odom_start, odom_start, odom_end);
-    track_scans_.push_back({scan, 0, Pose2D(), relativePose(odom_start, odom_end)});
+    track_scans_.push_back({scan, 0, Pose2D(), between(odom_start, odom_end)});
     rebuildLocalMap();
     filter_.update(scan, odom_start, odom_end, base_to_laser);  // consumes the init
     refs_.push_back({0, Pose2D()});
@@ -291,13 +290,13 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
     const Pose2D p = polisher_.polish(pts, e, opts_.polish_step_xy, opts_.polish_step_theta);
     // Only a sub-cell correction: a polish that walks farther left the refinement's basin.
     if (std::hypot(p.x - e.x, p.y - e.y) <= 0.5 * opts_.mapper.grid.resolution &&
-        std::abs(mbot_mapping::wrapAngle(p.theta - e.theta)) <= opts_.polish_step_theta * 4.0) {
+        std::abs(mbot_common::wrapAngle(p.theta - e.theta)) <= opts_.polish_step_theta * 4.0) {
       filter_.moveRigidly(p);
     }
   }
   Pose2D pose = filter_.poseFromOdom(odom_start);
   int last = static_cast<int>(nodes_.size()) - 1;
-  const Pose2D from_last = relativePose(graph_.pose(last), pose);
+  const Pose2D from_last = between(graph_.pose(last), pose);
   bool new_node = false;
   if (r.updated && (std::hypot(from_last.x, from_last.y) >= opts_.node_distance ||
                     std::abs(from_last.theta) >= opts_.node_angle)) {
@@ -317,7 +316,7 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
     // nodes alone is too sparse to track against in a maze), each placed through its node's
     // graph pose; it is rebuilt at each new node (dropping the oldest node's scans and
     // following any closure) and grows scan by scan in between.
-    track_scans_.push_back({scan, last, relativePose(graph_.pose(last), pose), relativePose(odom_start, odom_end)});
+    track_scans_.push_back({scan, last, between(graph_.pose(last), pose), between(odom_start, odom_end)});
     if (new_node) {
       rebuildLocalMap();
     } else {
@@ -328,7 +327,7 @@ SlamStep Slam::addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2
       if (rebuild && opts_.polish) polisher_.setGrid(track_.grid());
     }
   }
-  refs_.push_back({last, relativePose(graph_.pose(last), pose)});
+  refs_.push_back({last, between(graph_.pose(last), pose)});
   last_map_to_odom_ = filter_.mapToOdom();
   step.pose = pose;
   return step;
@@ -360,7 +359,7 @@ void Slam::reset() {
 
 Pose2D Slam::mapToOdom() const { return last_map_to_odom_; }
 
-SlamStep Slam::addScan(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
+SlamStep Slam::addScan(const mbot_common::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
                        const Pose2D& base_to_laser, const Pose2D* given_start, const Pose2D* given_end) {
   SlamStep step;
   ++scans_;

@@ -1,7 +1,11 @@
-// slam_node's own parameters (SLAM's are in slam_params.h). No ROS headers.
+// slam_node's own parameters (SLAM's are in slam_params.h) and the table of everything the node
+// reads. No ROS headers.
 #pragma once
 
 #include <string>
+
+#include "mbot_common/params.h"
+#include "slam_params.h"
 
 namespace mbot_localization {
 
@@ -16,17 +20,12 @@ struct SlamNodeOptions {
   double tf_timeout = 0.1;           ///< [s], [0, 5]
   double time_jump_tolerance = 1.0;  ///< [s], > 0
   bool valid(std::string* why) const {
-    auto bad = [&](const std::string& m) {
-      *why = m;
-      return false;
-    };
-    if (global_frame.empty() || odom_frame.empty() || base_frame.empty()) return bad("global_frame, odom_frame and base_frame must not be empty");
-    if (save_path.empty()) return bad("save_path must not be empty");
-    if (!(map_publish_rate > 0.0 && map_publish_rate <= 100.0)) return bad("map_publish_rate must be in (0, 100] Hz");
-    if (!(transform_tolerance >= 0.0 && transform_tolerance <= 10.0)) return bad("transform_tolerance must be in [0, 10] s");
-    if (!(tf_timeout >= 0.0 && tf_timeout <= 5.0)) return bad("tf_timeout must be in [0, 5] s");
-    if (!(time_jump_tolerance > 0.0)) return bad("time_jump_tolerance must be > 0 s");
-    return true;
+    mbot_common::ParamCheck c(why);
+    c.notEmpty("global_frame", global_frame).notEmpty("odom_frame", odom_frame).notEmpty("base_frame", base_frame);
+    c.notEmpty("save_path", save_path).rangeOpenLow("map_publish_rate", map_publish_rate, 0.0, 100.0, "Hz");
+    c.range("transform_tolerance", transform_tolerance, 0.0, 10.0, "s").range("tf_timeout", tf_timeout, 0.0, 5.0, "s");
+    c.above("time_jump_tolerance", time_jump_tolerance, 0.0, "s");
+    return c.ok();
   }
 };
 
@@ -42,6 +41,18 @@ bool readSlamNodeOptions(Get&& get, SlamNodeOptions* o, std::string* why) {
   get("tf_timeout", &o->tf_timeout);
   get("time_jump_tolerance", &o->time_jump_tolerance);
   return o->valid(why);
+}
+
+/// Everything slam_node reads from its private namespace: its own parameters and SLAM's (whose
+/// defaults are defaultSlamOptions(), not the filter's).
+struct SlamNodeParams {
+  SlamNodeOptions node;
+  SlamOptions slam = defaultSlamOptions();
+};
+
+template <typename Get>
+bool readSlamNodeParams(Get&& get, SlamNodeParams* p, std::string* why) {
+  return readSlamNodeOptions(get, &p->node, why) && readSlamOptions(get, &p->slam, why);
 }
 
 }  // namespace mbot_localization

@@ -10,11 +10,13 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <deque>
-#include <map>
 #include <memory>
 #include <string>
 
+#include "mbot_common/pose2d.h"
+#include "mbot_common/ros/tf_lookup.h"
 #include "mbot_localization/slam.h"
+#include "scan_input.h"
 #include "slam_node_options.h"
 
 namespace mbot_localization {
@@ -29,11 +31,9 @@ class SlamNode {
   /// Processes the queued scans whose odometry at the first and last beam has arrived; drops
   /// those that waited longer than tf_timeout after their last beam.
   void processPending();
-  void processScan(const sensor_msgs::LaserScan& msg, const mbot_mapping::Pose2D& o0, const mbot_mapping::Pose2D& o1);
+  void processScan(const sensor_msgs::LaserScan& msg, const mbot_common::Pose2D& o0, const mbot_common::Pose2D& o1);
   void publishMap(const ros::TimerEvent&);
   bool onSave(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
-  bool lookupPose(const std::string& target, const std::string& source, const ros::Time& t, double timeout,
-                  mbot_mapping::Pose2D* p);
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
@@ -41,6 +41,7 @@ class SlamNode {
   SlamOptions slam_opts_;
   std::unique_ptr<Slam> slam_;
   tf2_ros::Buffer tf_buffer_;
+  mbot_common::TfPoseLookup tf_{tf_buffer_, "slam_node"};
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber scan_sub_;
@@ -48,8 +49,8 @@ class SlamNode {
   ros::ServiceServer save_srv_;
   ros::Timer map_timer_, pending_timer_;
   std::deque<sensor_msgs::LaserScan::ConstPtr> pending_;  ///< scans waiting for their odometry
-  std::map<std::string, mbot_mapping::Pose2D> laser_poses_;
-  ros::Time last_scan_stamp_;
+  LaserMounts laser_mounts_;
+  TimeJumpDetector time_jump_;
   size_t map_version_ = 0, published_version_ = 0;
 };
 

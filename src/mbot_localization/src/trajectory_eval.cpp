@@ -9,7 +9,8 @@
 
 namespace mbot_localization {
 
-using mbot_mapping::wrapAngle;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
 
 namespace {
 template <typename F>
@@ -47,7 +48,7 @@ void writePoseFile(const std::string& path, const std::vector<StampedPose>& pose
   if (std::fclose(f) != 0) throw std::runtime_error("cannot write '" + path + "'");
 }
 
-TrajectoryError evaluateTrajectory(const std::vector<StampedPose>& estimate, const mbot_mapping::PoseHistory& truth,
+TrajectoryError evaluateTrajectory(const std::vector<StampedPose>& estimate, const mbot_common::PoseHistory& truth,
                                    double tolerance, double skip_before) {
   TrajectoryError e;
   double s2 = 0.0, h2 = 0.0, s1 = 0.0;

@@ -6,7 +6,8 @@ base_link -> laser, the scans (ray cast in a 4 m x 3 m room) and the map topic.
  - NaN / +Inf / -Inf / empty scans, scans with 90 and 720 beams instead of 360, non-finite angle
    fields: the node keeps running, every pose it publishes stays finite and within 5 cm;
  - initialpose in the wrong frame, with NaN, or outside the map: ignored;
- - time going backwards by 30 s: the filter resets (status republished) and tracks again;
+ - time going backwards by 30 s: the filter resets (a status of the restarted filter: lost, no
+   fit mean yet) and tracks again;
  - global_localization then succeeds."""
 import math
 import time
@@ -15,10 +16,10 @@ import unittest
 import rospy
 import rostest
 from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped
+from mbot_msgs.msg import LocalizationStatus
 from nav_msgs.msg import OccupancyGrid
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
-from std_msgs.msg import String
 from std_srvs.srv import Empty
 from tf2_msgs.msg import TFMessage
 
@@ -74,7 +75,7 @@ class BadInputTest(unittest.TestCase):
         self.initial = rospy.Publisher("initialpose", PoseWithCovarianceStamped, queue_size=2)
         self.poses, self.status = [], []
         rospy.Subscriber("pose", PoseWithCovarianceStamped, lambda m: self.poses.append(m), queue_size=100)
-        rospy.Subscriber("localization_status", String, lambda m: self.status.append(m.data), queue_size=20)
+        rospy.Subscriber("localization_status", LocalizationStatus, lambda m: self.status.append(m), queue_size=100)
         self.t = 100.0
         self.x0 = 1.0  # robot x at t = 100 s; y 1.5, heading 0, drives +x at 0.1 m/s (odom == map)
         self.t_drive0 = 100.0
@@ -184,14 +185,16 @@ class BadInputTest(unittest.TestCase):
         self.t_drive0 = self.t
         self.tick(6)
         time.sleep(0.5)
-        self.assertGreater(len(self.status), n_status, "no status after the time jump")
+        restarted = [m for m in self.status[n_status:] if m.state == LocalizationStatus.LOST and m.fit_mean == 0.0]
+        self.assertTrue(restarted, "no status of a restarted filter after the time jump")
         since = self.t
         self.tick(30)
         self.check_poses(since + 0.5, n_poses)
         # 6. Global localization with a map works.
         rospy.ServiceProxy("global_localization", Empty)()
         time.sleep(0.5)
-        self.assertEqual(self.status[-1], "global")
+        self.assertEqual(self.status[-1].state, LocalizationStatus.GLOBAL)
+        self.assertEqual(self.status[-1].state_name, "global")
 
 
 if __name__ == "__main__":

@@ -23,15 +23,15 @@ import unittest
 import rospy
 import rostest
 from geometry_msgs.msg import PoseWithCovarianceStamped
+from mbot_common import yaw_from_quaternion
+from mbot_msgs.msg import LocalizationStatus
 from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import LaserScan
-from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
 
-
-def yaw(q):
-    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+GLOBAL, LOCALIZED, LOST = LocalizationStatus.GLOBAL, LocalizationStatus.LOCALIZED, LocalizationStatus.LOST
+NAMES = {LocalizationStatus.UNINITIALIZED: "uninitialized", GLOBAL: "global", LOCALIZED: "localized", LOST: "lost"}
 
 
 class MclBagCheck(unittest.TestCase):
@@ -43,12 +43,14 @@ class MclBagCheck(unittest.TestCase):
         self.gt_t, self.gt = [], []
         self.poses = []
         self.status = []
+        self.bad_status = []  # messages whose state_name does not match the state constant
         self.scan_stamps = set()
         self.tf_stamps = []
         self.last_msg = rospy.get_time()
         rospy.Subscriber("/ground_truth/odom", Odometry, self.on_gt, queue_size=500)
         rospy.Subscriber("pose", PoseWithCovarianceStamped, self.on_pose, queue_size=100)
-        rospy.Subscriber("localization_status", String, self.on_status, queue_size=10)
+        # Published with every estimate (and on every change): a queue that holds a few seconds.
+        rospy.Subscriber("localization_status", LocalizationStatus, self.on_status, queue_size=200)
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=50)
         rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=500)
 
@@ -57,16 +59,19 @@ class MclBagCheck(unittest.TestCase):
             t = m.header.stamp.to_sec()
             if not self.gt_t or t > self.gt_t[-1]:
                 self.gt_t.append(t)
-                self.gt.append((m.pose.pose.position.x, m.pose.pose.position.y, yaw(m.pose.pose.orientation)))
+                self.gt.append((m.pose.pose.position.x, m.pose.pose.position.y,
+                                yaw_from_quaternion(m.pose.pose.orientation)))
 
     def on_pose(self, m):
         with self.lock:
             self.poses.append((m.header.stamp.to_sec(), m.pose.pose.position.x, m.pose.pose.position.y,
-                               yaw(m.pose.pose.orientation)))
+                               yaw_from_quaternion(m.pose.pose.orientation)))
 
     def on_status(self, m):
         with self.lock:
-            self.status.append((rospy.get_time(), m.data))
+            if m.state_name != NAMES.get(m.state):
+                self.bad_status.append((m.state, m.state_name))
+            self.status.append((rospy.get_time(), m.state))
 
     def on_scan(self, m):
         with self.lock:
@@ -112,8 +117,10 @@ class MclBagCheck(unittest.TestCase):
         with self.lock:
             errs = self.errors()
             status = list(self.status)
+            bad_status = list(self.bad_status)
             tf_stamps = list(self.tf_stamps)
             scans = set(self.scan_stamps)
+        self.assertEqual(bad_status, [], "state_name does not match state")
         self.assertGreater(len(errs), 300, "too few poses with ground truth (%d)" % len(errs))
         tol = rospy.get_param("/%s/transform_tolerance" % rospy.get_param("~node", "mcl_node"))
         matched = sum(1 for s in tf_stamps if round(s - tol, 6) in scans)
@@ -121,13 +128,13 @@ class MclBagCheck(unittest.TestCase):
         self.assertGreaterEqual(matched, 0.95 * len(tf_stamps), "map -> odom not stamped scan time + tolerance")
         first = errs[0][0]
         rospy.loginfo("mode %s: %d poses, max error %.4f m, final %.4f m, status %s", self.mode, len(errs),
-                      max(e for _, e in errs), errs[-1][1], [s for _, s in status])
+                      max(e for _, e in errs), errs[-1][1], [NAMES[s] for _, s in self.transitions(status)])
         if self.mode == "known":
             worst = max(e for _, e in errs)
             rms = math.sqrt(sum(e * e for _, e in errs) / len(errs))
             rospy.loginfo("known start: RMS %.4f m, max %.4f m", rms, worst)
             self.assertLess(worst, self.max_error)
-            self.assertEqual(status[-1][1], "localized")
+            self.assertEqual(status[-1][1], LOCALIZED)
             self.assertNeverLostOnceLocalized(status)
         elif self.mode == "global":
             within = rospy.get_param("~converge_within", 10.0)
@@ -137,8 +144,8 @@ class MclBagCheck(unittest.TestCase):
             self.assertLess(conv - first, within)
             later = [e for t, e in errs if t >= first + within]
             self.assertLess(max(later), self.max_error)
-            self.assertIn("global", [s for _, s in status])
-            self.assertEqual(status[-1][1], "localized")
+            self.assertIn(GLOBAL, [s for _, s in status])
+            self.assertEqual(status[-1][1], LOCALIZED)
             self.assertNeverLostOnceLocalized(status)
         elif self.mode == "slam":
             rms = math.sqrt(sum(e * e for _, e in errs) / len(errs))
@@ -164,14 +171,15 @@ class MclBagCheck(unittest.TestCase):
             rospy.loginfo("kidnap at %.2f: max error after %.3f m, recovered after %s s, final max %.4f m", k,
                           max(e for _, e in after), None if rec is None else "%.2f" % (rec - k), max(final))
             self.assertLess(max(final), self.max_error)
-            rospy.loginfo("kidnap: status after the kidnapping %s", [(round(t - k, 2), s) for t, s in status if t > k])
+            rospy.loginfo("kidnap: status after the kidnapping %s",
+                          [(round(t - k, 2), NAMES[s]) for t, s in self.transitions([x for x in status if x[0] > k])])
             lost_within = rospy.get_param("~lost_within", 2.0)
-            lost = next((t for t, s in status if t > k and s == "lost"), None)
+            lost = next((t for t, s in status if t > k and s == LOST), None)
             self.assertIsNotNone(lost, "status never went lost after the kidnapping")
             self.assertLess(lost - k, lost_within, "lost %.2f s after the kidnapping" % (lost - k))
-            self.assertEqual(status[[t for t, _ in status].index(lost) - 1][1], "localized",
+            self.assertEqual(status[[t for t, _ in status].index(lost) - 1][1], LOCALIZED,
                              "not localized before the kidnapping")
-            back = next((t for t, s in status if t > lost and s == "localized"), None)
+            back = next((t for t, s in status if t > lost and s == LOCALIZED), None)
             self.assertIsNotNone(back, "never localized again after the kidnapping")
             settle = rospy.get_param("~settle", 3.0)
             later = [e for t, e in errs if t > back + settle]
@@ -180,11 +188,17 @@ class MclBagCheck(unittest.TestCase):
                           "after that %.4f m", lost - k, back - k, settle, max(later))
             self.assertLess(max(later), self.max_error)
 
+    @staticmethod
+    def transitions(status):
+        """The (time, state) entries where the state changed (the topic repeats it with each estimate)."""
+        return [(t, s) for i, (t, s) in enumerate(status) if i == 0 or status[i - 1][1] != s]
+
     def assertNeverLostOnceLocalized(self, status):
-        names = [s for _, s in status]
-        self.assertIn("localized", names)
-        after = names[names.index("localized"):]
-        self.assertNotIn("lost", after, "status went lost after localizing: %s" % names)
+        states = [s for _, s in status]
+        self.assertIn(LOCALIZED, states)
+        after = states[states.index(LOCALIZED):]
+        self.assertNotIn(LOST, after, "status went lost after localizing: %s" %
+                         [NAMES[s] for _, s in self.transitions(status)])
 
 
 if __name__ == "__main__":

@@ -19,6 +19,7 @@ import unittest
 import rosbag
 import rospkg
 import rostest
+from mbot_common import angle_diff, between, yaw_from_quaternion
 
 PKG = "mbot_localization"
 
@@ -108,15 +109,14 @@ class OfflineToolsTest(unittest.TestCase):
         gt = []
         with rosbag.Bag(self.bag) as b:
             for _, m, _ in b.read_messages(topics=["/ground_truth/odom"]):
-                q = m.pose.pose.orientation
                 gt.append((m.header.stamp.to_sec(), m.pose.pose.position.x, m.pose.pose.position.y,
-                           math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))))
+                           yaw_from_quaternion(m.pose.pose.orientation)))
 
         def at(t):
             for a, b in zip(gt, gt[1:]):
                 if a[0] <= t <= b[0]:
                     s = (t - a[0]) / (b[0] - a[0]) if b[0] > a[0] else 0.0
-                    dth = math.atan2(math.sin(b[3] - a[3]), math.cos(b[3] - a[3]))
+                    dth = angle_diff(b[3], a[3])
                     return a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2]), a[3] + s * dth
             return None
 
@@ -127,10 +127,8 @@ class OfflineToolsTest(unittest.TestCase):
                 a, b = at(stamps[i]), at(stamps[i + 10])
                 if a is None or b is None:
                     continue
-                c, s = math.cos(a[2]), math.sin(a[2])
-                dx, dy = b[0] - a[0], b[1] - a[1]
-                f.write("%.9f %.9f %.6f %.6f 0 0 0 %.6f\n" % (stamps[i], stamps[i + 10], c * dx + s * dy,
-                                                              -s * dx + c * dy, b[2] - a[2]))
+                dx, dy, dth = between(a, b)
+                f.write("%.9f %.9f %.6f %.6f 0 0 0 %.6f\n" % (stamps[i], stamps[i + 10], dx, dy, dth))
                 n += 1
         png = os.path.join(self.dir, "rel.png")
         out, _ = tool("eval_relations", "--poses", p, "--relations", rel, "--plot", png)

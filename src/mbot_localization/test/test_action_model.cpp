@@ -13,8 +13,8 @@ using mbot_localization::decompose;
 using mbot_localization::OdometryIncrement;
 using mbot_localization::Particle;
 using mbot_localization::ParticleSet;
-using mbot_localization::Pose2D;
-using mbot_mapping::wrapAngle;
+using mbot_common::Pose2D;
+using mbot_common::wrapAngle;
 
 namespace {
 

@@ -11,7 +11,8 @@
 #include "test_world.h"
 
 using namespace mbot_localization;
-using mbot_mapping::compose;
+using mbot_common::Pose2D;
+using mbot_common::compose;
 
 namespace {
 std::vector<StampedPose> wiggle(int n) {
@@ -41,7 +42,7 @@ TEST(PoseFile, RoundTripAndErrors) {
 }
 
 TEST(TrajectoryError, KnownOffsets) {
-  mbot_mapping::PoseHistory gt;
+  mbot_common::PoseHistory gt;
   for (int i = 0; i <= 100; ++i) gt.add(i * 0.1, {i * 0.01, 0.0, 0.0});
   std::vector<StampedPose> est;
   for (int i = 0; i < 10; ++i) est.push_back({i * 1.0 + 0.05, {i * 0.1 + 0.005 + (i == 3 ? 0.04 : 0.03), 0.0, 0.1}});

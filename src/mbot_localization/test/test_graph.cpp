@@ -12,7 +12,8 @@
 #include "test_world.h"
 
 using namespace mbot_localization;
-using mbot_mapping::compose;
+using mbot_common::Pose2D;
+using mbot_common::compose;
 
 namespace {
 PoseGraphEdge edge(int i, int j, const Pose2D& z, double sxy = 0.02, double sth = 0.01, bool robust = false) {
@@ -46,10 +47,10 @@ double maxError(const PoseGraph& g, const std::vector<Pose2D>& truth) {
 
 TEST(PoseGraph, RelativePoseInvertsCompose) {
   const Pose2D a{1.0, -2.0, 0.7}, b{-0.3, 0.5, -2.9};
-  const Pose2D r = relativePose(a, b), c = compose(a, r);
+  const Pose2D r = between(a, b), c = compose(a, r);
   EXPECT_NEAR(c.x, b.x, 1e-12);
   EXPECT_NEAR(c.y, b.y, 1e-12);
-  EXPECT_NEAR(mbot_mapping::wrapAngle(c.theta - b.theta), 0.0, 1e-12);
+  EXPECT_NEAR(mbot_common::wrapAngle(c.theta - b.theta), 0.0, 1e-12);
 }
 
 TEST(PoseGraph, ConsistentEdgesRecoverTruthFromPerturbedStart) {
@@ -64,9 +65,9 @@ TEST(PoseGraph, ConsistentEdgesRecoverTruthFromPerturbedStart) {
     if (i > 0) p = {p.x + n(rng), p.y + n(rng), p.theta + n(rng)};
     g.addNode(p);
   }
-  for (size_t i = 0; i + 1 < truth.size(); ++i) g.addEdge(edge(i, i + 1, relativePose(truth[i], truth[i + 1])));
-  g.addEdge(edge(39, 0, relativePose(truth[39], truth[0])));
-  g.addEdge(edge(5, 25, relativePose(truth[5], truth[25])));
+  for (size_t i = 0; i + 1 < truth.size(); ++i) g.addEdge(edge(i, i + 1, between(truth[i], truth[i + 1])));
+  g.addEdge(edge(39, 0, between(truth[39], truth[0])));
+  g.addEdge(edge(5, 25, between(truth[5], truth[25])));
   const PoseGraphStats st = g.optimize();
   EXPECT_LT(maxError(g, truth), 1e-6);
   EXPECT_LT(st.chi2_after, 1e-9);
@@ -82,7 +83,7 @@ TEST(PoseGraph, LoopEdgeRemovesOdometryDrift) {
   Pose2D p = truth[0];
   g.addNode(p);
   for (size_t i = 0; i + 1 < truth.size(); ++i) {
-    Pose2D z = relativePose(truth[i], truth[i + 1]);
+    Pose2D z = between(truth[i], truth[i + 1]);
     z.theta += 0.01;
     z.x *= 1.02;
     p = compose(p, z);
@@ -90,7 +91,7 @@ TEST(PoseGraph, LoopEdgeRemovesOdometryDrift) {
     g.addEdge(edge(i, i + 1, z));
   }
   const double before = maxError(g, truth);
-  g.addEdge(edge(39, 0, relativePose(truth[39], truth[0]), 0.005, 0.002));
+  g.addEdge(edge(39, 0, between(truth[39], truth[0]), 0.005, 0.002));
   g.optimize();
   const double after = maxError(g, truth);
   EXPECT_GT(before, 0.4);
@@ -105,9 +106,9 @@ TEST(PoseGraph, CauchyKernelLimitsAWrongLoopEdge) {
   auto build = [&](bool robust) {
     PoseGraph g;
     for (const auto& t : truth) g.addNode(t);
-    for (size_t i = 0; i + 1 < truth.size(); ++i) g.addEdge(edge(i, i + 1, relativePose(truth[i], truth[i + 1])));
-    for (int k = 0; k < 5; ++k) g.addEdge(edge(30 + k, 5 + k, relativePose(truth[30 + k], truth[5 + k]), 0.03, 0.01, true));
-    Pose2D wrong = relativePose(truth[20], truth[0]);
+    for (size_t i = 0; i + 1 < truth.size(); ++i) g.addEdge(edge(i, i + 1, between(truth[i], truth[i + 1])));
+    for (int k = 0; k < 5; ++k) g.addEdge(edge(30 + k, 5 + k, between(truth[30 + k], truth[5 + k]), 0.03, 0.01, true));
+    Pose2D wrong = between(truth[20], truth[0]);
     wrong.x += 1.0;  // a 1 m false closure
     g.addEdge(edge(20, 0, wrong, 0.03, 0.01, robust));
     g.optimize();
@@ -119,7 +120,7 @@ TEST(PoseGraph, CauchyKernelLimitsAWrongLoopEdge) {
 }
 
 namespace {
-std::vector<std::pair<float, float>> hitPoints(const mbot_mapping::LaserScanData& s) {
+std::vector<std::pair<float, float>> hitPoints(const mbot_common::LaserScanData& s) {
   SensorModelOptions so;
   so.beam_stride = 1;
   std::vector<std::pair<float, float>> pts;
@@ -179,7 +180,7 @@ TEST(ScanMatcher, PolishClimbsToASubCellMaximum) {
   double s = 0.0;
   const Pose2D p = m.polish(pts, start, 0.01, 0.005, &s);
   EXPECT_LT(std::hypot(p.x - truth.x, p.y - truth.y), std::hypot(start.x - truth.x, start.y - truth.y));
-  EXPECT_LT(std::abs(mbot_mapping::wrapAngle(p.theta - truth.theta)), 0.02);
+  EXPECT_LT(std::abs(mbot_common::wrapAngle(p.theta - truth.theta)), 0.02);
   EXPECT_GT(s, m.score(pts, start));
   EXPECT_DOUBLE_EQ(s, m.score(pts, p));
   for (const Pose2D& d : {Pose2D{0.001, 0, 0}, Pose2D{-0.001, 0, 0}, Pose2D{0, 0.001, 0}, Pose2D{0, -0.001, 0},
@@ -227,7 +228,7 @@ Drive lapDrive(int laps) {
 double rmsInFirstFrame(const std::vector<Pose2D>& est, const Drive& d) {
   double s2 = 0.0;
   for (size_t k = 0; k < est.size(); ++k) {
-    const Pose2D e = relativePose(d.odom.front(), est[k]), t = relativePose(d.truth.front(), d.truth[k]);
+    const Pose2D e = between(d.odom.front(), est[k]), t = between(d.truth.front(), d.truth[k]);
     s2 += std::pow(std::hypot(e.x - t.x, e.y - t.y), 2);
   }
   return std::sqrt(s2 / est.size());

@@ -15,6 +15,7 @@
 #include "test_world.h"
 
 using namespace mbot_localization;
+using mbot_common::Pose2D;
 using mbot_mapping::OccupancyGrid;
 
 namespace {
@@ -168,8 +169,8 @@ Drive loopDrive() {
   for (int k = 0; k < 160; ++k) {
     const double v = 0.02, w = (k % 40 < 30) ? 0.0 : M_PI / 20;  // straight, then turn 90 deg
     const Pose2D step{v, 0.0, w};
-    t = mbot_mapping::compose(t, step);
-    o = mbot_mapping::compose(o, Pose2D{v * 1.04, 0.0, w * 1.03 + 0.002});
+    t = mbot_common::compose(t, step);
+    o = mbot_common::compose(o, Pose2D{v * 1.04, 0.0, w * 1.03 + 0.002});
     d.truth.push_back(t);
     d.odom.push_back(o);
   }
@@ -198,7 +199,7 @@ TEST(ParticleFilter, TracksFromKnownStart) {
   const Pose2D e = pf.poseFromOdom(d.odom.back());
   EXPECT_NEAR(e.x, d.truth.back().x, 0.04);
   EXPECT_NEAR(e.y, d.truth.back().y, 0.04);
-  EXPECT_NEAR(mbot_mapping::wrapAngle(e.theta - d.truth.back().theta), 0.0, 0.05);
+  EXPECT_NEAR(mbot_common::wrapAngle(e.theta - d.truth.back().theta), 0.0, 0.05);
   EXPECT_EQ(pf.status(), LocalizationStatus::kLocalized);
   EXPECT_FALSE(lost_after);  // no flicker to lost while tracking
   EXPECT_GT(pf.fitSlow(), 0.8);
@@ -253,8 +254,8 @@ TEST(ParticleFilter, KidnappedRobotRecovers) {
       const Pose2D cur = d.odom[k];
       const double c = std::cos(prev.theta), s = std::sin(prev.theta);
       const Pose2D step{c * (cur.x - prev.x) + s * (cur.y - prev.y), -s * (cur.x - prev.x) + c * (cur.y - prev.y),
-                        mbot_mapping::wrapAngle(cur.theta - prev.theta)};
-      odom_end = mbot_mapping::compose(odom_end, step);
+                        mbot_common::wrapAngle(cur.theta - prev.theta)};
+      odom_end = mbot_common::compose(odom_end, step);
       const UpdateResult r = pf.update(test_world::scanFrom(g, t), odom_end, odom_end, Pose2D());
       injected += r.injected;
       if (r.updated) {
@@ -400,5 +401,5 @@ TEST(ParticleFilter, InvalidOptionsAndMissingMap) {
   ParticleFilter pf{ParticleFilterOptions()};
   EXPECT_FALSE(pf.initializeGlobal());  // no map
   pf.initialize(Pose2D(), 0.1, 0.1);
-  EXPECT_THROW(pf.update(mbot_mapping::LaserScanData(), Pose2D(), Pose2D(), Pose2D()), std::logic_error);
+  EXPECT_THROW(pf.update(mbot_common::LaserScanData(), Pose2D(), Pose2D(), Pose2D()), std::logic_error);
 }

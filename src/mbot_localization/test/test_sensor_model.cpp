@@ -11,7 +11,8 @@
 #include "test_world.h"
 
 using namespace mbot_localization;
-using mbot_mapping::LaserScanData;
+using mbot_common::Pose2D;
+using mbot_common::LaserScanData;
 using mbot_mapping::OccupancyGrid;
 
 TEST(DistanceField, MatchesBruteForce) {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
+#include "mbot_common/laser_scan.h"
+#include "mbot_common/pose2d.h"
 #include "mbot_mapping/occupancy_grid.h"
-#include "mbot_mapping/pose.h"
-#include "mbot_mapping/scan_inserter.h"
 
 namespace test_world {
 
@@ -44,9 +44,9 @@ inline double trueRange(const mbot_mapping::OccupancyGrid& g, double x, double y
 }
 
 /// A 360-beam scan from `pose` (laser at the base origin); beyond max_range -> +Inf.
-inline mbot_mapping::LaserScanData scanFrom(const mbot_mapping::OccupancyGrid& g, const mbot_mapping::Pose2D& pose,
+inline mbot_common::LaserScanData scanFrom(const mbot_mapping::OccupancyGrid& g, const mbot_common::Pose2D& pose,
                                             double max_range = 5.5, int beams = 360) {
-  mbot_mapping::LaserScanData s;
+  mbot_common::LaserScanData s;
   s.angle_min = -M_PI;
   s.angle_increment = 2.0 * M_PI / beams;
   s.range_min = 0.05;

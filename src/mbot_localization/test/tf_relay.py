@@ -7,6 +7,7 @@ odometry jumps while the robot does not move, which to the localization is a kid
 import math
 
 import rospy
+from mbot_common import quaternion_from_yaw, yaw_from_quaternion
 from tf2_msgs.msg import TFMessage
 
 
@@ -20,15 +21,12 @@ def main():
 
     def kidnap(t):
         x, y = t.transform.translation.x, t.transform.translation.y
-        q = t.transform.rotation
-        yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+        yaw = yaw_from_quaternion(t.transform.rotation)
         c, s = math.cos(ka), math.sin(ka)
         t.transform.translation.x = kx + c * x - s * y
         t.transform.translation.y = ky + s * x + c * y
-        yaw += ka
-        t.transform.rotation.x = t.transform.rotation.y = 0.0
-        t.transform.rotation.z = math.sin(0.5 * yaw)
-        t.transform.rotation.w = math.cos(0.5 * yaw)
+        r = t.transform.rotation
+        r.x, r.y, r.z, r.w = quaternion_from_yaw(yaw + ka)
 
     def cb(msg):
         keep = []

@@ -4,15 +4,15 @@
 #include <cstdio>
 #include <iostream>
 
+#include "mbot_common/tool_args.h"
 #include "mbot_localization/trajectory_eval.h"
 #include "plot.h"
-#include "tool_args.h"
 
 using namespace mbot_localization;
 
 int main(int argc, char** argv) {
   try {
-    ToolArgs a(argc, argv);
+    mbot_common::ToolArgs a(argc, argv);
     if (argc < 2 || a.flag("--help")) {
       std::cout << "usage: eval_relations --poses P.txt --relations R.relations [--stamp-tolerance 0.001] [--plot F.png]\n";
       return argc < 2 ? 1 : 0;

@@ -4,25 +4,26 @@
 // in a bag (interpolated at each pose's stamp).
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 
-#include "../src/bag_reader.h"
+#include "mbot_common/tool_args.h"
 #include "mbot_localization/trajectory_eval.h"
+#include "offline_run.h"
 #include "plot.h"
-#include "tool_args.h"
 
 using namespace mbot_localization;
 
 int main(int argc, char** argv) {
   try {
-    ToolArgs a(argc, argv);
-    if (argc < 2 || a.flag("--help")) {
-      std::cout << "usage: eval_trajectory --poses P.txt --bag B.bag [--gt-topic /ground_truth/odom]\n"
-                   "       [--skip-before SECONDS_FROM_START] [--plot F.png]\n";
-      return argc < 2 ? 1 : 0;
+    mbot_common::ToolArgs a(argc, argv);
+    int exit_code = 0;
+    if (usageRequested(argc, a,
+                       "usage: eval_trajectory --poses P.txt --bag B.bag [--gt-topic /ground_truth/odom]\n"
+                       "       [--skip-before SECONDS_FROM_START] [--plot F.png]\n",
+                       &exit_code)) {
+      return exit_code;
     }
     const std::string poses_path = a.take("--poses");
-    BagReadOptions bo;
+    mbot_common::BagReadOptions bo;
     bo.bag = a.take("--bag");
     bo.gt_topic = a.take("--gt-topic", "/ground_truth/odom");
     const double skip = a.number("--skip-before", 0.0);
@@ -32,8 +33,7 @@ int main(int argc, char** argv) {
     const std::vector<StampedPose> est = readPoseFile(poses_path);
     if (est.empty()) throw std::runtime_error("'" + poses_path + "' has no poses");
     std::fprintf(stderr, "reading ground truth from %s\n", bo.bag.c_str());
-    const BagData data = readBag(bo, [](double f) { std::fprintf(stderr, "\rreading bag %5.1f %%", 100.0 * f); });
-    std::fprintf(stderr, "\rreading bag 100.0 %%\n");
+    const mbot_common::BagData data = readBagWithProgress(bo);
     const TrajectoryError e = evaluateTrajectory(est, data.truth, 0.05, est.front().t + skip);
     if (e.evaluated == 0) throw std::runtime_error("no pose overlaps the ground truth in time");
     std::printf("poses %zu, evaluated %zu, skipped %zu\n", est.size(), e.evaluated, e.skipped);

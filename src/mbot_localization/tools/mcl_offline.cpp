@@ -9,62 +9,56 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 
-#include "../src/bag_reader.h"
 #include "../src/filter_params.h"
-#include "../src/yaml_params.h"
+#include "mbot_common/pose2d.h"
+#include "mbot_common/tool_args.h"
 #include "mbot_localization/particle_filter.h"
 #include "mbot_localization/trajectory_eval.h"
 #include "mbot_mapping/map_io.h"
-#include "tool_args.h"
+#include "offline_run.h"
 
 using namespace mbot_localization;
+using mbot_common::Pose2D;
+
+namespace {
+const char* const kUsage =
+    "usage: mcl_offline --bag B.bag --map M.yaml --particles N (--init X Y THETA | --global)\n"
+    "       --out-poses P.txt [--model beam|likelihood] [--params F.yaml] [--scan-topic /scan]\n"
+    "       [--odom-topic /odom] [--seed S] [--init-std-xy 0.05] [--init-std-theta 0.05]\n"
+    "       [--kidnap T X Y A] [--status-log F.txt]\n";
+}  // namespace
 
 int main(int argc, char** argv) {
   try {
-    ToolArgs a(argc, argv);
-    if (argc < 2 || a.flag("--help")) {
-      std::cout << "usage: mcl_offline --bag B.bag --map M.yaml --particles N (--init X Y THETA | --global)\n"
-                   "       --out-poses P.txt [--model beam|likelihood] [--params F.yaml] [--scan-topic /scan]\n"
-                   "       [--odom-topic /odom] [--seed S] [--init-std-xy 0.05] [--init-std-theta 0.05]\n"
-                   "       [--kidnap T X Y A] [--status-log F.txt]\n";
-      return argc < 2 ? 1 : 0;
-    }
-    BagReadOptions bo;
-    bo.bag = a.take("--bag");
+    mbot_common::ToolArgs a(argc, argv);
+    int exit_code = 0;
+    if (usageRequested(argc, a, kUsage, &exit_code)) return exit_code;
+    const OfflineRunArgs run = takeOfflineRunArgs(a);
+    const mbot_common::BagReadOptions& bo = run.bag;
+    const std::string& out = run.out_poses;
     const std::string map_path = a.take("--map");
-    const std::string out = a.take("--out-poses");
-    const std::string params = a.take("--params");
     const std::string model = a.take("--model");
-    const double particles = a.number("--particles", -1);
     const double seed = a.number("--seed", -1);
     const std::vector<double> init = a.numbers("--init", 3);
     const bool global = a.flag("--global");
     const std::vector<double> kidnap = a.numbers("--kidnap", 4);
     const std::string status_log = a.take("--status-log");
     const double std_xy = a.number("--init-std-xy", 0.05), std_th = a.number("--init-std-theta", 0.05);
-    bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
-    bo.odom_topic = a.take("--odom-topic", bo.odom_topic);
     a.done();
     if (bo.bag.empty() || map_path.empty() || out.empty()) throw std::invalid_argument("--bag, --map and --out-poses are required");
     if (global == !init.empty()) throw std::invalid_argument("give exactly one of --init X Y THETA and --global");
 
     ParticleFilterOptions po;
+    readParamsFile(run.params, &po, readFilterOptions<mbot_common::YamlParams&>);
+    applyParticleCount(run.particles, &po);
     std::string why;
-    YamlParams yp;
-    if (!params.empty()) yp = YamlParams(params);
-    if (!readFilterOptions(yp, &po, &why)) throw std::invalid_argument(why);
-    yp.checkAllUsed();
-    if (particles > 0) po.num_particles = static_cast<int>(particles);
-    if (po.global_particles < po.num_particles) po.global_particles = po.num_particles;
     if (seed >= 0) po.seed = static_cast<unsigned>(seed);
     if (!model.empty() && !parseSensorModelType(model, &po.sensor.type)) throw std::invalid_argument("--model must be beam or likelihood");
     if (!po.valid(&why)) throw std::invalid_argument(why);
 
     const auto t0 = std::chrono::steady_clock::now();
-    const BagData data = readBag(bo, [](double f) { std::fprintf(stderr, "\rreading bag %5.1f %%", 100.0 * f); });
-    std::fprintf(stderr, "\rreading bag 100.0 %%\n");
+    const mbot_common::BagData data = readBagWithProgress(bo);
     const mbot_mapping::OccupancyGrid map = mbot_mapping::loadAnyMap(map_path);
     ParticleFilter pf(po);
     pf.setMap(map);
@@ -76,19 +70,19 @@ int main(int argc, char** argv) {
     double filter_s = 0.0;
     FILE* slog = status_log.empty() ? nullptr : std::fopen(status_log.c_str(), "w");
     if (!status_log.empty() && !slog) throw std::runtime_error("cannot write " + status_log);
-    const mbot_mapping::Pose2D jump = kidnap.empty() ? mbot_mapping::Pose2D() : mbot_mapping::Pose2D{kidnap[1], kidnap[2], kidnap[3]};
+    const Pose2D jump = kidnap.empty() ? Pose2D() : Pose2D{kidnap[1], kidnap[2], kidnap[3]};
     const double t_first = data.scans.empty() ? 0.0 : data.scans.front().stamp;
     std::vector<std::pair<double, LocalizationStatus>> changes;
     for (size_t i = 0; i < data.scans.size(); ++i) {
       const auto& s = data.scans[i];
-      mbot_mapping::Pose2D o0, o1;
+      Pose2D o0, o1;
       if (!data.odom.at(s.stamp, &o0, 0.05) || !data.odom.at(s.endTime(), &o1, 0.05)) {
         ++no_odom;
         continue;
       }
       if (!kidnap.empty()) {
-        if (s.stamp - t_first > kidnap[0]) o0 = mbot_mapping::compose(jump, o0);
-        if (s.endTime() - t_first > kidnap[0]) o1 = mbot_mapping::compose(jump, o1);
+        if (s.stamp - t_first > kidnap[0]) o0 = mbot_common::compose(jump, o0);
+        if (s.endTime() - t_first > kidnap[0]) o1 = mbot_common::compose(jump, o1);
       }
       if (!started) {
         if (global) {

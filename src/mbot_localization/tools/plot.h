@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "mbot_mapping/pose.h"
-
 namespace mbot_localization {
 
 struct PlotSeries {

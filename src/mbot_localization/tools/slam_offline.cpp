@@ -6,63 +6,57 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 
-#include "../src/bag_reader.h"
 #include "../src/slam_params.h"
-#include "../src/yaml_params.h"
+#include "mbot_common/pose2d.h"
+#include "mbot_common/tool_args.h"
 #include "mbot_localization/slam.h"
 #include "mbot_localization/trajectory_eval.h"
 #include "mbot_mapping/map_io.h"
-#include "tool_args.h"
+#include "offline_run.h"
 
 using namespace mbot_localization;
+using mbot_common::Pose2D;
+
+namespace {
+const char* const kUsage =
+    "usage: slam_offline --bag B.bag --out-poses P.txt [--out-map M.yaml] [--params F.yaml]\n"
+    "       [--scan-topic /scan] [--odom-topic /odom] [--mode full|mapping_only|localization_only]\n"
+    "       [--map M.yaml (localization_only)] [--pose-topic /ground_truth/odom (mapping_only)]\n"
+    "       [--no-refine] [--report-design] [--particles N]\n";
+}  // namespace
 
 int main(int argc, char** argv) {
   try {
-    ToolArgs a(argc, argv);
-    if (argc < 2 || a.flag("--help")) {
-      std::cout << "usage: slam_offline --bag B.bag --out-poses P.txt [--out-map M.yaml] [--params F.yaml]\n"
-                   "       [--scan-topic /scan] [--odom-topic /odom] [--mode full|mapping_only|localization_only]\n"
-                   "       [--map M.yaml (localization_only)] [--pose-topic /ground_truth/odom (mapping_only)]\n"
-                   "       [--no-refine] [--report-design] [--particles N]\n";
-      return argc < 2 ? 1 : 0;
-    }
-    BagReadOptions bo;
-    bo.bag = a.take("--bag");
-    const std::string out = a.take("--out-poses"), out_map = a.take("--out-map"), params = a.take("--params");
+    mbot_common::ToolArgs a(argc, argv);
+    int exit_code = 0;
+    if (usageRequested(argc, a, kUsage, &exit_code)) return exit_code;
+    const OfflineRunArgs run = takeOfflineRunArgs(a);
+    mbot_common::BagReadOptions bo = run.bag;
+    const std::string& out = run.out_poses;
+    const std::string out_map = a.take("--out-map");
     const std::string mode = a.take("--mode"), map_path = a.take("--map");
-    bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
-    bo.odom_topic = a.take("--odom-topic", bo.odom_topic);
     const std::string pose_topic = a.take("--pose-topic");
     const bool no_refine = a.flag("--no-refine");
     const bool report_design = a.flag("--report-design");
-    const double particles = a.number("--particles", -1);
     a.done();
     if (bo.bag.empty() || out.empty()) throw std::invalid_argument("--bag and --out-poses are required");
     SlamOptions so = defaultSlamOptions();
-    std::string why;
-    YamlParams yp;
-    if (!params.empty()) yp = YamlParams(params);
-    if (!readSlamOptions(yp, &so, &why)) throw std::invalid_argument(why);
-    yp.checkAllUsed();
+    readParamsFile(run.params, &so, readSlamOptions<mbot_common::YamlParams&>);
     if (!mode.empty() && !parseSlamMode(mode, &so.mode)) throw std::invalid_argument("--mode must be full, mapping_only or localization_only");
     if (no_refine) so.refine = false;
     if (report_design) {  // one growing map, no refinement, no graph: the BotLab report's SLAM
       so.graph = false;
       so.refine = false;
     }
-    if (particles > 0) {
-      so.filter.num_particles = static_cast<int>(particles);
-      so.filter.global_particles = std::max(so.filter.global_particles, so.filter.num_particles);
-    }
+    applyParticleCount(run.particles, &so.filter);
+    std::string why;
     if (!so.valid(&why)) throw std::invalid_argument(why);
     if (so.mode == SlamMode::kMappingOnly) bo.gt_topic = pose_topic.empty() ? "/ground_truth/odom" : pose_topic;
     if (so.mode == SlamMode::kLocalizationOnly && map_path.empty()) throw std::invalid_argument("localization_only needs --map");
 
     const auto t0 = std::chrono::steady_clock::now();
-    const BagData data = readBag(bo, [](double f) { std::fprintf(stderr, "\rreading bag %5.1f %%", 100.0 * f); });
-    std::fprintf(stderr, "\rreading bag 100.0 %%\n");
+    const mbot_common::BagData data = readBagWithProgress(bo);
     Slam slam(so);
     if (so.mode == SlamMode::kLocalizationOnly) slam.setMap(mbot_mapping::loadAnyMap(map_path));
     const auto t1 = std::chrono::steady_clock::now();
@@ -70,7 +64,7 @@ int main(int argc, char** argv) {
     size_t no_pose = 0;
     for (size_t i = 0; i < data.scans.size(); ++i) {
       const auto& s = data.scans[i];
-      mbot_mapping::Pose2D o0, o1, g0, g1;
+      Pose2D o0, o1, g0, g1;
       if (!data.odom.at(s.stamp, &o0, 0.05) || !data.odom.at(s.endTime(), &o1, 0.05)) {
         ++no_pose;
         continue;
@@ -93,7 +87,7 @@ int main(int argc, char** argv) {
     const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     const double read_s = std::chrono::duration<double>(t1 - t0).count();
     // The final trajectory: in graph mode every pose through the optimised graph.
-    const std::vector<mbot_mapping::Pose2D> traj = slam.trajectory();
+    const std::vector<Pose2D> traj = slam.trajectory();
     std::vector<StampedPose> poses;
     for (size_t i = 0; i < traj.size() && i < stamps.size(); ++i) poses.push_back({stamps[i], traj[i]});
     writePoseFile(out, poses);

@@ -5,6 +5,7 @@
 #include <random>
 #include <string>
 
+#include "mbot_common/pose2d.h"
 #include "mbot_localization/particle.h"
 
 namespace mbot_localization {
@@ -29,7 +30,7 @@ struct OdometryIncrement {
   double trans = 0.0;
   double rot2 = 0.0;
 };
-OdometryIncrement decompose(const Pose2D& from, const Pose2D& to);
+OdometryIncrement decompose(const mbot_common::Pose2D& from, const mbot_common::Pose2D& to);
 
 class ActionModel {
  public:
@@ -40,21 +41,21 @@ class ActionModel {
   /// Feeds a new odometry pose. Returns true when the motion since the last applied pose is at
   /// least min_trans or min_rot (then `increment()` holds it and the caller should apply it);
   /// false: nothing to apply (the first call only stores the pose).
-  bool update(const Pose2D& odom);
+  bool update(const mbot_common::Pose2D& odom);
   /// Forgets the stored odometry pose (the next update only stores).
   void reset() { have_ = false; }
   const OdometryIncrement& increment() const { return inc_; }
   /// Noise standard deviations for the increment: rot1, trans, rot2.
   void noiseStd(const OdometryIncrement& inc, double* s_rot1, double* s_trans, double* s_rot2) const;
   /// Samples a new pose for one particle pose given the increment.
-  Pose2D sample(const Pose2D& p, const OdometryIncrement& inc, std::mt19937& rng) const;
+  mbot_common::Pose2D sample(const mbot_common::Pose2D& p, const OdometryIncrement& inc, std::mt19937& rng) const;
   /// Moves every particle by the stored increment (after update() returned true).
   void apply(ParticleSet* particles, std::mt19937& rng) const;
 
  private:
   ActionModelOptions opts_;
   bool have_ = false;
-  Pose2D last_;
+  mbot_common::Pose2D last_;
   OdometryIncrement inc_;
 };
 

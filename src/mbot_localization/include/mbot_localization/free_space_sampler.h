@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "mbot_common/pose2d.h"
 #include "mbot_localization/particle.h"
 #include "mbot_mapping/occupancy_grid.h"
 
@@ -19,7 +20,7 @@ class FreeSpaceSampler {
   bool empty() const { return free_.empty(); }
   /// A pose uniform over the free cells (uniform inside the cell) with a uniform heading.
   /// Requires !empty().
-  Pose2D sample(std::mt19937& rng) const;
+  mbot_common::Pose2D sample(std::mt19937& rng) const;
 
  private:
   std::vector<int> free_;

@@ -6,18 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "mbot_mapping/pose.h"
+#include "mbot_common/pose2d.h"
 
 namespace mbot_localization {
-
-using mbot_mapping::Pose2D;
 
 struct Particle {
   double x = 0.0;      ///< [m] map frame
   double y = 0.0;      ///< [m]
   double theta = 0.0;  ///< [rad]
   double log_w = 0.0;  ///< natural log of the (unnormalised or normalised) weight
-  Pose2D pose() const { return {x, y, theta}; }
+  mbot_common::Pose2D pose() const { return {x, y, theta}; }
 };
 
 using ParticleSet = std::vector<Particle>;
@@ -39,7 +37,7 @@ struct ClusterOptions {
 /// Pose estimate with covariance of x, y, theta (row-major 3x3; theta variance from the
 /// circular spread).
 struct PoseEstimate {
-  Pose2D pose;
+  mbot_common::Pose2D pose;
   std::array<double, 9> covariance{};
   double cluster_weight = 0.0;  ///< fraction of the total weight in the dominant cluster, [0, 1]
   size_t cluster_size = 0;      ///< particles in the dominant cluster

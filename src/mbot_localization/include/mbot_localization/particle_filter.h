@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "mbot_common/laser_scan.h"
+#include "mbot_common/pose2d.h"
 #include "mbot_localization/action_model.h"
 #include "mbot_localization/free_space_sampler.h"
 #include "mbot_localization/particle.h"
@@ -87,10 +89,10 @@ class ParticleFilter {
   /// Scan-to-map refinement: hill-climbs the sensor model's log-likelihood (all usable beams of
   /// the last update, likelihood field or beam model as configured) from the estimate, then
   /// moves every particle rigidly by the correction. Returns the refined pose.
-  Pose2D refineEstimate(int max_iterations, double step_xy, double step_theta, double min_step_xy);
+  mbot_common::Pose2D refineEstimate(int max_iterations, double step_xy, double step_theta, double min_step_xy);
   /// Moves the estimate to `target` and every particle rigidly with it (p' = target * est^-1 * p):
   /// SLAM applies a pose-graph correction this way.
-  void moveRigidly(const Pose2D& target);
+  void moveRigidly(const mbot_common::Pose2D& target);
   /// Beams of the last sensor update (robot frame).
   const std::vector<PreparedBeam>& lastBeams() const { return beams_; }
   bool hasMap() const { return sensor_.hasMap(); }
@@ -98,7 +100,7 @@ class ParticleFilter {
   size_t freeCells() const { return free_.freeCells(); }
 
   /// Gaussian cloud around `pose` (std in x, y [m] and theta [rad]).
-  void initialize(const Pose2D& pose, double std_xy, double std_theta);
+  void initialize(const mbot_common::Pose2D& pose, double std_xy, double std_theta);
   /// Global localization: global_particles uniform over the free cells. False when the map has
   /// no free cell (or there is no map).
   bool initializeGlobal();
@@ -109,19 +111,19 @@ class ParticleFilter {
   /// One filter step with the odometry poses at the scan's first and last beam. The sensor
   /// model runs when the robot moved at least min_trans / min_rot since the last update, or on
   /// the first scan after an initialisation. Requires a map and initialized().
-  UpdateResult update(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_at_start,
-                      const Pose2D& odom_at_end, const Pose2D& base_to_laser);
+  UpdateResult update(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& odom_at_start,
+                      const mbot_common::Pose2D& odom_at_end, const mbot_common::Pose2D& base_to_laser);
 
   const ParticleSet& particles() const { return particles_; }
   ParticleSet& mutableParticles() { return particles_; }
   /// Estimate of the robot pose at the reference time of the last update (the scan's first beam).
   const PoseEstimate& estimate() const { return estimate_; }
   /// Odometry pose at the reference time of the last update (map->odom = estimate * odom^-1).
-  const Pose2D& odomAtEstimate() const { return odom_ref_; }
+  const mbot_common::Pose2D& odomAtEstimate() const { return odom_ref_; }
   /// map -> odom from the last estimate: estimate * odom_at_estimate^-1.
-  Pose2D mapToOdom() const;
+  mbot_common::Pose2D mapToOdom() const;
   /// The robot pose for an odometry pose, through mapToOdom().
-  Pose2D poseFromOdom(const Pose2D& odom) const { return mbot_mapping::compose(mapToOdom(), odom); }
+  mbot_common::Pose2D poseFromOdom(const mbot_common::Pose2D& odom) const { return mbot_common::compose(mapToOdom(), odom); }
   LocalizationStatus status() const { return status_; }
   double wSlow() const { return w_slow_; }
   double wFast() const { return w_fast_; }
@@ -146,7 +148,7 @@ class ParticleFilter {
   std::mt19937 rng_;
   ParticleSet particles_;
   PoseEstimate estimate_;
-  Pose2D odom_ref_;
+  mbot_common::Pose2D odom_ref_;
   bool force_update_ = false;
   bool global_ = false;
   LocalizationStatus status_ = LocalizationStatus::kUninitialized;

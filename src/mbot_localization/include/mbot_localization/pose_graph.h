@@ -8,13 +8,14 @@
 #include <array>
 #include <vector>
 
+#include "mbot_common/pose2d.h"
 #include "mbot_localization/particle.h"
 
 namespace mbot_localization {
 
 struct PoseGraphEdge {
   int from = 0, to = 0;
-  Pose2D measurement;                  ///< pose of `to` in the frame of `from`
+  mbot_common::Pose2D measurement;                  ///< pose of `to` in the frame of `from`
   std::array<double, 3> information{};  ///< diagonal information (1/sigma^2) of x, y, theta
   bool robust = false;                 ///< Cauchy kernel on this edge
 };
@@ -35,17 +36,17 @@ class PoseGraph {
  public:
   explicit PoseGraph(const PoseGraphOptions& opts = PoseGraphOptions());
   /// Adds a node at an initial pose; returns its index. Node 0 is held fixed.
-  int addNode(const Pose2D& pose);
+  int addNode(const mbot_common::Pose2D& pose);
   /// Adds an edge between existing nodes (throws std::out_of_range otherwise).
   void addEdge(const PoseGraphEdge& e);
   /// Removes the edge at `index` (as returned by edges()).
   void removeEdge(size_t index);
   size_t size() const { return poses_.size(); }
-  const Pose2D& pose(int i) const { return poses_[static_cast<size_t>(i)]; }
-  const std::vector<Pose2D>& poses() const { return poses_; }
+  const mbot_common::Pose2D& pose(int i) const { return poses_[static_cast<size_t>(i)]; }
+  const std::vector<mbot_common::Pose2D>& poses() const { return poses_; }
   /// Replaces every pose (e.g. to undo an optimisation); throws std::invalid_argument when the
   /// count differs.
-  void setPoses(const std::vector<Pose2D>& poses);
+  void setPoses(const std::vector<mbot_common::Pose2D>& poses);
   const std::vector<PoseGraphEdge>& edges() const { return edges_; }
   /// chi^2 = e^T Omega e of one edge at the current poses.
   double edgeChi2(const PoseGraphEdge& e) const;
@@ -55,11 +56,8 @@ class PoseGraph {
 
  private:
   PoseGraphOptions opts_;
-  std::vector<Pose2D> poses_;
+  std::vector<mbot_common::Pose2D> poses_;
   std::vector<PoseGraphEdge> edges_;
 };
-
-/// The pose of b in the frame of a (a^-1 * b).
-Pose2D relativePose(const Pose2D& a, const Pose2D& b);
 
 }  // namespace mbot_localization

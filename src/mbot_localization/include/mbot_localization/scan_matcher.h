@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mbot_common/pose2d.h"
 #include "mbot_localization/particle.h"
 #include "mbot_mapping/occupancy_grid.h"
 
@@ -32,7 +33,7 @@ struct ScanMatcherOptions {
 
 struct ScanMatch {
   bool ok = false;            ///< a pose was found (false: no points or no map)
-  Pose2D pose;                ///< best robot pose
+  mbot_common::Pose2D pose;                ///< best robot pose
   double score = 0.0;         ///< fine score of the best pose, [0, 1]
   double second_score = 0.0;  ///< best fine score of a distinct candidate (ambiguity)
   int points = 0;
@@ -47,12 +48,12 @@ class ScanMatcher {
   bool hasGrid() const { return width_ > 0; }
   /// Matches points given in the robot frame around `guess` (the robot pose in the grid frame)
   /// within +- window_xy [m] (negative: the options' window_xy) and +- window_theta.
-  ScanMatch match(const std::vector<std::pair<float, float>>& points, const Pose2D& guess, double window_xy = -1.0) const;
+  ScanMatch match(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& guess, double window_xy = -1.0) const;
   /// Fine score of one pose (bilinear interpolation between cell centres).
-  double score(const std::vector<std::pair<float, float>>& points, const Pose2D& pose) const;
+  double score(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& pose) const;
   /// Hill-climbs the fine score from `start` (steps halve from step_xy [m] / step_theta [rad]
   /// down to 2% of a cell): sub-cell precision, which a per-cell likelihood field lacks.
-  Pose2D polish(const std::vector<std::pair<float, float>>& points, const Pose2D& start, double step_xy,
+  mbot_common::Pose2D polish(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& start, double step_xy,
                 double step_theta, double* final_score = nullptr) const;
 
  private:

@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "mbot_common/laser_scan.h"
+#include "mbot_common/pose2d.h"
 #include "mbot_localization/distance_field.h"
 #include "mbot_localization/particle.h"
 #include "mbot_mapping/occupancy_grid.h"
-#include "mbot_mapping/scan_inserter.h"
 
 namespace mbot_localization {
 
@@ -59,8 +60,8 @@ struct BeamCounts {
 /// reading), keeps every `beam_stride`-th beam and expresses each in the base frame at the scan's
 /// reference time: `base_at_start` / `base_at_end` are the odometry poses at the first and last
 /// beam (per-beam de-skew; the reference is base_at_start), `base_to_laser` the mounting pose.
-std::vector<PreparedBeam> prepareScan(const mbot_mapping::LaserScanData& scan, const Pose2D& base_at_start,
-                                      const Pose2D& base_at_end, const Pose2D& base_to_laser,
+std::vector<PreparedBeam> prepareScan(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& base_at_start,
+                                      const mbot_common::Pose2D& base_at_end, const mbot_common::Pose2D& base_to_laser,
                                       const SensorModelOptions& opts, BeamCounts* counts = nullptr);
 
 class SensorModel {
@@ -75,7 +76,7 @@ class SensorModel {
   const mbot_mapping::OccupancyGrid& map() const { return grid_; }
   /// Log-likelihood of the beams seen from one robot pose (already multiplied by
   /// log_likelihood_scale). Requires a map.
-  double logLikelihood(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const;
+  double logLikelihood(const std::vector<PreparedBeam>& beams, const mbot_common::Pose2D& pose) const;
   /// Adds logLikelihood to every particle's log_w. Returns the mean per-beam likelihood over the
   /// particles (geometric mean per beam, averaged over particles) for augmented MCL.
   double weigh(const std::vector<PreparedBeam>& beams, ParticleSet* particles) const;
@@ -96,7 +97,7 @@ class SensorModel {
   void prepareRays(const std::vector<PreparedBeam>& beams) const;
   /// Beam-model log-likelihood (unscaled) of `count` (1..kGroup) poses, cast together.
   static constexpr int kGroup = 8;
-  void beamLogGroup(const Pose2D* poses, int count, double* out) const;
+  void beamLogGroup(const mbot_common::Pose2D* poses, int count, double* out) const;
   double beamScore(const RayBeam& b, float hit, float inv, float tol, float max_cells) const;
   /// Cast in cell units from (gx0, gy0) along (c, s), sphere tracing by the cell clearance and an
   /// exact cell walk near obstacles: the distance [cells] at which the ray enters the first
@@ -104,7 +105,7 @@ class SensorModel {
   /// leaves the map first).
   float castCells(float gx0, float gy0, float c, float s, float limit) const;
   void ensureRayTable() const;
-  double fieldLog(const std::vector<PreparedBeam>& beams, const Pose2D& pose) const;
+  double fieldLog(const std::vector<PreparedBeam>& beams, const mbot_common::Pose2D& pose) const;
 
   SensorModelOptions opts_;
   bool have_map_ = false;

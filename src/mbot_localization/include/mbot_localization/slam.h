@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "mbot_common/laser_scan.h"
+#include "mbot_common/pose2d.h"
 #include "mbot_localization/particle_filter.h"
 #include "mbot_localization/pose_graph.h"
 #include "mbot_localization/scan_matcher.h"
@@ -75,7 +77,7 @@ struct SlamStep {
   bool localized_update = false;  ///< the filter's sensor model ran
   bool inserted = false;          ///< the scan went into the map (graph mode: became a node)
   bool loop_closed = false;       ///< graph mode: a loop closure moved the graph
-  Pose2D pose;                    ///< robot pose at the scan's first beam (map frame)
+  mbot_common::Pose2D pose;                    ///< robot pose at the scan's first beam (map frame)
 };
 
 class Slam {
@@ -87,22 +89,22 @@ class Slam {
   void setMap(const mbot_mapping::OccupancyGrid& grid);
   /// One scan. Full / localization: `odom_*` drive the filter. Mapping only: `given_start` /
   /// `given_end` (robot poses in the map frame at the first and last beam) must be non-null.
-  SlamStep addScan(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
-                   const Pose2D& base_to_laser, const Pose2D* given_start = nullptr, const Pose2D* given_end = nullptr);
+  SlamStep addScan(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& odom_start, const mbot_common::Pose2D& odom_end,
+                   const mbot_common::Pose2D& base_to_laser, const mbot_common::Pose2D* given_start = nullptr, const mbot_common::Pose2D* given_end = nullptr);
   /// The map (graph mode: built from every node at its optimised pose, rebuilt lazily after
   /// an optimisation).
   const mbot_mapping::OccupancyGrid& grid() const;
   const mbot_mapping::OccupancyGrid& localizationMap() const { return fixed_map_; }
   const ParticleFilter& filter() const { return filter_; }
   /// map -> odom after the last scan (identity in mapping-only mode).
-  Pose2D mapToOdom() const;
+  mbot_common::Pose2D mapToOdom() const;
   size_t scans() const { return scans_; }
   size_t inserted() const { return inserted_; }
   /// Clears map and filter (e.g. time jump).
   void reset();
   /// The robot pose at every scan given to addScan so far, in order; in graph mode through the
   /// optimised graph (the pose of the scan's node composed with the scan's offset from it).
-  std::vector<Pose2D> trajectory() const;
+  std::vector<mbot_common::Pose2D> trajectory() const;
   const PoseGraph& poseGraph() const { return graph_; }
   size_t loopClosures() const { return loops_; }
   size_t loopAttempts() const { return loop_attempts_; }
@@ -116,22 +118,22 @@ class Slam {
   bool have_fixed_map_ = false;
   bool started_ = false;
   size_t scans_ = 0, inserted_ = 0, map_updates_ = 0;
-  Pose2D last_map_to_odom_;
+  mbot_common::Pose2D last_map_to_odom_;
 
   // Graph mode.
   struct Node {
-    mbot_mapping::LaserScanData scan;
-    Pose2D end;          ///< robot pose at the last beam in the frame of the first
+    mbot_common::LaserScanData scan;
+    mbot_common::Pose2D end;          ///< robot pose at the last beam in the frame of the first
     std::vector<std::pair<float, float>> points;  ///< hit end points, robot frame
     double path = 0.0;   ///< distance travelled up to this node [m]
   };
   struct ScanRef {
     int node;    ///< -1: `rel` is the pose itself (not graph mode)
-    Pose2D rel;  ///< pose in the frame of the node
+    mbot_common::Pose2D rel;  ///< pose in the frame of the node
   };
-  SlamStep addScanGraph(const mbot_mapping::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
-                        const Pose2D& base_to_laser);
-  void addNode(const mbot_mapping::LaserScanData& scan, const Pose2D& pose, const Pose2D& odom_start, const Pose2D& odom_end);
+  SlamStep addScanGraph(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& odom_start, const mbot_common::Pose2D& odom_end,
+                        const mbot_common::Pose2D& base_to_laser);
+  void addNode(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& pose, const mbot_common::Pose2D& odom_start, const mbot_common::Pose2D& odom_end);
   bool tryLoopClosure(int node);
   /// A fixed grid of the nodes `ids` at their graph poses.
   mbot_mapping::OccupancyGrid buildGrid(const std::vector<int>& ids) const;
@@ -141,14 +143,14 @@ class Slam {
   ScanMatcher polisher_;  ///< the tracking map's interpolated score (polish)
   std::vector<Node> nodes_;
   std::vector<ScanRef> refs_;
-  Pose2D base_to_laser_;
-  Pose2D last_pose_;  ///< last estimate (graph frame), for the travelled distance
+  mbot_common::Pose2D base_to_laser_;
+  mbot_common::Pose2D last_pose_;  ///< last estimate (graph frame), for the travelled distance
   size_t loops_ = 0, loop_attempts_ = 0, loops_rejected_ = 0;
   struct TrackScan {
-    mbot_mapping::LaserScanData scan;
+    mbot_common::LaserScanData scan;
     int node;     ///< the node the scan is placed through
-    Pose2D rel;   ///< its pose in the node's frame
-    Pose2D end;   ///< robot pose at the last beam in the frame of the first
+    mbot_common::Pose2D rel;   ///< its pose in the node's frame
+    mbot_common::Pose2D end;   ///< robot pose at the last beam in the frame of the first
   };
   std::deque<TrackScan> track_scans_;  ///< every updated scan of the last local_map_nodes nodes
   mbot_mapping::Mapper track_;  ///< the filter's map, built from track_scans_

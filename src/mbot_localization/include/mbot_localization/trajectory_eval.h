@@ -5,15 +5,14 @@
 #include <string>
 #include <vector>
 
-#include "mbot_mapping/pose.h"
+#include "mbot_common/pose2d.h"
+#include "mbot_common/pose_history.h"
 
 namespace mbot_localization {
 
-using mbot_mapping::Pose2D;
-
 struct StampedPose {
   double t = 0.0;  ///< [s]
-  Pose2D p;
+  mbot_common::Pose2D p;
 };
 
 /// Reads "stamp x y theta" lines ('#' comments and blank lines skipped). Throws
@@ -31,18 +30,18 @@ struct TrajectoryError {
   double mean_position = 0.0;  ///< [m]
   double rms_heading = 0.0;   ///< [rad]
   std::vector<double> t, position_error, heading_error;  ///< per evaluated pose
-  std::vector<Pose2D> estimate, truth;                   ///< per evaluated pose
+  std::vector<mbot_common::Pose2D> estimate, truth;                   ///< per evaluated pose
 };
 
 /// Ground truth is interpolated (PoseHistory) at each stamp; `skip_before` drops estimates
 /// earlier than this time [s] (e.g. a global-localization convergence phase).
-TrajectoryError evaluateTrajectory(const std::vector<StampedPose>& estimate, const mbot_mapping::PoseHistory& truth,
+TrajectoryError evaluateTrajectory(const std::vector<StampedPose>& estimate, const mbot_common::PoseHistory& truth,
                                    double tolerance = 0.0, double skip_before = -1e300);
 
 /// A ground-truth relation: the pose of the robot at t2 in the frame of the robot at t1.
 struct Relation {
   double t1 = 0.0, t2 = 0.0;
-  Pose2D d;
+  mbot_common::Pose2D d;
 };
 /// Reads "t1 t2 x y z roll pitch yaw" lines. Throws std::runtime_error on a malformed line.
 std::vector<Relation> readRelations(const std::string& path);

@@ -1,0 +1,31 @@
+// The messages mcl_node and slam_node publish for an estimate: tf map -> odom, the pose with
+// its covariance and the particle cloud. ROS glue.
+#pragma once
+
+#include <geometry_msgs/PoseArray.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <std_msgs/Header.h>
+
+#include <array>
+#include <string>
+
+#include "mbot_common/pose2d.h"
+#include "mbot_localization/particle.h"
+
+namespace mbot_localization {
+
+/// map -> odom stamped `stamp` (a scan's stamp plus the transform tolerance).
+geometry_msgs::TransformStamped mapToOdomToRos(const mbot_common::Pose2D& map_to_odom, const ros::Time& stamp,
+                                               const std::string& global_frame, const std::string& odom_frame);
+
+/// The pose with its x, y, yaw covariance (row-major 3x3) in the x, y, yaw rows and columns of
+/// the message's 6x6 covariance (the others 0).
+geometry_msgs::PoseWithCovarianceStamped poseEstimateToRos(const mbot_common::Pose2D& pose,
+                                                           const std::array<double, 9>& covariance,
+                                                           const std_msgs::Header& header);
+
+/// The particles' poses.
+geometry_msgs::PoseArray particleCloudToRos(const ParticleSet& particles, const std_msgs::Header& header);
+
+}  // namespace mbot_localization
