@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "../src/filter_params.h"
+#include "../src/mcl_node_options.h"
 #include "mbot_common/pose2d.h"
 #include "mbot_common/tool_args.h"
 #include "mbot_localization/particle_filter.h"
@@ -44,7 +45,9 @@ int main(int argc, char** argv) {
     const bool global = a.flag("--global");
     const std::vector<double> kidnap = a.numbers("--kidnap", 4);
     const std::string status_log = a.take("--status-log");
-    const double std_xy = a.number("--init-std-xy", 0.05), std_th = a.number("--init-std-theta", 0.05);
+    const MclNodeOptions node_defaults;  // the initial cloud's std defaults are mcl_node's
+    const double std_xy = a.number("--init-std-xy", node_defaults.initial_std_xy);
+    const double std_th = a.number("--init-std-theta", node_defaults.initial_std_theta);
     a.done();
     if (bo.bag.empty() || map_path.empty() || out.empty()) throw std::invalid_argument("--bag, --map and --out-poses are required");
     if (global == !init.empty()) throw std::invalid_argument("give exactly one of --init X Y THETA and --global");
