@@ -11,6 +11,7 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>mbot_common</exec_depend>
   <exec_depend>mbot_firmware_bridge</exec_depend>
+  <exec_depend>mbot_msgs</exec_depend>
   <exec_depend>mbot_sim</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>

@@ -14,6 +14,7 @@ add_message_files(FILES
   AprilTagDetectionArray.msg
   Cone.msg
   ConeArray.msg
+  DriveResult.msg
   ExplorationStatus.msg
   FollowStatus.msg
   ForkliftState.msg

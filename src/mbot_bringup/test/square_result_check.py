@@ -4,13 +4,12 @@
 Params: ~timeout (wall s), ~max_ratio (gyro heading error / encoder heading error),
 ~max_gyro_position_error (m).
 """
-import json
 import math
 import unittest
 
 import rospy
 import rostest
-from std_msgs.msg import String
+from mbot_msgs.msg import DriveResult
 
 
 class SquareResult(unittest.TestCase):
@@ -19,12 +18,14 @@ class SquareResult(unittest.TestCase):
         timeout = rospy.get_param("~timeout", 240.0)
         max_ratio = rospy.get_param("~max_ratio", 0.5)
         max_gyro_pos = rospy.get_param("~max_gyro_position_error", 0.25)
-        msg = rospy.wait_for_message("drive_square/result", String, timeout=timeout)
-        result = json.loads(msg.data)
-        self.assertTrue(result["completed"], "the square drive did not complete")
-        enc = abs(result["odometry"]["odom_encoders"]["heading_error_rad"])
-        gyro = abs(result["odometry"]["odom"]["heading_error_rad"])
-        gyro_pos = result["odometry"]["odom"]["position_error_m"]
+        result = rospy.wait_for_message("drive_square/result", DriveResult, timeout=timeout)
+        self.assertTrue(result.completed, "the square drive did not complete")
+        topics = list(result.odometry_topics)
+        self.assertIn("odom_encoders", topics)
+        self.assertIn("odom", topics)
+        enc = abs(result.heading_error_rad[topics.index("odom_encoders")])
+        gyro = abs(result.heading_error_rad[topics.index("odom")])
+        gyro_pos = result.position_error_m[topics.index("odom")]
         rospy.loginfo("heading error: encoders %.2f deg, gyrodometry %.2f deg; gyro position error %.3f m",
                       math.degrees(enc), math.degrees(gyro), gyro_pos)
         # The simulator's wheel slip and systematic errors must make encoder-only heading drift

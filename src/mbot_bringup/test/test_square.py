@@ -3,9 +3,9 @@ import math
 
 import pytest
 
-from mbot_common import compose, inverse, parse_waypoints, wrap_angle
+from mbot_common import compose, inverse, parse_waypoints, square_waypoints, wrap_angle
 
-from mbot_bringup.square import SquareDriver, odometry_error, square_waypoints
+from mbot_bringup.square import SquareDriver, odometry_error
 
 
 def simulate(driver, dt=0.01, t_max=300.0, pose=(0.0, 0.0, 0.0), bias_w=0.0):

@@ -60,3 +60,9 @@ def test_parse_waypoints():
             parse_waypoints(bad)
     with pytest.raises(ValueError, match=r"~path\[0\]"):
         parse_waypoints([[1]], name="~path")
+
+
+def test_square_waypoints():
+    from mbot_common import square_waypoints
+    assert square_waypoints(1.0, 1) == [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.0, 0.0)]
+    assert square_waypoints(2.0, 2, clockwise=True, x0=1.0, y0=1.0) == [(3.0, 1.0), (3.0, -1.0), (1.0, -1.0), (1.0, 1.0)] * 2

@@ -2,7 +2,6 @@
 """rostest: drive_path sends four laps of a 1 m square as one plan; the motion controller
 follows it on tf map -> base_link. Asserts the controller arrives and the ground truth ends
 within ~max_error_m of the start (the odometry's drift included when localization is none)."""
-import json
 import math
 import sys
 import unittest
@@ -10,7 +9,7 @@ import unittest
 import rospy
 import rostest
 from nav_msgs.msg import Odometry
-from std_msgs.msg import String
+from mbot_msgs.msg import DriveResult
 
 
 class SquareDrive(unittest.TestCase):
@@ -30,7 +29,7 @@ class SquareDrive(unittest.TestCase):
         rospy.Subscriber("ground_truth/odom", Odometry, on_gt)
         rospy.Subscriber("odom", Odometry, lambda m: state.__setitem__(
             "odom", (m.pose.pose.position.x, m.pose.pose.position.y)))
-        rospy.Subscriber("drive_path/result", String, lambda m: state.__setitem__("result", json.loads(m.data)))
+        rospy.Subscriber("drive_path/result", DriveResult, lambda m: state.__setitem__("result", m))
         end = rospy.Time.now() + rospy.Duration(200.0)
         while not rospy.is_shutdown() and state["result"] is None:
             self.assertLess(rospy.Time.now(), end, "no result from drive_path")
@@ -43,9 +42,9 @@ class SquareDrive(unittest.TestCase):
         x0, y0 = rospy.get_param("~start", [0.0, 0.0])
         self.assertLess(math.hypot(sx - x0, sy - y0), 0.01, "the checker missed the start: first pose %s" % ((sx, sy),))
         err = math.hypot(fx - sx, fy - sy)
-        rospy.loginfo("square: %s; ground truth travelled %.2f m, final error vs start %.4f m; odom final %s, "
-                      "ground truth final (%.4f, %.4f)", res, state["travel"], err, state.get("odom"), fx, fy)
-        self.assertTrue(res["arrived"], res)
+        rospy.loginfo("square: arrived %s after %.1f s; ground truth travelled %.2f m, final error vs start %.4f m; odom final %s, "
+                      "ground truth final (%.4f, %.4f)", res.completed, res.duration_s, state["travel"], err, state.get("odom"), fx, fy)
+        self.assertTrue(res.completed, res)
         self.assertGreater(state["travel"], min_travel, "it did not drive four laps")
         self.assertLessEqual(err, max_err, "ended %.3f m from the start" % err)
 

@@ -3,20 +3,21 @@
 Drives the robot through waypoints (default: a 1 m square, four laps) following the pose on
 ~pose_topic (default `odom`), records the first and last pose of every topic in
 ~compare_topics and of ~ground_truth_topic, stops, prints a table of each odometry's final
-error against ground truth, publishes it as JSON on `~result` (latched) and returns.
+error against ground truth, publishes it as mbot_msgs/DriveResult on `~result` (latched) and
+returns.
 """
-import json
 import math
 
 import rospy
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import Point, Twist
+from mbot_msgs.msg import DriveResult
 from nav_msgs.msg import Odometry
-from std_msgs.msg import String
 
 from mbot_common import parse_waypoints, pose_from_msg
 
 from mbot_bringup.params import DRIVE_PARAMS, read_private_params
-from mbot_bringup.square import SquareDriver, odometry_error, square_waypoints
+from mbot_bringup.square import SquareDriver, odometry_error
+from mbot_common import square_waypoints
 
 
 class Recorder:
@@ -62,7 +63,7 @@ def main(node_name="drive_square"):
                           final_heading=p["final_heading"])
     pose_topic, gt_topic, timeout = p["pose_topic"], p["ground_truth_topic"], p["timeout"]
     cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
-    result_pub = rospy.Publisher("~result", String, queue_size=1, latch=True)
+    result_pub = rospy.Publisher("~result", DriveResult, queue_size=1, latch=True)
     follow = Recorder(pose_topic)
     recorders = {t: (follow if t == pose_topic else Recorder(t)) for t in p["compare_topics"]}
     gt = Recorder(gt_topic)
@@ -92,8 +93,14 @@ def main(node_name="drive_square"):
         rospy.sleep(0.05)
     rospy.sleep(1.0)  # let the robot come to rest and the last messages arrive
 
-    result = {"laps": laps, "waypoints": [list(w) for w in waypoints], "completed": driver.done,
-              "duration_s": (rospy.Time.now() - start).to_sec(), "odometry": {}}
+    result = DriveResult(completed=driver.done, duration_s=(rospy.Time.now() - start).to_sec(), laps=laps,
+                         waypoints=[Point(x=x, y=y, z=0.0) for x, y in waypoints])
+    result.header.stamp = rospy.Time.now()
+    if gt.last is not None:
+        ex, ey = waypoints[-1]
+        result.has_ground_truth = True
+        result.ground_truth_final = Point(x=gt.last[0], y=gt.last[1], z=0.0)
+        result.ground_truth_error_m = math.hypot(gt.last[0] - ex, gt.last[1] - ey)
     lines = ["", "Final odometry error against ground truth after %s:" % description,
              "  %-22s %12s %14s" % ("odometry topic", "position [m]", "heading [deg]")]
     for topic, rec in recorders.items():
@@ -101,10 +108,12 @@ def main(node_name="drive_square"):
             lines.append("  %-22s %27s" % (topic, "no messages"))
             continue
         pos, head = odometry_error(rec.first, rec.last, gt.first, gt.last)
-        result["odometry"][topic] = {"position_error_m": pos, "heading_error_rad": head}
+        result.odometry_topics.append(topic)
+        result.position_error_m.append(pos)
+        result.heading_error_rad.append(head)
         lines.append("  %-22s %12.4f %14.2f" % (topic, pos, math.degrees(head)))
     print("\n".join(lines), flush=True)
-    result_pub.publish(String(data=json.dumps(result)))
+    result_pub.publish(result)
     rospy.sleep(p["linger"])
     return 0 if driver.done else 1
 

@@ -8,16 +8,6 @@ import math
 from mbot_common import compose, inverse, wrap_angle
 
 
-def square_waypoints(side, laps, clockwise=False):
-    """Corners of a `side` x `side` square starting and ending at the origin, `laps` times.
-
-    Counter-clockwise (forward, then left) unless `clockwise`.
-    """
-    s = -side if clockwise else side
-    lap = [(side, 0.0), (side, s), (0.0, s), (0.0, 0.0)]
-    return lap * laps
-
-
 class SquareDriver:
     """Turns in place towards the next corner, then drives straight to it.
 

@@ -24,3 +24,11 @@ def parse_waypoints(value, dims=2, name="waypoints"):
             raise ValueError("%s[%d] is not finite: %r" % (name, i, p))
         out.append(q)
     return out
+
+
+def square_waypoints(side, laps, clockwise=False, x0=0.0, y0=0.0):
+    """The corners of a `side` x `side` square from (x0, y0) back to it, `laps` times (the start
+    itself not included). Counter-clockwise (forward, then left) unless `clockwise`."""
+    s = -side if clockwise else side
+    lap = [(x0 + side, y0), (x0 + side, y0 + s), (x0, y0 + s), (x0, y0)]
+    return lap * laps
