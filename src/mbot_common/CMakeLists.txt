@@ -35,6 +35,7 @@ add_library(${PROJECT_NAME}_core
   src/pose2d.cpp
   src/pose_history.cpp
   src/tool_args.cpp
+  src/tool_params.cpp
   src/yaml_params.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include PRIVATE ${YAML_CPP_INCLUDE_DIRS})

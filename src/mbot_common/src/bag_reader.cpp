@@ -14,8 +14,6 @@
 
 namespace mbot_common {
 
-std::string stripSlash(const std::string& f) { return !f.empty() && f[0] == '/' ? f.substr(1) : f; }
-
 bool BagData::tfPose(const std::string& parent, const std::string& child, double t, Pose2D* pose) const {
   if (!tf) return false;
   try {

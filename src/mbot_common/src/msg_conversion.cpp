@@ -5,6 +5,8 @@
 
 namespace mbot_common {
 
+std::string stripSlash(const std::string& f) { return !f.empty() && f[0] == '/' ? f.substr(1) : f; }
+
 double yawFromQuaternion(const geometry_msgs::Quaternion& q) {
   const double n2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   if (!(n2 > 1e-12) || !std::isfinite(n2)) return std::numeric_limits<double>::quiet_NaN();

@@ -51,6 +51,14 @@ def test_compose_inverse_between():
     assert compose(a, inverse(a)) == pytest.approx((0.0, 0.0, 0.0), abs=1e-12)
 
 
+def test_interpolate_takes_the_shorter_arc():
+    from mbot_common import interpolate
+    m = interpolate((0.0, 0.0, math.pi - 0.1), (2.0, -2.0, -math.pi + 0.1), 0.5)
+    assert m[:2] == pytest.approx((1.0, -1.0))
+    assert abs(m[2]) == pytest.approx(math.pi)
+    assert interpolate((0, 0, 0), (1, 1, 1), 0.0) == (0, 0, 0)
+
+
 def test_parse_waypoints():
     assert parse_waypoints([[0, 1], [2.5, "3"]]) == [(0.0, 1.0), (2.5, 3.0)]
     assert parse_waypoints([[0, 1, 0.5]], dims=3) == [(0.0, 1.0, 0.5)]

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "mbot_common/tool_args.h"
+#include "mbot_common/tool_params.h"
 
 using namespace mbot_common;
 
@@ -45,4 +47,83 @@ TEST(ToolArgs, BadValuesAreClearErrors) {
   EXPECT_TRUE(std::isnan(e.number("--x", 0.0)));  // parsed; validation is the options' job
   ToolArgs f({});
   EXPECT_NO_THROW(f.done());
+}
+
+namespace {
+struct ToolOptions {
+  double range = 5.5;
+  int hits = 3;
+  bool deskew = true;
+  std::string ray = "bresenham";
+  std::array<double, 2> pair{{0.0, 0.0}};
+  bool valid(std::string* why) const {
+    ParamCheck c(why);
+    c.above("range", range, 0.0, "m");
+    return c.ok();
+  }
+};
+template <typename Get>
+bool readToolOptions(Get&& get, ToolOptions* o, std::string* why) {
+  get("range", &o->range);
+  get("hits", &o->hits);
+  get("deskew", &o->deskew);
+  get("ray", &o->ray);
+  get("pair", &o->pair);
+  return o->valid(why);
+}
+}  // namespace
+
+TEST(FlagParams, FlagsNamedLikeTheParameters) {
+  ToolArgs a({"--range", "7", "--deskew", "false", "--ray", "step", "--pair", "1", "2", "--hits", "4"});
+  FlagParams flags(&a);
+  ToolOptions o;
+  std::string why;
+  ASSERT_TRUE(readToolOptions(flags, &o, &why)) << why;
+  EXPECT_DOUBLE_EQ(o.range, 7.0);
+  EXPECT_EQ(o.hits, 4);
+  EXPECT_FALSE(o.deskew);
+  EXPECT_EQ(o.ray, "step");
+  EXPECT_DOUBLE_EQ(o.pair[1], 2.0);
+  EXPECT_NO_THROW(expectNoMoreArgs(a));
+  ToolArgs b({"--deskew", "maybe"});
+  FlagParams fb(&b);
+  EXPECT_THROW(readToolOptions(fb, &o, &why), ArgError);
+  ToolArgs c({"--hits", "3.5"});
+  FlagParams fc(&c);
+  EXPECT_THROW(readToolOptions(fc, &o, &why), ArgError);
+  ToolArgs d({"--rnage", "3"});
+  FlagParams fd(&d);
+  ToolOptions od;
+  ASSERT_TRUE(readToolOptions(fd, &od, &why));
+  EXPECT_THROW(expectNoMoreArgs(d), ArgError);  // a typo is an unknown option
+}
+
+TEST(FlagParams, ParamsFileThroughTheTable) {
+  const std::string path = ::testing::TempDir() + "/tool_params.yaml";
+  {
+    std::ofstream f(path);
+    f << "range: 9\nray: step\n";
+  }
+  ToolOptions o;
+  const YamlParams file = readParamsFile(path, &o, [](auto& g, ToolOptions* p, std::string* w) { return readToolOptions(g, p, w); });
+  EXPECT_DOUBLE_EQ(o.range, 9.0);
+  EXPECT_TRUE(file.has("ray"));
+  {
+    std::ofstream f(path);
+    f << "range: 9\nrnage: 3\n";
+  }
+  EXPECT_THROW(readParamsFile(path, &o, [](auto& g, ToolOptions* p, std::string* w) { return readToolOptions(g, p, w); }),
+               ParamError);
+  {
+    std::ofstream f(path);
+    f << "range: -1\n";
+  }
+  try {
+    readParamsFile(path, &o, [](auto& g, ToolOptions* p, std::string* w) { return readToolOptions(g, p, w); });
+    FAIL();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("range must be > 0"), std::string::npos) << e.what();
+  }
+  ToolOptions d;
+  EXPECT_NO_THROW(readParamsFile("", &d, [](auto& g, ToolOptions* p, std::string* w) { return readToolOptions(g, p, w); }));
 }

@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "estimate_msgs.h"
-#include "mbot_common/ros/bag_reader.h"
 #include "mbot_common/ros/msg_conversion.h"
 #include "mbot_common/ros/ros_params.h"
 #include "mbot_mapping/map_io.h"

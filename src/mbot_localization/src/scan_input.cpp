@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mbot_common/ros/bag_reader.h"
+#include "mbot_common/ros/msg_conversion.h"
 
 namespace mbot_localization {
 

@@ -19,7 +19,7 @@ import unittest
 import rosbag
 import rospkg
 import rostest
-from mbot_common import angle_diff, between, yaw_from_quaternion
+from mbot_common import between, interpolate, yaw_from_quaternion
 
 PKG = "mbot_localization"
 
@@ -116,8 +116,7 @@ class OfflineToolsTest(unittest.TestCase):
             for a, b in zip(gt, gt[1:]):
                 if a[0] <= t <= b[0]:
                     s = (t - a[0]) / (b[0] - a[0]) if b[0] > a[0] else 0.0
-                    dth = angle_diff(b[3], a[3])
-                    return a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2]), a[3] + s * dth
+                    return interpolate(a[1:], b[1:], s)
             return None
 
         rel = os.path.join(self.dir, "maze.relations")

@@ -12,6 +12,7 @@
 
 #include "mbot_common/ros/bag_reader.h"
 #include "mbot_common/tool_args.h"
+#include "mbot_common/tool_params.h"
 #include "mbot_common/yaml_params.h"
 #include "mbot_localization/particle_filter.h"
 
@@ -45,16 +46,7 @@ inline OfflineRunArgs takeOfflineRunArgs(mbot_common::ToolArgs& a) {
   return r;
 }
 
-/// Runs the parameter table `read(get, options, why)` on the --params file (none: the options
-/// stay as they are). An invalid value, a wrong type or an unknown key throws.
-template <typename Options, typename Read>
-void readParamsFile(const std::string& path, Options* options, Read&& read) {
-  mbot_common::YamlParams yp;
-  if (!path.empty()) yp = mbot_common::YamlParams(path);
-  std::string why;
-  if (!read(yp, options, &why)) throw std::invalid_argument(why);
-  yp.checkAllUsed();
-}
+using mbot_common::readParamsFile;
 
 /// --particles N (N > 0): the tracking count, and at least N during global localization.
 inline void applyParticleCount(double particles, ParticleFilterOptions* o) {

@@ -1,6 +1,7 @@
 #include "bag_scans.h"
 
 #include "mbot_common/ros/bag_reader.h"
+#include "mbot_common/ros/msg_conversion.h"
 
 namespace mbot_mapping {
 

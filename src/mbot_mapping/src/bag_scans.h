@@ -9,6 +9,7 @@
 
 #include "mbot_common/laser_scan.h"
 #include "mbot_common/pose2d.h"
+#include "mbot_common/tool_args.h"
 
 namespace mbot_mapping {
 
@@ -20,6 +21,17 @@ struct BagScanOptions {
   std::string base_frame = "base_link";
   double pose_tolerance = 0.05;  ///< how far [s] a scan's first/last beam may lie outside the pose-topic data
 };
+
+/// The bag tools' bag flags: --bag, --scan-topic, --pose-topic, --pose-tf, --base-frame; the
+/// values of `o` are the defaults.
+inline BagScanOptions bagScanToolOptions(mbot_common::ToolArgs& args, BagScanOptions o) {
+  o.bag = args.take("--bag");
+  o.scan_topic = args.take("--scan-topic", o.scan_topic);
+  o.pose_topic = args.take("--pose-topic", o.pose_topic);
+  o.pose_tf_frame = args.take("--pose-tf", o.pose_tf_frame);
+  o.base_frame = args.take("--base-frame", o.base_frame);
+  return o;
+}
 
 /// One scan with the base poses at its first and last beam.
 struct ScanWithPoses {

@@ -28,15 +28,11 @@ int main(int argc, char** argv) {
     }
     const MappingNodeOptions no = mappingToolOptions(a);
     const MapperOptions& mo = no.mapper;
-    BagScanOptions bo;
-    bo.base_frame = no.base_frame;
-    bo.pose_tolerance = no.pose_tolerance;
-    bo.bag = a.take("--bag");
+    BagScanOptions defaults;
+    defaults.base_frame = no.base_frame;
+    defaults.pose_tolerance = no.pose_tolerance;
+    const BagScanOptions bo = bagScanToolOptions(a, defaults);
     const std::string out = a.take("--out");
-    bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
-    bo.pose_topic = a.take("--pose-topic", bo.pose_topic);
-    bo.pose_tf_frame = a.take("--pose-tf");
-    bo.base_frame = a.take("--base-frame", bo.base_frame);
     expectNoMoreArgs(a);
     if (bo.bag.empty() || out.empty()) throw mbot_common::ArgError("--bag and --out are required");
 

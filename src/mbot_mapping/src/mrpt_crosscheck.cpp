@@ -42,14 +42,10 @@ int main(int argc, char** argv) {
     }
     const MappingNodeOptions no = mappingToolOptions(a);
     const MapperOptions& mo = no.mapper;
-    BagScanOptions bo;
-    bo.base_frame = no.base_frame;
-    bo.pose_tolerance = no.pose_tolerance;
-    bo.bag = a.take("--bag");
-    bo.scan_topic = a.take("--scan-topic", bo.scan_topic);
-    bo.pose_topic = a.take("--pose-topic", bo.pose_topic);
-    bo.pose_tf_frame = a.take("--pose-tf");
-    bo.base_frame = a.take("--base-frame", bo.base_frame);
+    BagScanOptions defaults;
+    defaults.base_frame = no.base_frame;
+    defaults.pose_tolerance = no.pose_tolerance;
+    const BagScanOptions bo = bagScanToolOptions(a, defaults);
     const std::string world_path = a.take("--world");
     const std::string save_prefix = a.take("--save-prefix");
     // MRPT int8 cells hold log-odds in units of 1/16 (CLogOddsGridMapLUT::LOGODD_K = 16): with

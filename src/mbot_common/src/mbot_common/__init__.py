@@ -7,8 +7,9 @@ duck-typed (anything with .x .y .z .w, or .position / .orientation).
 
 from mbot_common.geometry import (  # noqa: F401
     angle_diff,
-    compose,
     between,
+    compose,
+    interpolate,
     inverse,
     pose_from_msg,
     quaternion_from_yaw,

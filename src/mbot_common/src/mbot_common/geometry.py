@@ -86,3 +86,9 @@ def inverse(a):
 def between(a, b):
     """b expressed in the frame of a: inverse(a) * b."""
     return compose(inverse(a), b)
+
+
+def interpolate(a, b, s):
+    """Linear in x and y, along the shorter arc in theta; s = 0 gives a, s = 1 gives b."""
+    dth = wrap_angle(b[2] - a[2])
+    return (a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), wrap_angle(a[2] + s * dth))

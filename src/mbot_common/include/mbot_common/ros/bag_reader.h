@@ -56,7 +56,4 @@ struct BagData {
 /// truth (when asked for).
 BagData readBag(const BagReadOptions& opts, const std::function<void(double)>& progress = nullptr);
 
-/// A frame name without its leading '/'.
-std::string stripSlash(const std::string& frame);
-
 }  // namespace mbot_common

@@ -27,6 +27,9 @@
 
 namespace mbot_common {
 
+/// A frame name without its leading '/' (tf2 frame ids have none).
+std::string stripSlash(const std::string& frame);
+
 /// The yaw of a quaternion [rad] in (-pi, pi]; NaN when it is zero or not finite.
 double yawFromQuaternion(const geometry_msgs::Quaternion& q);
 /// The rotation by `yaw` about z (NaN yaw gives a NaN quaternion: callers check first).
