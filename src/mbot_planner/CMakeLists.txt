@@ -84,6 +84,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_astar.cpp
     test/test_config.cpp
+    test/test_cost_field.cpp
     test/test_distance_grid.cpp
     test/test_pure_pursuit.cpp
   )

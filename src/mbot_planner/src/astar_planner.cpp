@@ -167,28 +167,44 @@ AStarPlanner::AStarPlanner(const AStarOptions& opts) : opts_(opts) {
 const int kMoveDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 const int kMoveDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
-void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
-  if (cost_version_ == grid.version() && cost_.size() == grid.geometry().size()) return;
-  const auto& d = grid.distances();
-  cost_.resize(d.size());
-  for (size_t i = 0; i < d.size(); ++i) cost_[i] = traversable(d[i]) ? static_cast<float>(stepCost(1.0, d[i])) : -1.0f;
-  // Allowed moves per cell: inside the grid, into a traversable cell, diagonals without
-  // cutting a corner (both side cells traversable).
+void AStarPlanner::fillCosts(const ObstacleDistanceGrid& grid, int x0, int y0, int x1, int y1,
+                             std::vector<float>* cost) const {
   const GridGeometry& g = grid.geometry();
-  moves_.assign(d.size(), 0);
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
+  const auto& d = grid.distances();
+  x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(g.width - 1, x1), y1 = std::min(g.height - 1, y1);
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const size_t i = g.index(x, y);
+      (*cost)[i] = traversable(d[i]) ? static_cast<float>(stepCost(1.0, d[i])) : -1.0f;
+    }
+  }
+}
+
+void AStarPlanner::fillMoves(const GridGeometry& g, const std::vector<float>& cost, int x0, int y0, int x1, int y1,
+                             std::vector<uint8_t>* moves) {
+  x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(g.width - 1, x1), y1 = std::min(g.height - 1, y1);
+  auto ok = [&](int cx, int cy) { return g.inside(cx, cy) && cost[g.index(cx, cy)] >= 0.0f; };
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
       uint8_t m = 0;
-      auto ok = [&](int cx, int cy) { return g.inside(cx, cy) && cost_[g.index(cx, cy)] >= 0.0f; };
       for (int k = 0; k < 8; ++k) {
         const int nx = x + kMoveDx[k], ny = y + kMoveDy[k];
         if (!ok(nx, ny)) continue;
         if (k >= 4 && (!ok(nx, y) || !ok(x, ny))) continue;
         m |= static_cast<uint8_t>(1u << k);
       }
-      moves_[g.index(x, y)] = m;
+      (*moves)[g.index(x, y)] = m;
     }
   }
+}
+
+void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
+  if (cost_version_ == grid.version() && cost_.size() == grid.geometry().size()) return;
+  const GridGeometry& g = grid.geometry();
+  cost_.assign(g.size(), -1.0f);
+  fillCosts(grid, 0, 0, g.width - 1, g.height - 1, &cost_);
+  moves_.assign(g.size(), 0);
+  fillMoves(g, cost_, 0, 0, g.width - 1, g.height - 1, &moves_);
   // Landmarks: farthest-point placement over the component of the first safe cell.
   num_landmarks_ = 0;
   lm_.clear();
@@ -249,6 +265,82 @@ void AStarPlanner::dijkstra(int32_t src, int width, double res, std::vector<doub
       }
     }
   }
+}
+
+double CostField::at(double x, double y) const {
+  int cx, cy;
+  if (cost.size() != geometry.size() || !std::isfinite(x) || !std::isfinite(y) || !geometry.worldToCell(x, y, &cx, &cy)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return cost[geometry.index(cx, cy)];
+}
+
+CostField AStarPlanner::costField(const ObstacleDistanceGrid& grid, const Point2& start, double max_cost) const {
+  CostField f;
+  f.geometry = grid.geometry();
+  f.start = start;
+  const GridGeometry& g = f.geometry;
+  int sx, sy;
+  if (grid.empty() || !std::isfinite(start.x) || !std::isfinite(start.y) || !g.worldToCell(start.x, start.y, &sx, &sy)) {
+    f.error = PlanError::kStartOutsideMap;
+    return f;
+  }
+  if (!traversable(grid.at(sx, sy))) {
+    int ax, ay;
+    if (!nearestSafeCell(grid, sx, sy, opts_.max_start_adjust, &ax, &ay)) {
+      f.error = PlanError::kStartNotSafe;
+      return f;
+    }
+    f.start = {g.cellCentreX(ax), g.cellCentreY(ay)};
+    sx = ax;
+    sy = ay;
+  }
+  // The prepared costs and moves when they are this grid's, else this call's own.
+  const size_t n = g.size();
+  std::vector<float> own_cost;
+  std::vector<uint8_t> own_moves;
+  const std::vector<float>* costp = &cost_;
+  const std::vector<uint8_t>* movesp = &moves_;
+  if (cost_version_ != grid.version() || cost_.size() != n) {
+    own_cost.assign(n, -1.0f);
+    fillCosts(grid, 0, 0, g.width - 1, g.height - 1, &own_cost);
+    own_moves.assign(n, 0);
+    fillMoves(g, own_cost, 0, 0, g.width - 1, g.height - 1, &own_moves);
+    costp = &own_cost;
+    movesp = &own_moves;
+  }
+  const float* cost = costp->data();
+  const uint8_t* moves = movesp->data();
+  const int W = g.width;
+  const double res = g.resolution;
+  const int32_t off[8] = {1, -1, W, -W, W + 1, -W + 1, W - 1, -W - 1};
+  const double len[8] = {res, res, res, res, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2};
+  f.cost.assign(n, std::numeric_limits<float>::infinity());
+  std::vector<double> d(n, INFINITY);
+  std::vector<uint8_t> done(n, 0);
+  RadixHeap q;
+  const int32_t s = static_cast<int32_t>(g.index(sx, sy));
+  d[s] = 0.0;
+  q.push(0, s);
+  // Keys in micrometres: every move costs >= one cell (>> 1 um), so cells settle in exact order.
+  while (!q.empty()) {
+    const int32_t c = q.pop().second;
+    if (done[c]) continue;
+    const double dc = d[c];
+    if (dc > max_cost) break;
+    done[c] = 1;
+    f.cost[c] = static_cast<float>(dc);
+    for (unsigned mk = moves[c]; mk != 0; mk &= mk - 1) {
+      const int k = __builtin_ctz(mk);
+      const int32_t ni = c + off[k];
+      const double nd = dc + len[k] * cost[ni];
+      if (nd < d[ni]) {
+        d[ni] = nd;
+        q.push(static_cast<uint64_t>(nd * 1e6 + 0.5), ni);
+      }
+    }
+  }
+  return f;
 }
 
 bool AStarPlanner::nearestSafeCell(const ObstacleDistanceGrid& grid, int cx, int cy, double radius_m, int* ox,

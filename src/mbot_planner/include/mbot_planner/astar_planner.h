@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,17 @@ struct PlanResult {
   bool found() const { return error == PlanError::kNone; }
 };
 
+/// Dijkstra from `start` over the prepared grid with exactly plan()'s moves and costs:
+/// cost[i] = the A* cost from start to cell i (before simplification), +inf where not
+/// reachable or beyond max_cost. start adjusted like plan() (max_start_adjust).
+struct CostField {
+  PlanError error = PlanError::kNone;  // kStartOutsideMap / kStartNotSafe, else kNone
+  mbot_common::GridGeometry geometry;
+  std::vector<float> cost;  // row-major, geometry.size()
+  Point2 start;             // the start used
+  double at(double x, double y) const;  // cost of the cell containing (x, y); +inf outside
+};
+
 /// Clearance of a point: the distance-grid value of the cell that contains it (0 outside).
 /// Of a segment: the minimum over every cell the segment passes through (exact grid
 /// traversal, Amanatides & Woo). Of a polyline: the minimum over its segments.
@@ -105,6 +117,17 @@ class AStarPlanner {
   }
   bool traversable(float d) const { return d >= safe_; }
 
+  /// Dijkstra from `start` over the prepared grid with exactly plan()'s moves and costs (see
+  /// CostField): cost.at(goal) == plan(start, goal).cost up to float rounding (1e-7 relative)
+  /// for every safe goal plan() reaches, +inf for the others. The start is adjusted like plan()
+  /// (max_start_adjust; error kStartOutsideMap / kStartNotSafe and an empty `cost` otherwise).
+  /// Cells are settled in cost order and the search stops at the first cost > max_cost, so a
+  /// finite max_cost bounds the work. No expansion or time budget applies. Uses the costs and
+  /// moves of prepare(grid) when they are for this grid version, else computes them for this
+  /// call (a const planner never changes its prepared state).
+  CostField costField(const ObstacleDistanceGrid& grid, const Point2& start,
+                      double max_cost = std::numeric_limits<double>::infinity()) const;
+
   /// Per-cell cost per metre, allowed moves and landmark distances for `grid`, cached per grid
   /// version (plan() calls it; call it ahead to keep the first plan of a new map fast).
   void prepare(const ObstacleDistanceGrid& grid);
@@ -117,6 +140,13 @@ class AStarPlanner {
  private:
   PlanResult planWithGoalRule(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal,
                               bool allow_goal_adjust, double max_goal_adjust);
+  /// cost[i] (cost per metre of entering cell i, -1 when not traversable) for the cells of
+  /// [x0, x1] x [y0, y1] (clipped to the grid); `cost` has the grid's size.
+  void fillCosts(const ObstacleDistanceGrid& grid, int x0, int y0, int x1, int y1, std::vector<float>* cost) const;
+  /// Allowed moves of the cells of [x0, x1] x [y0, y1] (clipped) from `cost`: inside the grid,
+  /// into a traversable cell, diagonals only with both side cells traversable.
+  static void fillMoves(const mbot_common::GridGeometry& g, const std::vector<float>& cost, int x0, int y0, int x1,
+                        int y1, std::vector<uint8_t>* moves);
   /// Costs [m-equivalent] from `src` to every cell over the allowed moves (+inf unreachable).
   void dijkstra(int32_t src, int width, double res, std::vector<double>* out);
   /// Nearest cell (Euclidean, centre to centre) to (cx, cy) with distance >= safe within
