@@ -32,6 +32,7 @@ add_library(${PROJECT_NAME}_core
   src/diff_drive.cpp
   src/imu_model.cpp
   src/lidar_model.cpp
+  src/maze_generator.cpp
   src/motor_model.cpp
   src/simulator.cpp
   src/world.cpp
@@ -72,6 +73,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_world.cpp
+    test/test_maze.cpp
     test/test_models.cpp
     test/test_simulator.cpp
     test/test_config.cpp
@@ -85,9 +87,10 @@ if(CATKIN_ENABLE_TESTING)
     MBOT_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-  catkin_install_python(PROGRAMS test/sim_drive_tester.py test/config_check.py
+  catkin_install_python(PROGRAMS test/sim_drive_tester.py test/config_check.py test/maze_world_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/sim_drive.test)
   add_rostest(test/sim_configs.test)
+  add_rostest(test/sim_maze.test)
   roslaunch_add_file_check(launch)
 endif()

@@ -3,8 +3,9 @@
 # launch/sim_core.launch); its controller (~controller) is mbot_firmware_bridge's.
 
 # --- world and time ---
-world: maze                # built-in world (empty | convex | maze) or the path of a map_server YAML
+world: maze                # built-in world (empty | convex | maze | maze_gen) or the path of a map_server YAML
 resolution: 0.01           # built-in world grid resolution [m], 0.005..0.1
+unknown_is_wall: true      # a map YAML's unknown cells (neither free nor occupied, 205 in trinary PGM) are walls
 seed: 1                    # seed of every noise generator (same seed + same commands = same output)
 speedup: 1.0               # simulated seconds per wall second; 0 = as fast as the CPU allows
 clock_rate: 200.0          # /clock publications per simulated second [Hz]
@@ -19,6 +20,18 @@ base_frame: base_link      # child frame of ground_truth/odom
 laser_frame: laser         # frame of scan
 imu_frame: imu_link        # frame of imu
 publish_world_map: true    # publish the world on ground_truth/map (latched nav_msgs/OccupancyGrid)
+
+# --- the generated maze (world: maze_gen); the start cell's centre is the origin, facing +x ---
+maze_seed: 1               # seed of the maze's generator (same options = same maze), >= 0
+maze_cells: 6              # cells along x (and y when maze_cells_y is 0), 2..20
+maze_cells_y: 0            # cells along y, 2..20; 0 = maze_cells
+maze_cell_size: 0.6        # cell pitch, wall centre line to centre line [m], 0.3..2.0
+maze_wall_thickness: 0.05  # [m], 0.005..0.3; the corridor (cell size - thickness) must be >= 0.2 m
+maze_loops: 0.0            # fraction of the inner walls left by the perfect maze that are removed, 0..1 (0 = perfect maze)
+maze_rooms: 0              # number of open 2 x 2-cell rooms carved
+maze_start: corner         # start cell: corner (the south-west cell) | middle
+maze_closed_rooms: 0       # cells walled off on all four sides (unreachable pockets; never the start, the rest stays connected)
+maze_boxed_start: false    # the start cell walled on all four sides
 
 # --- virtual firmware command handling ---
 cmd_timeout: 0.5           # stop when the last cmd_vel / motor_pwm_cmd is older [s]

@@ -6,6 +6,7 @@
 
 #include "mbot_common/params.h"
 #include "mbot_firmware_bridge/wheel_calibration.h"
+#include "mbot_sim/maze_generator.h"
 #include "mbot_sim/simulator.h"
 #include "mbot_sim/simulator_params.h"
 
@@ -15,6 +16,7 @@ namespace mbot_sim {
 struct SimNodeOptions {
   std::string world = "maze";   ///< built-in world name or map YAML path
   double resolution = 0.01;     ///< built-in world resolution [m]
+  bool unknown_is_wall = true;  ///< a map YAML's unknown cells (neither free nor occupied) are walls
   double speedup = 1.0;         ///< simulated s per wall s; 0 = as fast as possible
   double clock_rate = 200.0;    ///< /clock publication rate in simulated time [Hz]
   std::string map_frame = "map";
@@ -37,6 +39,7 @@ template <typename Get>
 bool readSimNodeOptions(Get&& get, SimNodeOptions* o, std::string* why) {
   get("world", &o->world);
   get("resolution", &o->resolution);
+  get("unknown_is_wall", &o->unknown_is_wall);
   get("speedup", &o->speedup);
   get("clock_rate", &o->clock_rate);
   get("map_frame", &o->map_frame);
@@ -50,15 +53,16 @@ bool readSimNodeOptions(Get&& get, SimNodeOptions* o, std::string* why) {
 /// Everything mbot_sim_node reads.
 struct SimNodeConfig {
   SimNodeOptions node;
+  MazeOptions maze;  ///< the `maze_gen` world (read whatever ~world is, so a typo is caught)
   SimulatorOptions sim;
 };
 
-/// The node's whole table: its options, ~calibration/* (what the virtual firmware believes,
-/// loaded from a calibration file; the bridge's table) and the simulator's options (everything
-/// else: config/sim.yaml).
+/// The node's whole table: its options, the maze generator's (~maze_*), ~calibration/* (what
+/// the virtual firmware believes, loaded from a calibration file; the bridge's table) and the
+/// simulator's options (everything else: config/sim.yaml).
 template <typename Get>
 bool readSimNodeConfig(Get&& get, SimNodeConfig* c, std::string* why) {
-  return readSimNodeOptions(get, &c->node, why) &&
+  return readSimNodeOptions(get, &c->node, why) && readMazeOptions(get, &c->maze, why) &&
          mbot_firmware_bridge::readCalibration(get, &c->sim.calibration, why, "calibration") &&
          readSimulatorOptions(get, &c->sim, why);
 }

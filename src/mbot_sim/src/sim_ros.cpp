@@ -27,7 +27,7 @@ bool SimNode::init() {
   node_opts_ = config.node;
   const SimulatorOptions& opts = config.sim;
   try {
-    GridWorld world = makeWorld(node_opts_.world, node_opts_.resolution);
+    GridWorld world = makeWorld(node_opts_.world, node_opts_.resolution, config.maze, node_opts_.unknown_is_wall);
     ROS_INFO_STREAM("mbot_sim: world '" << world.name() << "' " << world.width() << " x "
                     << world.height() << " cells at " << world.resolution() << " m, "
                     << world.occupiedCount() << " occupied");

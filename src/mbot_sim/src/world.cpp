@@ -1,5 +1,7 @@
 #include "mbot_sim/world.h"
 
+#include "mbot_sim/maze_generator.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -401,7 +403,7 @@ void GridWorld::addWall(double x1, double y1, double x2, double y2, double thick
   fillConvexPolygon({{ax + nx, ay + ny}, {ax - nx, ay - ny}, {bx - nx, by - ny}, {bx + nx, by + ny}});
 }
 
-GridWorld loadMapYaml(const std::string& yaml_path) {
+GridWorld loadMapYaml(const std::string& yaml_path, bool unknown_is_wall) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(yaml_path);
@@ -452,16 +454,49 @@ GridWorld loadMapYaml(const std::string& yaml_path) {
     for (int col = 0; col < img.width; ++col) {
       const double v = static_cast<double>(img.pixels[static_cast<size_t>(row) * img.width + col]) / img.maxval;
       const double p = negate ? v : 1.0 - v;
-      if (p > occ_th) g.setOccupied(col, img.height - 1 - row, true);
+      // map_server: occupied when p > occupied_thresh, free when p < free_thresh, else unknown.
+      if (p > occ_th || (unknown_is_wall && !(p < free_th))) g.setOccupied(col, img.height - 1 - row, true);
     }
   }
   g.setName(yaml_path);
   return g;
 }
 
-std::vector<std::string> builtinWorldNames() { return {"empty", "convex", "maze"}; }
+void saveMapYaml(const std::string& yaml_path, const mbot_common::GridGeometry& geo, const std::vector<int8_t>& cells) {
+  if (geo.width <= 0 || geo.height <= 0 || !(geo.resolution > 0.0) || cells.size() != geo.size()) {
+    throw WorldError("map file '" + yaml_path + "': cannot save: the cells do not match the grid's size");
+  }
+  const size_t dot = yaml_path.find_last_of('.');
+  const size_t slash = yaml_path.find_last_of('/');
+  const std::string stem =
+      (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? yaml_path.substr(0, dot) : yaml_path;
+  const std::string pgm_path = stem + ".pgm";
+  const std::string pgm_name = slash == std::string::npos ? pgm_path : pgm_path.substr(slash + 1);
+  std::ofstream pgm(pgm_path, std::ios::binary);
+  if (!pgm) throw WorldError("map file '" + yaml_path + "': cannot write '" + pgm_path + "'");
+  pgm << "P5\n" << geo.width << " " << geo.height << "\n255\n";
+  std::vector<unsigned char> row(static_cast<size_t>(geo.width));
+  for (int y = geo.height - 1; y >= 0; --y) {
+    for (int x = 0; x < geo.width; ++x) {
+      const int8_t v = cells[geo.index(x, y)];
+      row[x] = v == 100 ? 0 : (v == 0 ? 254 : 205);
+    }
+    pgm.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size()));
+  }
+  std::ofstream yaml(yaml_path);
+  yaml.precision(17);
+  yaml << "image: " << pgm_name << "\nmode: trinary\nresolution: " << geo.resolution << "\norigin: [" << geo.origin_x
+       << ", " << geo.origin_y << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  if (!pgm || !yaml) throw WorldError("map file '" + yaml_path + "': write failed");
+}
+
+std::vector<std::string> builtinWorldNames() { return {"empty", "convex", "maze", "maze_gen"}; }
 
 GridWorld makeBuiltinWorld(const std::string& name, double resolution) {
+  return makeBuiltinWorld(name, resolution, MazeOptions());
+}
+
+GridWorld makeBuiltinWorld(const std::string& name, double resolution, const MazeOptions& maze) {
   if (!(resolution >= 0.005 && resolution <= 0.1)) {
     std::ostringstream msg;
     msg << "built-in world '" << name << "': resolution must be in [0.005, 0.1] m, got " << resolution;
@@ -474,18 +509,24 @@ GridWorld makeBuiltinWorld(const std::string& name, double resolution) {
     g = makeConvex(resolution);
   } else if (name == "maze") {
     g = makeMaze(resolution);
+  } else if (name == "maze_gen") {
+    g = makeMazeWorld(maze, resolution);
   } else {
-    throw WorldError("unknown built-in world '" + name + "' (expected empty, convex or maze)");
+    throw WorldError("unknown built-in world '" + name + "' (expected empty, convex, maze or maze_gen)");
   }
   g.setName(name);
   return g;
 }
 
 GridWorld makeWorld(const std::string& spec, double resolution) {
+  return makeWorld(spec, resolution, MazeOptions(), true);
+}
+
+GridWorld makeWorld(const std::string& spec, double resolution, const MazeOptions& maze, bool unknown_is_wall) {
   for (const auto& n : builtinWorldNames()) {
-    if (spec == n) return makeBuiltinWorld(spec, resolution);
+    if (spec == n) return makeBuiltinWorld(spec, resolution, maze);
   }
-  return loadMapYaml(spec);
+  return loadMapYaml(spec, unknown_is_wall);
 }
 
 }  // namespace mbot_sim

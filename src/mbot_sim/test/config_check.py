@@ -109,6 +109,15 @@ class ConfigTest(unittest.TestCase):
         code, out = self.run_bad("_start_x:=2.5", "_world:=empty")  # on the east wall
         self.assertNotEqual(code, 0)
         self.assertIn("start pose", out)
+        code, out = self.run_bad("_world:=maze_gen", "_maze_cells:=1")
+        self.assertNotEqual(code, 0)
+        self.assertIn("~maze_cells", out)
+        code, out = self.run_bad("_world:=maze_gen", "_maze_start:=edge")
+        self.assertNotEqual(code, 0)
+        self.assertIn("~maze_start", out)
+        code, out = self.run_bad("_world:=maze_gen", "_maze_cells:=2", "_maze_closed_rooms:=1", "_maze_rooms:=1")
+        self.assertNotEqual(code, 0)
+        self.assertIn("maze_rooms", out)
 
 
 if __name__ == "__main__":

@@ -17,7 +17,8 @@ namespace {
 const std::string kDir = PACKAGE_DIR;
 
 auto readSimYaml = [](auto& get, SimNodeConfig* c, std::string* why) {
-  return readSimNodeOptions(get, &c->node, why) && readSimulatorOptions(get, &c->sim, why);
+  return readSimNodeOptions(get, &c->node, why) && readMazeOptions(get, &c->maze, why) &&
+         readSimulatorOptions(get, &c->sim, why);
 };
 auto readAll = [](auto& get, SimNodeConfig* c, std::string* why) { return readSimNodeConfig(get, c, why); };
 }  // namespace

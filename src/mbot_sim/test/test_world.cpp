@@ -135,7 +135,7 @@ TEST(World, BuiltinWorldsHaveAFreeStartAndRoomForTheSquare) {
     const GridWorld g = mbot_sim::makeBuiltinWorld(name, 0.01);
     EXPECT_GT(g.occupiedCount(), 1000u) << name;
     EXPECT_GE(g.clearance(0.0, 0.0), 0.2) << name;
-    if (name == "maze") continue;
+    if (name == "maze" || name == "maze_gen") continue;  // mazes: test_maze.cpp
     // The 1 m square forward-left, with the robot's 0.1 m radius and margin.
     double worst = kInf;
     for (int i = 0; i <= 100; ++i) {
@@ -147,6 +147,32 @@ TEST(World, BuiltinWorldsHaveAFreeStartAndRoomForTheSquare) {
   }
   EXPECT_THROW(mbot_sim::makeBuiltinWorld("nope", 0.01), WorldError);
   EXPECT_THROW(mbot_sim::makeBuiltinWorld("maze", 0.5), WorldError);
+}
+
+TEST(World, SavedMapLoadsBack) {
+  const std::string dir = tempDir();
+  const mbot_common::GridGeometry geo{7, 5, 0.05, -0.2, 0.35};
+  std::vector<int8_t> cells(geo.size());
+  std::mt19937 rng(2);
+  const int8_t values[3] = {0, 100, -1};
+  for (auto& c : cells) c = values[rng() % 3];
+  mbot_sim::saveMapYaml(dir + "/s.yaml", geo, cells);
+  const GridWorld walls = mbot_sim::loadMapYaml(dir + "/s.yaml");
+  const GridWorld free = mbot_sim::loadMapYaml(dir + "/s.yaml", false);
+  ASSERT_EQ(walls.width(), 7);
+  ASSERT_EQ(walls.height(), 5);
+  EXPECT_DOUBLE_EQ(walls.resolution(), 0.05);
+  EXPECT_DOUBLE_EQ(walls.originX(), -0.2);
+  EXPECT_DOUBLE_EQ(walls.originY(), 0.35);
+  for (int cy = 0; cy < 5; ++cy) {
+    for (int cx = 0; cx < 7; ++cx) {
+      const int8_t c = cells[geo.index(cx, cy)];
+      EXPECT_EQ(walls.occupied(cx, cy), c != 0) << cx << "," << cy;
+      EXPECT_EQ(free.occupied(cx, cy), c == 100) << cx << "," << cy;
+    }
+  }
+  EXPECT_THROW(mbot_sim::saveMapYaml(dir + "/bad.yaml", geo, std::vector<int8_t>(3, 0)), WorldError);
+  EXPECT_THROW(mbot_sim::saveMapYaml("/nonexistent_dir/x.yaml", geo, cells), WorldError);
 }
 
 TEST(World, EmptyArenaAndMazeGeometry) {
@@ -181,9 +207,22 @@ TEST(World, LoadsMapServerPgmAndYaml) {
   EXPECT_DOUBLE_EQ(g.originY(), 2.0);
   for (int cx = 0; cx < 4; ++cx) {
     EXPECT_TRUE(g.occupied(cx, 2)) << "image top row is the highest y";
-    EXPECT_FALSE(g.occupied(cx, 1)) << "unknown is free";
+    EXPECT_TRUE(g.occupied(cx, 1)) << "unknown is a wall by default";
     EXPECT_FALSE(g.occupied(cx, 0));
   }
+  const GridWorld u = mbot_sim::loadMapYaml(dir + "/m.yaml", false);
+  for (int cx = 0; cx < 4; ++cx) {
+    EXPECT_TRUE(u.occupied(cx, 2));
+    EXPECT_FALSE(u.occupied(cx, 1)) << "unknown is free with unknown_is_wall false";
+    EXPECT_FALSE(u.occupied(cx, 0));
+  }
+  // The thresholds decide, as in map_server: 205 (p = 0.196078 > free_thresh 0.196) is
+  // unknown, 206 free.
+  writeFile(dir + "/th.pgm", std::string("P5\n2 1\n255\n") + static_cast<char>(205) + static_cast<char>(206));
+  writeFile(dir + "/th.yaml", "image: th.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: trinary\n");
+  const GridWorld th = mbot_sim::loadMapYaml(dir + "/th.yaml");
+  EXPECT_TRUE(th.occupied(0, 0));
+  EXPECT_FALSE(th.occupied(1, 0));
   int cx, cy;
   ASSERT_TRUE(g.worldToCell(-0.95, 2.25, &cx, &cy));
   EXPECT_EQ(cx, 0);

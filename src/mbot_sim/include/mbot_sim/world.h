@@ -74,25 +74,44 @@ class GridWorld {
   mutable bool dist_valid_ = false;
 };
 
+struct MazeOptions;  // mbot_sim/maze_generator.h
+
 /// Loads a map_server map: the YAML file (keys image, resolution, origin, negate,
 /// occupied_thresh, free_thresh, optional mode trinary|scale) and its PGM image (P5 or P2; path
-/// relative to the YAML file). A cell is occupied when its occupancy probability
-/// ((maxval - value) / maxval, or value / maxval with negate) exceeds occupied_thresh; every
-/// other cell, unknown ones included, is free. Throws WorldError naming the file and the key.
-GridWorld loadMapYaml(const std::string& yaml_path);
+/// relative to the YAML file). With p the occupancy probability ((maxval - value) / maxval, or
+/// value / maxval with negate) a cell is occupied when p > occupied_thresh, free when
+/// p < free_thresh (as map_server), and unknown otherwise (205 in a trinary PGM); unknown cells
+/// are walls when `unknown_is_wall` (the default: a SLAM map's unexplored outside and unseen
+/// pockets stop the robot and the lidar), else free. Throws WorldError naming the file and the
+/// key.
+GridWorld loadMapYaml(const std::string& yaml_path, bool unknown_is_wall = true);
 
-/// Names of the built-in worlds: "empty", "convex", "maze".
+/// Writes a map_server map: `yaml_path` and a trinary P5 image beside it (the YAML's name with
+/// .pgm): cells[index] 100 -> 0 (occupied), 0 -> 254 (free), anything else -> 205 (unknown);
+/// mode trinary, occupied_thresh 0.65, free_thresh 0.196, row 0 of the grid the image's bottom
+/// row. loadMapYaml reads it back. Throws WorldError on a size mismatch or a file that cannot
+/// be written.
+void saveMapYaml(const std::string& yaml_path, const mbot_common::GridGeometry& geo, const std::vector<int8_t>& cells);
+
+/// Names of the built-in worlds: "empty", "convex", "maze", "maze_gen".
 std::vector<std::string> builtinWorldNames();
 /// A built-in world at `resolution` [m]:
 ///  - empty:  a 4 x 4 m arena (wall centre lines at x, y = -1.5 and 2.5), walls 0.05 m;
 ///  - convex: an octagonal room with five convex obstacles (triangle, rectangle, pentagon,
 ///            hexagon, diamond) outside the square x, y in [-0.35, 1.35];
 ///  - maze:   a BotLab-style 5 x 5 cell maze, 3 x 3 m, 0.6 m corridors, 0.05 m walls, with the
-///            start (0, 0) in the middle of the west column.
-/// Throws WorldError for an unknown name or a resolution outside [0.005, 0.1] m.
+///            start (0, 0) in the middle of the west column;
+///  - maze_gen: a generated maze (mbot_sim/maze_generator.h) from `maze`, the start cell's
+///            centre at (0, 0) (default MazeOptions in the overload without `maze`).
+/// Throws WorldError for an unknown name, a resolution outside [0.005, 0.1] m or invalid maze
+/// options (the message names the parameter).
 GridWorld makeBuiltinWorld(const std::string& name, double resolution);
+GridWorld makeBuiltinWorld(const std::string& name, double resolution, const MazeOptions& maze);
 
-/// The world named by `spec`: a built-in name, or otherwise the path of a map YAML file.
+/// The world named by `spec`: a built-in name, or otherwise the path of a map YAML file
+/// (unknown cells are walls). The overload is the node's: maze options for `maze_gen`, and
+/// unknown_is_wall for a map file.
 GridWorld makeWorld(const std::string& spec, double resolution);
+GridWorld makeWorld(const std::string& spec, double resolution, const MazeOptions& maze, bool unknown_is_wall);
 
 }  // namespace mbot_sim
