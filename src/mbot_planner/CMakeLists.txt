@@ -86,6 +86,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config.cpp
     test/test_cost_field.cpp
     test/test_distance_grid.cpp
+    test/test_incremental_prepare.cpp
     test/test_pure_pursuit.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core mbot_common_core gtest_main)

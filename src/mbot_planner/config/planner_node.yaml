@@ -11,6 +11,7 @@ allow_goal_adjust: false        # default false: a goal that is not safe uses th
 max_goal_adjust: 0.3            # default 0.3 m: search radius for allow_goal_adjust, [0, 100)
 simplify: true                  # default true: drop collinear waypoints and shortcut by line of sight
 landmarks: 4                    # default 4: landmarks of the ALT heuristic (one Dijkstra each per map update), 0..16; 0 = octile only
+landmark_refresh_plans: 20      # default 20: on a changing map the landmarks are kept valid incrementally (relaxed graph); after this many plans on an unchanged map they are recomputed from scratch, >= 0; 0 = never
 shortcut_clearance: 0.25        # default 0.25 m: a shortcut keeps min(this, the clearance at the corners it skips), [0, 100)
 occupied_threshold: 50          # default 50: map values >= this are obstacles, 1..100
 unknown_is_obstacle: true       # default true: unknown cells (-1) are obstacles

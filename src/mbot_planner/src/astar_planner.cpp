@@ -63,6 +63,7 @@ bool AStarOptions::valid(std::string* why) const {
   if (!(shortcut_clearance >= 0.0 && shortcut_clearance < 100.0))
     return fail("shortcut_clearance must be in [0, 100) m");
   if (landmarks < 0 || landmarks > 16) return fail("landmarks must be in 0..16");
+  if (landmark_refresh_plans < 0) return fail("landmark_refresh_plans must be >= 0 (0 = never)");
   return true;
 }
 
@@ -199,19 +200,38 @@ void AStarPlanner::fillMoves(const GridGeometry& g, const std::vector<float>& co
 }
 
 void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
-  if (cost_version_ == grid.version() && cost_.size() == grid.geometry().size()) return;
   const GridGeometry& g = grid.geometry();
+  if (cost_version_ == grid.version() && cost_.size() == g.size()) return;
+  int x0, y0, x1, y1;
+  if (cost_version_ != 0 && cost_.size() == g.size() && grid.changedSince(cost_version_, &x0, &y0, &x1, &y1)) {
+    updatePrepared(grid, x0, y0, x1, y1);
+    cost_version_ = grid.version();
+    ++incremental_preparations_;
+    return;
+  }
   cost_.assign(g.size(), -1.0f);
   fillCosts(grid, 0, 0, g.width - 1, g.height - 1, &cost_);
   moves_.assign(g.size(), 0);
   fillMoves(g, cost_, 0, 0, g.width - 1, g.height - 1, &moves_);
+  buildLandmarks(g);
+  cost_version_ = grid.version();
+  ++preparations_;
+}
+
+void AStarPlanner::buildLandmarks(const GridGeometry& g) {
   // Landmarks: farthest-point placement over the component of the first safe cell.
   num_landmarks_ = 0;
   lm_.clear();
+  lmd_.clear();
+  rcost_.clear();
+  rmoves_.clear();
+  lm_relaxed_ = false;
+  plans_since_change_ = 0;
   int32_t seed = -1;
   for (size_t i = 0; i < cost_.size() && seed < 0; ++i) {
     if (cost_[i] >= 0.0f) seed = static_cast<int32_t>(i);
   }
+  if (opts_.landmarks > 0 && seed < 0) lm_relaxed_ = true;  // missing: searched once a cell is safe
   if (opts_.landmarks > 0 && seed >= 0) {
     const size_t n = cost_.size();
     const int k = opts_.landmarks;
@@ -227,19 +247,102 @@ void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
     };
     int32_t lm = farthest(d);
     lm_.assign(n * k, INFINITY);
+    lmd_.assign(n * k, INFINITY);
     for (int j = 0; j < k; ++j) {
       dijkstra(lm, g.width, g.resolution, &d);
       for (size_t i = 0; i < n; ++i) {
         lm_[i * k + j] = static_cast<float>(d[i]);
+        lmd_[i * k + j] = d[i];
         nearest[i] = std::min(nearest[i], d[i]);
       }
       lm = farthest(nearest);
     }
     num_landmarks_ = k;
+    rcost_ = cost_;
+    rmoves_ = moves_;
     landmark_searches_ += static_cast<uint64_t>(k) + 1;
   }
-  cost_version_ = grid.version();
-  ++preparations_;
+}
+
+void AStarPlanner::updatePrepared(const ObstacleDistanceGrid& grid, int x0, int y0, int x1, int y1) {
+  const GridGeometry& g = grid.geometry();
+  x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(g.width - 1, x1), y1 = std::min(g.height - 1, y1);
+  if (x0 > x1 || y0 > y1) return;  // nothing changed
+  plans_since_change_ = 0;
+  fillCosts(grid, x0, y0, x1, y1, &cost_);
+  fillMoves(g, cost_, x0 - 1, y0 - 1, x1 + 1, y1 + 1, &moves_);
+  if (num_landmarks_ == 0) {
+    if (opts_.landmarks > 0) lm_relaxed_ = true;
+    return;
+  }
+  // Relaxed graph: lowest cost per cell, union of the moves. Any lowering = a decreased edge.
+  const int bx0 = std::max(0, x0 - 1), by0 = std::max(0, y0 - 1);
+  const int bx1 = std::min(g.width - 1, x1 + 1), by1 = std::min(g.height - 1, y1 + 1);
+  bool decreased = false;
+  for (int y = by0; y <= by1; ++y) {
+    for (int x = bx0; x <= bx1; ++x) {
+      const size_t i = g.index(x, y);
+      const float c = cost_[i];
+      float& rc = rcost_[i];
+      if (c >= 0.0f && (rc < 0.0f || c < rc)) rc = c, decreased = true;
+      const uint8_t m = rmoves_[i] | moves_[i];
+      if (m != rmoves_[i]) rmoves_[i] = m, decreased = true;
+      if (rc != c || rmoves_[i] != moves_[i]) lm_relaxed_ = true;
+    }
+  }
+  if (!decreased) return;  // every edge as expensive or more: the distances stay a lower bound
+  // Decreased edges end in cells of the box + 2 (into a cheaper cell of the box, or a new move
+  // from a cell of the box + 1): seed each such cell with its best in-edge, then a decrease-only
+  // Dijkstra per landmark.
+  const int K = num_landmarks_;
+  const int W = g.width;
+  const double res = g.resolution;
+  const int32_t off[8] = {1, -1, W, -W, W + 1, -W + 1, W - 1, -W - 1};
+  const double len[8] = {res, res, res, res, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2, res * M_SQRT2};
+  const int sx0 = std::max(0, x0 - 2), sy0 = std::max(0, y0 - 2);
+  const int sx1 = std::min(g.width - 1, x1 + 2), sy1 = std::min(g.height - 1, y1 + 2);
+  auto key = [](double v) { return static_cast<uint64_t>(v * 1e6 + 0.5); };
+  RadixHeap q;
+  for (int j = 0; j < K; ++j) {
+    q.clear();
+    for (int y = sy0; y <= sy1; ++y) {
+      for (int x = sx0; x <= sx1; ++x) {
+        const int32_t t = static_cast<int32_t>(g.index(x, y));
+        if (rcost_[t] < 0.0f) continue;
+        double best = lmd_[static_cast<size_t>(t) * K + j];
+        for (int k = 0; k < 8; ++k) {
+          const int px = x - kMoveDx[k], py = y - kMoveDy[k];
+          if (!g.inside(px, py)) continue;
+          const int32_t s = t - off[k];
+          if (!(rmoves_[s] >> k & 1u)) continue;
+          const double v = lmd_[static_cast<size_t>(s) * K + j] + len[k] * rcost_[t];
+          if (v < best) best = v;
+        }
+        if (best < lmd_[static_cast<size_t>(t) * K + j]) {
+          lmd_[static_cast<size_t>(t) * K + j] = best;
+          lm_[static_cast<size_t>(t) * K + j] = static_cast<float>(best);
+          q.push(key(best), t);
+        }
+      }
+    }
+    while (!q.empty()) {
+      const auto e = q.pop();
+      const int32_t c = e.second;
+      const double dc = lmd_[static_cast<size_t>(c) * K + j];
+      if (key(dc) < e.first) continue;  // stale entry
+      for (unsigned mk = rmoves_[c]; mk != 0; mk &= mk - 1) {
+        const int k = __builtin_ctz(mk);
+        const int32_t ni = c + off[k];
+        const double nd = dc + len[k] * rcost_[ni];
+        double& dn = lmd_[static_cast<size_t>(ni) * K + j];
+        if (nd < dn) {
+          dn = nd;
+          lm_[static_cast<size_t>(ni) * K + j] = static_cast<float>(nd);
+          q.push(key(nd), ni);
+        }
+      }
+    }
+  }
 }
 
 void AStarPlanner::dijkstra(int32_t src, int width, double res, std::vector<double>* out) {
@@ -454,6 +557,10 @@ PlanResult AStarPlanner::planWithGoalRule(const ObstacleDistanceGrid& grid, cons
     stamp_ = 1;
   }
   prepare(grid);
+  if (lm_relaxed_ && opts_.landmark_refresh_plans > 0 && ++plans_since_change_ >= opts_.landmark_refresh_plans) {
+    buildLandmarks(g);  // the map was stable long enough: landmarks of the current graph again
+    ++landmark_refreshes_;
+  }
   const double res = g.resolution;
   const int W = g.width;
   const int32_t start_i = static_cast<int32_t>(g.index(sx, sy));

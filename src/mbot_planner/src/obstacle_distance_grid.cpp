@@ -77,6 +77,7 @@ void ObstacleDistanceGrid::build(const GridGeometry& geometry, const std::vector
   for (size_t i = 0; i < values.size(); ++i) obstacle_[i] = isObstacleValue(values[i]) ? 1 : 0;
   dist_.assign(geom_.size(), 0.0f);
   version_ = ++g_version;
+  history_.clear();
   if (geom_.size() == 0) return;
   transformWindow(0, 0, geom_.width - 1, geom_.height - 1, 0, 0, geom_.width - 1, geom_.height - 1);
 }
@@ -103,8 +104,21 @@ void ObstacleDistanceGrid::updateRegion(const std::vector<int8_t>& values, int x
   const int c = static_cast<int>(std::ceil(opts_.cap() / geom_.resolution)) + 1;
   const int wx0 = std::max(0, x0 - c), wy0 = std::max(0, y0 - c);
   const int wx1 = std::min(geom_.width - 1, x1 + c), wy1 = std::min(geom_.height - 1, y1 + c);
+  const uint64_t before = version_;
   transformWindow(std::max(0, x0 - 2 * c), std::max(0, y0 - 2 * c), std::min(geom_.width - 1, x1 + 2 * c),
                   std::min(geom_.height - 1, y1 + 2 * c), wx0, wy0, wx1, wy1);
+  if (history_.size() >= kHistory) history_.erase(history_.begin());
+  history_.push_back({before, version_, wx0, wy0, wx1, wy1});
+}
+
+bool ObstacleDistanceGrid::changedSince(uint64_t version, int* x0, int* y0, int* x1, int* y1) const {
+  *x0 = geom_.width, *y0 = geom_.height, *x1 = -1, *y1 = -1;
+  if (version == version_) return true;
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+    *x0 = std::min(*x0, it->x0), *y0 = std::min(*y0, it->y0), *x1 = std::max(*x1, it->x1), *y1 = std::max(*y1, it->y1);
+    if (it->from == version) return true;
+  }
+  return false;
 }
 
 void ObstacleDistanceGrid::transformWindow(int x0, int y0, int x1, int y1, int wx0, int wy0, int wx1,

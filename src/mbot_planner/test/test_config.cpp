@@ -44,7 +44,8 @@ TEST(Config, TablesNameEveryFieldOnce) {
   mbot_common::ParamRecorder r;
   std::string why;
   ASSERT_TRUE(readPlannerNodeOptions(r, &p, &why)) << why;
-  EXPECT_EQ(r.names().size(), 21u);
+  EXPECT_EQ(r.names().size(), 22u);
+  EXPECT_EQ(r.values().at("landmark_refresh_plans"), "20");
   EXPECT_EQ(r.values().count("max_time_s"), 1u);
   EXPECT_EQ(r.values().at("max_time_s"), "0.5");
   EXPECT_EQ(r.values().count("max_planning_time"), 0u);
@@ -72,7 +73,8 @@ TEST(Config, InvalidValuesNameTheParameter) {
       {"robot_radius", "robot_radius: -0.1"},  {"max_time_s", "max_time_s: -1.0"},
       {"distance_cap", "distance_cap: 0.05"},  {"distance_cap", "distance_cap: -1.0"},
       {"tf_timeout", "tf_timeout: 11.0"},      {"map_frame", "map_frame: ''"},
-      {"distance_grid_display_max", "distance_grid_display_max: 0.0"}};
+      {"distance_grid_display_max", "distance_grid_display_max: 0.0"},
+      {"landmark_refresh_plans", "landmark_refresh_plans: -1"}};
   for (const auto& c : planner) {
     EXPECT_NE(whyInvalid<PlannerNodeOptions>(kPlannerTable, c.second).find(c.first), std::string::npos) << c.second;
   }

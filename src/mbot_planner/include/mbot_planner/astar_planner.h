@@ -40,6 +40,11 @@ struct AStarOptions {
   /// max(octile, d(L, goal) - d(L, n)) stays admissible and consistent, and cells in another
   /// connected component than the goal are pruned at once.
   int landmarks = 4;
+  /// On a changing map the landmark distances are kept valid incrementally (see prepare()); they
+  /// may then be those of a relaxed graph (cells that were ever free stay free for them), which
+  /// keeps A* exact but weakens the heuristic. After this many plans on an unchanged map they are
+  /// recomputed from scratch (0 = never), >= 0.
+  int landmark_refresh_plans = 20;
   /// [m] a shortcut segment must keep min(this, the clearance of the path it replaces) and at
   /// least radius + margin everywhere.
   double shortcut_clearance = 0.25;
@@ -130,12 +135,33 @@ class AStarPlanner {
 
   /// Per-cell cost per metre, allowed moves and landmark distances for `grid`, cached per grid
   /// version (plan() calls it; call it ahead to keep the first plan of a new map fast).
+  ///
+  /// Incremental: when the planner was last prepared on an earlier version of the same grid and
+  /// the grid knows the box changed since (ObstacleDistanceGrid::changedSince: updateRegion()
+  /// calls only), costs are recomputed in that box and moves in the box + 1 cell. The landmark
+  /// distances are the exact distances of a *relaxed* graph whose every edge costs no more than
+  /// the current one (per cell: the lowest cost since the last full landmark search; moves: the
+  /// union), so max(octile, ALT) stays admissible and consistent and the component pruning stays
+  /// sound (the current graph's components are inside the relaxed graph's). A cell that became
+  /// more expensive or blocked changes nothing; a cell that became cheaper or free lowers the
+  /// relaxed graph there and the landmark distances are lowered by a Dijkstra seeded at the
+  /// changed edges (decrease-only, exact, work proportional to the cells whose distance drops).
+  /// After landmark_refresh_plans plans on an unchanged map a relaxed (or missing) landmark set
+  /// is recomputed from scratch. Anything else (a build(), another grid, a too old version) is a
+  /// full preparation.
   void prepare(const ObstacleDistanceGrid& grid);
   int numLandmarks() const { return num_landmarks_; }
-  /// How often prepare() rebuilt the per-grid data (costs, moves, landmarks) so far.
+  /// How often prepare() rebuilt the per-grid data (costs, moves, landmarks) from scratch so far.
   uint64_t preparations() const { return preparations_; }
-  /// How many Dijkstra searches the landmark placement ran so far (landmarks + 1 per preparation).
+  /// How often prepare() updated a changed box only.
+  uint64_t incrementalPreparations() const { return incremental_preparations_; }
+  /// How many Dijkstra searches the landmark placement ran so far (landmarks + 1 per full
+  /// landmark search: full preparations and refreshes).
   uint64_t landmarkSearches() const { return landmark_searches_; }
+  /// Full landmark searches of the refresh rule (landmark_refresh_plans) so far.
+  uint64_t landmarkRefreshes() const { return landmark_refreshes_; }
+  /// True when the landmark distances are those of a relaxed graph or missing (not yet refreshed).
+  bool landmarksRelaxed() const { return lm_relaxed_; }
 
  private:
   PlanResult planWithGoalRule(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal,
@@ -147,6 +173,10 @@ class AStarPlanner {
   /// into a traversable cell, diagonals only with both side cells traversable.
   static void fillMoves(const mbot_common::GridGeometry& g, const std::vector<float>& cost, int x0, int y0, int x1,
                         int y1, std::vector<uint8_t>* moves);
+  /// Farthest-point landmark placement and one Dijkstra per landmark on the current costs/moves.
+  void buildLandmarks(const mbot_common::GridGeometry& g);
+  /// The incremental part of prepare() for the changed box [x0, x1] x [y0, y1].
+  void updatePrepared(const ObstacleDistanceGrid& grid, int x0, int y0, int x1, int y1);
   /// Costs [m-equivalent] from `src` to every cell over the allowed moves (+inf unreachable).
   void dijkstra(int32_t src, int width, double res, std::vector<double>* out);
   /// Nearest cell (Euclidean, centre to centre) to (cx, cy) with distance >= safe within
@@ -166,10 +196,17 @@ class AStarPlanner {
   std::vector<float> cost_;
   std::vector<uint8_t> moves_;  ///< per cell: bit k = move k allowed
   std::vector<float> lm_;       ///< per cell, num_landmarks_ consecutive: d(L_i, cell), +inf unreachable
+  std::vector<double> lmd_;     ///< the same in double (incremental updates never accumulate float rounding)
+  std::vector<float> rcost_;    ///< relaxed graph of the landmark distances: lowest cost per cell (-1 never free)
+  std::vector<uint8_t> rmoves_;  ///< relaxed graph: union of the moves
   int num_landmarks_ = 0;
+  bool lm_relaxed_ = false;
+  int plans_since_change_ = 0;
   uint64_t cost_version_ = 0;
   uint64_t preparations_ = 0;
+  uint64_t incremental_preparations_ = 0;
   uint64_t landmark_searches_ = 0;
+  uint64_t landmark_refreshes_ = 0;
   /// Open cells keyed by f in micrometres << 16 | straight-line deviation (tie-breaker); lazy
   /// deletion (a cell may be queued more than once, the first pop closes it).
   RadixHeap open_;

@@ -54,6 +54,12 @@ class ObstacleDistanceGrid {
   const std::vector<float>& distances() const { return dist_; }
   /// Changes (to a value never used before, across all grids) whenever the distances change.
   uint64_t version() const { return version_; }
+  /// The box of cells whose distances may differ between `version` (an earlier version() of this
+  /// grid) and now: true with [x0, x1] x [y0, y1] (x0 > x1 when nothing changed) when the grid
+  /// knows it — only updateRegion() calls since `version`, at most kHistory of them; false
+  /// otherwise (build() since, too old, another grid's version): everything may have changed.
+  bool changedSince(uint64_t version, int* x0, int* y0, int* x1, int* y1) const;
+  static constexpr size_t kHistory = 64;
   bool isObstacleValue(int8_t v) const {
     return v < 0 ? opts_.unknown_is_obstacle : v >= opts_.occupied_threshold;
   }
@@ -68,6 +74,12 @@ class ObstacleDistanceGrid {
   std::vector<uint8_t> obstacle_;
   std::vector<float> dist_;
   uint64_t version_ = 0;
+  /// updateRegion() calls since the last build(): version before, version after, written box.
+  struct Change {
+    uint64_t from, to;
+    int x0, y0, x1, y1;
+  };
+  std::vector<Change> history_;
   // Scratch buffers of the 1-D transform.
   std::vector<double> f_, d_, z_, col_;
   std::vector<int> v_;

@@ -27,6 +27,7 @@ bool readAStarOptions(Get&& get, AStarOptions* o, std::string* why) {
   get("max_goal_adjust", &o->max_goal_adjust);
   get("simplify", &o->simplify);
   get("landmarks", &o->landmarks);
+  get("landmark_refresh_plans", &o->landmark_refresh_plans);
   get("shortcut_clearance", &o->shortcut_clearance);
   return o->valid(why);
 }
