@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.10)
+project(mbot_explore)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  geometry_msgs
+  mbot_common
+  mbot_mapping
+  mbot_msgs
+  mbot_planner
+  nav_msgs
+  roscpp
+  std_srvs
+  tf2_ros
+  visualization_msgs
+)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS geometry_msgs mbot_common mbot_mapping mbot_msgs mbot_planner nav_msgs roscpp std_srvs tf2_ros
+                 visualization_msgs
+)
+
+set(OWN_WARNINGS -Wall -Wextra -Werror)
+
+# Core library: no ROS. Built with its own include directory and the cores it links only.
+add_library(${PROJECT_NAME}_core
+  src/coverage.cpp
+  src/explorer.cpp
+  src/frontier_finder.cpp
+  src/frontier_goals.cpp
+  src/target_selector.cpp
+)
+target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+target_link_libraries(${PROJECT_NAME}_core mbot_planner_core mbot_common_core)
+add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
+target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
+
+# Benchmark (not a test): frontier update incremental vs full, one decision cycle.
+add_executable(bench_explore bench/bench_explore.cpp)
+target_link_libraries(bench_explore ${PROJECT_NAME}_core)
+add_dependencies(bench_explore ${catkin_EXPORTED_TARGETS})
+target_compile_options(bench_explore PRIVATE ${OWN_WARNINGS})
+
+install(TARGETS bench_explore ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+install(DIRECTORY config
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
+install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # Core tests: no roscore, no catkin include directories.
+  catkin_add_gtest(test_${PROJECT_NAME}
+    test/test_coverage.cpp
+    test/test_explorer.cpp
+    test/test_frontiers.cpp
+    test/test_target_selector.cpp
+  )
+  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core mbot_common_core gtest_main)
+  target_compile_definitions(test_${PROJECT_NAME} PRIVATE PACKAGE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
+endif()

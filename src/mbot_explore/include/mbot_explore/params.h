@@ -1,0 +1,50 @@
+// The parameter tables of the core options (the convention of mbot_common/params.h): every
+// parameter is named once, its name is the field's name, its default the field's initial value.
+// robot_radius, safety_margin and occupied_threshold are the planner's (read once, in the node's
+// table, through mbot_planner's tables). Core: no ROS.
+#pragma once
+
+#include <string>
+
+#include "mbot_explore/explorer.h"
+#include "mbot_explore/frontier_goals.h"
+#include "mbot_explore/target_selector.h"
+
+namespace mbot_explore {
+
+/// lidar_range, goal_search_radius, max_view_checks (robot_radius and safety_margin come from
+/// the planner's table).
+template <typename Get>
+bool readFrontierGoalOptions(Get&& get, FrontierGoalOptions* o, std::string* why) {
+  get("lidar_range", &o->lidar_range);
+  get("goal_search_radius", &o->goal_search_radius);
+  get("max_view_checks", &o->max_view_checks);
+  return o->valid(why);
+}
+
+template <typename Get>
+bool readTargetSelectorOptions(Get&& get, TargetSelectorOptions* o, std::string* why) {
+  get("cost_weight", &o->cost_weight);
+  get("gain_weight", &o->gain_weight);
+  get("min_frontier_length", &o->min_frontier_length);
+  get("replan_period", &o->replan_period);
+  get("hysteresis", &o->hysteresis);
+  get("reached_distance", &o->reached_distance);
+  get("progress_timeout", &o->progress_timeout);
+  get("progress_distance", &o->progress_distance);
+  get("blacklist_radius", &o->blacklist_radius);
+  get("match_radius", &o->match_radius);
+  return o->valid(why);
+}
+
+template <typename Get>
+bool readExplorerOptions(Get&& get, ExplorerOptions* o, std::string* why) {
+  get("stuck_timeout", &o->stuck_timeout);
+  get("stuck_distance", &o->stuck_distance);
+  get("localization_grace", &o->localization_grace);
+  get("home_tolerance", &o->home_tolerance);
+  get("home_plan_attempts", &o->home_plan_attempts);
+  return o->valid(why);
+}
+
+}  // namespace mbot_explore
