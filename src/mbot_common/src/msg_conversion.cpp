@@ -51,6 +51,16 @@ geometry_msgs::Transform transformToRos(const Pose2D& p) {
   return t;
 }
 
+geometry_msgs::TransformStamped transformStampedToRos(const Pose2D& p, const std::string& parent,
+                                                      const std::string& child, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = parent;
+  t.header.stamp = stamp;
+  t.child_frame_id = child;
+  t.transform = transformToRos(p);
+  return t;
+}
+
 LaserScanData scanFromRos(const sensor_msgs::LaserScan& m) {
   LaserScanData s;
   s.stamp = m.header.stamp.toSec();

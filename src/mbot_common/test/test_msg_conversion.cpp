@@ -57,6 +57,15 @@ TEST(Pose, RoundTripThroughPoseAndTransform) {
   EXPECT_NEAR(b.theta, 2.5, 1e-12);
 }
 
+TEST(Pose, TransformStamped) {
+  const auto t = transformStampedToRos({1.0, 2.0, 0.5}, "map", "odom", ros::Time(4.0));
+  EXPECT_EQ(t.header.frame_id, "map");
+  EXPECT_EQ(t.child_frame_id, "odom");
+  EXPECT_DOUBLE_EQ(t.header.stamp.toSec(), 4.0);
+  EXPECT_NEAR(poseFromRos(t.transform).theta, 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(t.transform.translation.y, 2.0);
+}
+
 TEST(Scan, CopiesEveryField) {
   sensor_msgs::LaserScan m;
   m.header.stamp = ros::Time(12.5);

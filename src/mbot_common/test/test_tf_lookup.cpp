@@ -9,12 +9,7 @@ using namespace mbot_common;
 
 namespace {
 geometry_msgs::TransformStamped tf(const std::string& parent, const std::string& child, double t, const Pose2D& p) {
-  geometry_msgs::TransformStamped m;
-  m.header.frame_id = parent;
-  m.header.stamp = ros::Time(t);
-  m.child_frame_id = child;
-  m.transform = transformToRos(p);
-  return m;
+  return transformStampedToRos(p, parent, child, ros::Time(t));
 }
 }  // namespace
 

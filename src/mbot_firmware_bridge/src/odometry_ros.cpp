@@ -148,11 +148,7 @@ void OdometryRos::publish(const ros::Time& stamp) {
   odom_pub_.publish(o);
 
   if (tf_) {
-    geometry_msgs::TransformStamped tf;
-    tf.header = o.header;
-    tf.child_frame_id = node_opts_.base_frame;
-    tf.transform = mbot_common::transformToRos(p);
-    tf_->sendTransform(tf);
+    tf_->sendTransform(mbot_common::transformStampedToRos(p, o.header.frame_id, node_opts_.base_frame, o.header.stamp));
   }
 }
 

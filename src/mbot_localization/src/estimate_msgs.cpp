@@ -4,16 +4,6 @@
 
 namespace mbot_localization {
 
-geometry_msgs::TransformStamped mapToOdomToRos(const mbot_common::Pose2D& map_to_odom, const ros::Time& stamp,
-                                               const std::string& global_frame, const std::string& odom_frame) {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp;
-  t.header.frame_id = global_frame;
-  t.child_frame_id = odom_frame;
-  t.transform = mbot_common::transformToRos(map_to_odom);
-  return t;
-}
-
 geometry_msgs::PoseWithCovarianceStamped poseEstimateToRos(const mbot_common::Pose2D& pose,
                                                            const std::array<double, 9>& covariance,
                                                            const std_msgs::Header& header) {

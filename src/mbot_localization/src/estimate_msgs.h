@@ -15,10 +15,6 @@
 
 namespace mbot_localization {
 
-/// map -> odom stamped `stamp` (a scan's stamp plus the transform tolerance).
-geometry_msgs::TransformStamped mapToOdomToRos(const mbot_common::Pose2D& map_to_odom, const ros::Time& stamp,
-                                               const std::string& global_frame, const std::string& odom_frame);
-
 /// The pose with its x, y, yaw covariance (row-major 3x3) in the x, y, yaw rows and columns of
 /// the message's 6x6 covariance (the others 0).
 geometry_msgs::PoseWithCovarianceStamped poseEstimateToRos(const mbot_common::Pose2D& pose,

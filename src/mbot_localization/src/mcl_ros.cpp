@@ -157,7 +157,7 @@ bool MclNode::publish(const ros::Time& stamp, bool cloud) {
     return false;
   }
   tf_broadcaster_.sendTransform(
-      mapToOdomToRos(m2o, stamp + ros::Duration(opts_.transform_tolerance), opts_.global_frame, opts_.odom_frame));
+      mbot_common::transformStampedToRos(m2o, opts_.global_frame, opts_.odom_frame, stamp + ros::Duration(opts_.transform_tolerance)));
   std_msgs::Header header;
   header.stamp = stamp;
   header.frame_id = opts_.global_frame;

@@ -132,8 +132,8 @@ void SlamNode::processScan(const sensor_msgs::LaserScan& m, const Pose2D& o0, co
   }
   if (!mbot_common::isFinite(st.pose)) return;
   if (!given) {
-    tf_broadcaster_.sendTransform(mapToOdomToRos(slam_->mapToOdom(), msg->header.stamp + ros::Duration(opts_.transform_tolerance),
-                                                 opts_.global_frame, opts_.odom_frame));
+    tf_broadcaster_.sendTransform(mbot_common::transformStampedToRos(
+        slam_->mapToOdom(), opts_.global_frame, opts_.odom_frame, msg->header.stamp + ros::Duration(opts_.transform_tolerance)));
   }
   std_msgs::Header header;
   header.stamp = msg->header.stamp;

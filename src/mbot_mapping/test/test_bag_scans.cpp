@@ -19,12 +19,7 @@ using mbot_common::Pose2D;
 
 namespace {
 geometry_msgs::TransformStamped tf(const std::string& parent, const std::string& child, double t, const Pose2D& p) {
-  geometry_msgs::TransformStamped m;
-  m.header.frame_id = parent;
-  m.header.stamp = ros::Time(t);
-  m.child_frame_id = child;
-  m.transform = mbot_common::transformToRos(p);
-  return m;
+  return mbot_common::transformStampedToRos(p, parent, child, ros::Time(t));
 }
 
 // 2 s of a robot turning on the spot at 1 rad/s while driving along +x at 0.5 m/s, from

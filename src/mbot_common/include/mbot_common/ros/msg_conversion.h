@@ -14,6 +14,7 @@
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/Transform.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <sensor_msgs/LaserScan.h>
 
@@ -42,6 +43,9 @@ Pose2D poseFromRos(const geometry_msgs::Pose& p);
 Pose2D poseFromRos(const geometry_msgs::Transform& t);
 geometry_msgs::Pose poseToRos(const Pose2D& p);
 geometry_msgs::Transform transformToRos(const Pose2D& p);
+/// The transform `parent` -> `child` at `stamp` whose child pose in the parent is `p`.
+geometry_msgs::TransformStamped transformStampedToRos(const Pose2D& p, const std::string& parent,
+                                                      const std::string& child, const ros::Time& stamp);
 
 LaserScanData scanFromRos(const sensor_msgs::LaserScan& scan);
 
