@@ -39,13 +39,20 @@ target_link_libraries(${PROJECT_NAME}_core mbot_planner_core mbot_common_core)
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
+# The node: ROS glue (explore_ros.cpp) + main (explore_node.cpp).
+add_executable(explore_node src/explore_node.cpp src/explore_ros.cpp)
+target_include_directories(explore_node PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(explore_node ${PROJECT_NAME}_core mbot_common_ros ${catkin_LIBRARIES})
+add_dependencies(explore_node ${catkin_EXPORTED_TARGETS})
+target_compile_options(explore_node PRIVATE ${OWN_WARNINGS})
+
 # Benchmark (not a test): frontier update incremental vs full, one decision cycle.
 add_executable(bench_explore bench/bench_explore.cpp)
 target_link_libraries(bench_explore ${PROJECT_NAME}_core)
 add_dependencies(bench_explore ${catkin_EXPORTED_TARGETS})
 target_compile_options(bench_explore PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS bench_explore ${PROJECT_NAME}_core
+install(TARGETS bench_explore explore_node ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -53,7 +60,7 @@ install(TARGETS bench_explore ${PROJECT_NAME}_core
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(DIRECTORY config
+install(DIRECTORY config launch
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -61,6 +68,7 @@ install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   # Core tests: no roscore, no catkin include directories.
   catkin_add_gtest(test_${PROJECT_NAME}
+    test/test_config.cpp
     test/test_coverage.cpp
     test/test_explorer.cpp
     test/test_frontiers.cpp
@@ -69,4 +77,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core mbot_common_core gtest_main)
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE PACKAGE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
+
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  catkin_install_python(PROGRAMS test/explore_check.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/explore_maze.test)
+  roslaunch_add_file_check(launch)
 endif()

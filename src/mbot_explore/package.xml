@@ -21,4 +21,8 @@
   <test_depend>mbot_sim</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-scipy</test_depend>
+  <test_depend>std_msgs</test_depend>
 </package>

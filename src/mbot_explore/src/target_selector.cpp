@@ -116,7 +116,11 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
     }
     if (std::hypot(rx - target_.x, ry - target_.y) <= opts_.reached_distance) {
       d.why = "target reached";
+      // A frontier that is still there once its goal is reached cannot be seen from there: its
+      // area is skipped like a blacklisted one (not counted as given up; retried at the end).
+      blacklist_.push_back(BlacklistEntry{target_.x, target_.y, "reached", retried_});
       target_.active = false;
+      build();
     } else if (!match) {
       d.why = "target's frontier gone, unreachable or unsafe";
       target_.active = false;

@@ -146,15 +146,14 @@ TEST(TargetSelector, DropsReachedGoneAndUnreachableTargetsWithoutCountingSwitche
   EXPECT_EQ(d.target.frontier_id, 7);
   EXPECT_FALSE(d.new_target);
   EXPECT_TRUE(d.goal_moved);
-  // Reached: a new target.
+  // Reached: its area is skipped (the frontier would be seen from there), a new target.
   d = s.decide(1.0, 1.25, 0.0, c, costs.fn());
   EXPECT_EQ(d.why, "target reached");
-  // (the reached frontier is still a candidate here; the nearest is chosen again: it is the
-  // robot's own position, so give it up by removing it)
-  c.erase(c.begin());
-  d = s.decide(1.5, 1.25, 0.0, c, costs.fn());
   EXPECT_EQ(d.target.frontier_id, 2);
   EXPECT_TRUE(d.new_target);
+  EXPECT_TRUE(s.isBlacklisted(1.3, 0.0));
+  EXPECT_EQ(s.blacklistedCount(), 0);  // not a failure
+  c.erase(c.begin());                   // the reached frontier disappears
   // Unreachable now: dropped, none left.
   costs.fixed[{0.0, 3.0}] = kInf;
   d = s.decide(2.0, 0, 0, c, costs.fn());

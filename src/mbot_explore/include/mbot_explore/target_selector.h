@@ -75,7 +75,8 @@ class TargetSelector {
 
   const Target& target() const { return target_; }
   int switches() const { return switches_; }
-  /// Blacklist entries ever added.
+  /// Blacklist entries ever added for a failure (plan failed, no progress); reached targets
+  /// are skipped areas too ("reached") but not counted.
   int blacklistedCount() const { return blacklisted_count_; }
   const std::vector<BlacklistEntry>& blacklist() const { return blacklist_; }
   bool retried() const { return retried_; }
