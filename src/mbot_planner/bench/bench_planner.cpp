@@ -3,6 +3,7 @@
 //   bench_planner [--min-time S]
 // Mazes: square, 0.6 m corridors, 0.05 m walls, 0.05 m cells; sizes 3 m (the course's maze),
 // 5 m, 20 m, 50 m. Queries: corner to opposite corner and random cell centres (fixed seed).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -95,6 +96,216 @@ double timeUs(F&& f, double min_time_s, int* reps) {
   } while (el < min_time_s && n < 100000);
   *reps = n;
   return el / n * 1e6;
+}
+
+struct Patch {
+  int x0, y0, x1, y1;
+  std::vector<int8_t> values;  // the patch's new values, row-major
+};
+
+// The changing-map sequence, as SLAM produces it while exploring: the maze starts with 1 m x 1 m
+// patches unknown (as many as cycles, random); each cycle either reveals one (its true cells, mostly
+// free: cells get cheaper) or adds / removes a 0.3 m obstacle box in a random 1 m patch (an
+// object seen, then seen gone).
+// Queries: per cycle a pair of random maze cells connected on the map after that cycle's edit
+// (up to 50 tries; the planner plans within the known part of the map, as an explorer does).
+std::vector<Patch> makeEdits(const Maze& m, int cycles, uint32_t seed, double radius, std::vector<int8_t>* initial,
+                             std::vector<std::pair<mp::Point2, mp::Point2>>* queries) {
+  const size_t n_hidden = static_cast<size_t>(cycles);  // half of them revealed during the run
+  const mbot_common::GridGeometry& g = m.geom;
+  const int p = 20;  // 1 m at 0.05 m
+  std::mt19937 rng(seed);
+  *initial = m.values;
+  std::vector<std::pair<int, int>> hidden;
+  for (int py = 0; py + p <= g.height; py += p)
+    for (int px = 0; px + p <= g.width; px += p)
+      hidden.emplace_back(px, py);
+  std::shuffle(hidden.begin(), hidden.end(), rng);
+  if (hidden.size() > n_hidden) hidden.resize(n_hidden);
+  for (const auto& h : hidden)
+    for (int y = h.second; y < h.second + p; ++y)
+      for (int x = h.first; x < h.first + p; ++x) (*initial)[g.index(x, y)] = -1;
+  std::vector<Patch> edits;
+  std::vector<int8_t> cur = *initial;
+  std::vector<Patch> boxes;  // obstacle boxes added and not yet removed
+  size_t next_hidden = 0;
+  mp::ObstacleDistanceGrid ref_grid;
+  ref_grid.build(g, cur);
+  mp::AStarOptions ro;
+  ro.robot_radius = radius;
+  ro.max_time_s = 0.0;
+  ro.landmarks = 0;
+  ro.simplify = false;
+  mp::AStarPlanner ref(ro);
+  for (int c = 0; c < cycles; ++c) {
+    Patch e;
+    if (c % 2 == 0 && next_hidden < hidden.size()) {
+      const auto h = hidden[next_hidden++];
+      e = {h.first, h.second, h.first + p - 1, h.second + p - 1, {}};
+      for (int y = e.y0; y <= e.y1; ++y)
+        for (int x = e.x0; x <= e.x1; ++x) e.values.push_back(m.values[g.index(x, y)]);
+    } else if (c % 4 == 1 || boxes.empty()) {
+      const int x0 = static_cast<int>(rng() % (g.width - 6)), y0 = static_cast<int>(rng() % (g.height - 6));
+      e = {x0, y0, x0 + 5, y0 + 5, std::vector<int8_t>(36, 100)};
+      Patch undo{x0, y0, x0 + 5, y0 + 5, {}};
+      for (int y = y0; y <= y0 + 5; ++y)
+        for (int x = x0; x <= x0 + 5; ++x) undo.values.push_back(cur[g.index(x, y)]);
+      boxes.push_back(undo);
+    } else {
+      e = boxes.back();
+      boxes.pop_back();
+    }
+    size_t k = 0;
+    for (int y = e.y0; y <= e.y1; ++y)
+      for (int x = e.x0; x <= e.x1; ++x) cur[g.index(x, y)] = e.values[k++];
+    ref_grid.updateRegion(cur, e.x0, e.y0, e.x1, e.y1);
+    std::pair<mp::Point2, mp::Point2> q;
+    for (int t = 0; t < 50; ++t) {
+      q = {m.cellCentre(rng() % m.cells, rng() % m.cells), m.cellCentre(rng() % m.cells, rng() % m.cells)};
+      if (ref.plan(ref_grid, q.first, q.second).found()) break;
+    }
+    queries->push_back(q);
+    edits.push_back(std::move(e));
+  }
+  return edits;
+}
+
+void applyPatch(const mbot_common::GridGeometry& g, const Patch& e, std::vector<int8_t>* v) {
+  size_t k = 0;
+  for (int y = e.y0; y <= e.y1; ++y)
+    for (int x = e.x0; x <= e.x1; ++x) (*v)[g.index(x, y)] = e.values[k++];
+}
+
+void setMrptCells(mrpt::maps::COccupancyGridMap2D* mg, const mbot_common::GridGeometry& g,
+                  const std::vector<int8_t>& v, int x0, int y0, int x1, int y1) {
+  // MRPT cells hold the probability of being free; unknown counts as an obstacle for both.
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const int8_t c = v[g.index(x, y)];
+      mg->setCell(x, y, (c < 0 || c >= 50) ? 0.0f : 1.0f);
+    }
+}
+
+// One changing-map row: per cycle (edit, update, one query) ours vs MRPT on the same sequence.
+void changingMapRow(double side, int cycles, double radius) {
+  const Maze m = makeMaze(side, 1234u + static_cast<uint32_t>(side));
+  const mbot_common::GridGeometry& g = m.geom;
+  std::vector<int8_t> initial;
+  std::vector<std::pair<mp::Point2, mp::Point2>> queries;
+  const std::vector<Patch> edits = makeEdits(m, cycles, 7u, radius, &initial, &queries);
+  mp::AStarOptions ao;
+  ao.robot_radius = radius;
+  ao.max_time_s = 0.0;
+  auto runOurs = [&](const mp::AStarOptions& o, bool from_scratch, double* upd_ms, double* prep_ms, double* plan_ms,
+                     int* found, long* expansions, double* cost_sum, int* with_lm) {
+    mp::ObstacleDistanceGrid grid;  // the node's default cap (1 m): updateRegion is local
+    std::vector<int8_t> v = initial;
+    grid.build(g, v);
+    mp::AStarPlanner planner(o);
+    planner.prepare(grid);
+    *upd_ms = *prep_ms = *plan_ms = *cost_sum = 0.0;
+    *found = 0;
+    *with_lm = 0;
+    *expansions = 0;
+    for (int c = 0; c < cycles; ++c) {
+      const Patch& e = edits[c];
+      applyPatch(g, e, &v);
+      const auto t0 = Clock::now();
+      if (from_scratch) {
+        grid.build(g, v);
+        planner = mp::AStarPlanner(o);
+      } else {
+        grid.updateRegion(v, e.x0, e.y0, e.x1, e.y1);
+      }
+      const auto t1 = Clock::now();
+      planner.prepare(grid);
+      const auto t2 = Clock::now();
+      const mp::PlanResult r = planner.plan(grid, queries[c].first, queries[c].second);
+      const auto t3 = Clock::now();
+      *with_lm += planner.numLandmarks() > 0 ? 1 : 0;
+      *upd_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+      *prep_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+      *plan_ms += std::chrono::duration<double, std::milli>(t3 - t2).count();
+      if (r.found()) ++*found, *expansions += r.expansions, *cost_sum += r.cost;
+    }
+    *upd_ms /= cycles, *prep_ms /= cycles, *plan_ms /= cycles;
+  };
+  double u, p, q, cs, u0, p0, q0, cs0, uo, po, qo, cso;
+  int f, f0, fo, lm, lm0, lmo;
+  long ex, ex0, exo;
+  runOurs(ao, false, &u, &p, &q, &f, &ex, &cs, &lm);
+  mp::AStarOptions aoo = ao;
+  aoo.landmarks = 0;
+  runOurs(aoo, false, &uo, &po, &qo, &fo, &exo, &cso, &lmo);
+  const int scratch_cycles = std::min(cycles, 10);
+  {
+    // From scratch on every cycle (build + full preparation): fewer cycles, it is slow.
+    const int keep = cycles;
+    cycles = scratch_cycles;
+    runOurs(ao, true, &u0, &p0, &q0, &f0, &ex0, &cs0, &lm0);
+    cycles = keep;
+  }
+  // MRPT: the same edits on its grid, one computePath per cycle.
+  mrpt::maps::COccupancyGridMap2D mg;
+  mg.setSize(static_cast<float>(g.origin_x), static_cast<float>(g.origin_x + g.width * g.resolution),
+             static_cast<float>(g.origin_y), static_cast<float>(g.origin_y + g.height * g.resolution),
+             static_cast<float>(g.resolution), 1.0f);
+  std::vector<int8_t> v = initial;
+  setMrptCells(&mg, g, v, 0, 0, g.width - 1, g.height - 1);
+  mrpt::nav::PlannerSimple2D mrpt_planner;
+  mrpt_planner.robotRadius = static_cast<float>(radius);
+  mrpt_planner.minStepInReturnedPath = 0.05f;
+  double t_mrpt = 0.0;
+  int f_mrpt = 0;
+  for (int c = 0; c < cycles; ++c) {
+    const Patch& e = edits[c];
+    applyPatch(g, e, &v);
+    const auto t0 = Clock::now();
+    setMrptCells(&mg, g, v, e.x0, e.y0, e.x1, e.y1);
+    std::deque<mrpt::math::TPoint2D> path;
+    bool not_found = true;
+    mrpt_planner.computePath(mg, mrpt::poses::CPose2D(queries[c].first.x, queries[c].first.y, 0),
+                             mrpt::poses::CPose2D(queries[c].second.x, queries[c].second.y, 0), path, not_found);
+    t_mrpt += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    if (!not_found) ++f_mrpt;
+  }
+  t_mrpt /= cycles;
+  const double ours = u + p + q, octile = uo + po + qo, scratch = u0 + p0 + q0;
+  std::printf("| %.0f m | %dx%d | %d | %.3f | %.3f | %.3f | **%.3f** | %.3f | %.1f | %.3f | **%.1fx** | %.1fx | %d / %d / %d | %ld / %ld | %d |\n",
+              side, g.width, g.height, cycles, u, p, q, ours, octile, scratch, t_mrpt, t_mrpt / ours, t_mrpt / octile, f,
+              fo, f_mrpt, f ? ex / f : 0, fo ? exo / fo : 0, lm);
+  if (f != fo || std::abs(cs - cso) > 1e-6 * std::max(1.0, cs)) {
+    std::fprintf(stderr, "  ALT and octile disagree: found %d / %d, cost sum %.9f / %.9f\n", f, fo, cs, cso);
+  }
+  std::fflush(stdout);
+}
+
+// costField from a corner of the maze: the whole field, and bounded at 10 m-equivalent.
+void costFieldRow(double side, double radius, double min_time) {
+  const Maze m = makeMaze(side, 1234u + static_cast<uint32_t>(side));
+  mp::ObstacleDistanceGrid grid;
+  grid.build(m.geom, m.values);
+  mp::AStarOptions ao;
+  ao.robot_radius = radius;
+  ao.max_time_s = 0.0;
+  mp::AStarPlanner planner(ao);
+  planner.prepare(grid);
+  const mp::Point2 start = m.cellCentre(0, 0);
+  int reps = 0;
+  mp::CostField f;
+  const double full_us = timeUs([&] { f = planner.costField(grid, start); }, min_time, &reps);
+  size_t reached = 0;
+  for (float c : f.cost) reached += std::isfinite(c) ? 1 : 0;
+  mp::CostField b;
+  const double bounded_us = timeUs([&] { b = planner.costField(grid, start, 10.0); }, min_time, &reps);
+  size_t reached_b = 0;
+  for (float c : b.cost) reached_b += std::isfinite(c) ? 1 : 0;
+  const mp::Point2 goal = m.cellCentre(m.cells - 1, m.cells - 1);
+  mp::PlanResult r;
+  const double plan_us = timeUs([&] { r = planner.plan(grid, start, goal); }, min_time, &reps);
+  std::printf("| %.0f m | %dx%d | %.3f | %zu | %.3f | %zu | %.3f | %.6f / %.6f |\n", side, m.geom.width, m.geom.height,
+              full_us / 1e3, reached, bounded_us / 1e3, reached_b, plan_us / 1e3, f.at(goal.x, goal.y), r.cost);
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -196,5 +407,21 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   std::printf("\nqueries found by both / total; length = mean path length of the queries found by both.\n");
+
+  std::printf("\nChanging map (per cycle: edit one patch as SLAM would -- reveal a 1 m x 1 m unknown patch, or add /\n");
+  std::printf("remove a 0.3 m box --, update, plan one random query; ms per cycle, mean over the cycles). ours: distance\n");
+  std::printf("grid updateRegion (cap 1 m, the node's default) + incremental prepare + plan (4 landmarks kept exact on\n");
+  std::printf("the relaxed graph); octile: the same with landmarks 0; from scratch: build + full prepare + plan (the\n");
+  std::printf("old behaviour, first 10 cycles); MRPT: set the patch's cells + PlannerSimple2D::computePath.\n\n");
+  std::printf("| maze | grid | cycles | update [ms] | prep [ms] | plan [ms] | ours [ms] | ours octile [ms] | from scratch [ms] | MRPT [ms] | MRPT/ours | MRPT/octile | found ours / octile / MRPT | expansions ours / octile | cycles with landmarks |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  changingMapRow(20.0, 60, radius);
+  changingMapRow(50.0, 30, radius);
+
+  std::printf("\nCost field (AStarPlanner::costField from a corner; whole map, and bounded at max_cost 10) vs one plan\n");
+  std::printf("corner to corner; the field's cost at the far corner equals the plan's cost.\n\n");
+  std::printf("| maze | grid | costField [ms] | cells reached | costField max_cost 10 [ms] | cells reached | plan [ms] | field / plan cost at the far corner |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  costFieldRow(20.0, radius, min_time);
   return 0;
 }

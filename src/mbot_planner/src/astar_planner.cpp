@@ -221,6 +221,7 @@ void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
 void AStarPlanner::buildLandmarks(const GridGeometry& g) {
   // Landmarks: farthest-point placement over the component of the first safe cell.
   num_landmarks_ = 0;
+  lm_usable_ = false;
   lm_.clear();
   lmd_.clear();
   rcost_.clear();
@@ -258,6 +259,7 @@ void AStarPlanner::buildLandmarks(const GridGeometry& g) {
       lm = farthest(nearest);
     }
     num_landmarks_ = k;
+    lm_usable_ = true;
     rcost_ = cost_;
     rmoves_ = moves_;
     landmark_searches_ += static_cast<uint64_t>(k) + 1;
@@ -271,8 +273,8 @@ void AStarPlanner::updatePrepared(const ObstacleDistanceGrid& grid, int x0, int 
   plans_since_change_ = 0;
   fillCosts(grid, x0, y0, x1, y1, &cost_);
   fillMoves(g, cost_, x0 - 1, y0 - 1, x1 + 1, y1 + 1, &moves_);
-  if (num_landmarks_ == 0) {
-    if (opts_.landmarks > 0) lm_relaxed_ = true;
+  if (num_landmarks_ == 0 || !lm_usable_) {
+    if (opts_.landmarks > 0) lm_relaxed_ = true;  // missing or dropped: refreshed once stable
     return;
   }
   // Relaxed graph: lowest cost per cell, union of the moves. Any lowering = a decreased edge.
@@ -302,9 +304,12 @@ void AStarPlanner::updatePrepared(const ObstacleDistanceGrid& grid, int x0, int 
   const int sx0 = std::max(0, x0 - 2), sy0 = std::max(0, y0 - 2);
   const int sx1 = std::min(g.width - 1, x1 + 2), sy1 = std::min(g.height - 1, y1 + 2);
   auto key = [](double v) { return static_cast<uint64_t>(v * 1e6 + 0.5); };
+  const size_t budget =
+      static_cast<size_t>(kLandmarkUpdateBudget) * static_cast<size_t>(sx1 - sx0 + 1) * (sy1 - sy0 + 1) + 256;
   RadixHeap q;
   for (int j = 0; j < K; ++j) {
     q.clear();
+    size_t settled = 0;
     for (int y = sy0; y <= sy1; ++y) {
       for (int x = sx0; x <= sx1; ++x) {
         const int32_t t = static_cast<int32_t>(g.index(x, y));
@@ -330,6 +335,12 @@ void AStarPlanner::updatePrepared(const ObstacleDistanceGrid& grid, int x0, int 
       const int32_t c = e.second;
       const double dc = lmd_[static_cast<size_t>(c) * K + j];
       if (key(dc) < e.first) continue;  // stale entry
+      if (++settled > budget) {  // too much changed: octile only until the map is stable again
+        lm_usable_ = false;
+        lm_relaxed_ = true;
+        ++landmark_drops_;
+        return;
+      }
       for (unsigned mk = rmoves_[c]; mk != 0; mk &= mk - 1) {
         const int k = __builtin_ctz(mk);
         const int32_t ni = c + off[k];
@@ -569,7 +580,7 @@ PlanResult AStarPlanner::planWithGoalRule(const ObstacleDistanceGrid& grid, cons
   const double inv_dlen = 1.0 / std::max(1.0, std::hypot(ddx, ddy));
   // Priority: f in micrometres, then the deviation from the straight start-goal line (cells/64)
   // so that among equal-cost paths the straightest is expanded first.
-  const int nl = num_landmarks_;
+  const int nl = lm_usable_ ? num_landmarks_ : 0;
   const float* lm = lm_.data();
   float lm_goal[16];
   for (int j = 0; j < nl; ++j) lm_goal[j] = lm[static_cast<size_t>(goal_i) * nl + j];

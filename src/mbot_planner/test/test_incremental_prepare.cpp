@@ -47,7 +47,7 @@ TEST(IncrementalPrepare, EqualsFreshPreparationOnRandomEdits) {
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int found = 0, not_found = 0, compared_fields = 0;
-  uint64_t refreshes = 0, relaxed_seen = 0;
+  uint64_t refreshes = 0, relaxed_seen = 0, with_landmarks = 0;
   for (int trial = 0; trial < 12; ++trial) {
     const GridGeometry g{50 + trial % 7, 40 + trial % 5, 0.05, -1.0, 0.5};
     // Start: a known free band in the middle, unknown around it, some obstacles.
@@ -74,6 +74,7 @@ TEST(IncrementalPrepare, EqualsFreshPreparationOnRandomEdits) {
       }
       if (step % 2 == 0) inc.prepare(grid);  // else plan() prepares
       relaxed_seen += inc.landmarksRelaxed() ? 1 : 0;
+      with_landmarks += inc.numLandmarks() > 0 && inc.landmarksRelaxed() ? 1 : 0;
       AStarPlanner fresh(o);  // prepared from scratch on the same grid
       const int queries = step % 10 == 9 ? 8 : 3;  // a stable stretch: the refresh rule runs
       for (int q = 0; q < queries; ++q) {
@@ -118,6 +119,58 @@ TEST(IncrementalPrepare, EqualsFreshPreparationOnRandomEdits) {
   EXPECT_GT(compared_fields, 300);
   EXPECT_GT(refreshes, 5u);
   EXPECT_GT(relaxed_seen, 50u);
+  EXPECT_GT(with_landmarks, 30u);  // relaxed landmarks in use
+}
+
+TEST(IncrementalPrepare, ReconnectingRevealDropsLandmarksUntilStable) {
+  // A corridor 10 m x 2 m cut by an unknown band: the landmarks all lie left of it.
+  const GridGeometry g{200, 40, 0.05, 0.0, 0.0};
+  std::vector<int8_t> v(g.size(), 0);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 100; x <= 104; ++x) v[g.index(x, y)] = -1;
+  ObstacleDistanceGrid grid;
+  grid.build(g, v);
+  AStarOptions o;
+  o.max_time_s = 0.0;
+  o.landmark_refresh_plans = 3;
+  AStarPlanner inc(o);
+  const Point2 a{0.5, 1.0}, b{9.5, 1.0};
+  EXPECT_EQ(inc.plan(grid, a, b).error, PlanError::kNoPath);
+  EXPECT_EQ(inc.numLandmarks(), 4);
+  auto expectAsFresh = [&](const char* what) {
+    AStarPlanner fresh(o);
+    const PlanResult ri = inc.plan(grid, a, b), rf = fresh.plan(grid, a, b);
+    EXPECT_EQ(ri.error, rf.error) << what;
+    EXPECT_NEAR(ri.cost, rf.cost, 1e-9) << what;
+    return ri;
+  };
+  // Revealed: the right half gets distances from every landmark: over budget, dropped.
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 100; x <= 104; ++x) v[g.index(x, y)] = 0;
+  grid.updateRegion(v, 100, 0, 104, g.height - 1);
+  inc.prepare(grid);
+  EXPECT_EQ(inc.landmarkDrops(), 1u);
+  EXPECT_EQ(inc.numLandmarks(), 0);
+  EXPECT_TRUE(inc.landmarksRelaxed());
+  EXPECT_TRUE(expectAsFresh("dropped").found());
+  EXPECT_EQ(inc.landmarkRefreshes(), 0u);
+  // Stable for landmark_refresh_plans plans: searched again.
+  expectAsFresh("stable 2");
+  expectAsFresh("stable 3");
+  EXPECT_EQ(inc.landmarkRefreshes(), 1u);
+  EXPECT_EQ(inc.numLandmarks(), 4);
+  EXPECT_FALSE(inc.landmarksRelaxed());
+  const uint64_t searches = inc.landmarkSearches();
+  // A block added: increases keep the landmarks (no search, no drop) and plans stay exact.
+  for (int y = 0; y < 15; ++y)
+    for (int x = 50; x <= 52; ++x) v[g.index(x, y)] = 100;
+  grid.updateRegion(v, 50, 0, 52, 14);
+  expectAsFresh("block");
+  EXPECT_EQ(inc.numLandmarks(), 4);
+  EXPECT_TRUE(inc.landmarksRelaxed());
+  EXPECT_EQ(inc.landmarkSearches(), searches);
+  EXPECT_EQ(inc.landmarkDrops(), 1u);
+  EXPECT_EQ(inc.preparations(), 1u);
 }
 
 TEST(IncrementalPrepare, DistanceGridChangeHistory) {

@@ -138,19 +138,23 @@ class AStarPlanner {
   ///
   /// Incremental: when the planner was last prepared on an earlier version of the same grid and
   /// the grid knows the box changed since (ObstacleDistanceGrid::changedSince: updateRegion()
-  /// calls only), costs are recomputed in that box and moves in the box + 1 cell. The landmark
-  /// distances are the exact distances of a *relaxed* graph whose every edge costs no more than
-  /// the current one (per cell: the lowest cost since the last full landmark search; moves: the
-  /// union), so max(octile, ALT) stays admissible and consistent and the component pruning stays
-  /// sound (the current graph's components are inside the relaxed graph's). A cell that became
-  /// more expensive or blocked changes nothing; a cell that became cheaper or free lowers the
-  /// relaxed graph there and the landmark distances are lowered by a Dijkstra seeded at the
-  /// changed edges (decrease-only, exact, work proportional to the cells whose distance drops).
-  /// After landmark_refresh_plans plans on an unchanged map a relaxed (or missing) landmark set
-  /// is recomputed from scratch. Anything else (a build(), another grid, a too old version) is a
+  /// calls only), costs are recomputed in that box and moves in the box + 1 cell. Landmarks (the
+  /// rule): their distances are the exact distances of a *relaxed* graph whose every edge costs no
+  /// more than the current one (per cell the lowest cost since the last landmark search, moves
+  /// their union), so max(octile, ALT) stays admissible and consistent and the component pruning
+  /// sound (the current graph's components lie inside the relaxed graph's). A cell that became
+  /// more expensive or blocked changes nothing. A cell that became cheaper or free lowers the
+  /// relaxed graph, and a decrease-only Dijkstra seeded at the changed edges lowers the landmark
+  /// distances — unless it settles more than kLandmarkUpdateBudget x (the box + 2)'s cells + 256
+  /// per landmark (a reveal that reconnects large regions): then the landmarks are dropped and
+  /// plans use the octile heuristic alone (a map changing that much is cheaper without them).
+  /// Dropped or relaxed landmarks are searched again from scratch after landmark_refresh_plans
+  /// plans on an unchanged map. Anything else (a build(), another grid, a too old version) is a
   /// full preparation.
   void prepare(const ObstacleDistanceGrid& grid);
-  int numLandmarks() const { return num_landmarks_; }
+  /// Landmarks the next plan uses (0 while dropped, see prepare()).
+  int numLandmarks() const { return lm_usable_ ? num_landmarks_ : 0; }
+  static constexpr int kLandmarkUpdateBudget = 4;
   /// How often prepare() rebuilt the per-grid data (costs, moves, landmarks) from scratch so far.
   uint64_t preparations() const { return preparations_; }
   /// How often prepare() updated a changed box only.
@@ -160,8 +164,11 @@ class AStarPlanner {
   uint64_t landmarkSearches() const { return landmark_searches_; }
   /// Full landmark searches of the refresh rule (landmark_refresh_plans) so far.
   uint64_t landmarkRefreshes() const { return landmark_refreshes_; }
-  /// True when the landmark distances are those of a relaxed graph or missing (not yet refreshed).
+  /// True when the landmark distances are those of a relaxed graph, dropped or missing (a refresh
+  /// is due after landmark_refresh_plans plans on an unchanged map).
   bool landmarksRelaxed() const { return lm_relaxed_; }
+  /// How often an incremental update dropped the landmarks (over budget) so far.
+  uint64_t landmarkDrops() const { return landmark_drops_; }
 
  private:
   PlanResult planWithGoalRule(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal,
@@ -201,6 +208,8 @@ class AStarPlanner {
   std::vector<uint8_t> rmoves_;  ///< relaxed graph: union of the moves
   int num_landmarks_ = 0;
   bool lm_relaxed_ = false;
+  bool lm_usable_ = false;  ///< lm_ holds exact relaxed-graph distances (else octile only)
+  uint64_t landmark_drops_ = 0;
   int plans_since_change_ = 0;
   uint64_t cost_version_ = 0;
   uint64_t preparations_ = 0;
