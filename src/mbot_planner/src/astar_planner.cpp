@@ -503,7 +503,7 @@ PlanResult AStarPlanner::plan(const ObstacleDistanceGrid& grid, const Point2& st
 PlanResult AStarPlanner::planWithGoalRule(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal,
                                           bool allow_goal_adjust, double max_goal_adjust) {
   using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  auto t0 = Clock::now();
   PlanResult r;
   r.start = start;
   r.goal = goal;
@@ -571,6 +571,7 @@ PlanResult AStarPlanner::planWithGoalRule(const ObstacleDistanceGrid& grid, cons
   if (lm_relaxed_ && opts_.landmark_refresh_plans > 0 && ++plans_since_change_ >= opts_.landmark_refresh_plans) {
     buildLandmarks(g);  // the map was stable long enough: landmarks of the current graph again
     ++landmark_refreshes_;
+    t0 = Clock::now();  // the time budget is the search's, not the refresh's
   }
   const double res = g.resolution;
   const int W = g.width;

@@ -43,7 +43,8 @@ struct AStarOptions {
   /// On a changing map the landmark distances are kept valid incrementally (see prepare()); they
   /// may then be those of a relaxed graph (cells that were ever free stay free for them), which
   /// keeps A* exact but weakens the heuristic. After this many plans on an unchanged map they are
-  /// recomputed from scratch (0 = never), >= 0.
+  /// recomputed from scratch (0 = never), >= 0. The refresh runs in plan(), before the search;
+  /// max_time_s counts the search only.
   int landmark_refresh_plans = 20;
   /// [m] a shortcut segment must keep min(this, the clearance of the path it replaces) and at
   /// least radius + margin everywhere.
