@@ -18,7 +18,10 @@
          maze_rooms           maze_gen: number of open 2 x 2-cell rooms
          maze_start           maze_gen: corner | middle
          maze_closed_rooms    maze_gen: number of walled-off (unreachable) cells
-         maze_boxed_start     maze_gen: true = the start cell walled on all four sides -->
+         maze_boxed_start     maze_gen: true = the start cell walled on all four sides
+       Start pose (empty = sim.yaml's, the world origin facing +x):
+         start_x, start_y     [m] in map
+         start_yaw            [rad] -->
   <arg name="world" default="maze" doc="empty | convex | maze | maze_gen | path of a map_server YAML"/>
   <arg name="seed" default="1"/>
   <arg name="speedup" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>
@@ -38,6 +41,9 @@
   <arg name="maze_start" default="" doc="maze_gen corner | middle (empty: sim.yaml)"/>
   <arg name="maze_closed_rooms" default="" doc="maze_gen walled-off cells (empty: sim.yaml)"/>
   <arg name="maze_boxed_start" default="" doc="maze_gen boxed-in start, true | false (empty: sim.yaml)"/>
+  <arg name="start_x" default="" doc="start x in map [m] (empty: sim.yaml)"/>
+  <arg name="start_y" default="" doc="start y in map [m] (empty: sim.yaml)"/>
+  <arg name="start_yaw" default="" doc="start heading [rad] (empty: sim.yaml)"/>
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="mbot_sim" type="mbot_sim_node" name="mbot_sim" output="$(arg output)" required="true">
@@ -58,5 +64,8 @@
     <param if="$(eval maze_start != '')" name="maze_start" type="str" value="$(arg maze_start)"/>
     <param if="$(eval maze_closed_rooms != '')" name="maze_closed_rooms" type="int" value="$(arg maze_closed_rooms)"/>
     <param if="$(eval maze_boxed_start != '')" name="maze_boxed_start" type="bool" value="$(arg maze_boxed_start)"/>
+    <param if="$(eval start_x != '')" name="start_x" type="double" value="$(arg start_x)"/>
+    <param if="$(eval start_y != '')" name="start_y" type="double" value="$(arg start_y)"/>
+    <param if="$(eval start_yaw != '')" name="start_yaw" type="double" value="$(arg start_yaw)"/>
   </node>
 </launch>

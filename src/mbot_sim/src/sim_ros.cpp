@@ -4,9 +4,11 @@
 #include <mbot_msgs/WheelPwm.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Bool.h>
+#include <std_msgs/Float32.h>
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "mbot_common/ros/ros_params.h"
@@ -42,6 +44,7 @@ bool SimNode::init() {
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 5);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odom", 20);
   collision_pub_ = nh_.advertise<std_msgs::Bool>("ground_truth/collision", 5, true);
+  clearance_pub_ = nh_.advertise<std_msgs::Float32>("ground_truth/clearance", 20);
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimNode::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   pwm_sub_ = nh_.subscribe("motor_pwm_cmd", 10, &SimNode::onPwm, this, ros::TransportHints().tcpNoDelay());
@@ -93,6 +96,13 @@ void SimNode::publish(const SimOutputs& out) {
   for (const auto& s : out.scans) scan_pub_.publish(toMsg(s, node_opts_.laser_frame));
   for (const auto& s : out.ground_truth) {
     truth_pub_.publish(toMsg(s, node_opts_.map_frame, node_opts_.base_frame));
+    // The true distance to the nearest wall, the measure the collision check uses (exact
+    // distance transform, robot centre's cell to the nearest occupied cell). +Inf (no wall)
+    // is published as the largest float: never NaN or Inf on a topic.
+    std_msgs::Float32 c;
+    const double clearance = sim_->world().clearance(s.pose.x, s.pose.y);
+    c.data = std::isfinite(clearance) ? static_cast<float>(clearance) : std::numeric_limits<float>::max();
+    clearance_pub_.publish(c);
     if (s.collided != was_collided_) {
       was_collided_ = s.collided;
       std_msgs::Bool b;

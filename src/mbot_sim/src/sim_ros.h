@@ -34,7 +34,8 @@ class SimNode {
   ros::CallbackQueue queue_;
   SimNodeOptions node_opts_;
   std::unique_ptr<Simulator> sim_;
-  ros::Publisher wheel_pub_, imu_pub_, scan_pub_, truth_pub_, collision_pub_, clock_pub_, map_pub_;
+  ros::Publisher wheel_pub_, imu_pub_, scan_pub_, truth_pub_, collision_pub_, clearance_pub_, clock_pub_,
+      map_pub_;
   ros::Subscriber cmd_sub_, pwm_sub_;
   bool was_collided_ = false;
 };
