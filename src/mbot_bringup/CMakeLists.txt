@@ -8,7 +8,9 @@ catkin_package()
 catkin_install_python(PROGRAMS
   scripts/drive_square
   scripts/drive_waypoints
+  scripts/exploration_report
   scripts/ground_truth_localization
+  scripts/plot_exploration
   scripts/static_tf
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
@@ -20,10 +22,17 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/sim.launch)
   roslaunch_add_file_check(launch/robot.launch)
   roslaunch_add_file_check(launch/square.launch)
+  # explore_stack.launch, explore_sim.launch and explore.launch start mbot_localization,
+  # mbot_planner and mbot_explore nodes, which roslaunch-check wants declared in package.xml; but
+  # mbot_mapping exec_depends and mbot_planner / mbot_explore test_depend on mbot_bringup, so
+  # declaring them is a dependency cycle. test/test_launch_files.py checks those three instead
+  # (they load with every argument resolved; every node's package and executable exists).
   catkin_install_python(PROGRAMS
     test/ground_truth_localization_check.py
     test/square_result_check.py
+    test/explore_sim_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/ground_truth_localization.test)
   add_rostest(test/square_gyrodometry.test)
+  add_rostest(test/explore_sim.test)
 endif()

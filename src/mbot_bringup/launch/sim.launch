@@ -1,8 +1,12 @@
 <launch>
   <!-- The simulated MBot: simulator (virtual firmware, lidar, IMU, ground truth, /clock),
        robot model, odometry, and optionally rviz.
-       roslaunch mbot_bringup sim.launch world:=maze rviz:=true speedup:=1 seed:=0 -->
-  <arg name="world" default="maze"/>            <!-- empty | convex | maze | path/to/map.yaml -->
+       roslaunch mbot_bringup sim.launch world:=maze rviz:=true speedup:=1 seed:=0
+       World and start arguments passed to mbot_sim's sim_core.launch (empty = config/sim.yaml's
+       value; meanings in mbot_sim's README): resolution, unknown_is_wall, maze_seed, maze_cells,
+       maze_cells_y, maze_cell_size, maze_wall_thickness, maze_loops, maze_rooms, maze_start,
+       maze_closed_rooms, maze_boxed_start, start_x, start_y, start_yaw. -->
+  <arg name="world" default="maze"/>            <!-- empty | convex | maze | maze_gen | path/to/map.yaml -->
   <arg name="rviz" default="true"/>
   <arg name="speedup" default="1.0"/>           <!-- simulated s per wall s; 0 = as fast as possible -->
   <arg name="seed" default="0"/>
@@ -13,6 +17,21 @@
        is the true pose (for testing planning and control without localization). -->
   <arg name="localization" default="none"/>
   <arg name="rviz_config" default="$(find mbot_bringup)/rviz/sim.rviz"/>
+  <arg name="resolution" default=""/>
+  <arg name="unknown_is_wall" default=""/>
+  <arg name="maze_seed" default=""/>
+  <arg name="maze_cells" default=""/>
+  <arg name="maze_cells_y" default=""/>
+  <arg name="maze_cell_size" default=""/>
+  <arg name="maze_wall_thickness" default=""/>
+  <arg name="maze_loops" default=""/>
+  <arg name="maze_rooms" default=""/>
+  <arg name="maze_start" default=""/>
+  <arg name="maze_closed_rooms" default=""/>
+  <arg name="maze_boxed_start" default=""/>
+  <arg name="start_x" default=""/>
+  <arg name="start_y" default=""/>
+  <arg name="start_yaw" default=""/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -21,6 +40,21 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="speedup" value="$(arg speedup)"/>
     <arg name="calibration" value="$(arg calibration)"/>
+    <arg name="resolution" value="$(arg resolution)"/>
+    <arg name="unknown_is_wall" value="$(arg unknown_is_wall)"/>
+    <arg name="maze_seed" value="$(arg maze_seed)"/>
+    <arg name="maze_cells" value="$(arg maze_cells)"/>
+    <arg name="maze_cells_y" value="$(arg maze_cells_y)"/>
+    <arg name="maze_cell_size" value="$(arg maze_cell_size)"/>
+    <arg name="maze_wall_thickness" value="$(arg maze_wall_thickness)"/>
+    <arg name="maze_loops" value="$(arg maze_loops)"/>
+    <arg name="maze_rooms" value="$(arg maze_rooms)"/>
+    <arg name="maze_start" value="$(arg maze_start)"/>
+    <arg name="maze_closed_rooms" value="$(arg maze_closed_rooms)"/>
+    <arg name="maze_boxed_start" value="$(arg maze_boxed_start)"/>
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
   </include>
   <include file="$(find mbot_bringup)/launch/description.launch"/>
   <include file="$(find mbot_firmware_bridge)/launch/odometry.launch">

@@ -36,10 +36,33 @@ STATIC_TF_PARAMS = (
           "list of `{parent, child, x, y, z, yaw}` (x, y, z, yaw default 0); must not be empty"),
 )
 
+EXPLORATION_REPORT_PARAMS = (
+    Param("output_dir", "exploration_output", "string", "",
+          "where map.yaml/.pgm, world.yaml/.pgm, path.csv and report.json go (created; relative to the node's working directory)"),
+    Param("run_timeout", 900.0, "double", "s", "sim time after the start with no COMPLETE or FAILED: FAILED \"timeout\", > 0"),
+    Param("sample_rate", 10.0, "double", "Hz", "path.csv rows per sim second, > 0"),
+    Param("settle_time", 1.0, "double", "s", "sim time waited after the end before the final pose is taken, >= 0"),
+    Param("map_frame", "map", "string", "", "frame of the SLAM map and the estimated pose"),
+    Param("base_frame", "base_link", "string", "", "the robot frame"),
+    Param("save_map_service", "save_map", "string", "",
+          "std_srvs/Trigger that saves the final map; empty or failing: the last `map` message is written"),
+    Param("save_path_param", "slam_node/save_path", "string", "",
+          "the parameter that service reads as its output path (set to output_dir/map.yaml before the call)"),
+    Param("start_service", "explore/start", "string", "",
+          "std_srvs/Trigger called (retried every second) once ground truth and tf exist, so the run is recorded from its start; empty: the explorer starts itself"),
+    Param("start_x", 0.0, "double", "m", "the simulator's start pose in the world (home, and world -> SLAM map frame)"),
+    Param("start_y", 0.0, "double", "m", "the simulator's start pose in the world"),
+    Param("start_yaw", 0.0, "double", "rad", "the simulator's start heading in the world"),
+    Param("coverage", True, "bool", "", "run mbot_explore's explore_eval for `coverage` (null with a warning when it is missing)"),
+    Param("robot_radius", 0.1, "double", "m", "robot radius given to the coverage tool, > 0"),
+    Param("exit_when_done", True, "bool", "", "exit after writing the report (with `required`, this ends the launch)"),
+)
+
 # node -> table; config/<node>.yaml belongs to each (drive_waypoints is drive_square's node
 # under another name and shares its table and config file).
 TABLES = {
     "drive_square": DRIVE_PARAMS,
     "ground_truth_localization": GROUND_TRUTH_LOCALIZATION_PARAMS,
     "static_tf": STATIC_TF_PARAMS,
+    "exploration_report": EXPLORATION_REPORT_PARAMS,
 }
