@@ -13,6 +13,7 @@ distance_cap: 1.0             # default 1.0 [m] distance grid cap: map updates t
 lidar_range: 3.0              # default 3.0 [m] a goal must see a frontier cell within this; gain radius
 goal_search_radius: 1.5       # default 1.5 [m] how far from its frontier (through free cells) a goal may be
 max_view_checks: 16           # default 16 [cells] frontier cells tried per candidate goal for the line of sight
+goal_clearance: 0.2           # default 0.2 [m] a goal cell needs obstacle distance >= max(this, robot_radius + safety_margin)
 # Target choice.
 cost_weight: 1.0              # default 1.0 [1/m] score per metre of planned path cost
 gain_weight: 0.1              # default 0.1 [1/m^2] score per m^2 of unknown area within lidar range
@@ -24,6 +25,7 @@ progress_timeout: 20.0        # default 20.0 [s] no approach within this: the ta
 progress_distance: 0.2        # default 0.2 [m] path-cost decrease that counts as progress
 blacklist_radius: 0.4         # default 0.4 [m] radius of a blacklisted area
 match_radius: 0.5             # default 0.5 [m] the target follows its frontier's goal within this
+revisit_delay: 5.0            # default 5.0 [s] a reached target's area is skipped this long (twice reached: until the final retry)
 # State machine.
 stuck_timeout: 60.0           # default 60.0 [s] FAILED when the robot moves less than stuck_distance this long
 stuck_distance: 0.1           # default 0.1 [m] movement that counts as progress
@@ -43,3 +45,4 @@ backup_speed: 0.08            # default 0.08 [m/s] recovery: backing speed
 turn_angle: 1.57              # default 1.57 [rad] recovery: turn in place by this
 turn_speed: 1.0               # default 1.0 [rad/s] recovery: turning speed
 home_retry_period: 2.0        # default 2.0 [s] between two plans home after a failure
+completion_delay: 3.0         # default 3.0 [s] no target left this long (the map catches up) before returning home

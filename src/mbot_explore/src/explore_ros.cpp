@@ -123,6 +123,7 @@ bool ExploreRos::startExploring(std::string* why) {
   path_.clear();
   need_replan_ = false;
   home_planned_ = false;
+  exhausted_since_ = -1.0;
   recovery_ = Recovery::kNone;
   recovery_for_target_ = -1.0;
   ROS_INFO("explore_node: exploring from (%.2f, %.2f)", pose.pose.x, pose.pose.y);
@@ -178,6 +179,8 @@ bool ExploreRos::planTo(double x, double y, std::string* why) {
     if (!srv.response.status.message.empty()) *why += ": " + srv.response.status.message;
     return false;
   }
+  ROS_INFO("explore_node: plan to (%.2f, %.2f): %zu waypoints, %.2f m, min clearance %.3f m", x, y,
+           srv.response.plan.poses.size(), srv.response.status.length_m, srv.response.status.min_clearance_m);
   path_.clear();
   for (const auto& p : srv.response.plan.poses) path_.push_back({p.pose.position.x, p.pose.position.y});
   plan_pub_.publish(srv.response.plan);
@@ -228,10 +231,13 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
   planner_->prepare(*grid_);
   const mbot_planner::CostField field = planner_->costField(*grid_, mbot_planner::Point2{pose.x, pose.y});
   if (field.error != mbot_planner::PlanError::kNone) {
-    // The robot's cell is not usable for planning (too close to a wall): back up and turn.
-    ROS_WARN_THROTTLE(2.0, "explore_node: cannot plan from the robot's pose (%s): recovery",
-                      mbot_planner::planErrorName(field.error));
-    if (recovery_ == Recovery::kNone) {
+    // The robot's cell is not usable for planning (too close to a wall, or the map around it
+    // not built yet): wait recovery_after, then back up and turn.
+    if (start_blocked_since_ < 0.0) start_blocked_since_ = now;
+    ROS_WARN_THROTTLE(2.0, "explore_node: cannot plan from the robot's pose (%s) for %.1f s",
+                      mbot_planner::planErrorName(field.error), now - start_blocked_since_);
+    if (recovery_ == Recovery::kNone && now - start_blocked_since_ > opts_.recovery_after) {
+      start_blocked_since_ = -1.0;
       stopDriving();
       recovery_ = Recovery::kBackUp;
       recovery_started_ = now;
@@ -239,9 +245,22 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
     }
     return;
   }
+  start_blocked_since_ = -1.0;
   const Decision d = selector_->decide(now, pose.x, pose.y, goals_, [&](double x, double y) { return field.at(x, y); });
+  if (d.kind != Decision::Kind::kExhausted) exhausted_since_ = -1.0;
+  if (d.kind == Decision::Kind::kWaiting) {
+    ROS_INFO_THROTTLE(2.0, "explore_node: waiting for the map to catch up with a reached target");
+    return;
+  }
   if (d.kind == Decision::Kind::kExhausted) {
     stopDriving();
+    // Done only when it stays so for completion_delay: the map lags the scans (it is published
+    // at its own rate), so the last scans may still open a frontier.
+    if (exhausted_since_ < 0.0) exhausted_since_ = now;
+    if (now - exhausted_since_ < opts_.completion_delay) {
+      ROS_INFO_THROTTLE(2.0, "explore_node: no target left; confirming for %.1f s", opts_.completion_delay);
+      return;
+    }
     in->exploration_done = true;
     const size_t left = finder_->count();
     if (left > 0) in->done_note = std::to_string(left) + " frontier(s) left unreachable";
@@ -276,6 +295,21 @@ void ExploreRos::homeStep(double now, const Pose2D& pose, ExplorerInputs* in) {
   const Pose2D& home = explorer_->home();
   if (std::hypot(pose.x - home.x, pose.y - home.y) <= opts_.explorer.home_tolerance) {
     stopDriving();
+    return;
+  }
+  // Stuck on the way home: recovery, then a new plan.
+  if (std::hypot(pose.x - home_anchor_.x, pose.y - home_anchor_.y) >= opts_.explorer.stuck_distance ||
+      home_anchor_at_ < 0.0) {
+    home_anchor_ = pose;
+    home_anchor_at_ = now;
+  } else if (now - home_anchor_at_ > opts_.recovery_after && !path_.empty()) {
+    ROS_INFO("explore_node: no progress home for %.1f s: backing up, turning, replanning", now - home_anchor_at_);
+    home_anchor_at_ = now;
+    stopDriving();
+    home_planned_ = false;
+    recovery_ = Recovery::kBackUp;
+    recovery_started_ = now;
+    recovery_start_pose_ = pose;
     return;
   }
   if ((home_planned_ && !need_replan_ && !path_.empty()) || now - last_home_plan_ < opts_.home_retry_period) return;
@@ -321,6 +355,7 @@ void ExploreRos::tick(const ros::TimerEvent&) {
       path_.clear();
       home_planned_ = false;
       last_home_plan_ = -1e9;
+      home_anchor_at_ = -1.0;
       ExplorerInputs again = in;  // plan home at once
       again.exploration_done = false;
       homeStep(now, pose.pose, &again);

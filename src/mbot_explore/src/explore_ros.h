@@ -84,10 +84,14 @@ class ExploreRos {
   bool need_replan_ = false;
   double last_home_plan_ = -1e9;
   bool home_planned_ = false;
+  mbot_common::Pose2D home_anchor_;  ///< where the robot was when it last moved stuck_distance home
+  double home_anchor_at_ = -1.0;
   // Recovery.
   enum class Recovery { kNone, kBackUp, kTurn };
   Recovery recovery_ = Recovery::kNone;
   double recovery_started_ = 0.0;
+  double start_blocked_since_ = -1.0;
+  double exhausted_since_ = -1.0;  ///< since when no target is left  ///< since when no cost field can start at the robot
   double recovery_for_target_ = -1.0;  ///< chosen_at of the target the recovery was done for
   mbot_common::Pose2D recovery_start_pose_;
   ExploreState last_state_ = ExploreState::kIdle;

@@ -17,7 +17,8 @@ bool FrontierGoalOptions::valid(std::string* why) const {
       .range("safety_margin", safety_margin, 0.0, 10.0, "m")
       .rangeOpenLow("lidar_range", lidar_range, 0.0, 100.0, "m")
       .rangeOpenLow("goal_search_radius", goal_search_radius, 0.0, 100.0, "m")
-      .range("max_view_checks", max_view_checks, 1, 100000);
+      .range("max_view_checks", max_view_checks, 1, 100000)
+      .range("goal_clearance", goal_clearance, 0.0, 10.0, "m");
   return c.ok();
 }
 
@@ -110,7 +111,7 @@ FrontierGoal FrontierGoalFinder::find(const Frontier& f, const FrontierFinder& f
     std::fill(stamp_.begin(), stamp_.end(), 0);
     counter_ = 1;
   }
-  const float safe = static_cast<float>(opts_.safeDistance());
+  const float safe = static_cast<float>(opts_.goalDistance());
   const double res = g.resolution;
   const double max_d = opts_.goal_search_radius;
   const double range_cells2 = std::pow(opts_.lidar_range / res, 2);

@@ -19,7 +19,8 @@ bool TargetSelectorOptions::valid(std::string* why) const {
       .above("progress_timeout", progress_timeout, 0.0, "s")
       .above("progress_distance", progress_distance, 0.0, "m")
       .above("blacklist_radius", blacklist_radius, 0.0, "m")
-      .above("match_radius", match_radius, 0.0, "m");
+      .above("match_radius", match_radius, 0.0, "m")
+      .above("revisit_delay", revisit_delay, 0.0, "s");
   return c.ok();
 }
 
@@ -36,10 +37,23 @@ void TargetSelector::reset() {
   blacklist_.clear();
 }
 
-bool TargetSelector::isBlacklisted(double x, double y) const {
+bool TargetSelector::isBlacklisted(double x, double y, double now) const {
   for (const auto& b : blacklist_)
-    if (std::hypot(b.x - x, b.y - y) <= opts_.blacklist_radius) return true;
+    if (std::hypot(b.x - x, b.y - y) <= opts_.blacklist_radius && (b.until < 0.0 || now < b.until)) return true;
   return false;
+}
+
+void TargetSelector::addReached(double now, double x, double y) {
+  for (auto& b : blacklist_) {
+    if (b.reached && std::hypot(b.x - x, b.y - y) <= opts_.blacklist_radius) {
+      b.until = -1.0;  // reached twice: the frontier is not seen from there; skipped until the retry
+      return;
+    }
+  }
+  BlacklistEntry e{x, y, "reached", retried_};
+  e.until = now + opts_.revisit_delay;
+  e.reached = true;
+  blacklist_.push_back(e);
 }
 
 void TargetSelector::addBlacklist(double x, double y, const std::string& why) {
@@ -76,8 +90,10 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
     double score;
   };
   std::vector<Scored> pool;  // reachable, not blacklisted
+  bool waiting = false;
   auto build = [&]() {
     pool.clear();
+    waiting = false;
     d.reachable = d.unreachable = 0;
     for (const auto& c : candidates) {
       if (!c.found) continue;
@@ -86,7 +102,15 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
         ++d.unreachable;
         continue;
       }
-      if (isBlacklisted(c.x, c.y)) continue;
+      if (isBlacklisted(c.x, c.y, now)) {
+        // Only a recently reached area (it comes back): wait instead of giving up.
+        bool only_recent = true;
+        for (const auto& b : blacklist_)
+          if (std::hypot(b.x - c.x, b.y - c.y) <= opts_.blacklist_radius && (b.until < 0.0 || now < b.until))
+            only_recent &= b.reached && b.until >= 0.0;
+        waiting |= only_recent;
+        continue;
+      }
       pool.push_back({&c, cost, score(cost, c.gain_m2)});
     }
     d.reachable = static_cast<int>(pool.size());
@@ -118,7 +142,7 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
       d.why = "target reached";
       // A frontier that is still there once its goal is reached cannot be seen from there: its
       // area is skipped like a blacklisted one (not counted as given up; retried at the end).
-      blacklist_.push_back(BlacklistEntry{target_.x, target_.y, "reached", retried_});
+      addReached(now, target_.x, target_.y);
       target_.active = false;
       build();
     } else if (!match) {
@@ -132,7 +156,10 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
       target_.cost = match->cost;
       target_.gain_m2 = match->c->gain_m2;
       target_.score = match->score;
-      if (match->cost <= best_cost_ - opts_.progress_distance) {
+      if (d.goal_moved) {  // the frontier recedes as the map grows: that is progress too
+        best_cost_ = match->cost;
+        progress_at_ = now;
+      } else if (match->cost <= best_cost_ - opts_.progress_distance) {
         best_cost_ = match->cost;
         progress_at_ = now;
       }
@@ -157,7 +184,7 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
 
   if (!target_.active) {
     const Scored* b = best();
-    if (!b && !retried_ && !blacklist_.empty()) {
+    if (!b && !waiting && !retried_ && !blacklist_.empty()) {
       retried_ = true;  // the final retry: blacklisted areas get one more chance
       blacklist_.clear();
       build();
@@ -169,7 +196,7 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
       d.new_target = true;
     }
   }
-  d.kind = target_.active ? Decision::Kind::kTarget : Decision::Kind::kExhausted;
+  d.kind = target_.active ? Decision::Kind::kTarget : (waiting ? Decision::Kind::kWaiting : Decision::Kind::kExhausted);
   d.target = target_;
   if (!target_.active) d.target.active = false;
   return d;

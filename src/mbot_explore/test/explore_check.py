@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """rostest checker for explore_node: waits for COMPLETE or FAILED on exploration_status and
-asserts the outcome: COMPLETE, coverage of the reachable area (ground_truth/map, the definition
+asserts the outcome: COMPLETE, the share of the reachable area the map knows, coverage of the reachable area (ground_truth/map, the definition
 of mbot_explore's coverage(): floor cells whose centre is >= robot_radius from every wall
 centre, 8-connected to the start, plus one robot radius around them) by the final `map`, the
 ground-truth home error, no ground_truth/collision, and the saved map file."""
@@ -49,7 +49,17 @@ def coverage(world, slam_map, start, radius):
     covered = np.zeros(len(xs), dtype=bool)
     v = m[my[inside], mx[inside]]
     covered[inside] = (v >= 0) & (v < 50)
-    return covered.mean(), len(xs)
+    unknown = int(np.count_nonzero(v < 0))
+    occupied = int(np.count_nonzero(v >= 50))
+    rospy.loginfo("explore_check: reachable cells %d: covered %d, unknown in the map %d, occupied in the map %d, "
+                  "outside the map %d", len(xs), int(covered.sum()), unknown, occupied,
+                  int(np.count_nonzero(~inside)))
+    if os.environ.get("EXPLORE_CHECK_DUMP"):
+        np.save(os.environ["EXPLORE_CHECK_DUMP"] + "_area.npy", area)
+        np.save(os.environ["EXPLORE_CHECK_DUMP"] + "_map.npy", m)
+    known = np.zeros(len(xs), dtype=bool)
+    known[inside] = v >= 0
+    return covered.mean(), len(xs), known.mean()
 
 
 class ExploreCheck(unittest.TestCase):
@@ -94,15 +104,16 @@ class ExploreCheck(unittest.TestCase):
         rospy.sleep(1.5)  # the last map publication
         self.assertIsNotNone(state["world"], "no ground_truth/map")
         self.assertIsNotNone(state["map"], "no map")
-        cov, cells = coverage(state["world"], state["map"], state["start"], radius)
+        cov, cells, known = coverage(state["world"], state["map"], state["start"], radius)
         home = math.hypot(state["gt"][0] - state["start"][0], state["gt"][1] - state["start"][1])
-        rospy.loginfo("explore_check: coverage %.4f of %d cells, home error %.3f m, %.1f s sim, %.2f m, "
-                      "%d switches, %d blacklisted", cov, cells, home, s.elapsed_s, s.distance_m,
+        rospy.loginfo("explore_check: known %.4f, coverage %.4f of %d cells, home error %.3f m, %.1f s sim, %.2f m, "
+                      "%d switches, %d blacklisted", known, cov, cells, home, s.elapsed_s, s.distance_m,
                       s.target_switches, s.frontiers_blacklisted)
         print("explore_check: coverage %.4f, home error %.3f m, elapsed %.1f s, distance %.2f m, switches %d, "
               "blacklisted %d" % (cov, home, s.elapsed_s, s.distance_m, s.target_switches, s.frontiers_blacklisted))
         self.assertFalse(state["collision"], "ground_truth/collision")
         self.assertGreaterEqual(cov, min_cov)
+        self.assertGreaterEqual(known, rospy.get_param("~min_known", 0.99))
         self.assertLess(home, max_home)
         if saved:
             self.assertTrue(os.path.exists(saved), "map not saved to %s" % saved)

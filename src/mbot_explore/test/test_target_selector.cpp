@@ -154,7 +154,7 @@ TEST(TargetSelector, DropsReachedGoneAndUnreachableTargetsWithoutCountingSwitche
   EXPECT_TRUE(s.isBlacklisted(1.3, 0.0));
   EXPECT_EQ(s.blacklistedCount(), 0);  // not a failure
   c.erase(c.begin());                   // the reached frontier disappears
-  // Unreachable now: dropped, none left.
+  // Unreachable now: dropped, none left (the reached area's frontier is gone too).
   costs.fixed[{0.0, 3.0}] = kInf;
   d = s.decide(2.0, 0, 0, c, costs.fn());
   EXPECT_EQ(d.kind, Decision::Kind::kExhausted);
@@ -230,4 +230,35 @@ TEST(TargetSelector, InvalidOptions) {
   EXPECT_FALSE(o.valid(&why));
   EXPECT_NE(why.find("replan_period"), std::string::npos);
   EXPECT_THROW(TargetSelector{o}, std::invalid_argument);
+}
+
+TEST(TargetSelector, ReachedAreaWaitsThenComesBackOnceThenSkipped) {
+  TargetSelectorOptions o;
+  o.gain_weight = 0.0;
+  o.revisit_delay = 5.0;
+  TargetSelector s(o);
+  Costs costs;
+  std::vector<Candidate> c{cand(1, 1.0, 0.0)};
+  ASSERT_EQ(s.decide(0, 0, 0, c, costs.fn()).target.frontier_id, 1);
+  // Reached while its frontier is still in the (lagging) map: wait, not exhausted, no retry used.
+  Decision d = s.decide(1, 0.95, 0, c, costs.fn());
+  EXPECT_EQ(d.why, "target reached");
+  EXPECT_EQ(d.kind, Decision::Kind::kWaiting);
+  EXPECT_FALSE(s.retried());
+  EXPECT_EQ(s.decide(5.9, 0.95, 0, c, costs.fn()).kind, Decision::Kind::kWaiting);
+  // After revisit_delay it comes back.
+  d = s.decide(6.1, 0.5, 0, c, costs.fn());
+  ASSERT_EQ(d.kind, Decision::Kind::kTarget);
+  EXPECT_EQ(d.target.frontier_id, 1);
+  // Reached a second time: skipped until the final retry, which brings it back once.
+  d = s.decide(7, 0.95, 0, c, costs.fn());
+  EXPECT_EQ(d.kind, Decision::Kind::kTarget);
+  EXPECT_TRUE(s.retried());
+  d = s.decide(8, 0.5, 0, c, costs.fn());
+  d = s.decide(9, 0.95, 0, c, costs.fn());  // reached again after the retry: waits once more
+  EXPECT_EQ(d.kind, Decision::Kind::kWaiting);
+  d = s.decide(15, 0.5, 0, c, costs.fn());
+  d = s.decide(16, 0.95, 0, c, costs.fn());  // and then it is given up for good
+  EXPECT_EQ(d.kind, Decision::Kind::kExhausted);
+  EXPECT_EQ(s.blacklistedCount(), 0);  // reached areas are not failures
 }

@@ -17,8 +17,12 @@ struct FrontierGoalOptions {
   double lidar_range = 3.0;         ///< [m] > 0; a goal sees a frontier cell within this range, gain radius
   double goal_search_radius = 1.5;  ///< [m] > 0; how far (through free cells) from the group a goal may be
   int max_view_checks = 16;         ///< >= 1; frontier cells tried per candidate goal for the line of sight
+  /// [m] >= 0; a goal needs distance >= max(radius + margin, this): the robot stops and turns
+  /// there, so it should not stand next to a door jamb (corridor centres have ~0.27 m in the maze)
+  double goal_clearance = 0.2;
   bool valid(std::string* why) const;
   double safeDistance() const { return robot_radius + safety_margin; }
+  double goalDistance() const { return goal_clearance > safeDistance() ? goal_clearance : safeDistance(); }
 };
 
 struct FrontierGoal {

@@ -12,13 +12,14 @@
 
 namespace mbot_explore {
 
-/// lidar_range, goal_search_radius, max_view_checks (robot_radius and safety_margin come from
+/// lidar_range, goal_search_radius, max_view_checks, goal_clearance (robot_radius and safety_margin come from
 /// the planner's table).
 template <typename Get>
 bool readFrontierGoalOptions(Get&& get, FrontierGoalOptions* o, std::string* why) {
   get("lidar_range", &o->lidar_range);
   get("goal_search_radius", &o->goal_search_radius);
   get("max_view_checks", &o->max_view_checks);
+  get("goal_clearance", &o->goal_clearance);
   return o->valid(why);
 }
 
@@ -34,6 +35,7 @@ bool readTargetSelectorOptions(Get&& get, TargetSelectorOptions* o, std::string*
   get("progress_distance", &o->progress_distance);
   get("blacklist_radius", &o->blacklist_radius);
   get("match_radius", &o->match_radius);
+  get("revisit_delay", &o->revisit_delay);
   return o->valid(why);
 }
 

@@ -19,10 +19,15 @@ struct TargetSelectorOptions {
   double replan_period = 3.0;         ///< [s] a committed target is re-evaluated this often, > 0
   double hysteresis = 1.0;            ///< [score] another target must be better by this to switch, >= 0
   double reached_distance = 0.15;     ///< [m] the target is reached when the robot is this close, > 0
-  double progress_timeout = 20.0;     ///< [s] no approach by progress_distance within this: blacklisted, > 0
+  /// [s] > 0; no approach by progress_distance (nor a goal that moved with its receding
+  /// frontier) within this: blacklisted
+  double progress_timeout = 20.0;
   double progress_distance = 0.2;     ///< [m] path-cost decrease that counts as progress, > 0
   double blacklist_radius = 0.4;      ///< [m] goals within this of a blacklisted one are skipped, > 0
   double match_radius = 0.5;          ///< [m] the target follows the nearest goal within this as the map grows, > 0
+  /// [s] > 0; a reached target's area is skipped this long (the map catches up with the scans);
+  /// reached a second time it is skipped until the final retry
+  double revisit_delay = 5.0;
   bool valid(std::string* why) const;
 };
 
@@ -45,10 +50,13 @@ struct BlacklistEntry {
   double x = 0.0, y = 0.0;  ///< [m]
   std::string why;
   bool after_retry = false;  ///< added after the final retry (permanent)
+  double until = -1.0;       ///< [s] a reached area: skipped until then (< 0: until the final retry)
+  bool reached = false;      ///< a reached target, not a failure
 };
 
 struct Decision {
-  enum class Kind { kTarget, kExhausted };
+  /// kWaiting: no target now, but a recently reached area comes back after revisit_delay.
+  enum class Kind { kTarget, kWaiting, kExhausted };
   Kind kind = Kind::kExhausted;
   Target target;
   bool new_target = false;   ///< a different target than before (the node plans to it)
@@ -80,13 +88,14 @@ class TargetSelector {
   int blacklistedCount() const { return blacklisted_count_; }
   const std::vector<BlacklistEntry>& blacklist() const { return blacklist_; }
   bool retried() const { return retried_; }
-  bool isBlacklisted(double x, double y) const;
+  bool isBlacklisted(double x, double y, double now = -1e300) const;
   /// Seconds since the path cost to the target last decreased by progress_distance.
   double secondsWithoutProgress(double now) const { return target_.active ? now - progress_at_ : 0.0; }
   double score(double cost, double gain_m2) const { return opts_.cost_weight * cost - opts_.gain_weight * gain_m2; }
 
  private:
   void addBlacklist(double x, double y, const std::string& why);
+  void addReached(double now, double x, double y);
   void commit(double now, const Candidate& c, double cost);
 
   TargetSelectorOptions opts_;
