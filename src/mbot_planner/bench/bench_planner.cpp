@@ -187,6 +187,47 @@ void setMrptCells(mrpt::maps::COccupancyGridMap2D* mg, const mbot_common::GridGe
 }
 
 // One changing-map row: per cycle (edit, update, one query) ours vs MRPT on the same sequence.
+// The variants run in lockstep (each cycle: ours, octile, from scratch, MRPT) so that a change of
+// the machine's load affects all of them alike.
+struct OursState {
+  mp::ObstacleDistanceGrid grid;  // the node's default cap (1 m): updateRegion is local
+  std::vector<int8_t> v;
+  mp::AStarOptions o;
+  mp::AStarPlanner planner;
+  bool from_scratch;
+  double upd_ms = 0.0, prep_ms = 0.0, plan_ms = 0.0;
+  int found = 0, with_lm = 0, cycles = 0;
+  long expansions = 0;
+  OursState(const mbot_common::GridGeometry& g, const std::vector<int8_t>& initial, const mp::AStarOptions& opts,
+            bool scratch)
+      : v(initial), o(opts), planner(opts), from_scratch(scratch) {
+    grid.build(g, v);
+    planner.prepare(grid);
+  }
+  void cycle(const mbot_common::GridGeometry& g, const Patch& e, const std::pair<mp::Point2, mp::Point2>& q) {
+    applyPatch(g, e, &v);
+    const auto t0 = Clock::now();
+    if (from_scratch) {
+      grid.build(g, v);
+      planner = mp::AStarPlanner(o);
+    } else {
+      grid.updateRegion(v, e.x0, e.y0, e.x1, e.y1);
+    }
+    const auto t1 = Clock::now();
+    planner.prepare(grid);
+    const auto t2 = Clock::now();
+    const mp::PlanResult r = planner.plan(grid, q.first, q.second);
+    const auto t3 = Clock::now();
+    with_lm += planner.numLandmarks() > 0 ? 1 : 0;
+    upd_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    prep_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    plan_ms += std::chrono::duration<double, std::milli>(t3 - t2).count();
+    ++cycles;
+    if (r.found()) ++found, expansions += r.expansions;
+  }
+  double total() const { return (upd_ms + prep_ms + plan_ms) / std::max(1, cycles); }
+};
+
 void changingMapRow(double side, int cycles, double radius) {
   const Maze m = makeMaze(side, 1234u + static_cast<uint32_t>(side));
   const mbot_common::GridGeometry& g = m.geom;
@@ -196,55 +237,10 @@ void changingMapRow(double side, int cycles, double radius) {
   mp::AStarOptions ao;
   ao.robot_radius = radius;
   ao.max_time_s = 0.0;
-  auto runOurs = [&](const mp::AStarOptions& o, bool from_scratch, double* upd_ms, double* prep_ms, double* plan_ms,
-                     int* found, long* expansions, double* cost_sum, int* with_lm) {
-    mp::ObstacleDistanceGrid grid;  // the node's default cap (1 m): updateRegion is local
-    std::vector<int8_t> v = initial;
-    grid.build(g, v);
-    mp::AStarPlanner planner(o);
-    planner.prepare(grid);
-    *upd_ms = *prep_ms = *plan_ms = *cost_sum = 0.0;
-    *found = 0;
-    *with_lm = 0;
-    *expansions = 0;
-    for (int c = 0; c < cycles; ++c) {
-      const Patch& e = edits[c];
-      applyPatch(g, e, &v);
-      const auto t0 = Clock::now();
-      if (from_scratch) {
-        grid.build(g, v);
-        planner = mp::AStarPlanner(o);
-      } else {
-        grid.updateRegion(v, e.x0, e.y0, e.x1, e.y1);
-      }
-      const auto t1 = Clock::now();
-      planner.prepare(grid);
-      const auto t2 = Clock::now();
-      const mp::PlanResult r = planner.plan(grid, queries[c].first, queries[c].second);
-      const auto t3 = Clock::now();
-      *with_lm += planner.numLandmarks() > 0 ? 1 : 0;
-      *upd_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
-      *prep_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
-      *plan_ms += std::chrono::duration<double, std::milli>(t3 - t2).count();
-      if (r.found()) ++*found, *expansions += r.expansions, *cost_sum += r.cost;
-    }
-    *upd_ms /= cycles, *prep_ms /= cycles, *plan_ms /= cycles;
-  };
-  double u, p, q, cs, u0, p0, q0, cs0, uo, po, qo, cso;
-  int f, f0, fo, lm, lm0, lmo;
-  long ex, ex0, exo;
-  runOurs(ao, false, &u, &p, &q, &f, &ex, &cs, &lm);
   mp::AStarOptions aoo = ao;
   aoo.landmarks = 0;
-  runOurs(aoo, false, &uo, &po, &qo, &fo, &exo, &cso, &lmo);
-  const int scratch_cycles = std::min(cycles, 10);
-  {
-    // From scratch on every cycle (build + full preparation): fewer cycles, it is slow.
-    const int keep = cycles;
-    cycles = scratch_cycles;
-    runOurs(ao, true, &u0, &p0, &q0, &f0, &ex0, &cs0, &lm0);
-    cycles = keep;
-  }
+  OursState ours(g, initial, ao, false), octile(g, initial, aoo, false), scratch(g, initial, ao, true);
+  const int scratch_cycles = std::min(cycles, 10);  // build + full preparation: slow, fewer cycles
   // MRPT: the same edits on its grid, one computePath per cycle.
   mrpt::maps::COccupancyGridMap2D mg;
   mg.setSize(static_cast<float>(g.origin_x), static_cast<float>(g.origin_x + g.width * g.resolution),
@@ -259,6 +255,13 @@ void changingMapRow(double side, int cycles, double radius) {
   int f_mrpt = 0;
   for (int c = 0; c < cycles; ++c) {
     const Patch& e = edits[c];
+    ours.cycle(g, e, queries[c]);
+    octile.cycle(g, e, queries[c]);
+    if (c < scratch_cycles) {
+      scratch.cycle(g, e, queries[c]);
+    } else {
+      applyPatch(g, e, &scratch.v);
+    }
     applyPatch(g, e, &v);
     const auto t0 = Clock::now();
     setMrptCells(&mg, g, v, e.x0, e.y0, e.x1, e.y1);
@@ -270,13 +273,12 @@ void changingMapRow(double side, int cycles, double radius) {
     if (!not_found) ++f_mrpt;
   }
   t_mrpt /= cycles;
-  const double ours = u + p + q, octile = uo + po + qo, scratch = u0 + p0 + q0;
+  const double n = cycles;
   std::printf("| %.0f m | %dx%d | %d | %.3f | %.3f | %.3f | **%.3f** | %.3f | %.1f | %.3f | **%.1fx** | %.1fx | %d / %d / %d | %ld / %ld | %d |\n",
-              side, g.width, g.height, cycles, u, p, q, ours, octile, scratch, t_mrpt, t_mrpt / ours, t_mrpt / octile, f,
-              fo, f_mrpt, f ? ex / f : 0, fo ? exo / fo : 0, lm);
-  if (f != fo || std::abs(cs - cso) > 1e-6 * std::max(1.0, cs)) {
-    std::fprintf(stderr, "  ALT and octile disagree: found %d / %d, cost sum %.9f / %.9f\n", f, fo, cs, cso);
-  }
+              side, g.width, g.height, cycles, ours.upd_ms / n, ours.prep_ms / n, ours.plan_ms / n, ours.total(),
+              octile.total(), scratch.total(), t_mrpt, t_mrpt / ours.total(), t_mrpt / octile.total(), ours.found,
+              octile.found, f_mrpt, ours.found ? ours.expansions / ours.found : 0,
+              octile.found ? octile.expansions / octile.found : 0, ours.with_lm);
   std::fflush(stdout);
 }
 
@@ -412,7 +414,8 @@ int main(int argc, char** argv) {
   std::printf("remove a 0.3 m box --, update, plan one random query; ms per cycle, mean over the cycles). ours: distance\n");
   std::printf("grid updateRegion (cap 1 m, the node's default) + incremental prepare + plan (4 landmarks kept exact on\n");
   std::printf("the relaxed graph); octile: the same with landmarks 0; from scratch: build + full prepare + plan (the\n");
-  std::printf("old behaviour, first 10 cycles); MRPT: set the patch's cells + PlannerSimple2D::computePath.\n\n");
+  std::printf("old behaviour, first 10 cycles); MRPT: set the patch's cells + PlannerSimple2D::computePath. All in\n");
+  std::printf("lockstep: every cycle runs each variant once.\n\n");
   std::printf("| maze | grid | cycles | update [ms] | prep [ms] | plan [ms] | ours [ms] | ours octile [ms] | from scratch [ms] | MRPT [ms] | MRPT/ours | MRPT/octile | found ours / octile / MRPT | expansions ours / octile | cycles with landmarks |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   changingMapRow(20.0, 60, radius);

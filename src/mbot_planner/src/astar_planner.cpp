@@ -219,7 +219,7 @@ void AStarPlanner::prepare(const ObstacleDistanceGrid& grid) {
 }
 
 void AStarPlanner::buildLandmarks(const GridGeometry& g) {
-  // Landmarks: farthest-point placement over the component of the first safe cell.
+  // Landmarks: farthest-point placement over the largest component of the safe cells.
   num_landmarks_ = 0;
   lm_usable_ = false;
   lm_.clear();
@@ -228,9 +228,29 @@ void AStarPlanner::buildLandmarks(const GridGeometry& g) {
   rmoves_.clear();
   lm_relaxed_ = false;
   plans_since_change_ = 0;
+  // Seed: the first cell (row-major) of the largest connected component of the safe cells (the
+  // moves are symmetric), so the landmarks cover most of the map even when the first safe cell
+  // lies in a small pocket; on a connected map that is the first safe cell.
   int32_t seed = -1;
-  for (size_t i = 0; i < cost_.size() && seed < 0; ++i) {
-    if (cost_[i] >= 0.0f) seed = static_cast<int32_t>(i);
+  if (opts_.landmarks > 0) {
+    const size_t n = cost_.size();
+    const int W = g.width;
+    const int32_t off[8] = {1, -1, W, -W, W + 1, -W + 1, W - 1, -W - 1};
+    std::vector<uint8_t> seen(n, 0);
+    std::vector<int32_t> queue;
+    size_t best = 0;
+    for (size_t i = 0; i < n; ++i) {
+      if (seen[i] || cost_[i] < 0.0f) continue;
+      queue.assign(1, static_cast<int32_t>(i));
+      seen[i] = 1;
+      for (size_t h = 0; h < queue.size(); ++h) {
+        for (unsigned mk = moves_[queue[h]]; mk != 0; mk &= mk - 1) {
+          const int32_t ni = queue[h] + off[__builtin_ctz(mk)];
+          if (!seen[ni]) seen[ni] = 1, queue.push_back(ni);
+        }
+      }
+      if (queue.size() > best) best = queue.size(), seed = static_cast<int32_t>(i);
+    }
   }
   if (opts_.landmarks > 0 && seed < 0) lm_relaxed_ = true;  // missing: searched once a cell is safe
   if (opts_.landmarks > 0 && seed >= 0) {
