@@ -17,6 +17,7 @@
          exit_when_done  true: the launch ends with the report (false: the report writer stays up)
          rviz_config    rviz configuration (rviz/explore.rviz)
          explore_config explore_node's parameters (mbot_explore/config/explore_node.yaml)
+         planner_config, controller_config, slam_tf_timeout, safety_margin: see explore_stack.launch
          resolution, unknown_is_wall, maze_seed, maze_cells, maze_cells_y, maze_cell_size,
          maze_wall_thickness, maze_loops, maze_rooms, maze_start, maze_closed_rooms,
          maze_boxed_start: the world arguments of mbot_sim's sim_core.launch (empty = sim.yaml's) -->
@@ -30,6 +31,10 @@
   <arg name="exit_when_done" default="true"/>
   <arg name="rviz_config" default="$(find mbot_bringup)/rviz/explore.rviz"/>
   <arg name="explore_config" default="$(find mbot_explore)/config/explore_node.yaml"/>
+  <arg name="planner_config" default="$(find mbot_planner)/config/planner_node.yaml"/>
+  <arg name="controller_config" default="$(find mbot_planner)/config/motion_controller_node.yaml"/>
+  <arg name="slam_tf_timeout" default="0.5"/>
+  <arg name="safety_margin" default="0.06"/>
   <arg name="resolution" default=""/>
   <arg name="unknown_is_wall" default=""/>
   <arg name="maze_seed" default=""/>
@@ -72,6 +77,10 @@
   <include file="$(find mbot_bringup)/launch/explore_stack.launch">
     <arg name="explore_config" value="$(arg explore_config)"/>
     <arg name="autostart" value="false"/>
+    <arg name="planner_config" value="$(arg planner_config)"/>
+    <arg name="controller_config" value="$(arg controller_config)"/>
+    <arg name="slam_tf_timeout" value="$(arg slam_tf_timeout)"/>
+    <arg name="safety_margin" value="$(arg safety_margin)"/>
   </include>
 
   <node pkg="mbot_bringup" type="exploration_report" name="exploration_report" output="screen"
