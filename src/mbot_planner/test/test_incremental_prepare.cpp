@@ -221,3 +221,35 @@ TEST(IncrementalPrepare, DistanceGridChangeHistory) {
   p.prepare(other);  // another grid: full
   EXPECT_EQ(p.preparations(), 3u);
 }
+
+TEST(Landmarks, PlacedOverTheLargestComponent) {
+  // The first safe cell (row-major) lies in a small closed pocket; the rest is a serpentine.
+  const GridGeometry g{120, 60, 0.05, 0.0, 0.0};
+  std::vector<int8_t> v(g.size(), 0);
+  auto wall = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) v[g.index(x, y)] = 100;
+  };
+  wall(9, 0, 9, 9);
+  wall(0, 9, 9, 9);
+  wall(0, 20, 100, 20);
+  wall(20, 40, 119, 40);
+  ObstacleDistanceGrid grid;
+  grid.build(g, v);
+  AStarOptions o;
+  o.max_time_s = 0.0;
+  AStarPlanner alt(o);
+  o.landmarks = 0;
+  AStarPlanner octile(o);
+  const Point2 s{g.cellCentreX(110), g.cellCentreY(5)}, t{g.cellCentreX(5), g.cellCentreY(55)};
+  const PlanResult ra = alt.plan(grid, s, t), ro = octile.plan(grid, s, t);
+  ASSERT_TRUE(ra.found());
+  ASSERT_TRUE(ro.found());
+  EXPECT_NEAR(ra.cost, ro.cost, 1e-9);
+  // Landmarks in the pocket would leave the octile search (the same expansions).
+  EXPECT_LT(ra.expansions, ro.expansions * 3 / 4) << ra.expansions << " vs " << ro.expansions;
+  // The pocket is still planned in (octile there, pruned from the serpentine).
+  const PlanResult rp = alt.plan(grid, {g.cellCentreX(1), g.cellCentreY(1)}, {g.cellCentreX(5), g.cellCentreY(5)});
+  EXPECT_TRUE(rp.found());
+  EXPECT_EQ(alt.plan(grid, {g.cellCentreX(1), g.cellCentreY(1)}, t).error, PlanError::kNoPath);
+}
