@@ -170,10 +170,12 @@ bool ExploreRos::planTo(double x, double y, std::string* why) {
   srv.request.goal.pose.position.y = y;
   srv.request.goal.pose.orientation.w = 1.0;
   srv.request.tolerance = 0.0;
-  if (!plan_client_.call(srv)) {
+  if (!plan_client_.exists() || !plan_client_.call(srv)) {
     *why = "plan_path service unavailable";
+    service_missing_ = true;
     return false;
   }
+  service_missing_ = false;
   if (!srv.response.status.found || srv.response.plan.poses.empty()) {
     *why = srv.response.status.error_name.empty() ? "empty plan" : srv.response.status.error_name;
     if (!srv.response.status.message.empty()) *why += ": " + srv.response.status.message;
@@ -272,10 +274,14 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
   if (d.new_target || d.goal_moved || need_replan_ || path_.empty()) {
     std::string why;
     if (!planTo(d.target.x, d.target.y, &why)) {
+      stopDriving();
+      if (service_missing_) {  // not the target's fault: keep it, retry next cycle
+        ROS_WARN_THROTTLE(5.0, "explore_node: %s: waiting for planner_node", why.c_str());
+        return;
+      }
       ROS_WARN("explore_node: no plan to the target (%.2f, %.2f): %s: blacklisted", d.target.x, d.target.y,
                why.c_str());
       selector_->reportPlanFailure(why);
-      stopDriving();
       return;
     }
   }
@@ -318,6 +324,8 @@ void ExploreRos::homeStep(double now, const Pose2D& pose, ExplorerInputs* in) {
   if (planTo(home.x, home.y, &why)) {
     home_planned_ = true;
     in->home_plan_ok = true;
+  } else if (service_missing_) {
+    ROS_WARN_THROTTLE(5.0, "explore_node: %s: waiting for planner_node", why.c_str());
   } else {
     ROS_WARN("explore_node: no plan home: %s", why.c_str());
     in->home_plan_failed = true;

@@ -82,6 +82,7 @@ class ExploreRos {
   bool localization_lost_ = false;
   std::vector<mbot_planner::Point2> path_;  ///< the path being driven (empty: none)
   bool need_replan_ = false;
+  bool service_missing_ = false;  ///< the last plan failed because plan_path is not there
   double last_home_plan_ = -1e9;
   bool home_planned_ = false;
   mbot_common::Pose2D home_anchor_;  ///< where the robot was when it last moved stuck_distance home
