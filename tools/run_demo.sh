@@ -68,7 +68,10 @@ shot() {
 shots=0
 last_progress=$(date +%s)
 while kill -0 "$launch_pid" 2>/dev/null; do
-  if grep -q "$done_pattern\|exploration COMPLETE\|exploration FAILED" "$out/demo.log" 2>/dev/null; then shot; break; fi
+  if grep -q "$done_pattern\|exploration COMPLETE\|exploration FAILED" "$out/demo.log" 2>/dev/null; then
+    sleep 2  # rviz draws at a few frames per second on a loaded machine: let it show the end
+    shot; break
+  fi
   sleep 3
   shot
   if [ "$demo" = explore ] && [ $(( $(date +%s) - last_progress )) -ge 30 ]; then
