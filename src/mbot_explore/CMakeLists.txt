@@ -46,13 +46,20 @@ target_link_libraries(explore_node ${PROJECT_NAME}_core mbot_common_ros ${catkin
 add_dependencies(explore_node ${catkin_EXPORTED_TARGETS})
 target_compile_options(explore_node PRIVATE ${OWN_WARNINGS})
 
+# Offline tool (no roscore): coverage of a saved map against the world (map_server YAML files).
+add_executable(explore_eval tools/explore_eval.cpp)
+target_include_directories(explore_eval PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(explore_eval ${PROJECT_NAME}_core mbot_mapping_core mbot_common_core)
+add_dependencies(explore_eval ${catkin_EXPORTED_TARGETS})
+target_compile_options(explore_eval PRIVATE ${OWN_WARNINGS})
+
 # Benchmark (not a test): frontier update incremental vs full, one decision cycle.
 add_executable(bench_explore bench/bench_explore.cpp)
 target_link_libraries(bench_explore ${PROJECT_NAME}_core)
 add_dependencies(bench_explore ${catkin_EXPORTED_TARGETS})
 target_compile_options(bench_explore PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS bench_explore explore_node ${PROJECT_NAME}_core
+install(TARGETS bench_explore explore_eval explore_node ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

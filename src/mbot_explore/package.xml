@@ -23,6 +23,5 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>python3-numpy</test_depend>
-  <test_depend>python3-scipy</test_depend>
   <test_depend>std_msgs</test_depend>
 </package>

@@ -1,6 +1,7 @@
 #include "mbot_explore/coverage.h"
 
 #include <cmath>
+#include <memory>
 
 #include "mbot_planner/obstacle_distance_grid.h"
 
@@ -62,7 +63,7 @@ std::vector<uint8_t> reachableArea(const mbot_common::GridGeometry& g, const std
 
 CoverageResult coverage(const mbot_common::GridGeometry& g, const std::vector<int8_t>& world, double sx, double sy,
                         const mbot_common::GridGeometry& mg, const std::vector<int8_t>& map, double robot_radius,
-                        int thr) {
+                        int thr, double wall_tolerance) {
   CoverageResult r;
   if (map.size() != mg.size()) {
     r.error = "map values do not match its geometry";
@@ -70,14 +71,28 @@ CoverageResult coverage(const mbot_common::GridGeometry& g, const std::vector<in
   }
   const auto area = reachableArea(g, world, sx, sy, robot_radius, thr, &r.error);
   if (area.empty()) return r;
+  std::unique_ptr<mbot_planner::ObstacleDistanceGrid> walls;
+  if (wall_tolerance > 0.0) {
+    mbot_planner::ObstacleDistanceGridOptions o;
+    o.occupied_threshold = thr;
+    o.unknown_is_obstacle = true;
+    o.distance_cap = wall_tolerance + 2.0 * g.resolution;
+    walls = std::make_unique<mbot_planner::ObstacleDistanceGrid>(o);
+    walls->build(g, world);
+  }
   for (int y = 0; y < g.height; ++y)
     for (int x = 0; x < g.width; ++x) {
       if (!area[g.index(x, y)]) continue;
+      if (walls && walls->at(x, y) < wall_tolerance - 1e-6) {
+        ++r.band_cells;
+        continue;
+      }
       ++r.reachable_cells;
       int mx, my;
       if (mg.worldToCell(g.cellCentreX(x), g.cellCentreY(y), &mx, &my)) {
         const int8_t v = map[mg.index(mx, my)];
         if (v >= 0 && v < thr) ++r.covered_cells;
+        if (v >= 0) ++r.known_cells;
       }
     }
   r.ok = true;

@@ -1,65 +1,43 @@
 #!/usr/bin/env python3
 """rostest checker for explore_node: waits for COMPLETE or FAILED on exploration_status and
-asserts the outcome: COMPLETE, the share of the reachable area the map knows, coverage of the reachable area (ground_truth/map, the definition
-of mbot_explore's coverage(): floor cells whose centre is >= robot_radius from every wall
-centre, 8-connected to the start, plus one robot radius around them) by the final `map`, the
-ground-truth home error, no ground_truth/collision, and the saved map file."""
+asserts the outcome: COMPLETE, the coverage of the reachable area (ground_truth/map) by the
+final `map` and the share of it the map knows, both from mbot_explore's explore_eval (the
+definition of coverage(): floor cells whose centre is >= robot_radius from every wall centre,
+8-connected to the start, plus one robot radius around them, less the band within one map cell
+of a wall), the ground-truth home error, no ground_truth/collision, and the saved map file."""
 import math
 import os
+import subprocess
 import sys
+import tempfile
 import unittest
 
-import numpy as np
 import rospy
 import rostest
 from mbot_msgs.msg import ExplorationStatus
+from mbot_bringup.exploration_report import coverage_command, parse_coverage_output, write_map_pgm_yaml
 from nav_msgs.msg import OccupancyGrid, Odometry
-from scipy import ndimage
 from std_msgs.msg import Bool
 
 NAMES = {0: "IN_PROGRESS", 1: "RETURNING_HOME", 2: "COMPLETE", 3: "FAILED", 4: "IDLE"}
 
 
-def grid_array(msg):
-    return np.array(msg.data, dtype=np.int16).reshape(msg.info.height, msg.info.width)
-
-
 def coverage(world, slam_map, start, radius):
-    w = grid_array(world)
-    res = world.info.resolution
-    ox, oy = world.info.origin.position.x, world.info.origin.position.y
-    free = (w >= 0) & (w < 50)
-    dist = ndimage.distance_transform_edt(free) * res  # centre to the nearest wall centre
-    centres = dist >= radius - 1e-6
-    labels, _ = ndimage.label(centres, structure=np.ones((3, 3)))
-    sx, sy = int(math.floor((start[0] - ox) / res)), int(math.floor((start[1] - oy) / res))
-    lab = labels[sy, sx]
-    if lab == 0:
-        return None, 0
-    reach = labels == lab
-    near = ndimage.distance_transform_edt(~reach) * res <= radius + 1e-6
-    area = near & free
-    m = grid_array(slam_map)
-    mres = slam_map.info.resolution
-    mox, moy = slam_map.info.origin.position.x, slam_map.info.origin.position.y
-    ys, xs = np.nonzero(area)
-    wx, wy = ox + (xs + 0.5) * res, oy + (ys + 0.5) * res
-    mx, my = np.floor((wx - mox) / mres).astype(int), np.floor((wy - moy) / mres).astype(int)
-    inside = (mx >= 0) & (my >= 0) & (mx < m.shape[1]) & (my < m.shape[0])
-    covered = np.zeros(len(xs), dtype=bool)
-    v = m[my[inside], mx[inside]]
-    covered[inside] = (v >= 0) & (v < 50)
-    unknown = int(np.count_nonzero(v < 0))
-    occupied = int(np.count_nonzero(v >= 50))
-    rospy.loginfo("explore_check: reachable cells %d: covered %d, unknown in the map %d, occupied in the map %d, "
-                  "outside the map %d", len(xs), int(covered.sum()), unknown, occupied,
-                  int(np.count_nonzero(~inside)))
-    if os.environ.get("EXPLORE_CHECK_DUMP"):
-        np.save(os.environ["EXPLORE_CHECK_DUMP"] + "_area.npy", area)
-        np.save(os.environ["EXPLORE_CHECK_DUMP"] + "_map.npy", m)
-    known = np.zeros(len(xs), dtype=bool)
-    known[inside] = v >= 0
-    return covered.mean(), len(xs), known.mean()
+    """(coverage, known share, the tool's JSON) of `slam_map` against `world` from
+    mbot_explore's explore_eval (the one implementation of the metric), via PGM+YAML files."""
+    tmp = tempfile.mkdtemp(prefix="explore_check_")
+    paths = []
+    for name, m in (("world", world), ("map", slam_map)):
+        path = os.path.join(tmp, name + ".yaml")
+        o = m.info.origin.position
+        write_map_pgm_yaml(path, m.info.width, m.info.height, m.info.resolution, (o.x, o.y, 0.0), m.data)
+        paths.append(path)
+    out = subprocess.run(coverage_command(paths[0], paths[1], start, radius), capture_output=True, text=True, timeout=120)
+    if out.returncode != 0:
+        raise AssertionError("explore_eval failed: %s" % out.stderr.strip())
+    cov, obj = parse_coverage_output(out.stdout)
+    rospy.loginfo("explore_check: explore_eval %s", out.stdout.strip())
+    return cov, obj["known"], obj
 
 
 class ExploreCheck(unittest.TestCase):
@@ -104,7 +82,8 @@ class ExploreCheck(unittest.TestCase):
         rospy.sleep(1.5)  # the last map publication
         self.assertIsNotNone(state["world"], "no ground_truth/map")
         self.assertIsNotNone(state["map"], "no map")
-        cov, cells, known = coverage(state["world"], state["map"], state["start"], radius)
+        cov, known, obj = coverage(state["world"], state["map"], state["start"], radius)
+        cells = int(round(obj["reachable_area_m2"] / state["world"].info.resolution ** 2))
         home = math.hypot(state["gt"][0] - state["start"][0], state["gt"][1] - state["start"][1])
         rospy.loginfo("explore_check: known %.4f, coverage %.4f of %d cells, home error %.3f m, %.1f s sim, %.2f m, "
                       "%d switches, %d blacklisted", known, cov, cells, home, s.elapsed_s, s.distance_m,

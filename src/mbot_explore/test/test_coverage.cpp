@@ -82,3 +82,30 @@ TEST(Coverage, BadInputIsAnError) {
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("map"), std::string::npos);
 }
+
+TEST(Coverage, WallToleranceLeavesOutTheBandAMapCannotResolve) {
+  // The world at 0.01 m: a 1 m x 0.6 m room. The map at 0.05 m marks its outer ring of cells
+  // occupied (the cells holding the wall surfaces), as a SLAM map does.
+  TextGrid w = filled(102, 62, 100, 0.01);
+  for (int y = 1; y < 61; ++y)
+    for (int x = 1; x < 101; ++x) w.at(x, y) = 0;
+  TextGrid m = filled(21, 13, 100, 0.05);  // 1.05 m x 0.65 m from the same origin
+  for (int y = 1; y < 12; ++y)
+    for (int x = 1; x < 20; ++x) m.at(x, y) = 0;
+  const CoverageResult exact = coverage(w.geometry, w.values, 0.5, 0.3, m.geometry, m.values, 0.1);
+  ASSERT_TRUE(exact.ok) << exact.error;
+  EXPECT_LT(exact.coverage, 0.95);  // the band next to the walls is occupied in the map
+  EXPECT_EQ(exact.band_cells, 0u);
+  const CoverageResult tol = coverage(w.geometry, w.values, 0.5, 0.3, m.geometry, m.values, 0.1, 50, 0.05);
+  ASSERT_TRUE(tol.ok) << tol.error;
+  EXPECT_DOUBLE_EQ(tol.coverage, 1.0);
+  EXPECT_EQ(tol.band_cells + tol.reachable_cells, exact.reachable_cells);
+  EXPECT_EQ(tol.known_cells, tol.reachable_cells);
+  // A map that misses part of the room still shows it with the tolerance.
+  TextGrid half = m;
+  for (int y = 0; y < 13; ++y)
+    for (int x = 11; x < 21; ++x) half.at(x, y) = -1;
+  const CoverageResult h = coverage(w.geometry, w.values, 0.5, 0.3, half.geometry, half.values, 0.1, 50, 0.05);
+  EXPECT_LT(h.coverage, 0.6);
+  EXPECT_LT(h.known_cells, h.reachable_cells);
+}
