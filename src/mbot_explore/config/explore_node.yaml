@@ -32,6 +32,7 @@ stuck_distance: 0.1           # default 0.1 [m] movement that counts as progress
 localization_grace: 5.0       # default 5.0 [s] localization LOST longer than this: FAILED
 home_tolerance: 0.05          # default 0.05 [m] home reached within this
 home_plan_attempts: 5         # default 5 [count] consecutive failed plans home before FAILED
+min_free_area: 1.0            # default 1.0 [m^2] no reachable frontier with less free space known: FAILED (boxed in)
 # Node.
 map_frame: map                # default map [-] frame of the map, goals and plans
 base_frame: base_link         # default base_link [-] the robot's frame

@@ -264,6 +264,10 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
       return;
     }
     in->exploration_done = true;
+    size_t free_cells = 0;
+    for (int8_t v : values_) free_cells += (v >= 0 && v < opts_.grid.occupied_threshold) ? 1 : 0;
+    const double res = finder_->geometry().resolution;
+    in->free_area = static_cast<double>(free_cells) * res * res;
     const size_t left = finder_->count();
     if (left > 0) in->done_note = std::to_string(left) + " frontier(s) left unreachable";
     return;

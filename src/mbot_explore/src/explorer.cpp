@@ -25,7 +25,8 @@ bool ExplorerOptions::valid(std::string* why) const {
       .above("stuck_distance", stuck_distance, 0.0, "m")
       .atLeast("localization_grace", localization_grace, 0.0, "s")
       .above("home_tolerance", home_tolerance, 0.0, "m")
-      .range("home_plan_attempts", home_plan_attempts, 1, 1000);
+      .range("home_plan_attempts", home_plan_attempts, 1, 1000)
+      .atLeast("min_free_area", min_free_area, 0.0, "m^2");
   return c.ok();
 }
 
@@ -97,6 +98,14 @@ bool Explorer::update(double now, const ExplorerInputs& in) {
   if (now - anchor_at_ > opts_.stuck_timeout) {
     std::ostringstream s;
     s << "no progress for " << now - anchor_at_ << " s (moved less than " << opts_.stuck_distance << " m)";
+    enter(ExploreState::kFailed, s.str(), now);
+    return true;
+  }
+  if (state_ == ExploreState::kInProgress && in.exploration_done && in.free_area < opts_.min_free_area) {
+    std::ostringstream s;
+    s.precision(2);
+    s << std::fixed << "boxed in: no reachable frontier and only " << in.free_area << " m^2 of free space known (< "
+      << opts_.min_free_area << ")" << (in.done_note.empty() ? std::string() : "; " + in.done_note);
     enter(ExploreState::kFailed, s.str(), now);
     return true;
   }

@@ -47,6 +47,8 @@ class ExploreCheck(unittest.TestCase):
         max_home = rospy.get_param("~max_home_error", 0.10)
         radius = rospy.get_param("~robot_radius", 0.1)
         saved = rospy.get_param("~saved_map", "")
+        expect = rospy.get_param("~expect", "COMPLETE")
+        expect_reason = rospy.get_param("~expect_reason", "")
         state = {"status": None, "collision": False, "gt": None, "start": None, "world": None, "map": None}
 
         def on_status(m):
@@ -78,7 +80,15 @@ class ExploreCheck(unittest.TestCase):
             rospy.sleep(0.2)
         s = state["status"]
         self.assertIsNotNone(s, "no exploration_status")
-        self.assertEqual(NAMES.get(s.state), "COMPLETE", "ended %s: %s" % (NAMES.get(s.state), s.reason))
+        self.assertEqual(NAMES.get(s.state), expect, "ended %s: %s" % (NAMES.get(s.state), s.reason))
+        self.assertIn(expect_reason, s.reason)
+        if expect != "COMPLETE":  # a failed run: it must have stopped safely where it was
+            rospy.sleep(1.0)
+            home = math.hypot(state["gt"][0] - state["start"][0], state["gt"][1] - state["start"][1])
+            print("explore_check: %s (%s), %.3f m from the start" % (expect, s.reason, home))
+            self.assertFalse(state["collision"], "ground_truth/collision")
+            self.assertLess(home, max_home)
+            return
         rospy.sleep(1.5)  # the last map publication
         self.assertIsNotNone(state["world"], "no ground_truth/map")
         self.assertIsNotNone(state["map"], "no map")

@@ -32,7 +32,7 @@ TEST(Config, TableNamesEveryFieldOnceAndSharesThePlannersValues) {
   mbot_common::ParamRecorder r;
   std::string why;
   ASSERT_TRUE(readExploreNodeOptions(r, &o, &why)) << why;
-  EXPECT_EQ(r.names().size(), 42u);
+  EXPECT_EQ(r.names().size(), 43u);
   // robot_radius and safety_margin are read once and reach the goal finder.
   auto get = mbot_common::YamlParams::fromString("robot_radius: 0.15\nsafety_margin: 0.05\noccupied_threshold: 65\n");
   ExploreNodeOptions p;
@@ -50,7 +50,8 @@ TEST(Config, InvalidValuesNameTheParameter) {
       {"stuck_timeout", "stuck_timeout: 0.0"},    {"home_plan_attempts", "home_plan_attempts: 0"},
       {"rate", "rate: 0.0"},                      {"map_frame", "map_frame: ''"},
       {"distance_cap", "distance_cap: 0.05"},     {"max_view_checks", "max_view_checks: 0"},
-      {"backup_speed", "backup_speed: 0.0"},      {"occupied_threshold", "occupied_threshold: 0"}};
+      {"backup_speed", "backup_speed: 0.0"},      {"occupied_threshold", "occupied_threshold: 0"},
+      {"min_free_area", "min_free_area: -1.0"}};
   for (const auto& c : cases) {
     ExploreNodeOptions o;
     std::string why;

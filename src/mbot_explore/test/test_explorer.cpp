@@ -43,6 +43,7 @@ TEST(Explorer, FullRunToCompleteWithDistanceAndTime) {
   EXPECT_FALSE(e.update(13.0, at(1, 1)));
   ExplorerInputs done = at(1, 1);
   done.exploration_done = true;
+  done.free_area = 10.0;  // [m^2] more than min_free_area
   done.done_note = "1 unreachable frontier";
   EXPECT_TRUE(e.update(14.0, done));
   EXPECT_EQ(e.state(), ExploreState::kReturningHome);
@@ -66,6 +67,7 @@ TEST(Explorer, DoneAtHomeCompletesAtOnce) {
   ASSERT_TRUE(e.start(0.0, Pose2D{0, 0, 0}, &why));
   ExplorerInputs done = at(0.01, 0);
   done.exploration_done = true;
+  done.free_area = 10.0;  // [m^2] more than min_free_area
   EXPECT_TRUE(e.update(1.0, done));
   EXPECT_EQ(e.state(), ExploreState::kComplete);
 }
@@ -119,6 +121,7 @@ TEST(Explorer, HomeUnreachableAfterAttempts) {
   ASSERT_TRUE(e.start(0.0, Pose2D{0, 0, 0}, &why));
   ExplorerInputs done = at(2, 0);
   done.exploration_done = true;
+  done.free_area = 10.0;  // [m^2] more than min_free_area
   ASSERT_TRUE(e.update(1.0, done));
   ExplorerInputs fail = at(2.2, 0);
   fail.home_plan_failed = true;
@@ -143,6 +146,7 @@ TEST(Explorer, StuckWhileReturningHomeAndStop) {
   EXPECT_FALSE(e.update(8.0, at(0, 0)));
   ExplorerInputs done = at(0, 0.5);
   done.exploration_done = true;
+  done.free_area = 10.0;  // [m^2] more than min_free_area
   ASSERT_TRUE(e.update(9.0, done));  // moved 0.5: returning home, its own clock
   EXPECT_FALSE(e.update(18.0, at(0, 0.5)));
   EXPECT_TRUE(e.update(19.5, at(0, 0.5)));
@@ -155,6 +159,25 @@ TEST(Explorer, StuckWhileReturningHomeAndStop) {
   EXPECT_FALSE(e.running());
   ASSERT_TRUE(e.start(22.0, Pose2D{0, 0, 0}, &why));  // IDLE -> IN_PROGRESS again
   EXPECT_EQ(e.state(), ExploreState::kInProgress);
+}
+
+TEST(Explorer, BoxedInFailsInsteadOfCompleting) {
+  Explorer e;
+  std::string why;
+  ASSERT_TRUE(e.start(0.0, Pose2D{0, 0, 0}, &why));
+  ExplorerInputs done = at(0.0, 0.0);
+  done.exploration_done = true;
+  done.free_area = 0.3;  // a walled-in 0.6 m cell
+  EXPECT_TRUE(e.update(1.0, done));
+  EXPECT_EQ(e.state(), ExploreState::kFailed);
+  EXPECT_NE(e.reason().find("boxed in"), std::string::npos) << e.reason();
+  EXPECT_NE(e.reason().find("0.30 m^2"), std::string::npos) << e.reason();
+  ExplorerOptions o;
+  o.min_free_area = 0.0;  // never
+  Explorer f(o);
+  ASSERT_TRUE(f.start(0.0, Pose2D{0, 0, 0}, &why));
+  EXPECT_TRUE(f.update(1.0, done));
+  EXPECT_EQ(f.state(), ExploreState::kComplete);
 }
 
 TEST(Explorer, InvalidOptions) {

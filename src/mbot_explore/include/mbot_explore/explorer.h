@@ -19,6 +19,9 @@ struct ExplorerOptions {
   double localization_grace = 5.0;   ///< [s] localization LOST for longer than this: FAILED, >= 0
   double home_tolerance = 0.05;      ///< [m] home reached within this, > 0
   int home_plan_attempts = 5;        ///< consecutive failed plans home before FAILED, >= 1
+  /// [m^2] no reachable frontier left while less free space than this is known: FAILED "boxed
+  /// in" (the robot cannot get anywhere), not COMPLETE, >= 0 (0: never)
+  double min_free_area = 1.0;
   bool valid(std::string* why) const;
 };
 
@@ -28,6 +31,7 @@ struct ExplorerInputs {
   bool localization_lost = false;   ///< localization reports LOST now
   bool exploration_done = false;    ///< IN_PROGRESS: no reachable frontier target is left
   std::string done_note;            ///< e.g. "2 unreachable frontiers" (kept in the reason)
+  double free_area = 0.0;           ///< [m^2] known free area of the map (with exploration_done)
   bool home_plan_failed = false;    ///< RETURNING_HOME: the last plan home failed (one attempt)
   bool home_plan_ok = false;        ///< RETURNING_HOME: the last plan home succeeded (resets the count)
 };

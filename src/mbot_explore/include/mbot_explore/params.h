@@ -46,6 +46,7 @@ bool readExplorerOptions(Get&& get, ExplorerOptions* o, std::string* why) {
   get("localization_grace", &o->localization_grace);
   get("home_tolerance", &o->home_tolerance);
   get("home_plan_attempts", &o->home_plan_attempts);
+  get("min_free_area", &o->min_free_area);
   return o->valid(why);
 }
 

@@ -1,0 +1,6 @@
+image: pocket.pgm
+resolution: 0.02
+origin: [-0.5, -1.0, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
