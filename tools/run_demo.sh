@@ -69,10 +69,10 @@ shots=0
 last_progress=$(date +%s)
 while kill -0 "$launch_pid" 2>/dev/null; do
   if grep -q "$done_pattern\|exploration COMPLETE\|exploration FAILED" "$out/demo.log" 2>/dev/null; then
-    sleep 2  # rviz draws at a few frames per second on a loaded machine: let it show the end
+    sleep 0.7  # rviz draws a few frames per second: let it show the end (the launch ends ~1 s later)
     shot; break
   fi
-  sleep 3
+  if grep -q "RETURNING_HOME" "$out/demo.log" 2>/dev/null; then sleep 1; else sleep 3; fi
   shot
   if [ "$demo" = explore ] && [ $(( $(date +%s) - last_progress )) -ge 30 ]; then
     last_progress=$(date +%s)
