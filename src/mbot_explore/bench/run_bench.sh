@@ -13,3 +13,6 @@ if [ -z "$BIN" ]; then
 fi
 echo "== mbot_explore: frontier update and decision cycle ($(date -u +%F), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'))"
 "$BIN" "$@"
+# Exploration on generated mazes, ours vs the report's algorithm (EXPLORE_MAZES mazes, default
+# 20: about 2 x 20 runs of 1-2 min wall each).
+/usr/bin/python3 "$(dirname "$0")/explore_mazes.py"
