@@ -260,7 +260,8 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
     // at its own rate), so the last scans may still open a frontier.
     if (exhausted_since_ < 0.0) exhausted_since_ = now;
     if (now - exhausted_since_ < opts_.completion_delay) {
-      ROS_INFO_THROTTLE(2.0, "explore_node: no target left; confirming for %.1f s", opts_.completion_delay);
+      ROS_INFO_THROTTLE(2.0, "explore_node: no target left (%zu frontiers, %zu with a goal cell, %d reachable, %d unreachable); confirming for %.1f s",
+                        finder_->count(), goals_.size(), d.reachable, d.unreachable, opts_.completion_delay);
       return;
     }
     in->exploration_done = true;
