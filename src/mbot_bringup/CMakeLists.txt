@@ -1,6 +1,12 @@
 cmake_minimum_required(VERSION 3.10)
 project(mbot_bringup)
 
+# The exploration launch files start mbot_localization's, mbot_planner's and mbot_explore's
+# nodes, but those packages (and mbot_mapping) depend on mbot_bringup for their tests and
+# launch files: declaring the reverse exec_depend makes a cycle that catkin refuses. The launch
+# files are checked by test/test_launch_files.py instead.
+#catkin_lint: ignore launch_depend
+
 find_package(catkin REQUIRED COMPONENTS roslaunch)
 catkin_python_setup()
 catkin_package()
