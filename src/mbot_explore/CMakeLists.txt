@@ -32,6 +32,7 @@ add_library(${PROJECT_NAME}_core
   src/explorer.cpp
   src/frontier_finder.cpp
   src/frontier_goals.cpp
+  src/staging.cpp
   src/target_selector.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
@@ -80,6 +81,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_coverage.cpp
     test/test_explorer.cpp
     test/test_frontiers.cpp
+    test/test_staging.cpp
     test/test_target_selector.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core mbot_common_core gtest_main)

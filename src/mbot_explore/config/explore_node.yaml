@@ -14,6 +14,11 @@ lidar_range: 3.0              # default 3.0 [m] a goal must see a frontier cell 
 goal_search_radius: 1.5       # default 1.5 [m] how far from its frontier (through free cells) a goal may be
 max_view_checks: 16           # default 16 [cells] frontier cells tried per candidate goal for the line of sight
 goal_clearance: 0.2           # default 0.2 [m] a goal cell needs obstacle distance >= max(this, robot_radius + safety_margin)
+# Staging points: a goal the planner cannot reach yet (unknown cells too close to the way, e.g.
+# a corner's shadow) is approached as far as it is reachable, along a relaxed path.
+staging: true                 # default true [-] approach unreachable goals through staging points
+staging_unknown_cost: 2.0     # default 2.0 [-] relaxed path: cost per metre through unknown cells (known free: 1)
+staging_max_distance: 2.0     # default 2.0 [m] relaxed path: at most this far outside the planner's safe region
 # Target choice.
 cost_weight: 1.0              # default 1.0 [1/m] score per metre of planned path cost
 gain_weight: 0.1              # default 0.1 [1/m^2] score per m^2 of unknown area within lidar range

@@ -17,6 +17,7 @@ struct ExploreNodeOptions {
   mbot_planner::AStarOptions astar;               ///< planner_node's: costs, robot_radius, safety_margin (landmarks 0)
   mbot_planner::ObstacleDistanceGridOptions grid;  ///< planner_node's: occupied_threshold, unknown, cap
   FrontierGoalOptions goals;
+  StagingOptions staging;
   TargetSelectorOptions selector;
   ExplorerOptions explorer;
   std::string map_frame = "map";
@@ -71,6 +72,8 @@ bool readExploreNodeOptions(Get&& get, ExploreNodeOptions* o, std::string* why) 
   o->goals.robot_radius = o->astar.robot_radius;
   o->goals.safety_margin = o->astar.safety_margin;
   if (!readFrontierGoalOptions(get, &o->goals, why)) return false;
+  o->staging.robot_radius = o->astar.robot_radius;
+  if (!readStagingOptions(get, &o->staging, why)) return false;
   if (!readTargetSelectorOptions(get, &o->selector, why)) return false;
   if (!readExplorerOptions(get, &o->explorer, why)) return false;
   get("map_frame", &o->map_frame);

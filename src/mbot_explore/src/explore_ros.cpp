@@ -30,6 +30,12 @@ ExploreRos::ExploreRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     return;
   }
   grid_ = std::make_unique<mbot_planner::ObstacleDistanceGrid>(opts_.grid);
+  if (opts_.staging.staging && opts_.grid.unknown_is_obstacle) {
+    mbot_planner::ObstacleDistanceGridOptions relaxed = opts_.grid;
+    relaxed.unknown_is_obstacle = false;
+    relaxed_grid_ = std::make_unique<mbot_planner::ObstacleDistanceGrid>(relaxed);
+    staging_ = std::make_unique<StagingSearch>(opts_.staging);
+  }
   planner_ = std::make_unique<mbot_planner::AStarPlanner>(opts_.astar);
   finder_ = std::make_unique<FrontierFinder>(frontierOptions(opts_));
   goal_finder_ = std::make_unique<FrontierGoalFinder>(opts_.goals);
@@ -72,12 +78,14 @@ void ExploreRos::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
       if (!box.empty()) {
         values_ = msg->data;
         grid_->updateRegion(values_, box.x0, box.y0, box.x1, box.y1);
+        if (relaxed_grid_) relaxed_grid_->updateRegion(values_, box.x0, box.y0, box.x1, box.y1);
         finder_->update(values_, box);
         gain_.update(values_, box);
       }
     } else {
       values_ = msg->data;
       grid_->build(geom, values_);
+      if (relaxed_grid_) relaxed_grid_->build(geom, values_);
       finder_->compute(geom, values_);
       gain_.compute(geom, values_);
       path_.clear();  // a new geometry: replan
@@ -223,6 +231,30 @@ bool ExploreRos::recoveryStep(double now, const Pose2D& pose) {
   return false;
 }
 
+void ExploreRos::stageUnreachable(const mbot_planner::CostField& field, const Pose2D& pose) {
+  if (!staging_) return;
+  std::vector<int32_t> targets;
+  const auto& g = grid_->geometry();
+  for (const auto& goal : goals_)
+    if (!std::isfinite(field.at(goal.x, goal.y))) targets.push_back(static_cast<int32_t>(g.index(goal.cx, goal.cy)));
+  if (targets.empty()) return;
+  staging_->compute(field, *relaxed_grid_, values_, targets);
+  for (auto& goal : goals_) {
+    if (std::isfinite(field.at(goal.x, goal.y))) continue;
+    const StagingPoint p = staging_->find(goal.cx, goal.cy);
+    // A staging point where the robot already is brings nothing: the goal stays unreachable.
+    if (!p.found || std::hypot(p.x - pose.x, p.y - pose.y) <= opts_.selector.reached_distance) continue;
+    goal.staged = true;
+    goal.goal_x = goal.x;
+    goal.goal_y = goal.y;
+    goal.x = p.x;
+    goal.y = p.y;
+    goal.cx = p.sx;
+    goal.cy = p.sy;
+    goal.extra_cost = p.cost - p.strict_cost;
+  }
+}
+
 void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in) {
   // Goal cells of every frontier, costs from one cost field from the robot.
   goals_.clear();
@@ -248,6 +280,7 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
     return;
   }
   start_blocked_since_ = -1.0;
+  stageUnreachable(field, pose);
   const Decision d = selector_->decide(now, pose.x, pose.y, goals_, [&](double x, double y) { return field.at(x, y); });
   if (d.kind != Decision::Kind::kExhausted) exhausted_since_ = -1.0;
   if (d.kind == Decision::Kind::kWaiting) {
@@ -274,8 +307,9 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
     return;
   }
   if (!d.why.empty() || d.new_target)
-    ROS_INFO("explore_node: target (%.2f, %.2f), cost %.2f, gain %.2f m^2%s%s", d.target.x, d.target.y, d.target.cost,
-             d.target.gain_m2, d.why.empty() ? "" : ": ", d.why.c_str());
+    ROS_INFO("explore_node: %s (%.2f, %.2f), cost %.2f, gain %.2f m^2%s%s",
+             d.target.staged ? "staging point" : "target", d.target.x, d.target.y, d.target.cost, d.target.gain_m2,
+             d.why.empty() ? "" : ": ", d.why.c_str());
   if (d.new_target || d.goal_moved || need_replan_ || path_.empty()) {
     std::string why;
     if (!planTo(d.target.x, d.target.y, &why)) {
@@ -477,6 +511,22 @@ void ExploreRos::publishMarkers() {
     goals.points.push_back(p);
   }
   if (!goals.points.empty()) arr.markers.push_back(goals);
+  // Staged goals: a line from the staging point to the goal it leads towards.
+  visualization_msgs::Marker staged = base("staging", 0, visualization_msgs::Marker::LINE_LIST);
+  staged.scale.x = 0.02;
+  staged.color.r = 1.0f;
+  staged.color.g = 0.6f;
+  for (const auto& gc : goals_) {
+    if (!gc.staged) continue;
+    geometry_msgs::Point a, b;
+    a.x = gc.x;
+    a.y = gc.y;
+    b.x = gc.goal_x;
+    b.y = gc.goal_y;
+    staged.points.push_back(a);
+    staged.points.push_back(b);
+  }
+  if (!staged.points.empty()) arr.markers.push_back(staged);
   if (selector_->target().active && explorer_->state() == ExploreState::kInProgress) {
     visualization_msgs::Marker t = base("target", 0, visualization_msgs::Marker::SPHERE);
     t.pose.position.x = selector_->target().x;

@@ -18,6 +18,7 @@
 #include "mbot_explore/explorer.h"
 #include "mbot_explore/frontier_finder.h"
 #include "mbot_explore/frontier_goals.h"
+#include "mbot_explore/staging.h"
 #include "mbot_explore/target_selector.h"
 #include "mbot_planner/astar_planner.h"
 #include "mbot_planner/obstacle_distance_grid.h"
@@ -46,6 +47,8 @@ class ExploreRos {
   /// Recovery (back up, turn in place): true while it drives.
   bool recoveryStep(double now, const mbot_common::Pose2D& pose);
   bool pathUnsafe() const;
+  /// Goals the cost field does not reach become staged candidates (staging.h) where possible.
+  void stageUnreachable(const mbot_planner::CostField& field, const mbot_common::Pose2D& pose);
   void onStateChange(double now);
   void publishStatus();
   void publishMarkers();
@@ -68,6 +71,10 @@ class ExploreRos {
   std::vector<int8_t> values_;
   bool have_map_ = false;
   std::unique_ptr<mbot_planner::ObstacleDistanceGrid> grid_;
+  /// Occupied cells only (unknown is not an obstacle): the clearance of staging's relaxed paths;
+  /// null when staging is off or the planner's grid already ignores unknown cells.
+  std::unique_ptr<mbot_planner::ObstacleDistanceGrid> relaxed_grid_;
+  std::unique_ptr<StagingSearch> staging_;
   std::unique_ptr<mbot_planner::AStarPlanner> planner_;
   std::unique_ptr<FrontierFinder> finder_;
   std::unique_ptr<FrontierGoalFinder> goal_finder_;

@@ -37,15 +37,20 @@ void TargetSelector::reset() {
   blacklist_.clear();
 }
 
-bool TargetSelector::isBlacklisted(double x, double y, double now) const {
+bool TargetSelector::applies(const BlacklistEntry& b, double x, double y, double now, bool staged) const {
+  return (!b.staged || staged) && std::hypot(b.x - x, b.y - y) <= opts_.blacklist_radius &&
+         (b.until < 0.0 || now < b.until);
+}
+
+bool TargetSelector::isBlacklisted(double x, double y, double now, bool staged) const {
   for (const auto& b : blacklist_)
-    if (std::hypot(b.x - x, b.y - y) <= opts_.blacklist_radius && (b.until < 0.0 || now < b.until)) return true;
+    if (applies(b, x, y, now, staged)) return true;
   return false;
 }
 
-void TargetSelector::addReached(double now, double x, double y) {
+void TargetSelector::addReached(double now, double x, double y, bool staged) {
   for (auto& b : blacklist_) {
-    if (b.reached && std::hypot(b.x - x, b.y - y) <= opts_.blacklist_radius) {
+    if (b.reached && b.staged == staged && std::hypot(b.x - x, b.y - y) <= opts_.blacklist_radius) {
       b.until = -1.0;  // reached twice: the frontier is not seen from there; skipped until the retry
       return;
     }
@@ -53,6 +58,7 @@ void TargetSelector::addReached(double now, double x, double y) {
   BlacklistEntry e{x, y, "reached", retried_};
   e.until = now + opts_.revisit_delay;
   e.reached = true;
+  e.staged = staged;
   blacklist_.push_back(e);
 }
 
@@ -76,6 +82,7 @@ void TargetSelector::commit(double now, const Candidate& c, double cost) {
   target_.gain_m2 = c.gain_m2;
   target_.score = score(cost, c.gain_m2);
   target_.chosen_at = now;
+  target_.staged = c.staged;
   evaluated_at_ = now;
   best_cost_ = cost;
   progress_at_ = now;
@@ -97,17 +104,16 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
     d.reachable = d.unreachable = 0;
     for (const auto& c : candidates) {
       if (!c.found) continue;
-      const double cost = cost_fn(c.x, c.y);
+      const double cost = cost_fn(c.x, c.y) + c.extra_cost;
       if (!std::isfinite(cost)) {
         ++d.unreachable;
         continue;
       }
-      if (isBlacklisted(c.x, c.y, now)) {
+      if (isBlacklisted(c.x, c.y, now, c.staged)) {
         // Only a recently reached area (it comes back): wait instead of giving up.
         bool only_recent = true;
         for (const auto& b : blacklist_)
-          if (std::hypot(b.x - c.x, b.y - c.y) <= opts_.blacklist_radius && (b.until < 0.0 || now < b.until))
-            only_recent &= b.reached && b.until >= 0.0;
+          if (applies(b, c.x, c.y, now, c.staged)) only_recent &= b.reached && b.until >= 0.0;
         waiting |= only_recent;
         continue;
       }
@@ -142,7 +148,7 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
       d.why = "target reached";
       // A frontier that is still there once its goal is reached cannot be seen from there: its
       // area is skipped like a blacklisted one (not counted as given up; retried at the end).
-      addReached(now, target_.x, target_.y);
+      addReached(now, target_.x, target_.y, target_.staged);
       target_.active = false;
       build();
     } else if (!match) {
@@ -156,6 +162,7 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
       target_.cost = match->cost;
       target_.gain_m2 = match->c->gain_m2;
       target_.score = match->score;
+      target_.staged = match->c->staged;
       if (d.goal_moved) {  // the frontier recedes as the map grows: that is progress too
         best_cost_ = match->cost;
         progress_at_ = now;

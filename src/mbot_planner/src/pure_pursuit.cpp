@@ -40,6 +40,8 @@ bool PurePursuitOptions::valid(std::string* why) const {
   if (!pos(turn_gain)) return fail("turn_gain must be > 0 (1/s)");
   if (!pos(goal_tolerance) || goal_tolerance > 5.0) return fail("goal_tolerance must be in (0, 5] m");
   if (!pos(search_window)) return fail("search_window must be > 0 m");
+  if (!(max_corner_cut >= 0.0 && std::isfinite(max_corner_cut))) return fail("max_corner_cut must be >= 0 m");
+  if (!(min_lookahead > 0.0 && min_lookahead <= lookahead)) return fail("min_lookahead must be in (0, lookahead] m");
   return true;
 }
 
@@ -70,6 +72,21 @@ Point2 PurePursuit::pointAt(double s) const {
   const size_t i = static_cast<size_t>(std::upper_bound(cum_.begin(), cum_.end(), s) - cum_.begin()) - 1;
   const double t = (s - cum_[i]) / (cum_[i + 1] - cum_[i]);
   return {path_[i].x + t * (path_[i + 1].x - path_[i].x), path_[i].y + t * (path_[i + 1].y - path_[i].y)};
+}
+
+double PurePursuit::cornerCut(const Point2& a, double s0, double s1, const Point2& b) const {
+  const double bx = b.x - a.x, by = b.y - a.y;
+  const double len2 = bx * bx + by * by;
+  double worst = 0.0;
+  for (size_t i = 0; i < path_.size(); ++i) {
+    if (cum_[i] <= s0) continue;
+    if (cum_[i] >= s1) break;
+    const double px = path_[i].x - a.x, py = path_[i].y - a.y;
+    double t = len2 > 1e-18 ? (px * bx + py * by) / len2 : 0.0;
+    t = std::max(0.0, std::min(1.0, t));
+    worst = std::max(worst, std::hypot(px - t * bx, py - t * by));
+  }
+  return worst;
 }
 
 Command PurePursuit::limit(double v, double w, double dt) {
@@ -112,7 +129,18 @@ Command PurePursuit::update(const mbot_common::Pose2D& pose, double dt) {
     state_ = FollowState::kArrived;
     return stop(dt);
   }
-  target_ = pointAt(progress_ + opts_.lookahead);
+  // The lookahead, shortened before a corner so that the straight way to the target does not
+  // cut it by more than max_corner_cut (steps of 0.02 m: the cut shrinks with the lookahead).
+  double look = opts_.lookahead;
+  const Point2 here{pose.x, pose.y};
+  if (opts_.max_corner_cut > 0.0) {
+    while (look > opts_.min_lookahead &&
+           cornerCut(here, progress_, progress_ + look, pointAt(progress_ + look)) > opts_.max_corner_cut) {
+      look = std::max(opts_.min_lookahead, look - 0.02);
+    }
+  }
+  last_lookahead_ = look;
+  target_ = pointAt(progress_ + look);
   // Target in the robot frame.
   const double dx = target_.x - pose.x, dy = target_.y - pose.y;
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);

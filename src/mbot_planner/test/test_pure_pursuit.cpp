@@ -137,3 +137,51 @@ TEST(PurePursuit, RejectsInvalidOptions) {
   o.turn_in_place_exit = 2.0;
   EXPECT_FALSE(o.valid(&why));
 }
+
+namespace {
+// Follows (0,0) -> (1,0) -> (1,1) -> (0,1) (two right-angle corners, a wall end inside each)
+// and returns the largest distance of the robot from the path.
+double cornerDeviation(const PurePursuitOptions& o, double* min_lookahead_used) {
+  const std::vector<Point2> path{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  PurePursuit pp(o);
+  pp.setPath(path);
+  Sim sim;
+  const double dt = 0.02;
+  double max_dev = 0.0;
+  *min_lookahead_used = o.lookahead;
+  for (int k = 0; k < 5000 && pp.state() != FollowState::kArrived; ++k) {
+    const Command c = pp.update(sim.pose, dt);
+    *min_lookahead_used = std::min(*min_lookahead_used, pp.lastLookahead());
+    sim.step(c, dt);
+    double d = 1e9;
+    for (size_t i = 1; i < path.size(); ++i) d = std::min(d, segDist(path[i - 1], path[i], sim.pose.x, sim.pose.y));
+    max_dev = std::max(max_dev, d);
+  }
+  EXPECT_EQ(pp.state(), FollowState::kArrived);
+  return max_dev;
+}
+}  // namespace
+
+TEST(PurePursuit, CornersAreNotCutByMoreThanMaxCornerCut) {
+  PurePursuitOptions o;  // lookahead 0.4, max_corner_cut 0.02
+  double shortest = 0.0;
+  const double with = cornerDeviation(o, &shortest);
+  EXPECT_LT(with, o.max_corner_cut + 0.02);  // the chord bound plus the controller's lag
+  EXPECT_LT(shortest, o.lookahead);          // it did shorten the lookahead
+  EXPECT_GE(shortest, o.min_lookahead - 1e-12);
+  o.max_corner_cut = 0.0;  // off: the full lookahead cuts each corner by about 0.1 m
+  const double without = cornerDeviation(o, &shortest);
+  EXPECT_GT(without, 0.08);
+  EXPECT_DOUBLE_EQ(shortest, o.lookahead);
+}
+
+TEST(PurePursuit, RejectsAMinLookaheadAboveTheLookahead) {
+  PurePursuitOptions o;
+  o.min_lookahead = 0.5;
+  std::string why;
+  EXPECT_FALSE(o.valid(&why));
+  EXPECT_NE(why.find("min_lookahead"), std::string::npos);
+  o.min_lookahead = 0.1;
+  o.max_corner_cut = -0.01;
+  EXPECT_THROW(PurePursuit{o}, std::invalid_argument);
+}

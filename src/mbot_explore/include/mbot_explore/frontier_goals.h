@@ -33,6 +33,11 @@ struct FrontierGoal {
   double offset_m = 0.0;      ///< distance from the group through free cells [m]
   double gain_m2 = 0.0;       ///< unknown area within lidar_range of the goal [m^2]
   double length_m = 0.0;      ///< the group's length [m]
+  /// (x, y) is a staging point on the way to the goal cell (staging.h): the goal is not reachable
+  /// yet; goal_x, goal_y keep the goal cell's centre, extra_cost the relaxed rest of the path.
+  bool staged = false;
+  double goal_x = 0.0, goal_y = 0.0;
+  double extra_cost = 0.0;    ///< cost beyond (x, y), added to the planned cost to (x, y)
 };
 
 /// Unknown area in discs, from per-row prefix counts (exact disc of cell centres); update()

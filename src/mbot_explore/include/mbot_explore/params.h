@@ -8,6 +8,7 @@
 
 #include "mbot_explore/explorer.h"
 #include "mbot_explore/frontier_goals.h"
+#include "mbot_explore/staging.h"
 #include "mbot_explore/target_selector.h"
 
 namespace mbot_explore {
@@ -20,6 +21,15 @@ bool readFrontierGoalOptions(Get&& get, FrontierGoalOptions* o, std::string* why
   get("goal_search_radius", &o->goal_search_radius);
   get("max_view_checks", &o->max_view_checks);
   get("goal_clearance", &o->goal_clearance);
+  return o->valid(why);
+}
+
+/// staging, staging_unknown_cost, staging_max_distance (robot_radius comes from the planner's table).
+template <typename Get>
+bool readStagingOptions(Get&& get, StagingOptions* o, std::string* why) {
+  get("staging", &o->staging);
+  get("staging_unknown_cost", &o->staging_unknown_cost);
+  get("staging_max_distance", &o->staging_max_distance);
   return o->valid(why);
 }
 

@@ -33,7 +33,8 @@ struct TargetSelectorOptions {
 
 /// A candidate target: a frontier's goal cell (FrontierGoal with found = true).
 using Candidate = FrontierGoal;
-/// Planned path cost [m-equivalent] from the robot to (x, y); +inf when unreachable.
+/// Planned path cost [m-equivalent] from the robot to (x, y); +inf when unreachable. A
+/// candidate's cost is this + its extra_cost.
 using PathCostFn = std::function<double(double x, double y)>;
 
 struct Target {
@@ -44,6 +45,7 @@ struct Target {
   double gain_m2 = 0.0;
   double score = 0.0;        ///< cost_weight * cost - gain_weight * gain (lower is better)
   double chosen_at = 0.0;    ///< [s]
+  bool staged = false;       ///< a staging point towards an unreachable goal (FrontierGoal::staged)
 };
 
 struct BlacklistEntry {
@@ -52,6 +54,7 @@ struct BlacklistEntry {
   bool after_retry = false;  ///< added after the final retry (permanent)
   double until = -1.0;       ///< [s] a reached area: skipped until then (< 0: until the final retry)
   bool reached = false;      ///< a reached target, not a failure
+  bool staged = false;       ///< a reached staging point: skips staged candidates only
 };
 
 struct Decision {
@@ -88,14 +91,16 @@ class TargetSelector {
   int blacklistedCount() const { return blacklisted_count_; }
   const std::vector<BlacklistEntry>& blacklist() const { return blacklist_; }
   bool retried() const { return retried_; }
-  bool isBlacklisted(double x, double y, double now = -1e300) const;
+  /// A candidate at (x, y) is skipped (at time `now`); reached staging points skip staged candidates only.
+  bool isBlacklisted(double x, double y, double now = -1e300, bool staged = false) const;
   /// Seconds since the path cost to the target last decreased by progress_distance.
   double secondsWithoutProgress(double now) const { return target_.active ? now - progress_at_ : 0.0; }
   double score(double cost, double gain_m2) const { return opts_.cost_weight * cost - opts_.gain_weight * gain_m2; }
 
  private:
   void addBlacklist(double x, double y, const std::string& why);
-  void addReached(double now, double x, double y);
+  void addReached(double now, double x, double y, bool staged);
+  bool applies(const BlacklistEntry& b, double x, double y, double now, bool staged) const;
   void commit(double now, const Candidate& c, double cost);
 
   TargetSelectorOptions opts_;

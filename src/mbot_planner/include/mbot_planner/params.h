@@ -55,6 +55,8 @@ bool readPurePursuitOptions(Get&& get, PurePursuitOptions* o, std::string* why) 
   get("turn_gain", &o->turn_gain);
   get("goal_tolerance", &o->goal_tolerance);
   get("search_window", &o->search_window);
+  get("max_corner_cut", &o->max_corner_cut);
+  get("min_lookahead", &o->min_lookahead);
   return o->valid(why);
 }
 

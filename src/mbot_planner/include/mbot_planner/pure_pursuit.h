@@ -24,6 +24,11 @@ struct PurePursuitOptions {
   double turn_gain = 3.0;             ///< [1/s] w = turn_gain * heading error while turning in place, > 0
   double goal_tolerance = 0.02;       ///< [m] stop when this close to the last waypoint, > 0
   double search_window = 1.0;         ///< [m] how far ahead of the last progress the nearest point is searched, > 0
+  /// [m] >= 0 (0 = off): the lookahead shrinks (down to min_lookahead) until every path vertex
+  /// between the nearest point and the target is within this of the straight line from the
+  /// robot to the target, so the robot does not cut a corner (a wall end) by more than this
+  double max_corner_cut = 0.02;
+  double min_lookahead = 0.1;         ///< [m] (0, lookahead]: the shortest lookahead max_corner_cut may use
   bool valid(std::string* why) const;
 };
 
@@ -55,11 +60,16 @@ class PurePursuit {
   /// Remaining path length from the current progress point [m].
   double distanceToGo() const { return dist_to_go_; }
   Point2 lookaheadPoint() const { return target_; }
+  /// The lookahead of the last update [m]: lookahead, or shorter before a corner (max_corner_cut).
+  double lastLookahead() const { return last_lookahead_; }
   const std::vector<Point2>& path() const { return path_; }
 
  private:
   Command limit(double v, double w, double dt);
   Point2 pointAt(double s) const;  ///< point at arc length s along the path
+  /// Largest distance of the path vertices strictly between arc lengths s0 and s1 from the
+  /// segment a -> b.
+  double cornerCut(const Point2& a, double s0, double s1, const Point2& b) const;
 
   PurePursuitOptions opts_;
   std::vector<Point2> path_;
@@ -67,6 +77,7 @@ class PurePursuit {
   double progress_ = 0.0;    ///< arc length of the nearest point found last
   double dist_to_go_ = 0.0;
   Point2 target_;
+  double last_lookahead_ = 0.0;
   FollowState state_ = FollowState::kIdle;
   Command last_;
 };

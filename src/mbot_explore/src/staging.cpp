@@ -1,0 +1,130 @@
+#include "mbot_explore/staging.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <stdexcept>
+#include <utility>
+
+#include "mbot_common/params.h"
+
+namespace mbot_explore {
+
+bool StagingOptions::valid(std::string* why) const {
+  mbot_common::ParamCheck c(why);
+  c.rangeOpenLow("robot_radius", robot_radius, 0.0, 10.0, "m")
+      .range("staging_unknown_cost", staging_unknown_cost, 1.0, 1000.0)
+      .rangeOpenLow("staging_max_distance", staging_max_distance, 0.0, 100.0, "m");
+  return c.ok();
+}
+
+StagingSearch::StagingSearch(const StagingOptions& opts) : opts_(opts) {
+  std::string why;
+  if (!opts_.valid(&why)) throw std::invalid_argument("StagingOptions: " + why);
+}
+
+void StagingSearch::compute(const mbot_planner::CostField& strict, const mbot_planner::ObstacleDistanceGrid& relaxed,
+                            const std::vector<int8_t>& values, const std::vector<int32_t>& targets) {
+  settled_ = 0;
+  const auto& g = relaxed.geometry();
+  int sx, sy;
+  if (!opts_.staging || strict.geometry != g || strict.cost.size() != g.size() || values.size() != g.size() ||
+      !g.worldToCell(strict.start.x, strict.start.y, &sx, &sy)) {
+    geom_ = mbot_common::GridGeometry();
+    return;
+  }
+  if (geom_ != g || stamp_.size() != g.size()) {
+    geom_ = g;
+    cost_.assign(g.size(), 0.0f);
+    outside_.assign(g.size(), 0.0f);
+    parent_.assign(g.size(), -1);
+    stamp_.assign(g.size(), 0);
+    counter_ = 0;
+  }
+  strict_ = strict.cost;
+  if (++counter_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    counter_ = 1;
+  }
+  const int w = g.width, h = g.height;
+  const float radius = static_cast<float>(opts_.robot_radius);
+  auto reached = [&](int32_t i) { return std::isfinite(strict_[i]); };
+  auto passable = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && relaxed.distances()[g.index(x, y)] >= radius;
+  };
+  // The targets still to settle: those the strict field misses.
+  std::vector<uint8_t> is_target;
+  size_t open_targets = 0;
+  for (int32_t t : targets) {
+    if (t < 0 || static_cast<size_t>(t) >= g.size() || reached(t)) continue;
+    if (is_target.empty()) is_target.assign(g.size(), 0);
+    if (!is_target[t]) ++open_targets;
+    is_target[t] = 1;
+  }
+  if (open_targets == 0) return;
+
+  using Item = std::pair<float, int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  const int32_t start = static_cast<int32_t>(g.index(sx, sy));
+  stamp_[start] = counter_;
+  cost_[start] = 0.0f;
+  outside_[start] = 0.0f;
+  parent_[start] = -1;
+  open.push({0.0f, start});
+  const double res = g.resolution;
+  const float unknown_cost = static_cast<float>(opts_.staging_unknown_cost);
+  const float max_outside = static_cast<float>(opts_.staging_max_distance);
+  while (!open.empty() && open_targets > 0) {
+    const Item it = open.top();
+    open.pop();
+    const int32_t i = it.second;
+    if (it.first > cost_[i]) continue;
+    ++settled_;
+    if (!is_target.empty() && is_target[i]) {
+      is_target[i] = 0;
+      --open_targets;
+    }
+    const int cx = i % w, cy = i / w;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const int nx = cx + dx, ny = cy + dy;
+        if (!passable(nx, ny)) continue;
+        if (dx != 0 && dy != 0 && (!passable(cx + dx, cy) || !passable(cx, cy + dy))) continue;
+        const int32_t j = static_cast<int32_t>(g.index(nx, ny));
+        const float step = static_cast<float>(((dx != 0 && dy != 0) ? M_SQRT2 : 1.0) * res);
+        const float no = outside_[i] + (reached(j) ? 0.0f : step);
+        if (no > max_outside) continue;
+        const float nc = it.first + step * (values[j] < 0 ? unknown_cost : 1.0f);
+        if (stamp_[j] != counter_ || nc < cost_[j]) {
+          stamp_[j] = counter_;
+          cost_[j] = nc;
+          outside_[j] = no;
+          parent_[j] = i;
+          open.push({nc, j});
+        }
+      }
+    }
+  }
+}
+
+StagingPoint StagingSearch::find(int cx, int cy) const {
+  StagingPoint p;
+  if (!geom_.inside(cx, cy) || stamp_.size() != geom_.size()) return p;
+  const int32_t goal = static_cast<int32_t>(geom_.index(cx, cy));
+  if (stamp_[goal] != counter_ || std::isfinite(strict_[goal])) return p;
+  int32_t s = goal;
+  while (s >= 0 && !std::isfinite(strict_[s])) s = parent_[s];
+  if (s < 0) return p;  // the start itself is not reachable (cannot happen with a valid field)
+  p.found = true;
+  p.sx = s % geom_.width;
+  p.sy = s / geom_.width;
+  p.x = geom_.cellCentreX(p.sx);
+  p.y = geom_.cellCentreY(p.sy);
+  p.strict_cost = strict_[s];
+  p.cost = p.strict_cost + (cost_[goal] - cost_[s]);
+  return p;
+}
+
+}  // namespace mbot_explore
