@@ -48,4 +48,15 @@ TfPoseResult TfPoseLookup::lookup(const std::string& target, const std::string& 
   return r;
 }
 
+TfPoseResult TfPoseLookup::lookupThrough(const std::string& target, const std::string& via, const std::string& source,
+                                         ros::Time* upper_stamp, bool warn) const {
+  const TfPoseResult upper = lookup(target, via, ros::Time(0), 0.0, warn);
+  if (!upper.ok()) return upper;
+  TfPoseResult lower = lookup(via, source, ros::Time(0), 0.0, warn);
+  if (!lower.ok()) return lower;
+  if (upper_stamp) *upper_stamp = upper.stamp;
+  lower.pose = compose(upper.pose, lower.pose);
+  return lower;
+}
+
 }  // namespace mbot_common

@@ -111,8 +111,20 @@ void MotionControllerRos::timerCallback(const ros::TimerEvent& e) {
     publishState();
     return;
   }
-  const mbot_common::TfPoseResult pose = tf_lookup_.lookup(opts_.map_frame, opts_.base_frame, ros::Time(0));
-  const double age = pose ? (now - pose.stamp).toSec() : 0.0;
+  mbot_common::TfPoseResult pose = tf_lookup_.lookup(opts_.map_frame, opts_.base_frame, ros::Time(0));
+  double age = pose ? (now - pose.stamp).toSec() : 0.0;
+  if ((!pose || age > opts_.pose_timeout) && !opts_.odom_frame.empty()) {
+    // tf's latest common time is SLAM's last correction, which lags under load (a scan's
+    // processing time, x4 at speed-up 4): the fresh odometry on the latest correction instead.
+    ros::Time correction;
+    const mbot_common::TfPoseResult composed =
+        tf_lookup_.lookupThrough(opts_.map_frame, opts_.odom_frame, opts_.base_frame, &correction, false);
+    if (composed && (now - correction).toSec() <= opts_.correction_timeout &&
+        (now - composed.stamp).toSec() <= opts_.pose_timeout) {
+      pose = composed;
+      age = (now - composed.stamp).toSec();
+    }
+  }
   if (!pose || age > opts_.pose_timeout) {
     ROS_WARN_THROTTLE(2.0, "motion_controller_node: pose %s -> %s is stale or missing: stopping",
                       opts_.map_frame.c_str(), opts_.base_frame.c_str());

@@ -101,6 +101,7 @@ class Nodes(unittest.TestCase):
         cls.plan_pub = rospy.Publisher("plan", Path, queue_size=1, latch=True)
         cls.tf = tf2_ros.TransformBroadcaster()
         cls.robot = None  # (x, y, yaw) broadcast by the tf timer while set
+        cls.correction_lag = 0.0  # [s] map -> odom (identity) is stamped this much in the past
         rospy.Timer(rospy.Duration(0.05), cls.tick)
         rospy.wait_for_service("plan_path", 20.0)
         rospy.wait_for_service("make_plan", 20.0)
@@ -122,12 +123,18 @@ class Nodes(unittest.TestCase):
     def tick(cls, _):
         if cls.robot is None:
             return
+        # Like SLAM + odometry: map -> odom (identity, possibly lagging) and a fresh odom -> base_link.
+        now = rospy.Time.now()
+        c = TransformStamped()
+        c.header.stamp = now - rospy.Duration(cls.correction_lag)
+        c.header.frame_id, c.child_frame_id = "map", "odom"
+        c.transform.rotation.w = 1.0
         t = TransformStamped()
-        t.header.stamp = rospy.Time.now()
-        t.header.frame_id, t.child_frame_id = "map", "base_link"
+        t.header.stamp = now
+        t.header.frame_id, t.child_frame_id = "odom", "base_link"
         t.transform.translation.x, t.transform.translation.y = cls.robot[0], cls.robot[1]
         t.transform.rotation = quaternion_msg_from_yaw(cls.robot[2])
-        cls.tf.sendTransform(t)
+        cls.tf.sendTransform([c, t])
 
     def call(self, start, goal, tol=0.0):
         """plan_path: the plan and the status, which must also be published on plan_status."""
@@ -313,6 +320,20 @@ class Nodes(unittest.TestCase):
         rospy.sleep(1.0)
         self.assertGreater(self.cmds[-1][1], 0.0)
         self.assertIn(self.follow[-1].state, (FollowStatus.TRACKING, FollowStatus.TURNING))
+        # SLAM's correction lags by 1 s (> pose_timeout 0.5, < correction_timeout 2): map -> base_link
+        # is 1 s old, but the latest correction on the fresh odometry keeps it driving.
+        self.__class__.correction_lag = 1.0
+        rospy.sleep(1.5)
+        self.assertGreater(self.cmds[-1][1], 0.0, "stopped on a lagging correction")
+        self.assertIn(self.follow[-1].state, (FollowStatus.TRACKING, FollowStatus.TURNING))
+        # A correction older than correction_timeout: stale.
+        self.__class__.correction_lag = 4.0
+        rospy.sleep(3.0)
+        self.assertEqual(self.cmds[-1][1], 0.0, "still moving on a 4 s old correction")
+        self.assertEqual(self.follow[-1].state, FollowStatus.STALE_POSE)
+        self.__class__.correction_lag = 0.0
+        rospy.sleep(1.0)
+        self.assertGreater(self.cmds[-1][1], 0.0)
         self.plan_pub.publish(Path())
         rospy.sleep(1.5)
         self.assertEqual(self.cmds[-1][1], 0.0)

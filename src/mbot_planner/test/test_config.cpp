@@ -53,7 +53,7 @@ TEST(Config, TablesNameEveryFieldOnce) {
   MotionControllerNodeOptions m;
   mbot_common::ParamRecorder rm;
   ASSERT_TRUE(readMotionControllerNodeOptions(rm, &m, &why)) << why;
-  EXPECT_EQ(rm.names().size(), 19u);
+  EXPECT_EQ(rm.names().size(), 21u);
 }
 
 namespace {
@@ -81,7 +81,8 @@ TEST(Config, InvalidValuesNameTheParameter) {
   const std::vector<std::pair<std::string, std::string>> controller{
       {"lookahead", "lookahead: 0.0"}, {"turn_in_place_exit", "turn_in_place_exit: 3.0"}, {"rate", "rate: 0.5"},
       {"min_lookahead", "min_lookahead: 0.5"}, {"max_corner_cut", "max_corner_cut: -1.0"},
-      {"pose_timeout", "pose_timeout: 0.0"}, {"base_frame", "base_frame: ''"}};
+      {"pose_timeout", "pose_timeout: 0.0"}, {"base_frame", "base_frame: ''"},
+      {"correction_timeout", "correction_timeout: 0.0"}};
   for (const auto& c : controller) {
     EXPECT_NE(whyInvalid<MotionControllerNodeOptions>(kControllerTable, c.second).find(c.first), std::string::npos)
         << c.second;

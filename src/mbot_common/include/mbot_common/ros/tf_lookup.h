@@ -43,6 +43,13 @@ class TfPoseLookup {
   /// error with its message.
   TfPoseResult lookup(const std::string& target, const std::string& source, const ros::Time& time,
                       double timeout = 0.0, bool warn = true) const;
+  /// The pose of `source` in `target` composed through `via` from each link's *latest*
+  /// transform: (target <- via) x (via <- source). For a slow link on top of a fast one (SLAM's
+  /// map -> odom over odom -> base_link): tf's own latest common time would be the slow link's.
+  /// stamp = the via -> source link's; `upper_stamp` (optional) gets the target -> via link's.
+  /// Warnings like lookup().
+  TfPoseResult lookupThrough(const std::string& target, const std::string& via, const std::string& source,
+                             ros::Time* upper_stamp = nullptr, bool warn = true) const;
 
  private:
   const tf2_ros::Buffer& buffer_;
