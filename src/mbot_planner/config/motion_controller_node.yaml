@@ -12,8 +12,8 @@ turn_in_place_exit: 0.3   # default 0.3 rad: turning in place ends below this he
 turn_gain: 3.0            # default 3.0 1/s: w = turn_gain * heading error while turning in place, > 0
 goal_tolerance: 0.02      # default 0.02 m: stop when this close to the last waypoint, (0, 5]
 search_window: 1.0        # default 1.0 m: the nearest path point is searched this far ahead of the last one, > 0
-max_corner_cut: 0.02      # default 0.02 m: the lookahead shrinks before a corner until the straight way to the target cuts no path vertex by more than this, >= 0 (0 = off)
-min_lookahead: 0.1        # default 0.1 m: the shortest lookahead max_corner_cut may use, (0, lookahead]
+max_corner_cut: 0.03      # default 0.03 m: the lookahead shrinks before a corner until the straight way to the target cuts no path vertex by more than this, >= 0 (0 = off)
+min_lookahead: 0.15       # default 0.15 m: the shortest lookahead max_corner_cut may use, (0, lookahead]
 rate: 20.0                # default 20 Hz: control rate, [1, 1000]
 pose_timeout: 0.5         # default 0.5 s: a tf map -> base_link older than this stops the robot, (0, 10]
 map_frame: map            # default map: frame of the plan

@@ -141,7 +141,7 @@ TEST(PurePursuit, RejectsInvalidOptions) {
 namespace {
 // Follows (0,0) -> (1,0) -> (1,1) -> (0,1) (two right-angle corners, a wall end inside each)
 // and returns the largest distance of the robot from the path.
-double cornerDeviation(const PurePursuitOptions& o, double* min_lookahead_used) {
+double cornerDeviation(const PurePursuitOptions& o, double* min_lookahead_used, int* turned_in_place, double* seconds) {
   const std::vector<Point2> path{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   PurePursuit pp(o);
   pp.setPath(path);
@@ -149,8 +149,10 @@ double cornerDeviation(const PurePursuitOptions& o, double* min_lookahead_used) 
   const double dt = 0.02;
   double max_dev = 0.0;
   *min_lookahead_used = o.lookahead;
-  for (int k = 0; k < 5000 && pp.state() != FollowState::kArrived; ++k) {
+  int steps = 0, turning = 0;
+  for (int k = 0; k < 5000 && pp.state() != FollowState::kArrived; ++k, ++steps) {
     const Command c = pp.update(sim.pose, dt);
+    turning += pp.state() == FollowState::kTurning;
     *min_lookahead_used = std::min(*min_lookahead_used, pp.lastLookahead());
     sim.step(c, dt);
     double d = 1e9;
@@ -158,21 +160,27 @@ double cornerDeviation(const PurePursuitOptions& o, double* min_lookahead_used) 
     max_dev = std::max(max_dev, d);
   }
   EXPECT_EQ(pp.state(), FollowState::kArrived);
+  *turned_in_place = turning;
+  *seconds = steps * dt;
   return max_dev;
 }
 }  // namespace
 
 TEST(PurePursuit, CornersAreNotCutByMoreThanMaxCornerCut) {
-  PurePursuitOptions o;  // lookahead 0.4, max_corner_cut 0.02
-  double shortest = 0.0;
-  const double with = cornerDeviation(o, &shortest);
-  EXPECT_LT(with, o.max_corner_cut + 0.02);  // the chord bound plus the controller's lag
-  EXPECT_LT(shortest, o.lookahead);          // it did shorten the lookahead
+  PurePursuitOptions o;  // lookahead 0.4, max_corner_cut 0.03, min_lookahead 0.15
+  double shortest = 0.0, seconds = 0.0, seconds_without = 0.0;
+  int turning = -1;
+  const double with = cornerDeviation(o, &shortest, &turning, &seconds);
+  // The chord bound at min_lookahead (~0.035 m at a right angle) plus the controller's lag.
+  EXPECT_LT(with, 0.045);
+  EXPECT_LT(shortest, o.lookahead);  // it did shorten the lookahead
   EXPECT_GE(shortest, o.min_lookahead - 1e-12);
+  EXPECT_EQ(turning, 0);  // it rounds the corners, no stop to turn in place (SLAM prefers that)
   o.max_corner_cut = 0.0;  // off: the full lookahead cuts each corner by about 0.1 m
-  const double without = cornerDeviation(o, &shortest);
+  const double without = cornerDeviation(o, &shortest, &turning, &seconds_without);
   EXPECT_GT(without, 0.08);
   EXPECT_DOUBLE_EQ(shortest, o.lookahead);
+  EXPECT_LT(seconds, 1.25 * seconds_without);  // at most 25 % slower on this corner-only path
 }
 
 TEST(PurePursuit, RejectsAMinLookaheadAboveTheLookahead) {
@@ -181,7 +189,7 @@ TEST(PurePursuit, RejectsAMinLookaheadAboveTheLookahead) {
   std::string why;
   EXPECT_FALSE(o.valid(&why));
   EXPECT_NE(why.find("min_lookahead"), std::string::npos);
-  o.min_lookahead = 0.1;
+  o.min_lookahead = 0.15;
   o.max_corner_cut = -0.01;
   EXPECT_THROW(PurePursuit{o}, std::invalid_argument);
 }

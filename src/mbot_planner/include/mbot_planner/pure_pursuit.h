@@ -27,8 +27,8 @@ struct PurePursuitOptions {
   /// [m] >= 0 (0 = off): the lookahead shrinks (down to min_lookahead) until every path vertex
   /// between the nearest point and the target is within this of the straight line from the
   /// robot to the target, so the robot does not cut a corner (a wall end) by more than this
-  double max_corner_cut = 0.02;
-  double min_lookahead = 0.1;         ///< [m] (0, lookahead]: the shortest lookahead max_corner_cut may use
+  double max_corner_cut = 0.03;
+  double min_lookahead = 0.15;        ///< [m] (0, lookahead]: the shortest lookahead max_corner_cut may use
   bool valid(std::string* why) const;
 };
 
