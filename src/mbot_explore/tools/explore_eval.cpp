@@ -25,11 +25,7 @@ LoadedMap load(const std::string& path) {
   const mbot_mapping::OccupancyMap m = mbot_mapping::loadMapServer(path);
   if (m.origin_yaw != 0.0) throw std::runtime_error(path + ": a rotated map is not supported");
   LoadedMap out;
-  out.geometry.width = m.width;
-  out.geometry.height = m.height;
-  out.geometry.resolution = m.resolution;
-  out.geometry.origin_x = m.origin_x;
-  out.geometry.origin_y = m.origin_y;
+  out.geometry = m.geometry();
   out.values = m.data;
   return out;
 }

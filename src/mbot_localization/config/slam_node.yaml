@@ -34,6 +34,7 @@ polish_step_xy: 0.01        # [m] first polish step (halved down to 2% of a cell
 polish_step_theta: 0.005    # [rad] first polish step in heading; > 0
 odom_sigma_xy: 0.02         # [m] std of a node-to-node edge in x and y; > 0
 odom_sigma_theta: 0.01      # [rad] std of a node-to-node edge in heading; > 0
+odom_sigma_scaled: true     # the two stds are for an edge of node_distance / node_angle; each edge's scale with sqrt of its motion (a turn in place barely bends in x, y)
 loop_closure: true          # search loop closures
 loop_search_radius: 3.0     # [m] older nodes within this of a new node are candidates; > 0
 loop_min_path: 5.0          # [m] ... when the robot travelled at least this between them; >= 0

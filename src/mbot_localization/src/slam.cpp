@@ -206,7 +206,14 @@ void Slam::addNode(const mbot_common::LaserScanData& scan, const Pose2D& pose, c
   if (id > 0) {
     const int prev = id - 1;
     n.path = nodes_.back().path + std::hypot(pose.x - graph_.pose(prev).x, pose.y - graph_.pose(prev).y);
-    graph_.addEdge(makeEdge(prev, id, between(graph_.pose(prev), pose), opts_.odom_sigma_xy, opts_.odom_sigma_theta, false));
+    const Pose2D z = between(graph_.pose(prev), pose);
+    double sxy = opts_.odom_sigma_xy, sth = opts_.odom_sigma_theta;
+    if (opts_.odom_sigma_scaled) {
+      const double ft = std::hypot(z.x, z.y) / opts_.node_distance, fr = std::abs(z.theta) / opts_.node_angle;
+      sxy *= std::sqrt(std::max(ft, 0.05));
+      sth *= std::sqrt(std::max({ft, fr, 0.05}));
+    }
+    graph_.addEdge(makeEdge(prev, id, z, sxy, sth, false));
   }
   nodes_.push_back(std::move(n));
   ++inserted_;

@@ -39,6 +39,7 @@ bool readSlamOptions(Get&& get, SlamOptions* o, std::string* why) {
   get("polish_step_theta", &o->polish_step_theta);
   get("odom_sigma_xy", &o->odom_sigma_xy);
   get("odom_sigma_theta", &o->odom_sigma_theta);
+  get("odom_sigma_scaled", &o->odom_sigma_scaled);
   get("loop_closure", &o->loop_closure);
   get("loop_search_radius", &o->loop_search_radius);
   get("loop_min_path", &o->loop_min_path);

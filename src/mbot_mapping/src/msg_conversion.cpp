@@ -6,24 +6,12 @@
 
 namespace mbot_mapping {
 
-namespace {
-mbot_common::GridGeometry geometryOf(const OccupancyMap& map) {
-  mbot_common::GridGeometry g;
-  g.width = map.width;
-  g.height = map.height;
-  g.resolution = map.resolution;
-  g.origin_x = map.origin_x;
-  g.origin_y = map.origin_y;
-  return g;
-}
-}  // namespace
-
 nav_msgs::OccupancyGrid toRos(const OccupancyMap& map, const std::string& frame_id, const ros::Time& stamp) {
   if (!(map.origin_yaw == 0.0)) {
     throw mbot_common::GridConversionError("map origin is rotated (yaw " + std::to_string(map.origin_yaw) +
                                            " rad); only axis-aligned maps are supported");
   }
-  const mbot_common::GridGeometry g = geometryOf(map);
+  const mbot_common::GridGeometry g = map.geometry();
   std::string why;
   if (!g.valid(&why)) throw mbot_common::GridConversionError(why);
   return mbot_common::gridToRos(g, map.data, frame_id, stamp);

@@ -50,6 +50,11 @@ struct SlamOptions {
   double polish_step_theta = 0.005;  ///< first step [rad], > 0
   double odom_sigma_xy = 0.02;    ///< std of a node-to-node edge in x and y [m], > 0
   double odom_sigma_theta = 0.01;  ///< ... in heading [rad], > 0
+  /// The stds above are those of an edge of node_distance (or node_angle); an edge's own scale
+  /// with its motion: sigma_xy x sqrt(max(d / node_distance, 0.05)), sigma_theta x
+  /// sqrt(max(d / node_distance, |dtheta| / node_angle, 0.05)). A turn in place then barely
+  /// bends in x and y, so a chain of turn nodes cannot absorb a wrong loop closure.
+  bool odom_sigma_scaled = true;
   bool loop_closure = true;
   double loop_search_radius = 3.0;  ///< older nodes within this of the new node are candidates [m], > 0
   double loop_min_path = 5.0;     ///< ... when the robot travelled at least this between them [m], >= 0

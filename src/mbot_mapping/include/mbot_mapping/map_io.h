@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mbot_common/grid_geometry.h"
 #include "mbot_mapping/occupancy_grid.h"
 
 namespace mbot_mapping {
@@ -26,6 +27,16 @@ struct OccupancyMap {
   double origin_y = 0.0;     ///< [m]
   double origin_yaw = 0.0;   ///< [rad]: a map_server file's yaw; a grid or a grid message has none
   std::vector<int8_t> data;
+  /// The grid geometry (origin_yaw is not part of it: check it before using the geometry).
+  mbot_common::GridGeometry geometry() const {
+    mbot_common::GridGeometry g;
+    g.width = width;
+    g.height = height;
+    g.resolution = resolution;
+    g.origin_x = origin_x;
+    g.origin_y = origin_y;
+    return g;
+  }
 };
 
 enum class MapMode { kTrinary, kScale, kRaw };
