@@ -34,7 +34,7 @@
   <arg name="planner_config" default="$(find mbot_planner)/config/planner_node.yaml"/>
   <arg name="controller_config" default="$(find mbot_planner)/config/motion_controller_node.yaml"/>
   <arg name="slam_tf_timeout" default="0.5"/>
-  <arg name="safety_margin" default="0.06"/>
+  <arg name="safety_margin" default="0.10"/>
   <arg name="resolution" default=""/>
   <arg name="unknown_is_wall" default=""/>
   <arg name="maze_seed" default=""/>

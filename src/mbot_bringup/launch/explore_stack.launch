@@ -10,7 +10,7 @@
          slam_tf_timeout  slam_node's tf_timeout [s sim]: how long a scan waits for odometry (0.5;
                           its shipped 0.1 s is 25 ms of wall time at speed-up 4, and a loaded
                           machine then drops scans)
-         safety_margin   planner_node's and explore_node's safety_margin [m] (0.06; see below)
+         safety_margin   planner_node's and explore_node's safety_margin [m] (0.10; see below)
          autostart       explore_node starts by itself once a map and the pose exist (true);
                          false: it waits for explore/start -->
   <arg name="explore_config" default="$(find mbot_explore)/config/explore_node.yaml"/>
@@ -18,7 +18,7 @@
   <arg name="planner_config" default="$(find mbot_planner)/config/planner_node.yaml"/>
   <arg name="controller_config" default="$(find mbot_planner)/config/motion_controller_node.yaml"/>
   <arg name="slam_tf_timeout" default="0.5"/>
-  <arg name="safety_margin" default="0.06"/>
+  <arg name="safety_margin" default="0.10"/>
 
   <include file="$(find mbot_localization)/launch/slam.launch">
     <arg name="mode" value="full"/>

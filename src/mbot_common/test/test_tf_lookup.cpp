@@ -41,3 +41,27 @@ TEST(TfPoseLookup, TypedFailures) {
   EXPECT_EQ(future.error, TfError::kLookup);  // extrapolation
   EXPECT_STREQ(tfErrorName(future.error), "Lookup");
 }
+
+TEST(TfPoseLookup, LookupThroughUsesEachLinksLatestTransform) {
+  ros::Time::init();
+  tf2_ros::Buffer buffer;
+  // A slow correction (map -> odom at 10 s) over fresh odometry (odom -> base_link up to 12 s).
+  buffer.setTransform(tf("map", "odom", 10.0, {1.0, 0.0, M_PI / 2}), "test");
+  buffer.setTransform(tf("odom", "base_link", 11.0, {0.5, 0.0, 0.0}), "test");
+  buffer.setTransform(tf("odom", "base_link", 12.0, {1.0, 0.0, 0.0}), "test");
+  TfPoseLookup lookup(buffer, "test_node", 0.0);
+  // tf's own latest common time is the correction's: the odometry of 10 s (extrapolated back).
+  const auto plain = lookup.lookup("map", "base_link", ros::Time(0));
+  EXPECT_LE(plain.stamp.toSec(), 10.0 + 1e-9);
+  ros::Time upper;
+  const auto r = lookup.lookupThrough("map", "odom", "base_link", &upper);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.pose.x, 1.0, 1e-9);  // (1, 0, 90 deg) x (1, 0, 0)
+  EXPECT_NEAR(r.pose.y, 1.0, 1e-9);
+  EXPECT_NEAR(r.pose.theta, M_PI / 2, 1e-9);
+  EXPECT_DOUBLE_EQ(r.stamp.toSec(), 12.0);
+  EXPECT_DOUBLE_EQ(upper.toSec(), 10.0);
+  const auto missing = lookup.lookupThrough("map", "odom", "laser", nullptr, false);
+  EXPECT_EQ(missing.error, TfError::kLookup);
+  EXPECT_NE(missing.message.find("laser"), std::string::npos);
+}
