@@ -57,8 +57,11 @@
     <arg name="start_yaw" value="$(arg start_yaw)"/>
   </include>
   <include file="$(find mbot_bringup)/launch/description.launch"/>
+  <!-- odom and tf at 50 Hz (sim time): the virtual firmware steps at 220 Hz, which at a 5x
+       speed-up sent 1100 tf messages per wall second to every listener. -->
   <include file="$(find mbot_firmware_bridge)/launch/odometry.launch">
     <arg name="use_gyro" value="$(arg use_gyro)"/>
+    <arg name="publish_rate" value="50.0"/>
   </include>
 
   <node if="$(eval localization == 'none')" pkg="mbot_bringup" type="static_tf" name="map_odom_identity">

@@ -22,5 +22,6 @@ gyro_variance_rate: 0.00001       # variance of the gyro heading per second inte
 max_wheel_speed: 60.0        # faster cumulative tick jumps are treated as an encoder reset [rad/s], default 60, > 0
 # Output
 publish_tf: true             # broadcast tf odom_frame -> base_frame [bool], default true
+publish_rate: 0.0            # odom and tf at most this often, by message time (0 = every wheel_state step) [Hz], default 0, >= 0
 odom_frame: odom             # frame_id of odom [string], default odom
 base_frame: base_link        # child_frame_id of odom [string], default base_link

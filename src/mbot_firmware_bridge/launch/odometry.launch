@@ -6,6 +6,7 @@
   <arg name="use_gyro" default="true"/>
   <arg name="odom_topic" default="odom"/>
   <arg name="publish_tf" default="true"/>
+  <arg name="publish_rate" default="0.0"/>  <!-- odom / tf at most this often [Hz]; 0: every step -->
   <arg name="reset_service" default="reset_odometry"/>
   <arg name="wheel_state_topic" default="wheel_state"/>
   <arg name="imu_topic" default="imu"/>
@@ -14,6 +15,7 @@
     <rosparam command="load" file="$(find mbot_firmware_bridge)/config/odometry.yaml"/>
     <param name="use_gyro" value="$(arg use_gyro)"/>
     <param name="publish_tf" value="$(arg publish_tf)"/>
+    <param name="publish_rate" type="double" value="$(arg publish_rate)"/>
     <remap from="odom" to="$(arg odom_topic)"/>
     <remap from="reset_odometry" to="$(arg reset_service)"/>
     <remap from="wheel_state" to="$(arg wheel_state_topic)"/>

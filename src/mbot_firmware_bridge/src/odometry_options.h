@@ -14,6 +14,10 @@ struct OdometryNodeOptions {
   std::string odom_frame = "odom";      ///< frame_id of odom
   std::string base_frame = "base_link"; ///< child_frame_id of odom
   bool publish_tf = true;               ///< broadcast odom_frame -> base_frame
+  /// [Hz] >= 0: odom and tf at most this often (message time; 0 = every wheel_state step). The
+  /// simulator's virtual firmware steps at 220 Hz: at a 5x speed-up that is 1100 tf messages per
+  /// wall second to every tf listener, which starved the 2-core machine.
+  double publish_rate = 0.0;
   /// Cumulative tick jumps faster than this are an encoder reset [rad/s].
   double max_wheel_speed = 60.0;
   /// A step without a new imu sample reuses the latest one if younger than this [s].
@@ -24,6 +28,7 @@ struct OdometryNodeOptions {
   bool valid(std::string* why) const {
     mbot_common::ParamCheck c(why);
     c.above("max_wheel_speed", max_wheel_speed, 0.0, "rad/s")
+        .range("publish_rate", publish_rate, 0.0, 10000.0, "Hz")
         .range("gyro_max_latency", gyro_max_latency, 0.0, 1.0, "s")
         .atLeast("gyro_timeout", gyro_timeout, 0.0, "s")
         .require(!odom_frame.empty() && !base_frame.empty() && odom_frame != base_frame,
@@ -37,6 +42,7 @@ bool readOdometryNodeOptions(Get&& get, OdometryNodeOptions* o, std::string* why
   get("odom_frame", &o->odom_frame);
   get("base_frame", &o->base_frame);
   get("publish_tf", &o->publish_tf);
+  get("publish_rate", &o->publish_rate);
   get("max_wheel_speed", &o->max_wheel_speed);
   get("gyro_timeout", &o->gyro_timeout);
   get("gyro_max_latency", &o->gyro_max_latency);

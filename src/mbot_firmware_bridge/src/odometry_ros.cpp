@@ -95,6 +95,7 @@ void OdometryRos::restartAfterTimeJump(const char* topic, const ros::Time& stamp
   pending_.clear();
   odo_->reset();
   last_wheel_stamp_ = -std::numeric_limits<double>::infinity();
+  last_publish_stamp_ = -std::numeric_limits<double>::infinity();
 }
 
 void OdometryRos::processPending() {
@@ -125,6 +126,13 @@ void OdometryRos::processPending() {
                             "%.5f rad/s from %ld still samples",
                       static_cast<long>(steps_), 100.0 * gyro_steps_ / steps_, odo_->gyroBias(),
                       static_cast<long>(odo_->biasSamples()));
+    // publish_rate: skip steps closer than its period to the last published one (1% slack, so
+    // 220 Hz steps give a steady 50 Hz rather than alternating gaps).
+    if (node_opts_.publish_rate > 0.0 && stamp.toSec() - last_publish_stamp_ < 0.99 / node_opts_.publish_rate &&
+        stamp.toSec() >= last_publish_stamp_) {
+      continue;
+    }
+    last_publish_stamp_ = stamp.toSec();
     publish(stamp);
   }
 }
@@ -161,6 +169,7 @@ bool OdometryRos::onReset(mbot_msgs::ResetOdometry::Request& req,
     return true;
   }
   pending_.clear();  // motion before the reset is not applied after it
+  last_publish_stamp_ = -std::numeric_limits<double>::infinity();  // the reset pose goes out at once
   odo_->reset({req.x, req.y, req.theta});
   res.success = true;
   res.message = "odometry pose set";

@@ -44,6 +44,7 @@ class OdometryRos {
   void restartAfterTimeJump(const char* topic, const ros::Time& stamp);
   static constexpr double kTimeJump = 1.0;  ///< [s]
   double last_wheel_stamp_ = -std::numeric_limits<double>::infinity();
+  double last_publish_stamp_ = -std::numeric_limits<double>::infinity();  ///< publish_rate
 
   // Gyro samples by stamp; each wheel_state step takes the mean over its own interval, or
   // holds the latest sample while it is younger than gyro_timeout (the rates differ).

@@ -45,17 +45,19 @@ class OdometryNodeTest(unittest.TestCase):
         rospy.init_node('odometry_node_tester')
         cls.gyro = Collector('odom')
         cls.enc = Collector('odom_encoders')
+        cls.dec = Collector('odom_decimated')
         cls.tf_lock = threading.Lock()
         cls.tf_children = []
         rospy.Subscriber('/tf', TFMessage, cls.on_tf, queue_size=1000)
         cls.wheel_pub = rospy.Publisher('wheel_state', WheelState, queue_size=1000)
         cls.imu_pub = rospy.Publisher('imu', Imu, queue_size=1000)
         deadline = rospy.Time.now() + rospy.Duration(20)
-        while (cls.wheel_pub.get_num_connections() < 2 or cls.imu_pub.get_num_connections() < 1
+        while (cls.wheel_pub.get_num_connections() < 3 or cls.imu_pub.get_num_connections() < 1
                ) and rospy.Time.now() < deadline:
             rospy.sleep(0.1)
         rospy.wait_for_service('reset_odometry', 20)
         rospy.wait_for_service('reset_odometry_encoders', 20)
+        rospy.wait_for_service('reset_odometry_decimated', 20)
         rospy.sleep(0.5)
         cls.stamp = rospy.Time.now().to_sec()
         cls.ticks = [0, 0]
@@ -98,7 +100,7 @@ class OdometryNodeTest(unittest.TestCase):
         self.assertGreaterEqual(col.count(), n, 'no odometry received')
 
     def reset(self, x=0.0, y=0.0, theta=0.0):
-        for name in ('reset_odometry', 'reset_odometry_encoders'):
+        for name in ('reset_odometry', 'reset_odometry_encoders', 'reset_odometry_decimated'):
             res = rospy.ServiceProxy(name, ResetOdometry)(x, y, theta)
             self.assertTrue(res.success, res.message)
 
@@ -114,6 +116,29 @@ class OdometryNodeTest(unittest.TestCase):
             self.assertEqual(rospy.get_param(ns + '/base_frame'), 'base_link')
         self.assertFalse(rospy.get_param('/odometry_encoders/use_gyro'))
         self.assertFalse(rospy.get_param('/odometry_encoders/publish_tf'))
+
+    def test_1b_publish_rate_decimates(self):
+        """publish_rate 20 Hz on 100 Hz steps: a fifth of the messages, the same pose."""
+        self.reset()
+        rospy.sleep(0.2)
+        d0, e0 = self.dec.count(), self.enc.count()
+        for _ in range(100):
+            self.send(10, 12, 0.0)
+        self.wait_for(self.enc, e0 + 100)
+        rospy.sleep(0.3)
+        got = self.dec.count() - d0
+        self.assertGreaterEqual(got, 18)
+        self.assertLessEqual(got, 22)
+        stamps = [m.header.stamp.to_sec() for m in list(self.dec.msgs)[d0:]]
+        gaps = [b - a for a, b in zip(stamps, stamps[1:])]
+        self.assertTrue(all(abs(g - 0.05) < 0.006 for g in gaps), gaps)
+        # The decimated pose is the full odometry's at the same stamp (the last published step).
+        m = self.dec.last()
+        same = [e for e in list(self.enc.msgs) if e.header.stamp == m.header.stamp]
+        self.assertTrue(same)
+        self.assertAlmostEqual(m.pose.pose.position.x, same[-1].pose.pose.position.x, delta=1e-9)
+        self.assertAlmostEqual(m.pose.pose.position.y, same[-1].pose.pose.position.y, delta=1e-9)
+        self.assertAlmostEqual(rospy.get_param('/odometry_decimated/publish_rate'), 20.0)
 
     def test_2_slip_gyro_vs_encoders(self):
         """Encoders say straight, the gyro says 0.5 rad/s: gyrodometry turns, encoders don't."""
