@@ -63,7 +63,7 @@ def test_explore_sim_headless_interface():
             p["/exploration_report/start_yaw"]) == (0.5, -0.25, 1.5)
     assert p["/exploration_report/output_dir"] == "/tmp/x"
     assert p["/explore/autostart"] is False
-    assert p["/planner/safety_margin"] == 0.06 and p["/explore/safety_margin"] == 0.06
+    assert p["/planner/safety_margin"] == 0.10 and p["/explore/safety_margin"] == 0.10
     assert p["/slam_node/tf_timeout"] == 0.5
     assert not any(n.type == "rviz" for n in cfg.nodes)
     report = [n for n in cfg.nodes if n.type == "exploration_report"][0]
