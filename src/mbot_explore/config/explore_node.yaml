@@ -14,6 +14,7 @@ lidar_range: 3.0              # default 3.0 [m] a goal must see a frontier cell 
 goal_search_radius: 1.5       # default 1.5 [m] how far from its frontier (through free cells) a goal may be
 max_view_checks: 16           # default 16 [cells] frontier cells tried per candidate goal for the line of sight
 goal_clearance: 0.2           # default 0.2 [m] a goal cell needs obstacle distance >= max(this, robot_radius + safety_margin)
+gain_rays: 72                 # default 72 [rays] gain = unknown area visible from the goal (occupied cells block); 0 = all unknown area within lidar_range
 # Staging points: a goal the planner cannot reach yet (unknown cells too close to the way, e.g.
 # a corner's shadow) is approached as far as it is reachable, along a relaxed path.
 staging: true                 # default true [-] approach unreachable goals through staging points

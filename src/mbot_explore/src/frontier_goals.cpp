@@ -18,7 +18,8 @@ bool FrontierGoalOptions::valid(std::string* why) const {
       .rangeOpenLow("lidar_range", lidar_range, 0.0, 100.0, "m")
       .rangeOpenLow("goal_search_radius", goal_search_radius, 0.0, 100.0, "m")
       .range("max_view_checks", max_view_checks, 1, 100000)
-      .range("goal_clearance", goal_clearance, 0.0, 10.0, "m");
+      .range("goal_clearance", goal_clearance, 0.0, 10.0, "m")
+      .range("gain_rays", gain_rays, 0, 100000);
   return c.ok();
 }
 
@@ -55,6 +56,26 @@ double UnknownAreaCounter::unknownArea(int cx, int cy, double radius_m) const {
     n += prefix_[y * w1 + x1 + 1] - prefix_[y * w1 + x0];
   }
   return static_cast<double>(n) * geom_.resolution * geom_.resolution;
+}
+
+double visibleUnknownArea(const mbot_common::GridGeometry& g, const std::vector<int8_t>& values, int occupied_threshold,
+                          int cx, int cy, double range_m, int rays) {
+  if (!g.inside(cx, cy) || rays < 1 || values.size() != g.size()) return 0.0;
+  const double x0 = g.cellCentreX(cx), y0 = g.cellCentreY(cy);
+  const double step = 0.5 * g.resolution;
+  const double dtheta = 2.0 * M_PI / rays;
+  double area = 0.0;
+  for (int k = 0; k < rays; ++k) {
+    const double c = std::cos(k * dtheta), s = std::sin(k * dtheta);
+    for (double r = step; r <= range_m; r += step) {
+      int x, y;
+      if (!g.worldToCell(x0 + r * c, y0 + r * s, &x, &y)) break;
+      const int8_t v = values[g.index(x, y)];
+      if (v >= occupied_threshold) break;
+      if (v < 0) area += r * dtheta * step;
+    }
+  }
+  return area;
 }
 
 bool lineOfSight(const mbot_common::GridGeometry& g, const std::vector<int8_t>& values, int occupied_threshold,
@@ -149,7 +170,12 @@ FrontierGoal FrontierGoalFinder::find(const Frontier& f, const FrontierFinder& f
         out.x = g.cellCentreX(cx);
         out.y = g.cellCentreY(cy);
         out.offset_m = it.first * res;
-        if (gain) out.gain_m2 = gain->unknownArea(cx, cy, opts_.lidar_range);
+        if (opts_.gain_rays > 0) {
+          out.gain_m2 = visibleUnknownArea(g, values, grid.options().occupied_threshold, cx, cy, opts_.lidar_range,
+                                           opts_.gain_rays);
+        } else if (gain) {
+          out.gain_m2 = gain->unknownArea(cx, cy, opts_.lidar_range);
+        }
         return out;
       }
     }

@@ -363,3 +363,36 @@ TEST(FrontierGoals, NoGoalWhenNoSafeCellInView) {
   expectValidGoal(goal, *f.frontiers()[0], r, dr, o);
   EXPECT_LT(goal.cx, 15);  // on the frontier's side of the wall
 }
+
+TEST(VisibleUnknownArea, CountsWhatTheLidarCanSeeNotWhatIsBehindWalls) {
+  // 4 m x 4 m at 0.05 m, all unknown; a known-free room x 0..1.95 (cells 0..39) walled at x 2.0
+  // (column 40) except a door y 1.5..2.5 (cells 30..49); the robot at the room's centre.
+  TextGrid g = filled(80, 80, -1);
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x <= 40; ++x) g.at(x, y) = x < 40 ? 0 : ((y >= 30 && y < 50) ? 0 : 100);
+  const int cx = 20, cy = 40;  // (1.025, 2.025)
+  const double range = 3.0;
+  const double seen = visibleUnknownArea(g.geometry, g.values, 50, cx, cy, range, 720);
+  // Exact: the unknown part (x >= 2.05) of the wedge through the door, within 3 m. The door spans
+  // y 1.5..2.5 at x 2.0, ~1 m from the robot: half-angle atan(0.5 / 0.975) = 0.474 rad.
+  double exact = 0.0;
+  const double x0 = (cx + 0.5) * 0.05, y0 = (cy + 0.5) * 0.05;
+  for (double a = -M_PI / 2; a < M_PI / 2; a += 1e-4) {
+    const double c = std::cos(a), s = std::sin(a);
+    const double t_wall = (2.0 - x0) / c;  // where the ray crosses x = 2.0
+    const double y_wall = y0 + t_wall * s;
+    if (y_wall < 1.5 || y_wall > 2.5 || t_wall > range) continue;
+    const double t_unknown = (2.05 - x0) / c;  // the first unknown column
+    exact += 0.5 * (range * range - t_unknown * t_unknown) * 1e-4;
+  }
+  EXPECT_NEAR(seen, exact, 0.1 * exact);
+  // The disc count sees everything unknown within 3 m, through the walls.
+  UnknownAreaCounter disc;
+  disc.compute(g.geometry, g.values);
+  EXPECT_GT(disc.unknownArea(cx, cy, range), 1.5 * seen);
+  // No door: nothing visible; a goal off the grid or no rays: 0.
+  for (int y = 30; y < 50; ++y) g.at(40, y) = 100;
+  EXPECT_NEAR(visibleUnknownArea(g.geometry, g.values, 50, cx, cy, range, 720), 0.0, 1e-12);
+  EXPECT_EQ(visibleUnknownArea(g.geometry, g.values, 50, -1, cy, range, 72), 0.0);
+  EXPECT_EQ(visibleUnknownArea(g.geometry, g.values, 50, cx, cy, range, 0), 0.0);
+}

@@ -20,6 +20,10 @@ struct FrontierGoalOptions {
   /// [m] >= 0; a goal needs distance >= max(radius + margin, this): the robot stops and turns
   /// there, so it should not stand next to a door jamb (corridor centres have ~0.27 m in the maze)
   double goal_clearance = 0.2;
+  /// >= 0: the gain is the unknown area *visible* from the goal within lidar_range (this many
+  /// rays; occupied cells block them), so unknown space behind a known wall — outside the maze —
+  /// does not count; 0: every unknown cell within lidar_range counts (UnknownAreaCounter)
+  int gain_rays = 72;
   bool valid(std::string* why) const;
   double safeDistance() const { return robot_radius + safety_margin; }
   double goalDistance() const { return goal_clearance > safeDistance() ? goal_clearance : safeDistance(); }
@@ -53,6 +57,13 @@ class UnknownAreaCounter {
   mbot_common::GridGeometry geom_;
   std::vector<int32_t> prefix_;  ///< per row, width + 1 entries
 };
+
+/// The unknown area [m^2] visible from cell (cx, cy)'s centre within range_m: `rays` rays at
+/// equal angles, each marched in steps of half a cell until an occupied cell, the grid's edge
+/// or range_m; every unknown sample at distance r adds r * (2 pi / rays) * step (the polar
+/// area element). 0 for a cell outside the grid or rays < 1.
+double visibleUnknownArea(const mbot_common::GridGeometry& g, const std::vector<int8_t>& values, int occupied_threshold,
+                          int cx, int cy, double range_m, int rays);
 
 /// True when the segment between the centres of two cells crosses no occupied cell
 /// (supercover traversal; the end cells included).

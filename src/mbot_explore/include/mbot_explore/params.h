@@ -13,7 +13,7 @@
 
 namespace mbot_explore {
 
-/// lidar_range, goal_search_radius, max_view_checks, goal_clearance (robot_radius and safety_margin come from
+/// lidar_range, goal_search_radius, max_view_checks, goal_clearance, gain_rays (robot_radius and safety_margin come from
 /// the planner's table).
 template <typename Get>
 bool readFrontierGoalOptions(Get&& get, FrontierGoalOptions* o, std::string* why) {
@@ -21,6 +21,7 @@ bool readFrontierGoalOptions(Get&& get, FrontierGoalOptions* o, std::string* why
   get("goal_search_radius", &o->goal_search_radius);
   get("max_view_checks", &o->max_view_checks);
   get("goal_clearance", &o->goal_clearance);
+  get("gain_rays", &o->gain_rays);
   return o->valid(why);
 }
 
