@@ -166,7 +166,9 @@ int main(int argc, char** argv) {
   reveal(g, world, &map, route[0].first, route[0].second, 3.0);
   inc.compute(g, map);
   dist.build(g, map);
-  gain.compute(g, map);
+  // The disc counter only serves gain_rays 0; the default gain is ray-cast in find().
+  const bool disc_gain = goals.options().gain_rays == 0;
+  if (disc_gain) gain.compute(g, map);
   size_t mismatches = 0;
   for (size_t s = 1; s < route.size(); ++s) {
     const CellBox box = reveal(g, world, &map, route[s].first, route[s].second, 3.0);
@@ -181,9 +183,10 @@ int main(int argc, char** argv) {
     auto c = Clock::now();
     inc.update(map, box);
     auto d = Clock::now();
-    gain.update(map, box);
+    if (disc_gain) gain.update(map, box);
     std::vector<Candidate> cands;
-    for (const Frontier* f : inc.frontiers()) cands.push_back(goals.find(*f, inc, map, dist, &gain));
+    for (const Frontier* f : inc.frontiers())
+      cands.push_back(goals.find(*f, inc, map, dist, disc_gain ? &gain : nullptr));
     const mbot_planner::Point2 start{route[s].first, route[s].second};
     planner.prepare(dist);  // incremental: the changed box only
     const mbot_planner::CostField field = planner.costField(dist, start);

@@ -80,14 +80,14 @@ void ExploreRos::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
         grid_->updateRegion(values_, box.x0, box.y0, box.x1, box.y1);
         if (relaxed_grid_) relaxed_grid_->updateRegion(values_, box.x0, box.y0, box.x1, box.y1);
         finder_->update(values_, box);
-        gain_.update(values_, box);
+        if (discGain()) gain_.update(values_, box);
       }
     } else {
       values_ = msg->data;
       grid_->build(geom, values_);
       if (relaxed_grid_) relaxed_grid_->build(geom, values_);
       finder_->compute(geom, values_);
-      gain_.compute(geom, values_);
+      if (discGain()) gain_.compute(geom, values_);
       path_.clear();  // a new geometry: replan
       need_replan_ = true;
     }
@@ -233,14 +233,18 @@ bool ExploreRos::recoveryStep(double now, const Pose2D& pose) {
 
 void ExploreRos::stageUnreachable(const mbot_planner::CostField& field, const Pose2D& pose) {
   if (!staging_) return;
+  std::vector<FrontierGoal*> unreachable;
   std::vector<int32_t> targets;
   const auto& g = grid_->geometry();
-  for (const auto& goal : goals_)
-    if (!std::isfinite(field.at(goal.x, goal.y))) targets.push_back(static_cast<int32_t>(g.index(goal.cx, goal.cy)));
-  if (targets.empty()) return;
-  staging_->compute(field, *relaxed_grid_, values_, targets);
   for (auto& goal : goals_) {
     if (std::isfinite(field.at(goal.x, goal.y))) continue;
+    unreachable.push_back(&goal);
+    targets.push_back(static_cast<int32_t>(g.index(goal.cx, goal.cy)));
+  }
+  if (targets.empty()) return;
+  staging_->compute(field, *relaxed_grid_, values_, targets);
+  for (FrontierGoal* gp : unreachable) {
+    FrontierGoal& goal = *gp;
     const StagingPoint p = staging_->find(goal.cx, goal.cy);
     // A staging point where the robot already is brings nothing: the goal stays unreachable.
     if (!p.found || std::hypot(p.x - pose.x, p.y - pose.y) <= opts_.selector.reached_distance) continue;
@@ -259,7 +263,7 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
   // Goal cells of every frontier, costs from one cost field from the robot.
   goals_.clear();
   for (const Frontier* f : finder_->frontiers()) {
-    FrontierGoal g = goal_finder_->find(*f, *finder_, values_, *grid_, &gain_);
+    FrontierGoal g = goal_finder_->find(*f, *finder_, values_, *grid_, discGain() ? &gain_ : nullptr);
     if (g.found) goals_.push_back(g);
   }
   planner_->prepare(*grid_);

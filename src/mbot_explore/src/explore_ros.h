@@ -78,7 +78,8 @@ class ExploreRos {
   std::unique_ptr<mbot_planner::AStarPlanner> planner_;
   std::unique_ptr<FrontierFinder> finder_;
   std::unique_ptr<FrontierGoalFinder> goal_finder_;
-  UnknownAreaCounter gain_;
+  UnknownAreaCounter gain_;  ///< only kept with gain_rays 0 (the disc count); else the gain is ray-cast
+  bool discGain() const { return opts_.goals.gain_rays == 0; }
   size_t known_cells_ = 0;
   std::vector<FrontierGoal> goals_;
 

@@ -78,9 +78,9 @@ double PurePursuit::cornerCut(const Point2& a, double s0, double s1, const Point
   const double bx = b.x - a.x, by = b.y - a.y;
   const double len2 = bx * bx + by * by;
   double worst = 0.0;
-  for (size_t i = 0; i < path_.size(); ++i) {
-    if (cum_[i] <= s0) continue;
-    if (cum_[i] >= s1) break;
+  // The vertices strictly between s0 and s1 (cum_ is sorted).
+  for (size_t i = static_cast<size_t>(std::upper_bound(cum_.begin(), cum_.end(), s0) - cum_.begin());
+       i < path_.size() && cum_[i] < s1; ++i) {
     const double px = path_[i].x - a.x, py = path_[i].y - a.y;
     double t = len2 > 1e-18 ? (px * bx + py * by) / len2 : 0.0;
     t = std::max(0.0, std::min(1.0, t));
