@@ -11,6 +11,7 @@ find_package(mrpt-maps REQUIRED)
 find_package(mrpt-obs REQUIRED)
 find_package(mrpt-bayes REQUIRED)
 find_package(catkin REQUIRED COMPONENTS
+  diagnostic_msgs
   geometry_msgs
   mbot_common
   mbot_mapping
@@ -25,7 +26,7 @@ find_package(catkin REQUIRED COMPONENTS
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2_ros
+  CATKIN_DEPENDS diagnostic_msgs geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2_ros
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)

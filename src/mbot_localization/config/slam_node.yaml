@@ -16,9 +16,9 @@ refine_iterations: 40       # hill-climbing steps; >= 1
 refine_step_xy: 0.02        # [m] initial step; > 0
 refine_step_theta: 0.01     # [rad] initial step; > 0
 refine_min_step_xy: 0.001   # [m] stop below this step; > 0
-field_update_interval: 1    # rebuild the tracking map's likelihood field every n map updates; >= 1
+field_update_interval: 5    # rebuild the tracking map's likelihood field every n scans between nodes (and at every node); >= 1
 map_resolution: 0.05        # [m] map cell size
-map_max_range: 5.5          # [m] insertion range (longer beams clear up to it, no hit)
+map_max_range: 0.0          # [m] insertion range (longer beams clear up to it, no hit); 0 = the sensor model's max_range
 hit_odds: 3                 # log-odds added at a beam end; [1, 127]
 miss_odds: 1                # log-odds removed along a beam; [0, 127]
 inf_clears: false           # +Inf beams clear free space up to map_max_range
@@ -30,11 +30,17 @@ node_angle: 0.2             # [rad] ... or this rotation; > 0
 local_map_nodes: 30         # the tracking map holds every updated scan of the last n nodes; >= 1
 polish: true                # graph: after the refinement, hill-climb the interpolated score of the hit points on the tracking map (sub-cell)
 polish_sigma: 0.05          # [m] width of that score exp(-d^2 / 2 sigma^2); > 0
+weak_match_score: 0.3       # a scan whose polished score is below this matched weakly (reported: slam_offline health line, diagnostics); [0, 1]
 polish_step_xy: 0.01        # [m] first polish step (halved down to 2% of a cell); > 0
 polish_step_theta: 0.005    # [rad] first polish step in heading; > 0
 odom_sigma_xy: 0.02         # [m] std of a node-to-node edge in x and y; > 0
 odom_sigma_theta: 0.01      # [rad] std of a node-to-node edge in heading; > 0
 odom_sigma_scaled: true     # the two stds are for an edge of node_distance / node_angle; each edge's scale with sqrt of its motion (a turn in place barely bends in x, y)
+match_covariance: true      # node-to-node edges also carry the scan match's translation covariance (the score's shape on the tracking map), fused with the odometry stds: stiff across a corridor, soft along it
+match_cov_step_xy: 0.02     # [m] grid step of that evaluation; > 0
+match_cov_step_theta: 0.005  # [rad] ... in heading; > 0
+match_cov_half: 3           # ... on (2 half + 1)^3 poses; >= 1
+match_cov_points: 5.0       # a scan counts as this many independent points; > 0
 loop_closure: true          # search loop closures
 loop_search_radius: 3.0     # [m] older nodes within this of a new node are candidates; > 0
 loop_min_path: 5.0          # [m] ... when the robot travelled at least this between them; >= 0
@@ -45,9 +51,10 @@ loop_sigma_xy: 0.03         # [m] std of a loop edge in x and y; > 0
 loop_sigma_theta: 0.01      # [rad] std of a loop edge in heading; > 0
 loop_max_chi2: 30.0         # undo a loop edge whose own chi^2 after optimising exceeds this; > 0
 loop_max_chi2_increase: 30.0  # ... or that raises the other edges' chi^2 by more than this; > 0
-loop_window_base: 0.15      # [m] closure search half-width in x and y ...; >= 0
-loop_window_per_m: 0.01     # [m/m] ... plus this per metre travelled between the two nodes, up to loop_window_xy; >= 0
-loop_window_xy: 0.5         # [m] largest closure search half-width in x and y; >= 0
+loop_window_base: 0.15      # [m] closure search half-width in x and y: at least this ...; >= 0
+loop_window_sigmas: 2.0     # ... and this many stds of the two nodes' relative position (compounded along the chain of node edges), up to loop_window_xy; 0 = the linear rule below; >= 0
+loop_window_per_m: 0.01     # [m/m] loop_window_sigmas 0: loop_window_base plus this per metre travelled between the two nodes, up to loop_window_xy; >= 0
+loop_window_xy: 1.0         # [m] largest closure search half-width in x and y; >= 0
 loop_window_theta: 0.35     # [rad] matcher search half-width in heading; >= 0
 loop_coarse_sigma: 0.15     # [m] score width of the coarse pass; > 0
 loop_fine_sigma: 0.05       # [m] score width of the fine pass and of loop_min_score; > 0
@@ -98,10 +105,10 @@ min_trans: 0.0025           # [m] no filter update below this translation ...
 min_rot: 0.02               # [rad] ... and this rotation
 # --- sensor model ---
 sensor_model: likelihood    # likelihood (likelihood field) or beam (the report's ray-cast beam model)
-beam_stride: 1              # use every n-th beam; >= 1 (SLAM uses all: a strided scan let the young map slip along corridors)
-max_range: 5.5              # [m] usable range; longer and +Inf beams are max-range readings; > 0
+beam_stride: 0              # use every n-th beam; >= 1; 0 = from the laser: max(1, round(1 deg / angle_increment))
+max_range: 0.0              # [m] usable range; longer and +Inf beams are max-range readings; 0 = from the laser: min(range_max, 15)
 use_max_range: true         # score max-range readings (false: drop them)
-sigma_hit: 0.05             # [m] likelihood field: std of the hit Gaussian; > 0
+sigma_hit: 0.0              # [m] likelihood field: std of the hit Gaussian; 0 = 0.6 x map_resolution
 z_hit: 0.9                  # likelihood field: weight of the hit term; [0, 1]
 z_rand: 0.1                 # likelihood field: weight of the uniform term; [0, 1]
 z_max: 0.05                 # likelihood field: weight of the max-range term; [0, 1]

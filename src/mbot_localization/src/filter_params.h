@@ -13,7 +13,7 @@ namespace mbot_localization {
 /// the parameter is not set. The sensor model type is read as the string "sensor_model".
 /// Returns false (with `why`) when sensor_model is not "beam" or "likelihood".
 template <typename Get>
-bool readFilterOptions(Get&& get, ParticleFilterOptions* o, std::string* why) {
+bool readFilterOptionsUnchecked(Get&& get, ParticleFilterOptions* o, std::string* why) {
   get("num_particles", &o->num_particles);
   get("global_particles", &o->global_particles);
   get("resample_ess_fraction", &o->resample_ess_fraction);
@@ -73,7 +73,13 @@ bool readFilterOptions(Get&& get, ParticleFilterOptions* o, std::string* why) {
   get("kld_bin_theta", &o->kld_bin_theta);
   get("min_particles", &o->min_particles);
   get("max_particles", &o->max_particles);
-  return o->valid(why);
+  return true;
+}
+
+/// The table above, then the options validated.
+template <typename Get>
+bool readFilterOptions(Get&& get, ParticleFilterOptions* o, std::string* why) {
+  return readFilterOptionsUnchecked(get, o, why) && o->valid(why);
 }
 
 }  // namespace mbot_localization

@@ -1,5 +1,6 @@
 #include "mbot_localization/pose_graph.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <cmath>
@@ -20,6 +21,20 @@ bool PoseGraphOptions::valid(std::string* why) const {
     *why = "graph stop step and loop_cauchy_scale must be > 0";
     return false;
   }
+  return true;
+}
+
+void PoseGraphEdge::setStdDevs(double sigma_x, double sigma_y, double sigma_theta) {
+  information = {1.0 / (sigma_x * sigma_x), 0.0, 0.0, 0.0, 1.0 / (sigma_y * sigma_y), 0.0, 0.0, 0.0, 1.0 / (sigma_theta * sigma_theta)};
+}
+
+bool PoseGraphEdge::setCovariance(const std::array<double, 9>& cov) {
+  const Eigen::Matrix3d c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(cov.data());
+  const Eigen::LLT<Eigen::Matrix3d> llt(0.5 * (c + c.transpose()));
+  if (llt.info() != Eigen::Success || !c.allFinite()) return false;
+  const Eigen::Matrix3d inf = llt.solve(Eigen::Matrix3d::Identity());
+  if (!inf.allFinite()) return false;
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(information.data()) = 0.5 * (inf + inf.transpose());
   return true;
 }
 
@@ -55,6 +70,10 @@ void PoseGraph::clear() {
 }
 
 namespace {
+Eigen::Matrix3d information(const PoseGraphEdge& e) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(e.information.data());
+}
+
 // Error of edge e at poses xi, xj.
 Eigen::Vector3d edgeError(const Pose2D& xi, const Pose2D& xj, const Pose2D& z) {
   const Pose2D d = between(xi, xj);
@@ -66,7 +85,7 @@ Eigen::Vector3d edgeError(const Pose2D& xi, const Pose2D& xj, const Pose2D& z) {
 
 double PoseGraph::edgeChi2(const PoseGraphEdge& e) const {
   const Eigen::Vector3d r = edgeError(poses_[e.from], poses_[e.to], e.measurement);
-  return r[0] * r[0] * e.information[0] + r[1] * r[1] * e.information[1] + r[2] * r[2] * e.information[2];
+  return r.dot(information(e) * r);
 }
 
 PoseGraphStats PoseGraph::optimize() {
@@ -108,7 +127,7 @@ PoseGraphStats PoseGraph::optimize() {
       A(2, 2) = -1.0;
       B.block<2, 2>(0, 0) = RzT * RiT;
       B(2, 2) = 1.0;
-      Eigen::Matrix3d omega = Eigen::Vector3d(e.information[0], e.information[1], e.information[2]).asDiagonal();
+      Eigen::Matrix3d omega = information(e);
       if (e.robust) {
         const double chi2 = r.dot(omega * r);
         const double c2 = opts_.cauchy_scale * opts_.cauchy_scale;
@@ -153,6 +172,29 @@ PoseGraphStats PoseGraph::optimize() {
   }
   st.chi2_after = total();
   return st;
+}
+
+bool PoseGraph::addCheckedEdge(const PoseGraphEdge& e, double max_chi2, double max_increase) {
+  const std::vector<Pose2D> before = poses_;
+  double others_before = 0.0, others_after = 0.0;
+  for (const PoseGraphEdge& x : edges_) others_before += edgeChi2(x);
+  addEdge(e);
+  optimize();
+  for (size_t q = 0; q + 1 < edges_.size(); ++q) others_after += edgeChi2(edges_[q]);
+  if (edgeChi2(edges_.back()) > max_chi2 || others_after - others_before > max_increase) {
+    edges_.pop_back();
+    poses_ = before;
+    return false;
+  }
+  return true;
+}
+
+double PoseGraph::normalizedChi2() const {
+  const long dof = 3 * static_cast<long>(edges_.size()) - 3 * (static_cast<long>(poses_.size()) - 1);
+  if (dof <= 0) return 0.0;
+  double c = 0.0;
+  for (const auto& e : edges_) c += edgeChi2(e);
+  return c / static_cast<double>(dof);
 }
 
 }  // namespace mbot_localization

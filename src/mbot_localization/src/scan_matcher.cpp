@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "mbot_localization/distance_field.h"
@@ -109,6 +110,70 @@ Pose2D ScanMatcher::polish(const std::vector<std::pair<float, float>>& points, c
   b.theta = wrapAngle(b.theta);
   if (final_score) *final_score = bs;
   return b;
+}
+
+std::array<double, 9> ScanMatcher::covariance(const std::vector<std::pair<float, float>>& points, const Pose2D& pose,
+                                              double step_xy, double step_theta, int half,
+                                              double independent_points) const {
+  // Evenly subsampled points, as match() uses.
+  std::vector<std::pair<float, float>> pts;
+  const size_t stride = std::max<size_t>(1, (points.size() + opts_.max_points - 1) / static_cast<size_t>(opts_.max_points));
+  for (size_t i = 0; i < points.size(); i += stride) pts.push_back(points[i]);
+  const double w = pts.empty() ? 0.0 : std::min(1.0, independent_points / static_cast<double>(pts.size()));
+  const int n = 2 * half + 1;
+  std::vector<double> logl(static_cast<size_t>(n) * n * n, 0.0);
+  double best = -std::numeric_limits<double>::infinity();
+  for (int it = 0; it < n; ++it) {
+    const double theta = pose.theta + (it - half) * step_theta;
+    const double c = std::cos(theta), s = std::sin(theta);
+    for (int iy = 0; iy < n; ++iy) {
+      for (int ix = 0; ix < n; ++ix) {
+        const double x = pose.x + (ix - half) * step_xy, y = pose.y + (iy - half) * step_xy;
+        double l = 0.0;
+        for (const auto& p : pts) {
+          const double gx = (x + c * p.first - s * p.second - origin_x_) / res_ - 0.5;
+          const double gy = (y + s * p.first + c * p.second - origin_y_) / res_ - 0.5;
+          const int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
+          double v = 0.0;
+          if (cx >= 0 && cy >= 0 && cx + 1 < width_ && cy + 1 < height_) {
+            const double fx = gx - cx, fy = gy - cy;
+            const size_t i = static_cast<size_t>(cy) * width_ + cx;
+            v = (fine_[i] * (1.0 - fx) + fine_[i + 1] * fx) * (1.0 - fy) +
+                (fine_[i + width_] * (1.0 - fx) + fine_[i + width_ + 1] * fx) * fy;
+          }
+          l += std::log(0.9 * v + 0.1);
+        }
+        l *= w;
+        logl[(static_cast<size_t>(it) * n + iy) * n + ix] = l;
+        best = std::max(best, l);
+      }
+    }
+  }
+  // Moments of exp(logl - best) over the grid.
+  double sw = 0.0, m[3] = {0, 0, 0}, mm[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (int it = 0; it < n; ++it) {
+    for (int iy = 0; iy < n; ++iy) {
+      for (int ix = 0; ix < n; ++ix) {
+        const double p = std::exp(logl[(static_cast<size_t>(it) * n + iy) * n + ix] - best);
+        const double v[3] = {(ix - half) * step_xy, (iy - half) * step_xy, (it - half) * step_theta};
+        sw += p;
+        for (int a = 0; a < 3; ++a) {
+          m[a] += p * v[a];
+          for (int b = 0; b < 3; ++b) mm[a][b] += p * v[a] * v[b];
+        }
+      }
+    }
+  }
+  std::array<double, 9> cov{};
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) cov[static_cast<size_t>(3 * a + b)] = mm[a][b] / sw - (m[a] / sw) * (m[b] / sw);
+  }
+  // The grid's resolution floor: a distribution narrower than one step still has the variance of
+  // a step-wide uniform one (the true peak lies somewhere between the samples).
+  cov[0] += step_xy * step_xy / 12.0;
+  cov[4] += step_xy * step_xy / 12.0;
+  cov[8] += step_theta * step_theta / 12.0;
+  return cov;
 }
 
 ScanMatch ScanMatcher::match(const std::vector<std::pair<float, float>>& points, const Pose2D& guess,

@@ -1,7 +1,10 @@
 #include "mbot_localization/slam.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -33,8 +36,54 @@ SlamOptions defaultSlamOptions() {
   o.filter.global_particles = 100;
   o.filter.alpha_slow = 0.0;
   o.filter.sensor.type = SensorModelType::kLikelihoodField;
-  o.filter.sensor.beam_stride = 1;
+  o.filter.sensor.beam_stride = 0;
+  o.filter.sensor.max_range = 0.0;
+  o.filter.sensor.sigma_hit = 0.0;
+  o.mapper.insert.max_range = 0.0;
+  o.field_update_interval = 5;
+  o.matcher.window_xy = 1.0;
   return o;
+}
+
+namespace {
+constexpr double kAutoRangeCap = 15.0;          // [m]
+constexpr double kAutoBeamStep = M_PI / 180.0;  // [rad]
+constexpr double kAutoSigmaPerCell = 0.6;
+}  // namespace
+
+std::string resolveSensorDefaults(const SlamOptions& requested, const mbot_common::LaserScanData* scan, SlamOptions* out) {
+  *out = requested;
+  char buf[320];
+  std::string summary;
+  auto note = [&](const char* name, double v, const char* unit, bool derived) {
+    std::snprintf(buf, sizeof(buf), "%s%s %.3g%s (%s)", summary.empty() ? "" : ", ", name, v, unit, derived ? "derived" : "set");
+    summary += buf;
+  };
+  SensorModelOptions& so = out->filter.sensor;
+  const bool auto_range = !(so.max_range > 0.0);
+  if (auto_range) {
+    const double rmax = scan ? scan->range_max : kAutoRangeCap;
+    so.max_range = (std::isfinite(rmax) && rmax > 0.0) ? std::min(rmax, kAutoRangeCap) : kAutoRangeCap;
+  }
+  note("max_range", so.max_range, " m", auto_range);
+  const bool auto_insert = !(out->mapper.insert.max_range > 0.0);
+  if (auto_insert) out->mapper.insert.max_range = so.max_range;
+  note("map_max_range", out->mapper.insert.max_range, " m", auto_insert);
+  const bool auto_sigma = !(so.sigma_hit > 0.0);
+  if (auto_sigma) so.sigma_hit = kAutoSigmaPerCell * out->mapper.grid.resolution;
+  note("sigma_hit", so.sigma_hit, " m", auto_sigma);
+  const bool auto_stride = so.beam_stride < 1;
+  if (auto_stride) {
+    const double inc = scan ? std::abs(scan->angle_increment) : kAutoBeamStep;
+    so.beam_stride = (std::isfinite(inc) && inc > 0.0) ? std::max(1, static_cast<int>(std::lround(kAutoBeamStep / inc))) : 1;
+  }
+  note("beam_stride", so.beam_stride, "", auto_stride);
+  if (scan) {
+    std::snprintf(buf, sizeof(buf), "; laser: %zu beams, %.3g deg steps, range %.3g .. %.3g m", scan->ranges.size(),
+                  scan->angle_increment * 180.0 / M_PI, scan->range_min, scan->range_max);
+    summary += buf;
+  }
+  return summary;
 }
 
 bool SlamOptions::valid(std::string* why) const {
@@ -74,11 +123,30 @@ bool SlamOptions::valid(std::string* why) const {
     *why = "polish_sigma, polish_step_xy and polish_step_theta must be > 0";
     return false;
   }
+  if (!(match_cov_step_xy > 0.0) || !(match_cov_step_theta > 0.0) || match_cov_half < 1 || !(match_cov_points > 0.0)) {
+    *why = "match_cov_step_xy > 0, match_cov_step_theta > 0, match_cov_half >= 1 and match_cov_points > 0 are required";
+    return false;
+  }
+  if (!(weak_match_score >= 0.0 && weak_match_score <= 1.0)) {
+    *why = "weak_match_score must be in [0, 1]";
+    return false;
+  }
+  if (!(loop_window_sigmas >= 0.0)) {
+    *why = "loop_window_sigmas must be >= 0";
+    return false;
+  }
   if (!(loop_min_score > 0.0 && loop_min_score <= 1.0)) {
     *why = "loop_min_score must be in (0, 1]";
     return false;
   }
-  return matcher.valid(why) && pose_graph.valid(why) && filter.valid(why) && mapper.valid(why);
+  if (filter.sensor.max_range < 0.0 || mapper.insert.max_range < 0.0 || filter.sensor.sigma_hit < 0.0 || filter.sensor.beam_stride < 0) {
+    *why = "max_range, map_max_range, sigma_hit and beam_stride must be > 0, or 0 (from the laser)";
+    return false;
+  }
+  // The sensor-dependent values may be 0 (from the laser): check the rest with nominal ones.
+  SlamOptions r;
+  resolveSensorDefaults(*this, nullptr, &r);
+  return matcher.valid(why) && pose_graph.valid(why) && r.filter.valid(why) && r.mapper.valid(why);
 }
 
 namespace {
@@ -86,6 +154,11 @@ const SlamOptions& checked(const SlamOptions& o) {
   std::string why;
   if (!o.valid(&why)) throw std::invalid_argument(why);
   return o;
+}
+SlamOptions nominal(const SlamOptions& o) {
+  SlamOptions r;
+  resolveSensorDefaults(o, nullptr, &r);
+  return r;
 }
 // The relative motion a -> b applied to p.
 Pose2D carry(const Pose2D& p, const Pose2D& a, const Pose2D& b) {
@@ -108,7 +181,7 @@ PoseGraphEdge makeEdge(int from, int to, const Pose2D& z, double sigma_xy, doubl
   e.from = from;
   e.to = to;
   e.measurement = z;
-  e.information = {1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_theta * sigma_theta)};
+  e.setStdDevs(sigma_xy, sigma_xy, sigma_theta);
   e.robust = robust;
   return e;
 }
@@ -121,14 +194,41 @@ ScanMatcherOptions polishOptions(const SlamOptions& o) {
 }  // namespace
 
 Slam::Slam(const SlamOptions& opts)
-    : opts_(checked(opts)),
-      mapper_(opts.mapper),
-      filter_(opts.filter),
-      graph_(opts.pose_graph),
-      matcher_(opts.matcher),
-      polisher_(polishOptions(opts)),
-      track_(opts.mapper),
-      global_(opts.mapper) {}
+    : requested_(checked(opts)),
+      opts_(nominal(opts)),
+      mapper_(opts_.mapper),
+      filter_(opts_.filter),
+      graph_(opts_.pose_graph),
+      matcher_(opts_.matcher),
+      polisher_(polishOptions(opts_)),
+      track_(opts_.mapper),
+      global_(opts_.mapper) {}
+
+namespace {
+// Grid options whose initial extent is centred on (x, y), the origin on a multiple of the
+// resolution (so every grid built from them shares cell boundaries).
+mbot_mapping::MapperOptions centredOn(mbot_mapping::MapperOptions mo, double x, double y) {
+  const double res = mo.grid.resolution;
+  mo.grid.origin_x = (std::floor(x / res) - mo.grid.width / 2) * res;
+  mo.grid.origin_y = (std::floor(y / res) - mo.grid.height / 2) * res;
+  return mo;
+}
+}  // namespace
+
+void Slam::applySensorDefaults(const mbot_common::LaserScanData& scan, const Pose2D& first) {
+  sensor_resolved_ = true;
+  sensor_summary_ = resolveSensorDefaults(requested_, &scan, &opts_);
+  // The map covers what is seen, wherever odometry starts: centred on the first pose (a log
+  // whose odometry starts 555 m out no longer grows a grid that includes the origin).
+  if (opts_.mode != SlamMode::kLocalizationOnly && std::isfinite(first.x) && std::isfinite(first.y)) {
+    opts_.mapper = centredOn(opts_.mapper, first.x, first.y);
+  }
+  mapper_ = mbot_mapping::Mapper(opts_.mapper);
+  filter_ = ParticleFilter(opts_.filter);
+  if (have_fixed_map_) filter_.setMap(fixed_map_);
+  track_ = mbot_mapping::Mapper(opts_.mapper);
+  global_ = mbot_mapping::Mapper(opts_.mapper);
+}
 
 const mbot_mapping::OccupancyGrid& Slam::grid() const {
   if (!(opts_.graph && opts_.mode == SlamMode::kFull)) return mapper_.grid();
@@ -185,7 +285,11 @@ void Slam::rebuildLocalMap() {
   const int last = static_cast<int>(nodes_.size()) - 1;
   const int first = std::max(0, last - opts_.local_map_nodes + 1);
   while (!track_scans_.empty() && track_scans_.front().node < first) track_scans_.pop_front();
-  track_ = mbot_mapping::Mapper(opts_.mapper);  // growing, cells aligned with every earlier grid
+  // Growing from a grid centred on the newest node (cells aligned with every other grid): the
+  // tracking map, and its likelihood field, cover the last nodes' scans, not the way back to
+  // the start.
+  const Pose2D& newest = graph_.pose(last);
+  track_ = mbot_mapping::Mapper(centredOn(opts_.mapper, newest.x, newest.y));
   for (const TrackScan& t : track_scans_) {
     const Pose2D p = compose(graph_.pose(t.node), t.rel);
     track_.addScan(t.scan, p, compose(p, t.end), base_to_laser_);
@@ -213,10 +317,51 @@ void Slam::addNode(const mbot_common::LaserScanData& scan, const Pose2D& pose, c
       sxy *= std::sqrt(std::max(ft, 0.05));
       sth *= std::sqrt(std::max({ft, fr, 0.05}));
     }
-    graph_.addEdge(makeEdge(prev, id, z, sxy, sth, false));
+    PoseGraphEdge e = makeEdge(prev, id, z, sxy, sth, false);
+    if (opts_.match_covariance && polisher_.hasGrid() && n.points.size() >= 20) {
+      // The match's covariance (graph frame) turned into the node's frame, fused with odometry.
+      const std::array<double, 9> cw = polisher_.covariance(n.points, pose, opts_.match_cov_step_xy, opts_.match_cov_step_theta,
+                                                            opts_.match_cov_half, opts_.match_cov_points);
+      const Eigen::Matrix3d c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(cw.data());
+      Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+      r.block<2, 2>(0, 0) << std::cos(pose.theta), -std::sin(pose.theta), std::sin(pose.theta), std::cos(pose.theta);
+      // Only the translation block: the match's heading information (and its correlation with
+      // the translation) made the edges far stiffer than the front end's real heading error,
+      // and Intel ended 1.15 m off with it (0.023 m without); the heading stays odometry's.
+      const Eigen::Matrix2d local = (r.transpose() * c * r).block<2, 2>(0, 0);
+      const Eigen::LLT<Eigen::Matrix2d> llt(local);
+      if (llt.info() == Eigen::Success) {
+        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> inf(e.information.data());
+        inf.block<2, 2>(0, 0) += llt.solve(Eigen::Matrix2d::Identity());
+      }
+    }
+    {
+      const Eigen::Matrix3d inf = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(e.information.data());
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(n.edge_cov.data()) = inf.inverse();
+    }
+    graph_.addEdge(e);
   }
   nodes_.push_back(std::move(n));
   ++inserted_;
+}
+
+std::array<double, 9> Slam::chainCovariance(int j, int k) const {
+  // First-order propagation: a perturbation (dx, dy, dtheta) of edge m (in node m's frame)
+  // moves node k by R_m (dx, dy) + dtheta x (p_k - p_m)^perp and turns it by dtheta.
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  const Pose2D& pk = graph_.pose(k);
+  for (int m = j + 1; m <= k; ++m) {
+    const Pose2D& pm = graph_.pose(m);
+    Eigen::Matrix3d jac = Eigen::Matrix3d::Identity();
+    jac.block<2, 2>(0, 0) << std::cos(pm.theta), -std::sin(pm.theta), std::sin(pm.theta), std::cos(pm.theta);
+    jac(0, 2) = -(pk.y - pm.y);
+    jac(1, 2) = pk.x - pm.x;
+    const Eigen::Matrix3d c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(nodes_[static_cast<size_t>(m)].edge_cov.data());
+    sum += jac * c * jac.transpose();
+  }
+  std::array<double, 9> out{};
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.data()) = sum;
+  return out;
 }
 
 bool Slam::tryLoopClosure(int k) {
@@ -242,24 +387,20 @@ bool Slam::tryLoopClosure(int k) {
   matcher_.setGrid(buildGrid(sub));
   // The search window grows with the distance travelled since the candidate (odometry and
   // local-map drift), up to the matcher's window.
-  const double window = std::min(opts_.matcher.window_xy,
-                                 opts_.loop_window_base + opts_.loop_window_per_m * (nk.path - nodes_[static_cast<size_t>(best)].path));
+  double window = opts_.loop_window_base + opts_.loop_window_per_m * (nk.path - nodes_[static_cast<size_t>(best)].path);
+  if (opts_.loop_window_sigmas > 0.0) {
+    const std::array<double, 9> c = chainCovariance(best, k);
+    const double a = c[0], b = c[1], d = c[4];
+    const double lmax = 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b);
+    window = std::max(opts_.loop_window_base, opts_.loop_window_sigmas * std::sqrt(std::max(lmax, 0.0)));
+  }
+  window = std::min(opts_.matcher.window_xy, window);
   const ScanMatch m = matcher_.match(nk.points, pk, window);
   if (!m.ok || m.score < opts_.loop_min_score || m.second_score > opts_.matcher.ambiguity_ratio * m.score) return false;
   const PoseGraphEdge e =
       makeEdge(best, k, between(graph_.pose(best), m.pose), opts_.loop_sigma_xy, opts_.loop_sigma_theta, true);
-  const std::vector<Pose2D> before = graph_.poses();
-  double others_before = 0.0, others_after = 0.0;
-  for (const PoseGraphEdge& x : graph_.edges()) others_before += graph_.edgeChi2(x);
-  graph_.addEdge(e);
-  graph_.optimize();
-  for (size_t q = 0; q + 1 < graph_.edges().size(); ++q) others_after += graph_.edgeChi2(graph_.edges()[q]);
-  if (graph_.edgeChi2(graph_.edges().back()) > opts_.loop_max_chi2 ||
-      others_after - others_before > opts_.loop_max_chi2_increase) {
-    // Inconsistent with the rest of the graph: undo.
-    graph_.removeEdge(graph_.edges().size() - 1);
-    graph_.setPoses(before);
-    ++loops_rejected_;
+  if (!graph_.addCheckedEdge(e, opts_.loop_max_chi2, opts_.loop_max_chi2_increase)) {
+    ++loops_rejected_;  // inconsistent with the rest of the graph: undone
     return false;
   }
   ++loops_;
@@ -294,12 +435,18 @@ SlamStep Slam::addScanGraph(const mbot_common::LaserScanData& scan, const Pose2D
     // Sub-cell polish of the estimate on the interpolated score of the hit points.
     const auto pts = hitPoints(filter_.lastBeams());
     const Pose2D& e = filter_.estimate().pose;
-    const Pose2D p = polisher_.polish(pts, e, opts_.polish_step_xy, opts_.polish_step_theta);
+    double polished = 0.0;
+    const Pose2D p = polisher_.polish(pts, e, opts_.polish_step_xy, opts_.polish_step_theta, &polished);
     // Only a sub-cell correction: a polish that walks farther left the refinement's basin.
     if (std::hypot(p.x - e.x, p.y - e.y) <= 0.5 * opts_.mapper.grid.resolution &&
         std::abs(mbot_common::wrapAngle(p.theta - e.theta)) <= opts_.polish_step_theta * 4.0) {
       filter_.moveRigidly(p);
+      step.match_score = polished;
+    } else {
+      step.match_score = polisher_.score(pts, e);
     }
+    ++scored_scans_;
+    if (step.match_score < opts_.weak_match_score) ++weak_scans_;
   }
   Pose2D pose = filter_.poseFromOdom(odom_start);
   int last = static_cast<int>(nodes_.size()) - 1;
@@ -357,6 +504,7 @@ void Slam::reset() {
   nodes_.clear();
   refs_.clear();
   loops_ = loop_attempts_ = loops_rejected_ = 0;
+  scored_scans_ = weak_scans_ = 0;
   global_ = mbot_mapping::Mapper(opts_.mapper);
   track_ = mbot_mapping::Mapper(opts_.mapper);
   track_scans_.clear();
@@ -366,9 +514,68 @@ void Slam::reset() {
 
 Pose2D Slam::mapToOdom() const { return last_map_to_odom_; }
 
+SlamHealth Slam::health() const {
+  SlamHealth h;
+  h.scans = scans_;
+  h.scored_scans = scored_scans_;
+  h.weak_scans = weak_scans_;
+  h.nodes = graph_.size();
+  h.loops_accepted = loops_;
+  h.loops_rejected = loops_rejected_;
+  h.loop_attempts = loop_attempts_;
+  h.normalized_chi2 = graph_.normalizedChi2();
+  if (opts_.mode != SlamMode::kLocalizationOnly) {
+    const auto& g = grid();
+    h.map_width_m = g.width() * g.resolution();
+    h.map_height_m = g.height() * g.resolution();
+  }
+  double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const Pose2D& p : trajectory()) {
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
+  if (x1 >= x0) {
+    h.path_width_m = x1 - x0;
+    h.path_height_m = y1 - y0;
+  }
+  return h;
+}
+
+std::vector<std::string> SlamHealth::doubts(double max_range) const {
+  std::vector<std::string> out;
+  char buf[256];
+  if (scored_scans >= 20 && weakShare() > 0.2) {
+    std::snprintf(buf, sizeof(buf), "%.0f%% of the scans matched the map weakly: the map may be smeared or the front end lost",
+                  100.0 * weakShare());
+    out.emplace_back(buf);
+  }
+  if (normalized_chi2 > 5.0) {
+    std::snprintf(buf, sizeof(buf), "the pose graph's normalised chi^2 is %.1f (about 1 when its edges agree): some constraints contradict the rest",
+                  normalized_chi2);
+    out.emplace_back(buf);
+  }
+  if (loop_attempts >= 10 && loops_rejected > (loops_accepted + loops_rejected) / 2 && loops_rejected >= 10) {
+    std::snprintf(buf, sizeof(buf), "%zu of %zu closure matches were undone as inconsistent: the odometry or the matches are off",
+                  loops_rejected, loops_accepted + loops_rejected);
+    out.emplace_back(buf);
+  }
+  // The grids are centred on the first pose and grow with what is seen: a map far larger than
+  // the trajectory plus the sensor's reach on both sides holds scans from poses gone astray.
+  const double slack = 4.0 * max_range + 20.0;
+  if (map_width_m > path_width_m + slack || map_height_m > path_height_m + slack) {
+    std::snprintf(buf, sizeof(buf), "the map is %.0f m x %.0f m for a trajectory of %.0f m x %.0f m", map_width_m, map_height_m,
+                  path_width_m, path_height_m);
+    out.emplace_back(buf);
+  }
+  return out;
+}
+
 SlamStep Slam::addScan(const mbot_common::LaserScanData& scan, const Pose2D& odom_start, const Pose2D& odom_end,
                        const Pose2D& base_to_laser, const Pose2D* given_start, const Pose2D* given_end) {
   SlamStep step;
+  if (!sensor_resolved_) applySensorDefaults(scan, given_start ? *given_start : odom_start);
   ++scans_;
   if (opts_.mode == SlamMode::kMappingOnly) {
     if (!given_start || !given_end) throw std::invalid_argument("mapping-only SLAM needs the given poses");

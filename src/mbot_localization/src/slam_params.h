@@ -10,7 +10,9 @@ namespace mbot_localization {
 
 template <typename Get>
 bool readSlamOptions(Get&& get, SlamOptions* o, std::string* why) {
-  if (!readFilterOptions(get, &o->filter, why)) return false;
+  // Not validated alone: SLAM derives max_range, sigma_hit and beam_stride from the laser
+  // when they are 0 (SlamOptions::valid checks the rest).
+  if (!readFilterOptionsUnchecked(get, &o->filter, why)) return false;
   std::string mode = slamModeName(o->mode);
   get("mode", &mode);
   if (!parseSlamMode(mode, &o->mode)) {
@@ -35,11 +37,18 @@ bool readSlamOptions(Get&& get, SlamOptions* o, std::string* why) {
   get("local_map_nodes", &o->local_map_nodes);
   get("polish", &o->polish);
   get("polish_sigma", &o->polish_sigma);
+  get("weak_match_score", &o->weak_match_score);
   get("polish_step_xy", &o->polish_step_xy);
   get("polish_step_theta", &o->polish_step_theta);
   get("odom_sigma_xy", &o->odom_sigma_xy);
   get("odom_sigma_theta", &o->odom_sigma_theta);
   get("odom_sigma_scaled", &o->odom_sigma_scaled);
+  get("match_covariance", &o->match_covariance);
+  get("match_cov_step_xy", &o->match_cov_step_xy);
+  get("match_cov_step_theta", &o->match_cov_step_theta);
+  get("match_cov_half", &o->match_cov_half);
+  get("match_cov_points", &o->match_cov_points);
+  get("loop_window_sigmas", &o->loop_window_sigmas);
   get("loop_closure", &o->loop_closure);
   get("loop_search_radius", &o->loop_search_radius);
   get("loop_min_path", &o->loop_min_path);

@@ -1,5 +1,6 @@
 #include "slam_ros.h"
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -49,6 +50,8 @@ SlamNode::SlamNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
   scan_sub_ = nh_.subscribe("scan", 5, &SlamNode::scanCallback, this);
   save_srv_ = nh_.advertiseService("save_map", &SlamNode::onSave, this);
   map_timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.map_publish_rate), &SlamNode::publishMap, this);
+  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("diagnostics", 2);
+  diag_timer_ = nh_.createTimer(ros::Duration(1.0), &SlamNode::publishDiagnostics, this);
   pending_timer_ = nh_.createTimer(ros::Duration(0.01), [this](const ros::TimerEvent&) { processPending(); });
   ROS_INFO("slam_node: mode %s, %s model, %d particles, refine %s", slamModeName(slam_opts_.mode),
            sensorModelTypeName(slam_opts_.filter.sensor.type), slam_opts_.filter.num_particles, slam_opts_.refine ? "on" : "off");
@@ -125,6 +128,10 @@ void SlamNode::processScan(const sensor_msgs::LaserScan& m, const Pose2D& o0, co
     ROS_WARN_THROTTLE(5.0, "slam_node: scan not used: %s", e.what());
     return;
   }
+  if (!sensor_logged_ && !slam_->sensorSummary().empty()) {
+    sensor_logged_ = true;
+    ROS_INFO("slam_node: sensor: %s", slam_->sensorSummary().c_str());
+  }
   if (st.inserted) ++map_version_;
   if (st.loop_closed) {
     ROS_INFO_THROTTLE(5.0, "slam_node: loop closure (%zu accepted of %zu tried, %zu undone; %zu graph nodes)",
@@ -148,6 +155,39 @@ void SlamNode::publishMap(const ros::TimerEvent&) {
   published_version_ = map_version_;
   const auto& grid = slam_opts_.mode == SlamMode::kLocalizationOnly ? slam_->localizationMap() : slam_->grid();
   map_pub_.publish(mbot_mapping::toRos(mbot_mapping::toOccupancyMap(grid), opts_.global_frame, ros::Time::now()));
+}
+
+void SlamNode::publishDiagnostics(const ros::TimerEvent&) {
+  if (slam_opts_.mode != SlamMode::kFull) return;  // the health describes full SLAM
+  const SlamHealth h = slam_->health();
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = ros::this_node::getName() + ": SLAM";
+  st.hardware_id = "slam";
+  const std::vector<std::string> doubts = h.doubts(slam_->options().filter.sensor.max_range);
+  st.level = doubts.empty() ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
+  st.message = doubts.empty() ? "ok" : doubts.front();
+  for (size_t i = 1; i < doubts.size(); ++i) st.message += "; " + doubts[i];
+  auto add = [&](const std::string& k, const std::string& v) {
+    diagnostic_msgs::KeyValue kv;
+    kv.key = k;
+    kv.value = v;
+    st.values.push_back(kv);
+  };
+  add("scans", std::to_string(h.scans));
+  add("scored scans", std::to_string(h.scored_scans));
+  add("weak scans", std::to_string(h.weak_scans));
+  add("weak share", std::to_string(h.weakShare()));
+  add("graph nodes", std::to_string(h.nodes));
+  add("loop closures accepted", std::to_string(h.loops_accepted));
+  add("loop closures undone", std::to_string(h.loops_rejected));
+  add("loop closures tried", std::to_string(h.loop_attempts));
+  add("normalized chi2", std::to_string(h.normalized_chi2));
+  add("map size m", std::to_string(h.map_width_m) + " x " + std::to_string(h.map_height_m));
+  add("sensor", slam_->sensorSummary());
+  diagnostic_msgs::DiagnosticArray a;
+  a.header.stamp = ros::Time::now();
+  a.status.push_back(st);
+  diag_pub_.publish(a);
 }
 
 bool SlamNode::onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {

@@ -33,10 +33,13 @@ class SlamNode {
   void processPending();
   void processScan(const sensor_msgs::LaserScan& msg, const mbot_common::Pose2D& o0, const mbot_common::Pose2D& o1);
   void publishMap(const ros::TimerEvent&);
+  /// `diagnostics` at 1 Hz: the run's health (Slam::health), WARN with the doubts.
+  void publishDiagnostics(const ros::TimerEvent&);
   bool onSave(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
+  bool sensor_logged_ = false;  // the sensor-derived options were logged (first scan)
   SlamNodeOptions opts_;
   SlamOptions slam_opts_;
   std::unique_ptr<Slam> slam_;
@@ -45,9 +48,9 @@ class SlamNode {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber scan_sub_;
-  ros::Publisher map_pub_, pose_pub_, cloud_pub_;
+  ros::Publisher map_pub_, pose_pub_, cloud_pub_, diag_pub_;
   ros::ServiceServer save_srv_;
-  ros::Timer map_timer_, pending_timer_;
+  ros::Timer map_timer_, pending_timer_, diag_timer_;
   std::deque<sensor_msgs::LaserScan::ConstPtr> pending_;  ///< scans waiting for their odometry
   LaserMounts laser_mounts_;
   TimeJumpDetector time_jump_;

@@ -107,6 +107,12 @@ class BadInputTest(unittest.TestCase):
         s.header.frame_id = "laser"
         s.angle_min = -math.pi
         s.angle_increment = 2 * math.pi / n if n else 0.0
+        if kind == "sick180":
+            # A SICK-like front laser whose scans alternate between 180 and 181 beams at 1
+            # degree (a real log's mix).
+            self.sick_odd = not getattr(self, "sick_odd", False)
+            n = 181 if self.sick_odd else 180
+            s.angle_min, s.angle_increment = -math.pi / 2, math.pi / 180
         s.angle_max = s.angle_min + s.angle_increment * max(n - 1, 0)
         s.range_min, s.range_max = 0.15, 12.0
         x, y, a = self.robot()

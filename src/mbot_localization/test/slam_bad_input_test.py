@@ -4,6 +4,9 @@ the 4 m x 3 m room of mcl_bad_input_test.py).
  - good scans: the latched map arrives with the room's walls, poses are finite and follow the
    robot (the map frame starts at the first odometry pose) within 5 cm;
  - NaN / +Inf / empty scans, 90 and 720 beams, non-finite angle fields: the node keeps running;
+ - scans alternating between 180 and 181 beams over the front half (a real log's mix): the
+   poses keep following the robot within 5 cm;
+ - `diagnostics` reports the run's health (graph nodes, closures, weak matches) at level OK;
  - time going backwards by 30 s: map and filter are cleared (save_map reports the count of
    graph nodes in the map starting again from one or two) and SLAM continues."""
 import math
@@ -16,6 +19,7 @@ import unittest
 
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid
 from std_srvs.srv import Trigger
@@ -36,6 +40,8 @@ class SlamBadInputTest(room.BadInputTest):
         self.poses, self.maps = [], []
         rospy.Subscriber("pose", PoseWithCovarianceStamped, lambda m: self.poses.append(m), queue_size=100)
         rospy.Subscriber("map", OccupancyGrid, lambda m: self.maps.append(m), queue_size=5)
+        self.diagnostics = []
+        rospy.Subscriber("diagnostics", DiagnosticArray, lambda m: self.diagnostics.append(m), queue_size=5)
         self.t = 100.0
         self.x0 = 1.0
         self.t_drive0 = 100.0
@@ -65,6 +71,21 @@ class SlamBadInputTest(room.BadInputTest):
             self.tick(8, kind)
             self.tick(8)
             self.check_poses(since)
+        since = self.t
+        self.tick(40, "sick180")
+        self.check_poses(since + 0.2)
+        # The health on `diagnostics` (published at 1 Hz of sim time: 0.05 s per tick).
+        self.tick(24)
+        time.sleep(0.3)
+        statuses = [st for a in self.diagnostics for st in a.status if st.name.endswith(": SLAM")]
+        self.assertTrue(statuses, "no SLAM status on diagnostics")
+        last = statuses[-1]
+        values = {kv.key: kv.value for kv in last.values}
+        rospy.loginfo("diagnostics: level %d '%s' %s", last.level, last.message, values)
+        self.assertEqual(last.level, 0, last.message)
+        self.assertGreaterEqual(int(values["graph nodes"]), 4)
+        self.assertGreater(int(values["scored scans"]), 20)
+        self.assertIn("beam_stride", values["sensor"])
         rospy.wait_for_service("save_map", 10.0)
         before = self.scans_in_map()
         # Graph SLAM puts one node per 0.2 m into the map: 0.86 m driven so far.

@@ -21,7 +21,7 @@ PoseGraphEdge edge(int i, int j, const Pose2D& z, double sxy = 0.02, double sth 
   e.from = i;
   e.to = j;
   e.measurement = z;
-  e.information = {1.0 / (sxy * sxy), 1.0 / (sxy * sxy), 1.0 / (sth * sth)};
+  e.setStdDevs(sxy, sxy, sth);
   e.robust = robust;
   return e;
 }
@@ -281,4 +281,161 @@ TEST(Slam, InvalidGraphOptionsAreRejected) {
   o = defaultSlamOptions();
   o.matcher.max_points = 3;
   EXPECT_THROW(Slam{o}, std::invalid_argument);
+}
+
+TEST(ScanMatcher, CovarianceIsLargeAlongACorridorAndSmallAcross) {
+  // The corridor of ACorridorIsAmbiguous (walls at y = -1 and +1): sliding along it does not
+  // change the score, across it does.
+  mbot_mapping::OccupancyGrid g(400, 60, 0.05, -10.0, -1.5);
+  for (int cx = 0; cx < 400; ++cx) {
+    g.set(cx, 10, 60);
+    g.set(cx, 50, 60);
+  }
+  ScanMatcher m;
+  m.setGrid(g);
+  const Pose2D at{0.0, 0.0, 0.0};
+  const auto pts = hitPoints(test_world::scanFrom(g, at, 4.0));
+  // The scan taken as 200 independent points (the shape; SLAM's default of 20 widens both).
+  const auto c = m.covariance(pts, at, 0.02, 0.005, 3, 200.0);
+  const double sx = std::sqrt(c[0]), sy = std::sqrt(c[4]);
+  // Along: flat over the whole +-0.06 m grid (a uniform 0.14 m wide distribution, std 0.04 m).
+  EXPECT_GT(sx, 0.035);
+  // Across: the walls pin it to under a centimetre.
+  EXPECT_LT(sy, 0.01);
+  EXPECT_GT(sx, 4.0 * sy);  // sy includes the 0.02 m step's floor (std 0.006 m)
+  // SLAM's default (a scan counts as 20 points): still clearly narrower across.
+  const auto c20 = m.covariance(pts, at, 0.02, 0.005, 3, 20.0);
+  EXPECT_GT(std::sqrt(c20[0]), 2.0 * std::sqrt(c20[4]));
+  EXPECT_LT(std::sqrt(c20[4]), 0.02);
+  // The same corridor turned by 90 degrees: the large variance follows it into y.
+  mbot_mapping::OccupancyGrid g2(60, 400, 0.05, -1.5, -10.0);
+  for (int cy = 0; cy < 400; ++cy) {
+    g2.set(10, cy, 60);
+    g2.set(50, cy, 60);
+  }
+  m.setGrid(g2);
+  const auto c2 = m.covariance(hitPoints(test_world::scanFrom(g2, at, 4.0)), at, 0.02, 0.005, 3, 200.0);
+  EXPECT_GT(std::sqrt(c2[4]), 4.0 * std::sqrt(c2[0]));
+  // A room with corners pins both directions.
+  const auto room = test_world::room();
+  m.setGrid(room);
+  const Pose2D in{1.7, 1.3, 0.4};
+  const auto c3 = m.covariance(hitPoints(test_world::scanFrom(room, in)), in, 0.02, 0.005, 3, 200.0);
+  EXPECT_LT(std::sqrt(c3[0]), 0.015);
+  EXPECT_LT(std::sqrt(c3[4]), 0.015);
+  // Fewer independent points: a wider distribution.
+  const auto c4 = m.covariance(hitPoints(test_world::scanFrom(room, in)), in, 0.02, 0.005, 3, 2.0);
+  EXPECT_GT(c4[0], c3[0]);
+}
+
+TEST(PoseGraph, PlantedWrongLoopClosuresAreUndone) {
+  // The square's chain with edges as stiff as good scan matches make them (5 mm, 2 mrad):
+  // correct closures are kept, closures one maze cell (0.6 m) or 0.3 rad off are undone and
+  // leave the poses exactly as they were.
+  const auto truth = squareTruth();
+  PoseGraph g;
+  for (const auto& t : truth) g.addNode(t);
+  for (size_t i = 0; i + 1 < truth.size(); ++i) g.addEdge(edge(i, i + 1, between(truth[i], truth[i + 1]), 0.005, 0.002));
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(g.addCheckedEdge(edge(30 + k, 5 + k, between(truth[30 + k], truth[5 + k]), 0.03, 0.01, true), 30.0, 30.0));
+  }
+  const size_t edges = g.edges().size();
+  const std::vector<Pose2D> before = g.poses();
+  Pose2D shifted = between(truth[20], truth[0]);
+  shifted.x += 0.6;
+  EXPECT_FALSE(g.addCheckedEdge(edge(20, 0, shifted, 0.03, 0.01, true), 30.0, 30.0));
+  Pose2D turned = between(truth[25], truth[2]);
+  turned.theta += 0.3;
+  EXPECT_FALSE(g.addCheckedEdge(edge(25, 2, turned, 0.03, 0.01, true), 30.0, 30.0));
+  EXPECT_EQ(g.edges().size(), edges);
+  for (size_t i = 0; i < before.size(); ++i) {
+    EXPECT_EQ(g.pose(i).x, before[i].x);
+    EXPECT_EQ(g.pose(i).theta, before[i].theta);
+  }
+  EXPECT_LT(maxError(g, truth), 1e-6);
+  // The graph's normalised chi^2: ~0 when every edge agrees, far above 1 with a wrong edge kept.
+  EXPECT_LT(g.normalizedChi2(), 0.1);
+  g.addEdge(edge(20, 0, shifted, 0.03, 0.01, false));
+  g.optimize();
+  EXPECT_GT(g.normalizedChi2(), 1.0);
+}
+
+TEST(Slam, SensorDefaultsComeFromTheLaser) {
+  const SlamOptions req = defaultSlamOptions();
+  EXPECT_EQ(req.filter.sensor.max_range, 0.0);
+  mbot_common::LaserScanData sick;  // a SICK LMS: 180 beams at 1 degree, 80 m
+  sick.angle_increment = M_PI / 180.0;
+  sick.range_max = 80.0;
+  sick.ranges.assign(180, 3.0f);
+  SlamOptions r;
+  const std::string summary = resolveSensorDefaults(req, &sick, &r);
+  EXPECT_DOUBLE_EQ(r.filter.sensor.max_range, 15.0);
+  EXPECT_DOUBLE_EQ(r.mapper.insert.max_range, 15.0);
+  EXPECT_NEAR(r.filter.sensor.sigma_hit, 0.03, 1e-12);
+  EXPECT_EQ(r.filter.sensor.beam_stride, 1);
+  EXPECT_NE(summary.find("max_range 15 m (derived)"), std::string::npos) << summary;
+  mbot_common::LaserScanData half = sick;  // 361 beams at 0.5 degree, 8 m
+  half.angle_increment = M_PI / 360.0;
+  half.range_max = 8.0;
+  resolveSensorDefaults(req, &half, &r);
+  EXPECT_DOUBLE_EQ(r.filter.sensor.max_range, 8.0);
+  EXPECT_EQ(r.filter.sensor.beam_stride, 2);
+  half.range_max = std::numeric_limits<float>::quiet_NaN();  // no usable range_max
+  resolveSensorDefaults(req, &half, &r);
+  EXPECT_DOUBLE_EQ(r.filter.sensor.max_range, 15.0);
+  // Set values are kept; the insertion range follows an explicit sensor range.
+  SlamOptions set = req;
+  set.filter.sensor.max_range = 5.5;
+  set.filter.sensor.sigma_hit = 0.05;
+  set.filter.sensor.beam_stride = 3;
+  const std::string s2 = resolveSensorDefaults(set, &sick, &r);
+  EXPECT_DOUBLE_EQ(r.filter.sensor.max_range, 5.5);
+  EXPECT_DOUBLE_EQ(r.mapper.insert.max_range, 5.5);
+  EXPECT_DOUBLE_EQ(r.filter.sensor.sigma_hit, 0.05);
+  EXPECT_EQ(r.filter.sensor.beam_stride, 3);
+  EXPECT_NE(s2.find("max_range 5.5 m (set)"), std::string::npos) << s2;
+  // Slam resolves them at the first scan, from that scan's laser.
+  const auto room = test_world::room();
+  Slam slam(req);
+  EXPECT_TRUE(slam.sensorSummary().empty());
+  slam.addScan(test_world::scanFrom(room, Pose2D{1.0, 1.0, 0.0}), Pose2D{1.0, 1.0, 0.0}, Pose2D{1.0, 1.0, 0.0}, Pose2D());
+  EXPECT_DOUBLE_EQ(slam.options().filter.sensor.max_range, 12.0);  // scanFrom's range_max
+  EXPECT_FALSE(slam.sensorSummary().empty());
+  // Negative values are errors, not "from the laser".
+  SlamOptions bad = req;
+  bad.filter.sensor.max_range = -1.0;
+  EXPECT_THROW(Slam{bad}, std::invalid_argument);
+}
+
+TEST(Slam, OdometryFarFromTheOriginGivesTheSameResult) {
+  // The same drive with odometry starting 555 m out (a real log's): the same trajectory and a
+  // map of the same size (the grids are centred on the first pose and the tracking map on the
+  // newest node, never stretched back to the origin).
+  const auto room = test_world::room();
+  const Drive d = lapDrive(2);
+  auto run = [&](const Pose2D& shift, std::vector<Pose2D>* traj, size_t* cells) {
+    SlamOptions o = defaultSlamOptions();
+    o.local_map_nodes = 8;
+    o.loop_min_path = 3.0;
+    Slam slam(o);
+    for (size_t k = 0; k < d.truth.size(); ++k) {
+      const Pose2D odom = compose(shift, d.odom[k]);
+      slam.addScan(test_world::scanFrom(room, d.truth[k]), odom, odom, Pose2D());
+    }
+    *traj = slam.trajectory();
+    for (Pose2D& p : *traj) p = between(shift, p);  // back into the unshifted frame
+    *cells = static_cast<size_t>(slam.grid().width()) * slam.grid().height();
+  };
+  std::vector<Pose2D> a, b;
+  size_t ca = 0, cb = 0;
+  run(Pose2D(), &a, &ca);
+  run(Pose2D{555.0, -30.0, 0.0}, &b, &cb);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_LT(rmsInFirstFrame(a, d), 0.03);
+  EXPECT_LT(rmsInFirstFrame(b, d), 0.03);
+  double worst = 0.0;
+  for (size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::hypot(a[k].x - b[k].x, a[k].y - b[k].y));
+  EXPECT_LT(worst, 0.02);
+  EXPECT_EQ(cb, ca);
+  EXPECT_LT(cb, 200000u);  // a grid reaching back to the origin would hold > 10^8 cells
 }

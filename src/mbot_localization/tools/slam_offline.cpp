@@ -3,6 +3,7 @@
 //              [--pose-topic /ground_truth/odom] [--no-refine] [--report-design]
 // SLAM over a bag as fast as the CPU allows (no roscore); writes "stamp x y theta" for every
 // scan and optionally the map (map_server YAML+PGM or BotLab .map by extension).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
     if (so.mode == SlamMode::kLocalizationOnly) slam.setMap(mbot_mapping::loadAnyMap(map_path));
     const auto t1 = std::chrono::steady_clock::now();
     std::vector<double> stamps;
+    std::vector<float> scores;  // front-end match scores
     size_t no_pose = 0;
     for (size_t i = 0; i < data.scans.size(); ++i) {
       const auto& s = data.scans[i];
@@ -74,7 +76,8 @@ int main(int argc, char** argv) {
         ++no_pose;
         continue;
       }
-      slam.addScan(s, o0, o1, data.base_to_laser, given ? &g0 : nullptr, given ? &g1 : nullptr);
+      const SlamStep st = slam.addScan(s, o0, o1, data.base_to_laser, given ? &g0 : nullptr, given ? &g1 : nullptr);
+      if (st.match_score >= 0.0) scores.push_back(static_cast<float>(st.match_score));
       stamps.push_back(s.stamp);
       if (i % 50 == 0 || i + 1 == data.scans.size()) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -95,6 +98,17 @@ int main(int argc, char** argv) {
       mbot_mapping::saveAnyMap(so.mode == SlamMode::kLocalizationOnly ? slam.localizationMap() : slam.grid(), out_map);
     }
     const double span = data.scans.back().stamp - data.scans.front().stamp;
+    std::printf("slam_offline: sensor: %s\n", slam.sensorSummary().c_str());
+    const SlamHealth h = slam.health();
+    std::sort(scores.begin(), scores.end());
+    auto q = [&](double f) { return scores.empty() ? 0.0 : scores[static_cast<size_t>(f * (scores.size() - 1))]; };
+    std::printf("  health: %zu of %zu scored scans below weak_match_score %.2f (%.1f%%), match score median %.2f, 5th percentile %.2f; "
+                "graph normalised chi^2 %.2f\n",
+                h.weak_scans, h.scored_scans, slam.options().weak_match_score, 100.0 * h.weakShare(), q(0.5), q(0.05),
+                h.normalized_chi2);
+    for (const std::string& d : h.doubts(slam.options().filter.sensor.max_range)) {
+      std::printf("slam_offline: WARNING: the estimate is doubtful: %s\n", d.c_str());
+    }
     std::printf(
         "slam_offline: %s -> %s%s%s\n  mode %s, model %s, %d particles, refine %s, odometry from %s, laser %s\n"
         "  scans %zu, poses %zu, inserted %zu, skipped (no pose) %zu; map %d x %d at %.3f m\n"

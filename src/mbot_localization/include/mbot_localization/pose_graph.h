@@ -16,8 +16,15 @@ namespace mbot_localization {
 struct PoseGraphEdge {
   int from = 0, to = 0;
   mbot_common::Pose2D measurement;                  ///< pose of `to` in the frame of `from`
-  std::array<double, 3> information{};  ///< diagonal information (1/sigma^2) of x, y, theta
+  /// Information matrix (inverse covariance) of the error (x, y, theta in the frame of the
+  /// measured `to` pose), row-major and symmetric.
+  std::array<double, 9> information{};
   bool robust = false;                 ///< Cauchy kernel on this edge
+  /// Diagonal information from standard deviations [m, m, rad].
+  void setStdDevs(double sigma_x, double sigma_y, double sigma_theta);
+  /// Information from a covariance (row-major 3x3, symmetric positive definite); returns false
+  /// and leaves the edge unchanged when it cannot be inverted.
+  bool setCovariance(const std::array<double, 9>& cov);
 };
 
 struct PoseGraphOptions {
@@ -52,6 +59,14 @@ class PoseGraph {
   double edgeChi2(const PoseGraphEdge& e) const;
   /// Gauss-Newton on every node but node 0.
   PoseGraphStats optimize();
+  /// Adds a loop edge, optimises, and undoes both (edge and poses) when the edge does not fit:
+  /// its own chi^2 after optimising exceeds `max_chi2`, or it raised the sum of the other
+  /// edges' chi^2 by more than `max_increase`. Returns true when the edge was kept.
+  bool addCheckedEdge(const PoseGraphEdge& e, double max_chi2, double max_increase);
+  /// Sum of every edge's chi^2 divided by its degrees of freedom (3 per edge minus 3 per free
+  /// node): about 1 when the edges' covariances describe their errors, far above when some
+  /// edges contradict the rest. 0 with no redundant edge.
+  double normalizedChi2() const;
   void clear();
 
  private:

@@ -6,6 +6,7 @@
 // sigma ranks them. Used by SLAM for loop closures. Core library: no ROS headers.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,15 @@ class ScanMatcher {
   /// down to 2% of a cell): sub-cell precision, which a per-cell likelihood field lacks.
   mbot_common::Pose2D polish(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& start, double step_xy,
                 double step_theta, double* final_score = nullptr) const;
+  /// Covariance of a matched pose from the shape of the score around it (Olson 2009): the
+  /// scan's likelihood L(p) = prod_i (0.9 s_i(p) + 0.1)^w, s_i the interpolated fine score of
+  /// point i and w = min(1, independent_points / points) (neighbouring beams are not independent
+  /// evidence), is evaluated on the (2 half + 1)^3 poses around `pose` spaced step_xy [m] and
+  /// step_theta [rad]; the result is that distribution's covariance (x, y, theta in the grid's
+  /// frame, row-major). Along a featureless corridor the score is flat and the variance in that
+  /// direction is the window's ((2 half + 1) step)^2 / 12; across it, small.
+  std::array<double, 9> covariance(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& pose,
+                                   double step_xy, double step_theta, int half, double independent_points) const;
 
  private:
   struct Candidate {

@@ -4,6 +4,7 @@
 // full SLAM. Core library: no ROS headers.
 #pragma once
 
+#include <array>
 #include <deque>
 #include <string>
 #include <utility>
@@ -45,6 +46,9 @@ struct SlamOptions {
   /// scan's hit points on the tracking map (sub-cell precision; the likelihood field is
   /// constant within a cell).
   bool polish = true;
+  /// A scan whose polished score (mean exp(-d^2 / 2 polish_sigma^2) of its hit points on the
+  /// tracking map) is below this matched weakly; the share of such scans is reported.
+  double weak_match_score = 0.3;
   double polish_sigma = 0.05;     ///< [m], > 0
   double polish_step_xy = 0.01;   ///< first step [m], > 0
   double polish_step_theta = 0.005;  ///< first step [rad], > 0
@@ -55,6 +59,16 @@ struct SlamOptions {
   /// sqrt(max(d / node_distance, |dtheta| / node_angle, 0.05)). A turn in place then barely
   /// bends in x and y, so a chain of turn nodes cannot absorb a wrong loop closure.
   bool odom_sigma_scaled = true;
+  /// Node-to-node edges also carry the scan match's own uncertainty: the covariance of the
+  /// node's pose from the score's shape on the tracking map (ScanMatcher::covariance), fused
+  /// with the odometry stds above in information form. Across a corridor the edge is then stiff
+  /// and along it as soft as odometry; in a well-structured place it is far stiffer than the
+  /// odometry stds, so a loop closure that would bend it by a corridor's width is rejected.
+  bool match_covariance = true;
+  double match_cov_step_xy = 0.02;     ///< grid step of that evaluation [m], > 0
+  double match_cov_step_theta = 0.005;  ///< ... in heading [rad], > 0
+  int match_cov_half = 3;              ///< ... (2 half + 1)^3 poses, >= 1
+  double match_cov_points = 5.0;       ///< a scan counts as this many independent points, > 0
   bool loop_closure = true;
   double loop_search_radius = 3.0;  ///< older nodes within this of the new node are candidates [m], > 0
   double loop_min_path = 5.0;     ///< ... when the robot travelled at least this between them [m], >= 0
@@ -67,15 +81,35 @@ struct SlamOptions {
   double loop_max_chi2_increase = 30.0;  ///< ... or that raises the other edges' chi^2 by more, > 0
   double loop_window_base = 0.15;  ///< search half-width in x, y for a closure [m] ...
   double loop_window_per_m = 0.01;  ///< ... plus this per metre travelled between the nodes, up to matcher.window_xy
+  /// > 0: the closure's search half-width is this many standard deviations of the two nodes'
+  /// relative position, compounded along the graph's chain of node-to-node edges (their
+  /// covariances), at least loop_window_base and at most matcher.window_xy; 0: the linear rule
+  /// above (loop_window_base + loop_window_per_m x path).
+  double loop_window_sigmas = 2.0;
   ScanMatcherOptions matcher;
   PoseGraphOptions pose_graph;
   bool valid(std::string* why) const;
 };
 
-/// SLAM's defaults: the filter with 100 particles, the likelihood field on every beam (a
-/// strided scan let the young map slip along corridors in the maze bag), no random injection
-/// (there is no map to inject into yet); the mapper's defaults otherwise.
+/// SLAM's defaults: the filter with 100 particles, the likelihood field, no random injection
+/// (there is no map to inject into yet), the sensor-dependent values left at 0 (from the sensor,
+/// resolveSensorDefaults), the tracking field rebuilt every 5th scan between nodes, closure
+/// windows up to 1 m; the mapper's defaults otherwise. One configuration for the MBot's maze
+/// bag, the simulator and the SICK datasets (README).
 SlamOptions defaultSlamOptions();
+
+/// Fills the options left at 0 ("from the sensor") from a scan of the laser:
+/// - filter.sensor.max_range = min(range_max, 15 m) (15 m when range_max is not a usable
+///   positive number): beyond 15 m indoor returns are sparse and their angular spacing exceeds
+///   the map's cells;
+/// - mapper.insert.max_range = the sensor model's max_range;
+/// - filter.sensor.sigma_hit = 0.6 x map resolution (the map's quantisation dominates the
+///   range noise of indoor lidars at 0.05 m cells);
+/// - filter.sensor.beam_stride = max(1, round(1 degree / angle_increment)) (a 0.5 degree
+///   laser uses every other beam, a 1 degree laser every beam).
+/// `scan` null: the values of a laser with a 15 m range_max and 1 degree steps. Values set
+/// explicitly (not 0) are kept. Returns a one-line summary of the values and where each came from.
+std::string resolveSensorDefaults(const SlamOptions& requested, const mbot_common::LaserScanData* scan, SlamOptions* resolved);
 
 /// What one scan did.
 struct SlamStep {
@@ -83,13 +117,33 @@ struct SlamStep {
   bool inserted = false;          ///< the scan went into the map (graph mode: became a node)
   bool loop_closed = false;       ///< graph mode: a loop closure moved the graph
   mbot_common::Pose2D pose;                    ///< robot pose at the scan's first beam (map frame)
+  double match_score = -1.0;      ///< graph mode with polish: the scan's score on the tracking map, [0, 1]; -1 not scored
+};
+
+/// How much to trust a SLAM run so far (SlamHealth::doubts names what looks wrong).
+struct SlamHealth {
+  size_t scans = 0, scored_scans = 0, weak_scans = 0;  ///< weak: score below weak_match_score
+  size_t nodes = 0, loops_accepted = 0, loops_rejected = 0, loop_attempts = 0;
+  double normalized_chi2 = 0.0;   ///< the pose graph's chi^2 per degree of freedom
+  double map_width_m = 0.0, map_height_m = 0.0;
+  double path_width_m = 0.0, path_height_m = 0.0;  ///< bounding box of the trajectory
+  double weakShare() const { return scored_scans ? static_cast<double>(weak_scans) / scored_scans : 0.0; }
+  /// Empty when nothing looks wrong; else one sentence per doubt: more than 20% of the scans
+  /// matched weakly, a normalised chi^2 above 5 (edges contradict each other), more than half
+  /// of the closure matches undone as inconsistent (with at least 10 tried), or a map far
+  /// larger than the trajectory plus twice the sensor range.
+  std::vector<std::string> doubts(double max_range) const;
 };
 
 class Slam {
  public:
   /// Throws std::invalid_argument when the options are invalid.
   explicit Slam(const SlamOptions& opts);
+  /// The options in use: those given, with the sensor-dependent ones resolved at the first scan
+  /// (before it: from a nominal laser).
   const SlamOptions& options() const { return opts_; }
+  /// What resolveSensorDefaults chose at the first scan ("" before it).
+  const std::string& sensorSummary() const { return sensor_summary_; }
   /// Localization-only mode: the fixed map; the filter starts at `start`.
   void setMap(const mbot_mapping::OccupancyGrid& grid);
   /// One scan. Full / localization: `odom_*` drive the filter. Mapping only: `given_start` /
@@ -114,9 +168,17 @@ class Slam {
   size_t loopClosures() const { return loops_; }
   size_t loopAttempts() const { return loop_attempts_; }
   size_t loopsRejected() const { return loops_rejected_; }
+  /// The run's health (builds the map in graph mode, like grid()).
+  SlamHealth health() const;
 
  private:
-  SlamOptions opts_;
+  /// At the first scan: the sensor-dependent options from it, the grids centred on the first
+  /// pose, and every part rebuilt with them.
+  void applySensorDefaults(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& first);
+  SlamOptions requested_;  ///< as given (0 = from the sensor)
+  SlamOptions opts_;       ///< in use
+  std::string sensor_summary_;
+  bool sensor_resolved_ = false;
   mbot_mapping::Mapper mapper_;
   ParticleFilter filter_;
   mbot_mapping::OccupancyGrid fixed_map_;
@@ -131,6 +193,7 @@ class Slam {
     mbot_common::Pose2D end;          ///< robot pose at the last beam in the frame of the first
     std::vector<std::pair<float, float>> points;  ///< hit end points, robot frame
     double path = 0.0;   ///< distance travelled up to this node [m]
+    std::array<double, 9> edge_cov{};  ///< covariance of the edge from the previous node (this node's frame)
   };
   struct ScanRef {
     int node;    ///< -1: `rel` is the pose itself (not graph mode)
@@ -140,6 +203,9 @@ class Slam {
                         const mbot_common::Pose2D& base_to_laser);
   void addNode(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& pose, const mbot_common::Pose2D& odom_start, const mbot_common::Pose2D& odom_end);
   bool tryLoopClosure(int node);
+  /// Covariance (x, y in the graph frame, then heading) of node k relative to node j < k along
+  /// the chain of node-to-node edges.
+  std::array<double, 9> chainCovariance(int j, int k) const;
   /// A fixed grid of the nodes `ids` at their graph poses.
   mbot_mapping::OccupancyGrid buildGrid(const std::vector<int>& ids) const;
   void rebuildLocalMap();
@@ -151,6 +217,7 @@ class Slam {
   mbot_common::Pose2D base_to_laser_;
   mbot_common::Pose2D last_pose_;  ///< last estimate (graph frame), for the travelled distance
   size_t loops_ = 0, loop_attempts_ = 0, loops_rejected_ = 0;
+  size_t scored_scans_ = 0, weak_scans_ = 0;
   struct TrackScan {
     mbot_common::LaserScanData scan;
     int node;     ///< the node the scan is placed through
