@@ -51,9 +51,9 @@ loop_sigma_xy: 0.03         # [m] std of a loop edge in x and y; > 0
 loop_sigma_theta: 0.01      # [rad] std of a loop edge in heading; > 0
 loop_max_chi2: 30.0         # undo a loop edge whose own chi^2 after optimising exceeds this; > 0
 loop_max_chi2_increase: 30.0  # ... or that raises the other edges' chi^2 by more than this; > 0
-loop_window_base: 0.15      # [m] closure search half-width in x and y: at least this ...; >= 0
-loop_window_sigmas: 2.0     # ... and this many stds of the two nodes' relative position (compounded along the chain of node edges), up to loop_window_xy; 0 = the linear rule below; >= 0
-loop_window_per_m: 0.01     # [m/m] loop_window_sigmas 0: loop_window_base plus this per metre travelled between the two nodes, up to loop_window_xy; >= 0
+loop_window_base: 0.15      # [m] closure search half-width in x and y ...; >= 0
+loop_window_per_m: 0.01     # [m/m] ... plus this per metre travelled between the two nodes, up to loop_window_xy; >= 0
+loop_window_sigmas: 0.0     # > 0: instead, this many stds of the two nodes' relative position (compounded along the chain of node edges), at least loop_window_base, up to loop_window_xy; 0 = the linear rule above; >= 0
 loop_window_xy: 1.0         # [m] largest closure search half-width in x and y; >= 0
 loop_window_theta: 0.35     # [rad] matcher search half-width in heading; >= 0
 loop_coarse_sigma: 0.15     # [m] score width of the coarse pass; > 0

@@ -318,6 +318,7 @@ void Slam::addNode(const mbot_common::LaserScanData& scan, const Pose2D& pose, c
       sth *= std::sqrt(std::max({ft, fr, 0.05}));
     }
     PoseGraphEdge e = makeEdge(prev, id, z, sxy, sth, false);
+    Eigen::Matrix3d window_inf = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(e.information.data());
     if (opts_.match_covariance && polisher_.hasGrid() && n.points.size() >= 20) {
       // The match's covariance (graph frame) turned into the node's frame, fused with odometry.
       const std::array<double, 9> cw = polisher_.covariance(n.points, pose, opts_.match_cov_step_xy, opts_.match_cov_step_theta,
@@ -334,11 +335,12 @@ void Slam::addNode(const mbot_common::LaserScanData& scan, const Pose2D& pose, c
         Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> inf(e.information.data());
         inf.block<2, 2>(0, 0) += llt.solve(Eigen::Matrix2d::Identity());
       }
+      // The closure windows do use the match's heading: with odometry's alone, the dozens of
+      // turns of an exploration compound into windows wide enough to alias maze cells.
+      const Eigen::LLT<Eigen::Matrix3d> full(r.transpose() * c * r);
+      if (full.info() == Eigen::Success) window_inf += full.solve(Eigen::Matrix3d::Identity());
     }
-    {
-      const Eigen::Matrix3d inf = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(e.information.data());
-      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(n.edge_cov.data()) = inf.inverse();
-    }
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(n.edge_cov.data()) = window_inf.inverse();
     graph_.addEdge(e);
   }
   nodes_.push_back(std::move(n));

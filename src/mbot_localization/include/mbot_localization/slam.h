@@ -82,10 +82,11 @@ struct SlamOptions {
   double loop_window_base = 0.15;  ///< search half-width in x, y for a closure [m] ...
   double loop_window_per_m = 0.01;  ///< ... plus this per metre travelled between the nodes, up to matcher.window_xy
   /// > 0: the closure's search half-width is this many standard deviations of the two nodes'
-  /// relative position, compounded along the graph's chain of node-to-node edges (their
-  /// covariances), at least loop_window_base and at most matcher.window_xy; 0: the linear rule
-  /// above (loop_window_base + loop_window_per_m x path).
-  double loop_window_sigmas = 2.0;
+  /// relative position, compounded along the graph's chain of node-to-node edges (odometry and
+  /// the full match information), at least loop_window_base and at most matcher.window_xy;
+  /// 0 (default): the linear rule above. (2 gave ACES 0.037-0.039 m instead of 0.040-0.048,
+  /// but its windows grew to 0.6 m in the simulator's explorations and aliased maze cells.)
+  double loop_window_sigmas = 0.0;
   ScanMatcherOptions matcher;
   PoseGraphOptions pose_graph;
   bool valid(std::string* why) const;
