@@ -28,6 +28,7 @@ graph: true                 # pose-graph SLAM: local-map front end, loop closure
 node_distance: 0.2          # [m] a new graph node after this translation ...; > 0
 node_angle: 0.2             # [rad] ... or this rotation; > 0
 local_map_nodes: 30         # the tracking map holds every updated scan of the last n nodes; >= 1
+local_map_rebuild_nodes: 5  # rebuild the tracking map from those scans every n-th node and after each closure (in between the node's scan is added like any other); >= 1
 polish: true                # graph: after the refinement, hill-climb the interpolated score of the hit points on the tracking map (sub-cell)
 polish_sigma: 0.05          # [m] width of that score exp(-d^2 / 2 sigma^2); > 0
 weak_match_score: 0.3       # a scan whose polished score is below this matched weakly (reported: slam_offline health line, diagnostics); [0, 1]

@@ -103,6 +103,10 @@ bool SlamOptions::valid(std::string* why) const {
     *why = "node_distance and node_angle must be > 0";
     return false;
   }
+  if (local_map_rebuild_nodes < 1) {
+    *why = "local_map_rebuild_nodes must be >= 1";
+    return false;
+  }
   if (local_map_nodes < 1 || loop_submap_nodes < 1 || loop_every < 1) {
     *why = "local_map_nodes >= 1, loop_submap_nodes >= 1 and loop_every >= 1 are required";
     return false;
@@ -473,7 +477,8 @@ SlamStep Slam::addScanGraph(const mbot_common::LaserScanData& scan, const Pose2D
     // graph pose; it is rebuilt at each new node (dropping the oldest node's scans and
     // following any closure) and grows scan by scan in between.
     track_scans_.push_back({scan, last, between(graph_.pose(last), pose), between(odom_start, odom_end)});
-    if (new_node) {
+    if (new_node && (step.loop_closed || ++nodes_since_rebuild_ >= opts_.local_map_rebuild_nodes)) {
+      nodes_since_rebuild_ = 0;
       rebuildLocalMap();
     } else {
       track_.addScan(scan, pose, carry(pose, odom_start, odom_end), base_to_laser);
@@ -507,6 +512,7 @@ void Slam::reset() {
   refs_.clear();
   loops_ = loop_attempts_ = loops_rejected_ = 0;
   scored_scans_ = weak_scans_ = 0;
+  nodes_since_rebuild_ = 0;
   global_ = mbot_mapping::Mapper(opts_.mapper);
   track_ = mbot_mapping::Mapper(opts_.mapper);
   track_scans_.clear();

@@ -35,6 +35,7 @@ bool readSlamOptions(Get&& get, SlamOptions* o, std::string* why) {
   get("node_distance", &o->node_distance);
   get("node_angle", &o->node_angle);
   get("local_map_nodes", &o->local_map_nodes);
+  get("local_map_rebuild_nodes", &o->local_map_rebuild_nodes);
   get("polish", &o->polish);
   get("polish_sigma", &o->polish_sigma);
   get("weak_match_score", &o->weak_match_score);

@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
     const auto t1 = std::chrono::steady_clock::now();
     std::vector<double> stamps;
     std::vector<float> scores;  // front-end match scores
+    std::vector<float> scan_ms;  // time per scan
     size_t no_pose = 0;
     for (size_t i = 0; i < data.scans.size(); ++i) {
       const auto& s = data.scans[i];
@@ -76,7 +77,9 @@ int main(int argc, char** argv) {
         ++no_pose;
         continue;
       }
+      const auto ts = std::chrono::steady_clock::now();
       const SlamStep st = slam.addScan(s, o0, o1, data.base_to_laser, given ? &g0 : nullptr, given ? &g1 : nullptr);
+      scan_ms.push_back(static_cast<float>(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ts).count()));
       if (st.match_score >= 0.0) scores.push_back(static_cast<float>(st.match_score));
       stamps.push_back(s.stamp);
       if (i % 50 == 0 || i + 1 == data.scans.size()) {
@@ -106,6 +109,9 @@ int main(int argc, char** argv) {
                 "graph normalised chi^2 %.2f\n",
                 h.weak_scans, h.scored_scans, slam.options().weak_match_score, 100.0 * h.weakShare(), q(0.5), q(0.05),
                 h.normalized_chi2);
+    std::sort(scan_ms.begin(), scan_ms.end());
+    auto qt = [&](double f) { return scan_ms.empty() ? 0.0 : scan_ms[static_cast<size_t>(f * (scan_ms.size() - 1))]; };
+    std::printf("  time per scan: median %.2f ms, 99th percentile %.2f ms, max %.2f ms\n", qt(0.5), qt(0.99), qt(1.0));
     for (const std::string& d : h.doubts(slam.options().filter.sensor.max_range)) {
       std::printf("slam_offline: WARNING: the estimate is doubtful: %s\n", d.c_str());
     }

@@ -42,6 +42,11 @@ struct SlamOptions {
   double node_distance = 0.2;     ///< new node after this translation [m], > 0
   double node_angle = 0.2;        ///< ... or this rotation [rad], > 0
   int local_map_nodes = 30;       ///< the tracking map holds the scans of the last n nodes, >= 1
+  /// The tracking map is rebuilt from those scans every n-th node and after each loop closure;
+  /// in between the node's scan is added like any other (it then holds up to n - 1 older nodes
+  /// too). A rebuild re-inserts every scan of local_map_nodes nodes: with 15 m beams the
+  /// 99th-percentile scan time. >= 1 (1: at every node).
+  int local_map_rebuild_nodes = 5;
   /// After the refinement, hill-climb the interpolated score exp(-d^2 / 2 polish_sigma^2) of the
   /// scan's hit points on the tracking map (sub-cell precision; the likelihood field is
   /// constant within a cell).
@@ -219,6 +224,7 @@ class Slam {
   mbot_common::Pose2D last_pose_;  ///< last estimate (graph frame), for the travelled distance
   size_t loops_ = 0, loop_attempts_ = 0, loops_rejected_ = 0;
   size_t scored_scans_ = 0, weak_scans_ = 0;
+  int nodes_since_rebuild_ = 0;
   struct TrackScan {
     mbot_common::LaserScanData scan;
     int node;     ///< the node the scan is placed through
