@@ -32,6 +32,8 @@ local_map_rebuild_nodes: 5  # rebuild the tracking map from those scans every n-
 polish: true                # graph: after the refinement, hill-climb the interpolated score of the hit points on the tracking map (sub-cell)
 polish_sigma: 0.05          # [m] width of that score exp(-d^2 / 2 sigma^2); > 0
 weak_match_score: 0.3       # a scan whose polished score is below this matched weakly (reported: slam_offline health line, diagnostics); [0, 1]
+frontend_odom_fusion: true  # after the polish, directions where the score is flat (its std above frontend_degenerate_std: along a featureless corridor) take odometry's position; the others keep the match's
+frontend_degenerate_std: 0.02  # [m] that threshold on the std of the score's covariance (every hit point counted); > 0
 polish_step_xy: 0.01        # [m] first polish step (halved down to 2% of a cell); > 0
 polish_step_theta: 0.005    # [rad] first polish step in heading; > 0
 odom_sigma_xy: 0.02         # [m] std of a node-to-node edge in x and y; > 0

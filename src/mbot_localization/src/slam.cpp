@@ -131,6 +131,10 @@ bool SlamOptions::valid(std::string* why) const {
     *why = "match_cov_step_xy > 0, match_cov_step_theta > 0, match_cov_half >= 1 and match_cov_points > 0 are required";
     return false;
   }
+  if (!(frontend_degenerate_std > 0.0)) {
+    *why = "frontend_degenerate_std must be > 0";
+    return false;
+  }
   if (!(weak_match_score >= 0.0 && weak_match_score <= 1.0)) {
     *why = "weak_match_score must be in [0, 1]";
     return false;
@@ -453,8 +457,45 @@ SlamStep Slam::addScanGraph(const mbot_common::LaserScanData& scan, const Pose2D
     }
     ++scored_scans_;
     if (step.match_score < opts_.weak_match_score) ++weak_scans_;
+    if (opts_.frontend_odom_fusion && have_prev_ && pts.size() >= 20) {
+      // Where the scan does not pin the pose (along a featureless corridor) the matcher's
+      // estimate wanders; there, follow odometry. The matched and the odometry-predicted
+      // positions are fused by their information (the score's covariance, ScanMatcher::
+      // covariance, and the odometry stds of the motion); the heading stays the match's.
+      const Pose2D m = filter_.poseFromOdom(odom_start);
+      const Pose2D dz = between(prev_odom_, odom_start);
+      const Pose2D o = compose(prev_pose_, dz);
+      const Pose2D& est = filter_.estimate().pose;
+      // Every point counts here (the shape, not a conservative size, is what matters).
+      const std::array<double, 9> cw = polisher_.covariance(pts, est, opts_.match_cov_step_xy, opts_.match_cov_step_theta,
+                                                            opts_.match_cov_half, static_cast<double>(pts.size()));
+      Eigen::Matrix2d cm;
+      cm << cw[0], cw[1], cw[3], cw[4];
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(0.5 * (cm + cm.transpose()));
+      if (eig.info() == Eigen::Success) {
+        // Degenerate directions (the score is flat there: std above frontend_degenerate_std)
+        // take odometry's position, the others keep the match's.
+        Eigen::Vector2d f(m.x, m.y);
+        const Eigen::Vector2d d(o.x - m.x, o.y - m.y);
+        for (int k = 0; k < 2; ++k) {
+          if (std::sqrt(std::max(eig.eigenvalues()[k], 0.0)) > opts_.frontend_degenerate_std) {
+            const Eigen::Vector2d v = eig.eigenvectors().col(k);
+            f += v * v.dot(d);
+          }
+        }
+        if (f.allFinite() && (f - Eigen::Vector2d(m.x, m.y)).norm() > 0.0) {
+          filter_.moveRigidly(Pose2D{est.x + f.x() - m.x, est.y + f.y() - m.y, est.theta});
+          ++degenerate_scans_;
+        }
+      }
+    }
   }
   Pose2D pose = filter_.poseFromOdom(odom_start);
+  if (r.updated) {
+    prev_pose_ = pose;
+    prev_odom_ = odom_start;
+    have_prev_ = true;
+  }
   int last = static_cast<int>(nodes_.size()) - 1;
   const Pose2D from_last = between(graph_.pose(last), pose);
   bool new_node = false;
@@ -511,8 +552,9 @@ void Slam::reset() {
   nodes_.clear();
   refs_.clear();
   loops_ = loop_attempts_ = loops_rejected_ = 0;
-  scored_scans_ = weak_scans_ = 0;
+  scored_scans_ = weak_scans_ = degenerate_scans_ = 0;
   nodes_since_rebuild_ = 0;
+  have_prev_ = false;
   global_ = mbot_mapping::Mapper(opts_.mapper);
   track_ = mbot_mapping::Mapper(opts_.mapper);
   track_scans_.clear();
@@ -527,6 +569,7 @@ SlamHealth Slam::health() const {
   h.scans = scans_;
   h.scored_scans = scored_scans_;
   h.weak_scans = weak_scans_;
+  h.degenerate_scans = degenerate_scans_;
   h.nodes = graph_.size();
   h.loops_accepted = loops_;
   h.loops_rejected = loops_rejected_;

@@ -39,6 +39,8 @@ bool readSlamOptions(Get&& get, SlamOptions* o, std::string* why) {
   get("polish", &o->polish);
   get("polish_sigma", &o->polish_sigma);
   get("weak_match_score", &o->weak_match_score);
+  get("frontend_odom_fusion", &o->frontend_odom_fusion);
+  get("frontend_degenerate_std", &o->frontend_degenerate_std);
   get("polish_step_xy", &o->polish_step_xy);
   get("polish_step_theta", &o->polish_step_theta);
   get("odom_sigma_xy", &o->odom_sigma_xy);

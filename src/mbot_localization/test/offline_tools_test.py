@@ -6,6 +6,9 @@
  - mcl_offline --global: localized, and from 10 s on RMS <= 2 cm (measured 0.55 cm).
  - slam_offline (full SLAM, default options): RMS <= 2 cm (measured 0.43 cm); its map is written;
    the report's design (no refinement) stays below 2 cm too (measured 0.36 cm).
+ - slam_offline on bags/corridor_loop.bag (a 68 m loop of featureless 2 m corridors, default
+   options): RMS <= 10 cm (measured 5.5 cm; 43 cm when the front end slid along a corridor,
+   before frontend_odom_fusion), the health line printed and no doubt raised.
  - eval_relations against relations made from the ground truth at the scan stamps: the MCL
    trajectory's translational error is below 2 cm, all relations used; the PNG plots are written.
  - bad arguments: a clear error and exit code 1."""
@@ -92,6 +95,19 @@ class OfflineToolsTest(unittest.TestCase):
             r = self.evaluate(p)
             self.assertGreater(r["evaluated"], 600)
             self.assertLessEqual(r["rms_position"], 0.02, name)
+
+    def test_slam_corridor_loop(self):
+        bag = os.path.join(self.bags, "corridor_loop.bag")
+        p = os.path.join(self.dir, "corridor.txt")
+        out, _ = tool("slam_offline", "--bag", bag, "--out-poses", p)
+        self.assertIn("health:", out)
+        self.assertNotIn("WARNING", out)
+        self.assertIn("max_range 12 m (derived)", out)
+        eval_out, _ = tool("eval_trajectory", "--poses", p, "--bag", bag)
+        r = last_json(eval_out)
+        print("corridor_loop", json.dumps(r))
+        self.assertGreater(r["evaluated"], 1300)
+        self.assertLessEqual(r["rms_position"], 0.10)
 
     def test_slam_mapping_only(self):
         p = os.path.join(self.dir, "mapping.txt")

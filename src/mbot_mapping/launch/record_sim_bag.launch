@@ -10,6 +10,7 @@
   <arg name="speedup" default="3.0"/>
   <arg name="speed" default="0.35"/>
   <arg name="turn_rate" default="2.5"/>
+  <arg name="topics" default="/scan /tf /tf_static /odom /ground_truth/odom /wheel_state /imu" doc="topics recorded"/>
   <arg name="waypoints" default="[[0.0, -1.2], [1.2, -1.2], [1.2, -0.6], [1.8, -0.6], [1.8, 0.0], [1.2, 0.0], [1.2, 0.6], [0.0, 0.6], [0.0, 1.2], [1.8, 1.2], [1.8, 0.6], [2.4, 0.6], [2.4, 1.2], [2.4, -1.2]]"/>
 
   <include file="$(find mbot_bringup)/launch/sim.launch">
@@ -20,7 +21,7 @@
     <arg name="localization" value="ground_truth"/>
   </include>
   <node pkg="rosbag" type="record" name="record"
-        args="--bz2 -O $(arg bag) /scan /tf /tf_static /odom /ground_truth/odom /wheel_state /imu"/>
+        args="--bz2 -O $(arg bag) $(arg topics)"/>
   <node pkg="mbot_bringup" type="drive_waypoints" name="drive" output="screen" required="true">
     <param name="pose_topic" value="ground_truth/odom"/>
     <param name="speed" value="$(arg speed)"/>

@@ -178,6 +178,33 @@ GridWorld makeEmpty(double res) {
   return g;
 }
 
+GridWorld makeCorridorLoop(double res) {
+  // A 68 m loop of 2 m corridors around a 26 m x 4 m block (outer walls x in [-1, 29], y in
+  // [-1, 7]; centre lines y = 0 and 6, x = 0 and 28), plain walls but for five door niches
+  // (1 m wide, 0.3 m deep) in the outer walls: long stretches where only the corridor's walls
+  // are in range, the classic case for scan matching to slide along.
+  GridWorld g = boundedGrid(-1.6, -1.6, 29.6, 7.6, res);
+  const double t = 0.1;
+  auto wallWithNiches = [&](double y, double dir, const std::vector<double>& niches) {
+    // Along y from x = -1 to 29; a niche at x = c is recessed by 0.3 m in direction dir.
+    double x = -1.0;
+    for (double c : niches) {
+      g.addWall(x, y, c - 0.5, y, t);
+      g.addWall(c - 0.5, y, c - 0.5, y + dir * 0.3, t);
+      g.addWall(c - 0.5, y + dir * 0.3, c + 0.5, y + dir * 0.3, t);
+      g.addWall(c + 0.5, y + dir * 0.3, c + 0.5, y, t);
+      x = c + 0.5;
+    }
+    g.addWall(x, y, 29.0, y, t);
+  };
+  wallWithNiches(-1.0, -1.0, {7.0, 15.0, 22.0});
+  wallWithNiches(7.0, 1.0, {5.0, 18.0});
+  g.addWall(-1.0, -1.0, -1.0, 7.0, t);
+  g.addWall(29.0, -1.0, 29.0, 7.0, t);
+  g.fillConvexPolygon({{1.0, 1.0}, {27.0, 1.0}, {27.0, 5.0}, {1.0, 5.0}});  // the block
+  return g;
+}
+
 GridWorld makeConvex(double res) {
   GridWorld g = boundedGrid(-2.3, -2.3, 3.3, 3.3, res);
   // Octagonal room around (0.5, 0.5), flat sides 2.5 m from the centre.
@@ -490,7 +517,7 @@ void saveMapYaml(const std::string& yaml_path, const mbot_common::GridGeometry& 
   if (!pgm || !yaml) throw WorldError("map file '" + yaml_path + "': write failed");
 }
 
-std::vector<std::string> builtinWorldNames() { return {"empty", "convex", "maze", "maze_gen"}; }
+std::vector<std::string> builtinWorldNames() { return {"empty", "convex", "maze", "maze_gen", "corridor_loop"}; }
 
 GridWorld makeBuiltinWorld(const std::string& name, double resolution) {
   return makeBuiltinWorld(name, resolution, MazeOptions());
@@ -511,8 +538,10 @@ GridWorld makeBuiltinWorld(const std::string& name, double resolution, const Maz
     g = makeMaze(resolution);
   } else if (name == "maze_gen") {
     g = makeMazeWorld(maze, resolution);
+  } else if (name == "corridor_loop") {
+    g = makeCorridorLoop(resolution);
   } else {
-    throw WorldError("unknown built-in world '" + name + "' (expected empty, convex, maze or maze_gen)");
+    throw WorldError("unknown built-in world '" + name + "' (expected empty, convex, maze, maze_gen or corridor_loop)");
   }
   g.setName(name);
   return g;

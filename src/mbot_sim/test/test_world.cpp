@@ -136,6 +136,17 @@ TEST(World, BuiltinWorldsHaveAFreeStartAndRoomForTheSquare) {
     EXPECT_GT(g.occupiedCount(), 1000u) << name;
     EXPECT_GE(g.clearance(0.0, 0.0), 0.2) << name;
     if (name == "maze" || name == "maze_gen") continue;  // mazes: test_maze.cpp
+    if (name == "corridor_loop") {
+      // Along the bottom corridor's centre line: 0.95 m from the outer wall's face (1 m from
+      // the block's, and from the outer wall at the niches).
+      for (double x = 0.0; x <= 28.0; x += 0.5) {
+        EXPECT_GT(g.clearance(x, 0.0), 0.93) << x;
+        EXPECT_LT(g.clearance(x, 0.0), 1.01) << x;
+      }
+      EXPECT_NEAR(g.clearance(28.0, 3.0), 0.95, 0.02);  // the east corridor
+      EXPECT_NEAR(g.clearance(14.0, 6.0), 0.95, 0.02);  // the north one
+      continue;
+    }
     // The 1 m square forward-left, with the robot's 0.1 m radius and margin.
     double worst = kInf;
     for (int i = 0; i <= 100; ++i) {

@@ -54,6 +54,13 @@ struct SlamOptions {
   /// A scan whose polished score (mean exp(-d^2 / 2 polish_sigma^2) of its hit points on the
   /// tracking map) is below this matched weakly; the share of such scans is reported.
   double weak_match_score = 0.3;
+  /// After the polish, look at the score's covariance around the estimate (every hit point
+  /// counted, match_cov_step_*, match_cov_half): in a direction where its std exceeds
+  /// frontend_degenerate_std the score is flat (along a featureless corridor) and the position
+  /// there is taken from odometry's prediction since the last scan; elsewhere the match's is
+  /// kept (solution remapping, Zhang et al. 2016). The heading stays the match's.
+  bool frontend_odom_fusion = true;
+  double frontend_degenerate_std = 0.02;  ///< [m], > 0
   double polish_sigma = 0.05;     ///< [m], > 0
   double polish_step_xy = 0.01;   ///< first step [m], > 0
   double polish_step_theta = 0.005;  ///< first step [rad], > 0
@@ -129,6 +136,7 @@ struct SlamStep {
 /// How much to trust a SLAM run so far (SlamHealth::doubts names what looks wrong).
 struct SlamHealth {
   size_t scans = 0, scored_scans = 0, weak_scans = 0;  ///< weak: score below weak_match_score
+  size_t degenerate_scans = 0;  ///< scans whose position followed odometry in a flat direction
   size_t nodes = 0, loops_accepted = 0, loops_rejected = 0, loop_attempts = 0;
   double normalized_chi2 = 0.0;   ///< the pose graph's chi^2 per degree of freedom
   double map_width_m = 0.0, map_height_m = 0.0;
@@ -223,8 +231,10 @@ class Slam {
   mbot_common::Pose2D base_to_laser_;
   mbot_common::Pose2D last_pose_;  ///< last estimate (graph frame), for the travelled distance
   size_t loops_ = 0, loop_attempts_ = 0, loops_rejected_ = 0;
-  size_t scored_scans_ = 0, weak_scans_ = 0;
+  size_t scored_scans_ = 0, weak_scans_ = 0, degenerate_scans_ = 0;
   int nodes_since_rebuild_ = 0;
+  bool have_prev_ = false;
+  mbot_common::Pose2D prev_pose_, prev_odom_;  ///< the last updated scan's estimate and odometry (fusion)
   struct TrackScan {
     mbot_common::LaserScanData scan;
     int node;     ///< the node the scan is placed through
