@@ -189,14 +189,22 @@ TEST(ScanMatcher, PolishClimbsToASubCellMaximum) {
   }
 }
 
-TEST(ScanMatcher, ACorridorIsAmbiguous) {
-  // Two long parallel walls and nothing else within range: sliding along the corridor scores
-  // the same, so the best and the distinct second candidate are close.
+namespace {
+// A 20 m corridor along x: walls at y = -1 and +1, nothing else.
+mbot_mapping::OccupancyGrid corridorGrid() {
   mbot_mapping::OccupancyGrid g(400, 60, 0.05, -10.0, -1.5);
   for (int cx = 0; cx < 400; ++cx) {
     g.set(cx, 10, 60);
     g.set(cx, 50, 60);
   }
+  return g;
+}
+}  // namespace
+
+TEST(ScanMatcher, ACorridorIsAmbiguous) {
+  // Two long parallel walls and nothing else within range: sliding along the corridor scores
+  // the same, so the best and the distinct second candidate are close.
+  const mbot_mapping::OccupancyGrid g = corridorGrid();
   ScanMatcher m;
   m.setGrid(g);
   const auto pts = hitPoints(test_world::scanFrom(g, Pose2D{0.0, 0.0, 0.0}, 4.0));
@@ -286,16 +294,12 @@ TEST(Slam, InvalidGraphOptionsAreRejected) {
 TEST(ScanMatcher, CovarianceIsLargeAlongACorridorAndSmallAcross) {
   // The corridor of ACorridorIsAmbiguous (walls at y = -1 and +1): sliding along it does not
   // change the score, across it does.
-  mbot_mapping::OccupancyGrid g(400, 60, 0.05, -10.0, -1.5);
-  for (int cx = 0; cx < 400; ++cx) {
-    g.set(cx, 10, 60);
-    g.set(cx, 50, 60);
-  }
+  const mbot_mapping::OccupancyGrid g = corridorGrid();
   ScanMatcher m;
   m.setGrid(g);
   const Pose2D at{0.0, 0.0, 0.0};
   const auto pts = hitPoints(test_world::scanFrom(g, at, 4.0));
-  // The scan taken as 200 independent points (the shape; SLAM's default of 20 widens both).
+  // The scan taken as 200 independent points (the shape; SLAM's default of 5 widens both).
   const auto c = m.covariance(pts, at, 0.02, 0.005, 3, 200.0);
   const double sx = std::sqrt(c[0]), sy = std::sqrt(c[4]);
   // Along: flat over the whole +-0.06 m grid (a uniform 0.14 m wide distribution, std 0.04 m).
