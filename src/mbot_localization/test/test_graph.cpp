@@ -307,7 +307,7 @@ TEST(ScanMatcher, CovarianceIsLargeAlongACorridorAndSmallAcross) {
   // Across: the walls pin it to under a centimetre.
   EXPECT_LT(sy, 0.01);
   EXPECT_GT(sx, 4.0 * sy);  // sy includes the 0.02 m step's floor (std 0.006 m)
-  // SLAM's default (a scan counts as 20 points): still clearly narrower across.
+  // A scan counted as 20 points: still clearly narrower across.
   const auto c20 = m.covariance(pts, at, 0.02, 0.005, 3, 20.0);
   EXPECT_GT(std::sqrt(c20[0]), 2.0 * std::sqrt(c20[4]));
   EXPECT_LT(std::sqrt(c20[4]), 0.02);
