@@ -1,6 +1,5 @@
 #include "mbot_localization/pose_graph.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <cmath>
@@ -28,16 +27,6 @@ void PoseGraphEdge::setStdDevs(double sigma_x, double sigma_y, double sigma_thet
   information = {1.0 / (sigma_x * sigma_x), 0.0, 0.0, 0.0, 1.0 / (sigma_y * sigma_y), 0.0, 0.0, 0.0, 1.0 / (sigma_theta * sigma_theta)};
 }
 
-bool PoseGraphEdge::setCovariance(const std::array<double, 9>& cov) {
-  const Eigen::Matrix3d c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(cov.data());
-  const Eigen::LLT<Eigen::Matrix3d> llt(0.5 * (c + c.transpose()));
-  if (llt.info() != Eigen::Success || !c.allFinite()) return false;
-  const Eigen::Matrix3d inf = llt.solve(Eigen::Matrix3d::Identity());
-  if (!inf.allFinite()) return false;
-  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(information.data()) = 0.5 * (inf + inf.transpose());
-  return true;
-}
-
 PoseGraph::PoseGraph(const PoseGraphOptions& opts) : opts_(opts) {
   std::string why;
   if (!opts_.valid(&why)) throw std::invalid_argument(why);
@@ -52,16 +41,6 @@ void PoseGraph::addEdge(const PoseGraphEdge& e) {
   const int n = static_cast<int>(poses_.size());
   if (e.from < 0 || e.to < 0 || e.from >= n || e.to >= n || e.from == e.to) throw std::out_of_range("pose graph edge between unknown nodes");
   edges_.push_back(e);
-}
-
-void PoseGraph::removeEdge(size_t index) {
-  if (index >= edges_.size()) throw std::out_of_range("pose graph edge index");
-  edges_.erase(edges_.begin() + static_cast<long>(index));
-}
-
-void PoseGraph::setPoses(const std::vector<Pose2D>& poses) {
-  if (poses.size() != poses_.size()) throw std::invalid_argument("pose graph: setPoses with a different node count");
-  poses_ = poses;
 }
 
 void PoseGraph::clear() {

@@ -60,6 +60,25 @@ void ScanMatcher::setGrid(const mbot_mapping::OccupancyGrid& grid) {
   }
 }
 
+bool ScanMatcher::interpolate(const std::vector<float>& table, double wx, double wy, double* value) const {
+  const double gx = (wx - origin_x_) / res_ - 0.5, gy = (wy - origin_y_) / res_ - 0.5;
+  const int ix = static_cast<int>(std::floor(gx)), iy = static_cast<int>(std::floor(gy));
+  if (ix < 0 || iy < 0 || ix + 1 >= width_ || iy + 1 >= height_) return false;
+  const double fx = gx - ix, fy = gy - iy;
+  const size_t i = static_cast<size_t>(iy) * width_ + ix;
+  const double v0 = table[i] * (1.0 - fx) + table[i + 1] * fx;
+  const double v1 = table[i + width_] * (1.0 - fx) + table[i + width_ + 1] * fx;
+  *value = v0 * (1.0 - fy) + v1 * fy;
+  return true;
+}
+
+std::vector<std::pair<float, float>> ScanMatcher::subsample(const std::vector<std::pair<float, float>>& points) const {
+  std::vector<std::pair<float, float>> pts;
+  const size_t step = std::max<size_t>(1, (points.size() + opts_.max_points - 1) / static_cast<size_t>(opts_.max_points));
+  for (size_t i = 0; i < points.size(); i += step) pts.push_back(points[i]);
+  return pts;
+}
+
 // Mean bilinear-interpolated score of the points at a continuous pose.
 double ScanMatcher::scoreAt(const std::vector<float>& table, const std::vector<std::pair<float, float>>& pts, double x,
                             double y, double theta) const {
@@ -67,15 +86,8 @@ double ScanMatcher::scoreAt(const std::vector<float>& table, const std::vector<s
   const double c = std::cos(theta), s = std::sin(theta);
   double sum = 0.0;
   for (const auto& p : pts) {
-    const double gx = (x + c * p.first - s * p.second - origin_x_) / res_ - 0.5;
-    const double gy = (y + s * p.first + c * p.second - origin_y_) / res_ - 0.5;
-    const int ix = static_cast<int>(std::floor(gx)), iy = static_cast<int>(std::floor(gy));
-    if (ix < 0 || iy < 0 || ix + 1 >= width_ || iy + 1 >= height_) continue;
-    const double fx = gx - ix, fy = gy - iy;
-    const size_t i = static_cast<size_t>(iy) * width_ + ix;
-    const double v0 = table[i] * (1.0 - fx) + table[i + 1] * fx;
-    const double v1 = table[i + width_] * (1.0 - fx) + table[i + width_ + 1] * fx;
-    sum += v0 * (1.0 - fy) + v1 * fy;
+    double v;
+    if (interpolate(table, x + c * p.first - s * p.second, y + s * p.first + c * p.second, &v)) sum += v;
   }
   return sum / static_cast<double>(pts.size());
 }
@@ -115,10 +127,7 @@ Pose2D ScanMatcher::polish(const std::vector<std::pair<float, float>>& points, c
 std::array<double, 9> ScanMatcher::covariance(const std::vector<std::pair<float, float>>& points, const Pose2D& pose,
                                               double step_xy, double step_theta, int half,
                                               double independent_points) const {
-  // Evenly subsampled points, as match() uses.
-  std::vector<std::pair<float, float>> pts;
-  const size_t stride = std::max<size_t>(1, (points.size() + opts_.max_points - 1) / static_cast<size_t>(opts_.max_points));
-  for (size_t i = 0; i < points.size(); i += stride) pts.push_back(points[i]);
+  const std::vector<std::pair<float, float>> pts = subsample(points);  // as match() uses
   const double w = pts.empty() ? 0.0 : std::min(1.0, independent_points / static_cast<double>(pts.size()));
   const int n = 2 * half + 1;
   std::vector<double> logl(static_cast<size_t>(n) * n * n, 0.0);
@@ -131,16 +140,8 @@ std::array<double, 9> ScanMatcher::covariance(const std::vector<std::pair<float,
         const double x = pose.x + (ix - half) * step_xy, y = pose.y + (iy - half) * step_xy;
         double l = 0.0;
         for (const auto& p : pts) {
-          const double gx = (x + c * p.first - s * p.second - origin_x_) / res_ - 0.5;
-          const double gy = (y + s * p.first + c * p.second - origin_y_) / res_ - 0.5;
-          const int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
           double v = 0.0;
-          if (cx >= 0 && cy >= 0 && cx + 1 < width_ && cy + 1 < height_) {
-            const double fx = gx - cx, fy = gy - cy;
-            const size_t i = static_cast<size_t>(cy) * width_ + cx;
-            v = (fine_[i] * (1.0 - fx) + fine_[i + 1] * fx) * (1.0 - fy) +
-                (fine_[i + width_] * (1.0 - fx) + fine_[i + width_ + 1] * fx) * fy;
-          }
+          interpolate(fine_, x + c * p.first - s * p.second, y + s * p.first + c * p.second, &v);
           l += std::log(0.9 * v + 0.1);
         }
         l *= w;
@@ -180,10 +181,7 @@ ScanMatch ScanMatcher::match(const std::vector<std::pair<float, float>>& points,
                              double window_xy) const {
   ScanMatch out;
   if (!hasGrid() || points.empty()) return out;
-  // Evenly subsampled points.
-  std::vector<std::pair<float, float>> pts;
-  const size_t step = (points.size() + opts_.max_points - 1) / static_cast<size_t>(opts_.max_points);
-  for (size_t i = 0; i < points.size(); i += std::max<size_t>(step, 1)) pts.push_back(points[i]);
+  const std::vector<std::pair<float, float>> pts = subsample(points);
   out.points = static_cast<int>(pts.size());
   const double inv_n = 1.0 / static_cast<double>(pts.size());
 

@@ -46,6 +46,19 @@ SlamOptions defaultSlamOptions() {
 }
 
 namespace {
+// Row-major 3x3 arrays (edge information, covariances) as Eigen matrices and back.
+Eigen::Matrix3d toMatrix(const std::array<double, 9>& a) { return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a.data()); }
+std::array<double, 9> toArray(const Eigen::Matrix3d& m) {
+  std::array<double, 9> a{};
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a.data()) = m;
+  return a;
+}
+// The rotation by theta in x, y, identity in heading.
+Eigen::Matrix3d planarRotation(double theta) {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  r.block<2, 2>(0, 0) << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
+  return r;
+}
 constexpr double kAutoRangeCap = 15.0;          // [m]
 constexpr double kAutoBeamStep = M_PI / 180.0;  // [rad]
 constexpr double kAutoSigmaPerCell = 0.6;
@@ -85,6 +98,15 @@ std::string resolveSensorDefaults(const SlamOptions& requested, const mbot_commo
   }
   return summary;
 }
+
+namespace {
+// The options with the sensor-dependent values of a nominal laser (before the first scan).
+SlamOptions nominal(const SlamOptions& o) {
+  SlamOptions r;
+  resolveSensorDefaults(o, nullptr, &r);
+  return r;
+}
+}  // namespace
 
 bool SlamOptions::valid(std::string* why) const {
   if (refine_iterations < 1) {
@@ -152,8 +174,7 @@ bool SlamOptions::valid(std::string* why) const {
     return false;
   }
   // The sensor-dependent values may be 0 (from the laser): check the rest with nominal ones.
-  SlamOptions r;
-  resolveSensorDefaults(*this, nullptr, &r);
+  const SlamOptions r = nominal(*this);
   return matcher.valid(why) && pose_graph.valid(why) && r.filter.valid(why) && r.mapper.valid(why);
 }
 
@@ -162,11 +183,6 @@ const SlamOptions& checked(const SlamOptions& o) {
   std::string why;
   if (!o.valid(&why)) throw std::invalid_argument(why);
   return o;
-}
-SlamOptions nominal(const SlamOptions& o) {
-  SlamOptions r;
-  resolveSensorDefaults(o, nullptr, &r);
-  return r;
 }
 // The relative motion a -> b applied to p.
 Pose2D carry(const Pose2D& p, const Pose2D& a, const Pose2D& b) {
@@ -326,29 +342,27 @@ void Slam::addNode(const mbot_common::LaserScanData& scan, const Pose2D& pose, c
       sth *= std::sqrt(std::max({ft, fr, 0.05}));
     }
     PoseGraphEdge e = makeEdge(prev, id, z, sxy, sth, false);
-    Eigen::Matrix3d window_inf = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(e.information.data());
+    Eigen::Matrix3d edge_inf = toMatrix(e.information), window_inf = edge_inf;
     if (opts_.match_covariance && polisher_.hasGrid() && n.points.size() >= 20) {
       // The match's covariance (graph frame) turned into the node's frame, fused with odometry.
-      const std::array<double, 9> cw = polisher_.covariance(n.points, pose, opts_.match_cov_step_xy, opts_.match_cov_step_theta,
-                                                            opts_.match_cov_half, opts_.match_cov_points);
-      const Eigen::Matrix3d c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(cw.data());
-      Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-      r.block<2, 2>(0, 0) << std::cos(pose.theta), -std::sin(pose.theta), std::sin(pose.theta), std::cos(pose.theta);
+      const Eigen::Matrix3d r = planarRotation(pose.theta);
+      const Eigen::Matrix3d local =
+          r.transpose() *
+          toMatrix(polisher_.covariance(n.points, pose, opts_.match_cov_step_xy, opts_.match_cov_step_theta,
+                                        opts_.match_cov_half, opts_.match_cov_points)) *
+          r;
       // Only the translation block: the match's heading information (and its correlation with
       // the translation) made the edges far stiffer than the front end's real heading error,
       // and Intel ended 1.15 m off with it (0.023 m without); the heading stays odometry's.
-      const Eigen::Matrix2d local = (r.transpose() * c * r).block<2, 2>(0, 0);
-      const Eigen::LLT<Eigen::Matrix2d> llt(local);
-      if (llt.info() == Eigen::Success) {
-        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> inf(e.information.data());
-        inf.block<2, 2>(0, 0) += llt.solve(Eigen::Matrix2d::Identity());
-      }
+      const Eigen::LLT<Eigen::Matrix2d> llt(local.block<2, 2>(0, 0));
+      if (llt.info() == Eigen::Success) edge_inf.block<2, 2>(0, 0) += llt.solve(Eigen::Matrix2d::Identity());
       // The closure windows do use the match's heading: with odometry's alone, the dozens of
       // turns of an exploration compound into windows wide enough to alias maze cells.
-      const Eigen::LLT<Eigen::Matrix3d> full(r.transpose() * c * r);
+      const Eigen::LLT<Eigen::Matrix3d> full(local);
       if (full.info() == Eigen::Success) window_inf += full.solve(Eigen::Matrix3d::Identity());
     }
-    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(n.edge_cov.data()) = window_inf.inverse();
+    e.information = toArray(edge_inf);
+    n.edge_cov = toArray(window_inf.inverse());
     graph_.addEdge(e);
   }
   nodes_.push_back(std::move(n));
@@ -362,16 +376,12 @@ std::array<double, 9> Slam::chainCovariance(int j, int k) const {
   const Pose2D& pk = graph_.pose(k);
   for (int m = j + 1; m <= k; ++m) {
     const Pose2D& pm = graph_.pose(m);
-    Eigen::Matrix3d jac = Eigen::Matrix3d::Identity();
-    jac.block<2, 2>(0, 0) << std::cos(pm.theta), -std::sin(pm.theta), std::sin(pm.theta), std::cos(pm.theta);
+    Eigen::Matrix3d jac = planarRotation(pm.theta);
     jac(0, 2) = -(pk.y - pm.y);
     jac(1, 2) = pk.x - pm.x;
-    const Eigen::Matrix3d c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(nodes_[static_cast<size_t>(m)].edge_cov.data());
-    sum += jac * c * jac.transpose();
+    sum += jac * toMatrix(nodes_[static_cast<size_t>(m)].edge_cov) * jac.transpose();
   }
-  std::array<double, 9> out{};
-  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.data()) = sum;
-  return out;
+  return toArray(sum);
 }
 
 bool Slam::tryLoopClosure(int k) {
@@ -459,9 +469,8 @@ SlamStep Slam::addScanGraph(const mbot_common::LaserScanData& scan, const Pose2D
     if (step.match_score < opts_.weak_match_score) ++weak_scans_;
     if (opts_.frontend_odom_fusion && have_prev_ && pts.size() >= 20) {
       // Where the scan does not pin the pose (along a featureless corridor) the matcher's
-      // estimate wanders; there, follow odometry. The matched and the odometry-predicted
-      // positions are fused by their information (the score's covariance, ScanMatcher::
-      // covariance, and the odometry stds of the motion); the heading stays the match's.
+      // estimate wanders; there, follow odometry's prediction from the last scan. The heading
+      // stays the match's.
       const Pose2D m = filter_.poseFromOdom(odom_start);
       const Pose2D dz = between(prev_odom_, odom_start);
       const Pose2D o = compose(prev_pose_, dz);
@@ -607,7 +616,7 @@ std::vector<std::string> SlamHealth::doubts(double max_range) const {
                   normalized_chi2);
     out.emplace_back(buf);
   }
-  if (loop_attempts >= 10 && loops_rejected > (loops_accepted + loops_rejected) / 2 && loops_rejected >= 10) {
+  if (loops_rejected >= 10 && loops_rejected > (loops_accepted + loops_rejected) / 2) {
     std::snprintf(buf, sizeof(buf), "%zu of %zu closure matches were undone as inconsistent: the odometry or the matches are off",
                   loops_rejected, loops_accepted + loops_rejected);
     out.emplace_back(buf);

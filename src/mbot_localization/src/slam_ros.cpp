@@ -177,6 +177,7 @@ void SlamNode::publishDiagnostics(const ros::TimerEvent&) {
   add("scored scans", std::to_string(h.scored_scans));
   add("weak scans", std::to_string(h.weak_scans));
   add("weak share", std::to_string(h.weakShare()));
+  add("degenerate scans", std::to_string(h.degenerate_scans));
   add("graph nodes", std::to_string(h.nodes));
   add("loop closures accepted", std::to_string(h.loops_accepted));
   add("loop closures undone", std::to_string(h.loops_rejected));

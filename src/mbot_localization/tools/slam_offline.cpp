@@ -103,15 +103,18 @@ int main(int argc, char** argv) {
     const double span = data.scans.back().stamp - data.scans.front().stamp;
     std::printf("slam_offline: sensor: %s\n", slam.sensorSummary().c_str());
     const SlamHealth h = slam.health();
+    // Quantile f of a sorted sample.
+    auto quantile = [](const std::vector<float>& v, double f) {
+      return v.empty() ? 0.0 : static_cast<double>(v[static_cast<size_t>(f * (v.size() - 1))]);
+    };
     std::sort(scores.begin(), scores.end());
-    auto q = [&](double f) { return scores.empty() ? 0.0 : scores[static_cast<size_t>(f * (scores.size() - 1))]; };
-    std::printf("  health: %zu of %zu scored scans below weak_match_score %.2f (%.1f%%), match score median %.2f, 5th percentile %.2f; "
-                "graph normalised chi^2 %.2f\n",
-                h.weak_scans, h.scored_scans, slam.options().weak_match_score, 100.0 * h.weakShare(), q(0.5), q(0.05),
-                h.normalized_chi2);
     std::sort(scan_ms.begin(), scan_ms.end());
-    auto qt = [&](double f) { return scan_ms.empty() ? 0.0 : scan_ms[static_cast<size_t>(f * (scan_ms.size() - 1))]; };
-    std::printf("  time per scan: median %.2f ms, 99th percentile %.2f ms, max %.2f ms\n", qt(0.5), qt(0.99), qt(1.0));
+    std::printf("  health: %zu of %zu scored scans below weak_match_score %.2f (%.1f%%), match score median %.2f, 5th percentile %.2f; "
+                "%zu scans followed odometry in a flat direction; graph normalised chi^2 %.2f\n",
+                h.weak_scans, h.scored_scans, slam.options().weak_match_score, 100.0 * h.weakShare(), quantile(scores, 0.5),
+                quantile(scores, 0.05), h.degenerate_scans, h.normalized_chi2);
+    std::printf("  time per scan: median %.2f ms, 99th percentile %.2f ms, max %.2f ms\n", quantile(scan_ms, 0.5),
+                quantile(scan_ms, 0.99), quantile(scan_ms, 1.0));
     for (const std::string& d : h.doubts(slam.options().filter.sensor.max_range)) {
       std::printf("slam_offline: WARNING: the estimate is doubtful: %s\n", d.c_str());
     }

@@ -22,9 +22,6 @@ struct PoseGraphEdge {
   bool robust = false;                 ///< Cauchy kernel on this edge
   /// Diagonal information from standard deviations [m, m, rad].
   void setStdDevs(double sigma_x, double sigma_y, double sigma_theta);
-  /// Information from a covariance (row-major 3x3, symmetric positive definite); returns false
-  /// and leaves the edge unchanged when it cannot be inverted.
-  bool setCovariance(const std::array<double, 9>& cov);
 };
 
 struct PoseGraphOptions {
@@ -46,14 +43,9 @@ class PoseGraph {
   int addNode(const mbot_common::Pose2D& pose);
   /// Adds an edge between existing nodes (throws std::out_of_range otherwise).
   void addEdge(const PoseGraphEdge& e);
-  /// Removes the edge at `index` (as returned by edges()).
-  void removeEdge(size_t index);
   size_t size() const { return poses_.size(); }
   const mbot_common::Pose2D& pose(int i) const { return poses_[static_cast<size_t>(i)]; }
   const std::vector<mbot_common::Pose2D>& poses() const { return poses_; }
-  /// Replaces every pose (e.g. to undo an optimisation); throws std::invalid_argument when the
-  /// count differs.
-  void setPoses(const std::vector<mbot_common::Pose2D>& poses);
   const std::vector<PoseGraphEdge>& edges() const { return edges_; }
   /// chi^2 = e^T Omega e of one edge at the current poses.
   double edgeChi2(const PoseGraphEdge& e) const;

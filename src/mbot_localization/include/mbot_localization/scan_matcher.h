@@ -73,6 +73,11 @@ class ScanMatcher {
   };
   double scoreAt(const std::vector<float>& table, const std::vector<std::pair<float, float>>& pts, double x, double y,
                  double theta) const;
+  /// Bilinear interpolation of `table` between cell centres at world point (wx, wy); false
+  /// (value untouched) outside the grid's inner cells.
+  bool interpolate(const std::vector<float>& table, double wx, double wy, double* value) const;
+  /// The points evenly subsampled to at most max_points.
+  std::vector<std::pair<float, float>> subsample(const std::vector<std::pair<float, float>>& points) const;
   ScanMatcherOptions opts_;
   int width_ = 0, height_ = 0;
   double res_ = 0.05, origin_x_ = 0.0, origin_y_ = 0.0;

@@ -144,8 +144,8 @@ struct SlamHealth {
   double weakShare() const { return scored_scans ? static_cast<double>(weak_scans) / scored_scans : 0.0; }
   /// Empty when nothing looks wrong; else one sentence per doubt: more than 20% of the scans
   /// matched weakly, a normalised chi^2 above 5 (edges contradict each other), more than half
-  /// of the closure matches undone as inconsistent (with at least 10 tried), or a map far
-  /// larger than the trajectory plus twice the sensor range.
+  /// of the closure matches undone as inconsistent (at least 10 undone), or a map wider or
+  /// taller than the trajectory by more than 4 sensor ranges + 20 m.
   std::vector<std::string> doubts(double max_range) const;
 };
 
