@@ -31,6 +31,12 @@ localized_cluster_weight: 0.6  # ... and the dominant cluster holds more than th
 lost_fast_slow_ratio: 0.5   # ... and w_fast / w_slow is at least this; [0, 1]
 lost_fit_drop: 0.1          # ... and the update's fit (posterior-weighted per-beam log-likelihood scaled to [0, 1]) is not more than this below its long-run mean; [0, 1], 1 = off
 lost_mean_fit_drop: 0.03    # ... and the fit's fast average (alpha_fast) is not more than this below it; [0, 1], 1 = off
+lost_fit_sigmas: 4.0        # both margins are at least this many long-run std of the fit (one update: twice as many); >= 0
+lost_hold_time: 1.0         # [s] a localized filter reports lost when the fast average stays below its margin this long (or one update drops below its own); >= 0
+recovery_radius: 1.0        # [m] lost: random particles around the estimate at the moment it got lost, in a disc of this radius; 0 = the whole map; >= 0
+recovery_growth: 0.5        # [m/s] ... growing this fast while lost; >= 0
+recovery_delay: 3.0         # [s] ... starting this long after the filter got lost; >= 0
+global_confirm_travel: 1.0  # [m] a global start reports localized once the cloud stayed tight over this much travel (turns: 0.5 m per rad); >= 0
 seed: 1                     # random seed; 0 = from std::random_device
 cluster_cell_size: 0.25     # [m] xy bin of the dominant-cluster search; > 0
 # --- KLD-adaptive particle count while tracking (Fox 2003) ---
@@ -53,10 +59,10 @@ min_trans: 0.0025           # [m] no filter update below this translation ...
 min_rot: 0.02               # [rad] ... and this rotation
 # --- sensor model ---
 sensor_model: likelihood    # likelihood (likelihood field) or beam (the report's ray-cast beam model)
-beam_stride: 4              # use every n-th beam; >= 1
-max_range: 5.5              # [m] usable range; longer and +Inf beams are max-range readings; > 0
+beam_stride: 0              # use every n-th beam; >= 1; 0 = from the laser: max(1, round(beams / 90))
+max_range: 0.0              # [m] usable range; longer and +Inf beams are max-range readings; > 0; 0 = from the laser: min(range_max, 15)
 use_max_range: true         # score max-range readings (false: drop them)
-sigma_hit: 0.05             # [m] likelihood field: std of the hit Gaussian; > 0
+sigma_hit: 0.0              # [m] likelihood field: std of the hit Gaussian; > 0; 0 = 0.6 x map resolution
 z_hit: 0.9                  # likelihood field: weight of the hit term; [0, 1]
 z_rand: 0.1                 # likelihood field: weight of the uniform term; [0, 1]
 z_max: 0.05                 # likelihood field: weight of the max-range term; [0, 1]

@@ -87,6 +87,12 @@ localized_cluster_weight: 0.6  # ... and the dominant cluster holds more than th
 lost_fast_slow_ratio: 0.5   # ... and w_fast / w_slow is at least this; [0, 1]
 lost_fit_drop: 0.1          # ... and the update's fit (posterior-weighted per-beam log-likelihood scaled to [0, 1]) is not more than this below its long-run mean; [0, 1], 1 = off
 lost_mean_fit_drop: 0.03    # ... and the fit's fast average (alpha_fast) is not more than this below it; [0, 1], 1 = off
+lost_fit_sigmas: 4.0        # both margins are at least this many long-run std of the fit (one update: twice as many); >= 0
+lost_hold_time: 1.0         # [s] a localized filter reports lost when the fast average stays below its margin this long (or one update drops below its own); >= 0
+recovery_radius: 1.0        # [m] lost: random particles around the estimate at the moment it got lost, in a disc of this radius; 0 = the whole map; >= 0
+recovery_growth: 0.5        # [m/s] ... growing this fast while lost; >= 0
+recovery_delay: 3.0         # [s] ... starting this long after the filter got lost; >= 0
+global_confirm_travel: 1.0  # [m] a global start reports localized once the cloud stayed tight over this much travel (turns: 0.5 m per rad); >= 0
 kld_sampling: false         # true: each resampling draws until the KLD bound for the occupied bins is met
 kld_epsilon: 0.05           # KL divergence bound; > 0
 kld_z: 2.326                # upper standard normal quantile (1 - delta = 0.99); > 0

@@ -30,6 +30,12 @@ bool readFilterOptionsUnchecked(Get&& get, ParticleFilterOptions* o, std::string
   get("lost_fast_slow_ratio", &o->lost_fast_slow_ratio);
   get("lost_fit_drop", &o->lost_fit_drop);
   get("lost_mean_fit_drop", &o->lost_mean_fit_drop);
+  get("lost_fit_sigmas", &o->lost_fit_sigmas);
+  get("lost_hold_time", &o->lost_hold_time);
+  get("global_confirm_travel", &o->global_confirm_travel);
+  get("recovery_radius", &o->recovery_radius);
+  get("recovery_growth", &o->recovery_growth);
+  get("recovery_delay", &o->recovery_delay);
   int seed = static_cast<int>(o->seed);
   get("seed", &seed);
   if (seed < 0) {

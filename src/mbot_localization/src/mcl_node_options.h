@@ -61,7 +61,12 @@ struct MclNodeParams {
 
 template <typename Get>
 bool readMclNodeParams(Get&& get, MclNodeParams* p, std::string* why) {
-  return readMclNodeOptions(get, &p->node, why) && readFilterOptions(get, &p->filter, why);
+  if (!readMclNodeOptions(get, &p->node, why) || !readFilterOptions(get, &p->filter, why)) return false;
+  if (!p->node.use_initial_pose && !globalLocalizationSupported(p->filter, why)) {
+    *why = "use_initial_pose is false but " + *why;
+    return false;
+  }
+  return true;
 }
 
 }  // namespace mbot_localization

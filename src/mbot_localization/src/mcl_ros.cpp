@@ -140,6 +140,10 @@ void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "mcl_node: update failed: %s", e.what());
     return;
   }
+  if (pf_->sensorSummary() != sensor_logged_) {  // once per map: what the laser gave the sensor model
+    sensor_logged_ = pf_->sensorSummary();
+    ROS_INFO("mcl_node: sensor: %s", sensor_logged_.c_str());
+  }
   have_map_to_odom_ = true;
   if (r.updated) {
     ++updates_;
@@ -206,7 +210,7 @@ void MclNode::initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped
     return;
   }
   int cx, cy;
-  if (!pf_->sensorModel().map().worldToCell(p.x, p.y, &cx, &cy)) {
+  if (!pf_->map().worldToCell(p.x, p.y, &cx, &cy)) {
     ROS_WARN("mcl_node: initialpose (%.2f, %.2f) is outside the map: ignored", p.x, p.y);
     return;
   }
@@ -224,6 +228,11 @@ void MclNode::initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped
 bool MclNode::globalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   if (!have_map_) {
     ROS_WARN("mcl_node: global_localization called without a map");
+    return false;
+  }
+  std::string why;
+  if (!globalLocalizationSupported(pf_->options(), &why)) {
+    ROS_ERROR("mcl_node: global_localization refused: %s", why.c_str());
     return false;
   }
   if (!pf_->initializeGlobal()) {

@@ -57,6 +57,7 @@ class MclNode {
   TimeJumpDetector time_jump_;
   bool have_map_to_odom_ = false;
   int updates_ = 0;
+  std::string sensor_logged_;  ///< the sensor summary last logged
   double last_fit_ = 0.0;  ///< fit of the last sensor update (0 after a (re)initialisation)
   LocalizationStatus last_status_ = LocalizationStatus::kUninitialized;
   bool status_published_ = false;

@@ -10,6 +10,11 @@ namespace mbot_localization {
 using mbot_common::Pose2D;
 using mbot_common::wrapAngle;
 
+namespace {
+// A turn counts as travel for global_confirm_travel at this many metres per radian.
+constexpr double kTurnToTravel = 0.5;
+}  // namespace
+
 bool ParticleFilterOptions::valid(std::string* why) const {
   auto bad = [&](const std::string& m) {
     *why = m;
@@ -34,13 +39,19 @@ bool ParticleFilterOptions::valid(std::string* why) const {
   if (!(lost_fast_slow_ratio >= 0.0 && lost_fast_slow_ratio <= 1.0)) return bad("lost_fast_slow_ratio must be in [0, 1]");
   if (!(lost_fit_drop >= 0.0 && lost_fit_drop <= 1.0)) return bad("lost_fit_drop must be in [0, 1]");
   if (!(lost_mean_fit_drop >= 0.0 && lost_mean_fit_drop <= 1.0)) return bad("lost_mean_fit_drop must be in [0, 1]");
+  if (!(lost_fit_sigmas >= 0.0)) return bad("lost_fit_sigmas must be >= 0");
+  if (!(lost_hold_time >= 0.0)) return bad("lost_hold_time must be >= 0 s");
+  if (!(global_confirm_travel >= 0.0)) return bad("global_confirm_travel must be >= 0 m");
+  if (!(recovery_radius >= 0.0)) return bad("recovery_radius must be >= 0 m (0: the whole map)");
+  if (!(recovery_growth >= 0.0)) return bad("recovery_growth must be >= 0 m/s");
+  if (!(recovery_delay >= 0.0)) return bad("recovery_delay must be >= 0 s");
   if (!(kld_epsilon > 0.0)) return bad("kld_epsilon must be > 0");
   if (!(kld_z > 0.0)) return bad("kld_z must be > 0");
   if (!(kld_bin_xy > 0.0)) return bad("kld_bin_xy must be > 0 m");
   if (!(kld_bin_theta > 0.0)) return bad("kld_bin_theta must be > 0 rad");
   if (min_particles < 1 || min_particles > max_particles) return bad("min_particles must be in [1, max_particles]");
   if (max_particles > 1000000) return bad("max_particles must be in [min_particles, 1000000]");
-  return action.valid(why) && sensor.valid(why) && cluster.valid(why);
+  return action.valid(why) && sensor.valid(why, true) && cluster.valid(why);
 }
 
 const char* statusName(LocalizationStatus s) {
@@ -65,15 +76,42 @@ const ParticleFilterOptions& checked(const ParticleFilterOptions& o) {
 }
 }  // namespace
 
+namespace {
+// A complete set of sensor options to construct with before the laser is known.
+SensorModelOptions nominalSensor(const SensorModelOptions& o) {
+  SensorModelOptions r;
+  resolveSensorModelDefaults(o, nullptr, 0.05, SensorDefaultsRule(), &r);
+  return r;
+}
+}  // namespace
+
 ParticleFilter::ParticleFilter(const ParticleFilterOptions& opts)
     : opts_(checked(opts)),
+      requested_sensor_(opts.sensor),
       action_(opts.action),
-      sensor_(opts.sensor),
+      sensor_(nominalSensor(opts.sensor)),
       rng_(opts.seed != 0 ? opts.seed : std::random_device()()) {}
 
 void ParticleFilter::setMap(const mbot_mapping::OccupancyGrid& grid) {
-  sensor_.setMap(grid);
   free_ = FreeSpaceSampler(grid);
+  have_map_ = true;
+  if (requested_sensor_.hasUnset()) {
+    pending_map_ = grid;  // the sensor model is built at the next scan
+    sensor_pending_ = true;
+    sensor_summary_.clear();
+  } else {
+    sensor_.setMap(grid);
+    sensor_summary_ = resolveSensorModelDefaults(requested_sensor_, nullptr, grid.resolution(), SensorDefaultsRule(), &opts_.sensor);
+  }
+}
+
+void ParticleFilter::resolveSensor(const mbot_common::LaserScanData& scan) {
+  sensor_summary_ = resolveSensorModelDefaults(requested_sensor_, &scan, pending_map_.resolution(), SensorDefaultsRule(), &opts_.sensor);
+  sensor_summary_ += "; laser: " + describeLaser(scan);
+  sensor_ = SensorModel(opts_.sensor);
+  sensor_.setMap(pending_map_);
+  pending_map_ = mbot_mapping::OccupancyGrid();
+  sensor_pending_ = false;
 }
 
 void ParticleFilter::reset() {
@@ -83,8 +121,13 @@ void ParticleFilter::reset() {
   status_ = LocalizationStatus::kUninitialized;
   global_ = false;
   w_slow_ = w_fast_ = 0.0;
-  fit_slow_ = fit_fast_ = 0.0;
+  fit_slow_ = fit_fast_ = fit_var_ = 0.0;
   fit_count_ = 0;
+  low_since_ = -1.0;
+  global_travel_ = 0.0;
+  global_odom_valid_ = false;
+  known_start_ = false;
+  lost_since_ = -1.0;
 }
 
 void ParticleFilter::initialize(const Pose2D& pose, double std_xy, double std_theta) {
@@ -101,9 +144,20 @@ void ParticleFilter::initialize(const Pose2D& pose, double std_xy, double std_th
   force_update_ = true;
   estimate_ = estimatePose(particles_, opts_.cluster);
   status_ = LocalizationStatus::kLost;
+  known_start_ = true;
+}
+
+bool globalLocalizationSupported(const ParticleFilterOptions& o, std::string* why) {
+  if (o.sensor.type != SensorModelType::kBeam) return true;
+  *why =
+      "the beam model does not do global localization (from a global start it can settle at a wrong pose and call it "
+      "localized): use sensor_model likelihood for a global start, or give an initial pose";
+  return false;
 }
 
 bool ParticleFilter::initializeGlobal() {
+  std::string why;
+  if (!globalLocalizationSupported(opts_, &why)) throw std::invalid_argument(why);
   if (!hasMap() || free_.empty()) return false;
   reset();
   particles_.resize(static_cast<size_t>(opts_.global_particles));
@@ -154,6 +208,7 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
   UpdateResult res;
   if (!hasMap()) throw std::logic_error("ParticleFilter::update: no map");
   if (particles_.empty()) throw std::logic_error("ParticleFilter::update: not initialized");
+  if (sensor_pending_) resolveSensor(scan);
   const bool moved = action_.update(odom_at_start);
   if (!moved && !force_update_) return res;
   beams_ = prepareScan(scan, odom_at_start, odom_at_end, base_to_laser, opts_.sensor);
@@ -182,33 +237,59 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
       w_fast_ += opts_.alpha_fast * (res.mean_likelihood - w_fast_);
     }
   }
-  // Fit averages: fast (alpha_fast) and long-run (running mean, then alpha_slow). The updates
-  // that count as a drop stay out of the long-run mean: a kidnapped filter's poor fits must not
-  // lower the reference it is judged against.
-  bool fit_low = false;
+  // Fit averages: fast (alpha_fast) and long-run mean and variance (running, then alpha_slow).
+  // The updates that count as low stay out of the long-run statistics: a kidnapped filter's poor
+  // fits must not lower the reference it is judged against. The margins scale with the fit's
+  // own spread, so a cluttered building (people, glass, a map with holes) is judged against
+  // its usual dips, a clean simulator against its small ones.
+  bool fit_drop = false, fit_low = false;
   if (!global_ && opts_.alpha_slow > 0.0) {
     if (fit_count_ == 0) {
       fit_slow_ = fit_fast_ = res.fit;
+      fit_var_ = 0.0;
       fit_count_ = 1;
     } else {
       fit_fast_ += opts_.alpha_fast * (res.fit - fit_fast_);
-      fit_low = res.fit < fit_slow_ - opts_.lost_fit_drop || fit_fast_ < fit_slow_ - opts_.lost_mean_fit_drop;
-      if (!fit_low) {
+      const double sd = std::sqrt(std::max(0.0, fit_var_));
+      fit_drop = res.fit < fit_slow_ - std::max(opts_.lost_fit_drop, 2.0 * opts_.lost_fit_sigmas * sd);
+      fit_low = fit_fast_ < fit_slow_ - std::max(opts_.lost_mean_fit_drop, opts_.lost_fit_sigmas * sd);
+      if (!fit_drop && !fit_low) {
         ++fit_count_;
-        fit_slow_ += std::max(opts_.alpha_slow, 1.0 / static_cast<double>(fit_count_)) * (res.fit - fit_slow_);
+        const double a = std::max(opts_.alpha_slow, 1.0 / static_cast<double>(fit_count_)), d = res.fit - fit_slow_;
+        fit_slow_ += a * d;
+        fit_var_ = (1.0 - a) * (fit_var_ + a * d * d);
       }
     }
   }
+  if (!fit_low) {
+    low_since_ = -1.0;
+  } else if (low_since_ < 0.0) {
+    low_since_ = scan.stamp;
+  }
+  const bool low_held = fit_low && scan.stamp - low_since_ >= opts_.lost_hold_time;
+  // Travel while not localized, for the convergence test.
+  if (status_ != LocalizationStatus::kLocalized && global_odom_valid_) {
+    const double dx = odom_at_start.x - global_odom_.x, dy = odom_at_start.y - global_odom_.y;
+    global_travel_ += std::hypot(dx, dy) + std::abs(wrapAngle(odom_at_start.theta - global_odom_.theta)) * kTurnToTravel;
+  }
+  global_odom_ = odom_at_start;
+  global_odom_valid_ = true;
   res.ess = effectiveSampleSize(particles_);
   estimate_ = estimatePose(particles_, opts_.cluster);
-  updateStatus(fit_low);
+  updateStatus(fit_drop, fit_low, low_held, scan.stamp);
   const bool kld = opts_.kld_sampling && !global_;
   const size_t count = particles_.size();
   const bool shrink = !global_ && (kld ? (count < static_cast<size_t>(opts_.min_particles) || count > static_cast<size_t>(opts_.max_particles))
                                        : count != static_cast<size_t>(opts_.num_particles));
   if (shrink || res.ess < opts_.resample_ess_fraction * static_cast<double>(count)) {
     auto injectFraction = [&]() {
-      if (global_ || !(opts_.alpha_slow > 0.0) || !(w_slow_ > 0.0) || free_.empty()) return 0.0;
+      // Random particles only while lost: a tracking filter that injects them in a large
+      // building sooner or later lets one win in a look-alike corridor.
+      // And only after recovery_delay: a track that degrades for a moment (a crowd, a map
+      // with holes) mends itself, and random particles then only compete with it.
+      if (global_ || status_ == LocalizationStatus::kLocalized || !(opts_.alpha_slow > 0.0) || !(w_slow_ > 0.0) ||
+          free_.empty() || (lost_since_ >= 0.0 && scan.stamp - lost_since_ < opts_.recovery_delay))
+        return 0.0;
       return std::min(opts_.max_injection, std::max(0.0, 1.0 - w_fast_ / w_slow_));
     };
     size_t n = 0, inject = 0;
@@ -231,8 +312,13 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
     }
     const double lw = -std::log(static_cast<double>(n));
     for (Particle& q : particles_) q.log_w = lw;
+    // Recovery searches outwards: around the last localized estimate first, over a disc that
+    // grows with the time spent lost (a nudged robot is found at once, a carried one later).
+    const double radius = lost_since_ >= 0.0 && opts_.recovery_radius > 0.0
+                              ? opts_.recovery_radius + opts_.recovery_growth * (scan.stamp - lost_since_ - opts_.recovery_delay)
+                              : 0.0;
     for (size_t k = 0; k < inject; ++k) {
-      const Pose2D s = free_.sample(rng_);
+      const Pose2D s = radius > 0.0 ? free_.sampleNear(lost_at_.x, lost_at_.y, radius, rng_) : free_.sample(rng_);
       particles_.push_back({s.x, s.y, s.theta, lw});
     }
     res.resampled = true;
@@ -260,16 +346,33 @@ double ParticleFilter::fit(size_t beams) const {
   return std::min(1.0, std::max(0.0, (per_beam - lo) / (hi - lo)));
 }
 
-void ParticleFilter::updateStatus(bool fit_low) {
+void ParticleFilter::updateStatus(bool fit_drop, bool fit_low, bool low_held, double stamp) {
+  // Localized stays localized until the fit says otherwise: one update far below the long-run
+  // mean (a kidnapping shows at the first scan after it) or the fast average below it for
+  // lost_hold_time (a wrong pose that fits almost as well). A cloud that spreads along a
+  // corridor is uncertain, not lost: the covariance says so.
+  if (status_ == LocalizationStatus::kLocalized && !global_) {
+    if (fit_drop || low_held) {
+      status_ = LocalizationStatus::kLost;
+      lost_since_ = stamp;
+      lost_at_ = estimate_.pose;
+    }
+    return;
+  }
   const bool tight = estimate_.stdX() < opts_.localized_std_xy && estimate_.stdY() < opts_.localized_std_xy &&
                      estimate_.stdTheta() < opts_.localized_std_theta &&
                      estimate_.cluster_weight > opts_.localized_cluster_weight;
-  // Lost when the fit drops suddenly below its long-run mean (a kidnapping shows at the first
-  // scan after it), when its fast average stays below it (a wrong pose that fits the map almost
-  // as well), or when w_fast / w_slow drops.
-  const bool plausible = w_slow_ <= 0.0 || (w_fast_ / w_slow_ >= opts_.lost_fast_slow_ratio && !fit_low);
-  if (tight && plausible) {
+  const bool plausible = w_slow_ <= 0.0 || (w_fast_ / w_slow_ >= opts_.lost_fast_slow_ratio && !fit_drop && !fit_low);
+  // From a global start or when lost the cloud must also stay tight while the robot travels
+  // global_confirm_travel: one scan can make a wrong pose the only survivor. (A known start
+  // is trusted at once.)
+  if (!tight) global_travel_ = 0.0;
+  const bool confirmed = known_start_ || global_travel_ >= opts_.global_confirm_travel;
+  if (tight && plausible && confirmed) {
     status_ = LocalizationStatus::kLocalized;
+    low_since_ = -1.0;
+    known_start_ = false;
+    lost_since_ = -1.0;
     if (global_) {
       global_ = false;  // converged: continue as a tracking filter with num_particles
       w_slow_ = w_fast_ = 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #if defined(__SSE2__)
@@ -33,15 +34,17 @@ bool parseSensorModelType(const std::string& s, SensorModelType* t) {
 
 const char* sensorModelTypeName(SensorModelType t) { return t == SensorModelType::kBeam ? "beam" : "likelihood"; }
 
-bool SensorModelOptions::valid(std::string* why) const {
+bool SensorModelOptions::valid(std::string* why, bool allow_unset) const {
   auto bad = [&](const std::string& m) {
     *why = m;
     return false;
   };
   auto unit = [](double v) { return v >= 0.0 && v <= 1.0; };
-  if (beam_stride < 1) return bad("beam_stride must be >= 1");
-  if (!(max_range > 0.0) || !std::isfinite(max_range)) return bad("max_range must be > 0 m");
-  if (!(sigma_hit > 0.0)) return bad("sigma_hit must be > 0 m");
+  const char* unset = allow_unset ? ", or 0 (from the laser)" : "";
+  if (!(beam_stride >= 1 || (allow_unset && beam_stride == 0))) return bad(std::string("beam_stride must be >= 1") + unset);
+  if (!((max_range > 0.0 && std::isfinite(max_range)) || (allow_unset && max_range == 0.0)))
+    return bad(std::string("max_range must be > 0 m") + unset);
+  if (!(sigma_hit > 0.0 || (allow_unset && sigma_hit == 0.0))) return bad(std::string("sigma_hit must be > 0 m") + unset);
   if (!unit(z_hit)) return bad("z_hit must be in [0, 1]");
   if (!unit(z_rand)) return bad("z_rand must be in [0, 1]");
   if (!unit(z_max)) return bad("z_max must be in [0, 1]");
@@ -55,22 +58,64 @@ bool SensorModelOptions::valid(std::string* why) const {
   return true;
 }
 
+std::string resolveSensorModelDefaults(const SensorModelOptions& requested, const mbot_common::LaserScanData* scan,
+                                       double map_resolution, const SensorDefaultsRule& rule, SensorModelOptions* out) {
+  *out = requested;
+  std::string summary;
+  char buf[160];
+  auto note = [&](const char* name, double v, const char* unit, bool derived) {
+    std::snprintf(buf, sizeof(buf), "%s%s %.3g%s (%s)", summary.empty() ? "" : ", ", name, v, unit, derived ? "derived" : "set");
+    summary += buf;
+  };
+  const bool auto_range = out->max_range == 0.0;
+  if (auto_range) {
+    const double rmax = scan ? scan->range_max : rule.range_cap;
+    out->max_range = (std::isfinite(rmax) && rmax > 0.0) ? std::min(rmax, rule.range_cap) : rule.range_cap;
+  }
+  note("max_range", out->max_range, " m", auto_range);
+  const bool auto_sigma = out->sigma_hit == 0.0;
+  if (auto_sigma) out->sigma_hit = rule.sigma_per_cell * (map_resolution > 0.0 ? map_resolution : 0.05);
+  note("sigma_hit", out->sigma_hit, " m", auto_sigma);
+  const bool auto_stride = out->beam_stride == 0;
+  if (auto_stride) {
+    double ratio = 1.0;
+    if (scan && rule.stride_step > 0.0) {
+      ratio = rule.stride_step / std::abs(scan->angle_increment);
+    } else if (scan && rule.target_beams > 0) {
+      ratio = static_cast<double>(scan->ranges.size()) / rule.target_beams;
+    }
+    out->beam_stride = std::isfinite(ratio) ? std::max(1, static_cast<int>(std::lround(ratio))) : 1;
+  }
+  note("beam_stride", out->beam_stride, "", auto_stride);
+  return summary;
+}
+
+std::string describeLaser(const mbot_common::LaserScanData& scan) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "%zu beams, %.3g deg steps, range %.3g .. %.3g m", scan.ranges.size(),
+                scan.angle_increment * 180.0 / M_PI, scan.range_min, scan.range_max);
+  return buf;
+}
+
 std::vector<PreparedBeam> prepareScan(const mbot_common::LaserScanData& scan, const Pose2D& base_at_start,
                                       const Pose2D& base_at_end, const Pose2D& base_to_laser,
                                       const SensorModelOptions& opts, BeamCounts* counts) {
+  // Unset (0) values as for a nominal laser: every beam, 15 m (ParticleFilter resolves them first).
+  const int stride = std::max(1, opts.beam_stride);
+  const double range_cap = opts.max_range > 0.0 ? opts.max_range : SensorDefaultsRule().range_cap;
   std::vector<PreparedBeam> out;
   BeamCounts c;
   const size_t n = scan.ranges.size();
   c.total = n;
-  out.reserve(n / std::max(1, opts.beam_stride) + 1);
+  out.reserve(n / stride + 1);
   // Base motion during the scan, expressed in the start frame.
   const double c0 = std::cos(base_at_start.theta), s0 = std::sin(base_at_start.theta);
   const double ddx = base_at_end.x - base_at_start.x, ddy = base_at_end.y - base_at_start.y;
   const Pose2D end_rel{c0 * ddx + s0 * ddy, -s0 * ddx + c0 * ddy, wrapAngle(base_at_end.theta - base_at_start.theta)};
   const bool skew = n > 1 && (end_rel.x != 0.0 || end_rel.y != 0.0 || end_rel.theta != 0.0);
-  const double limit = std::min<double>(opts.max_range, scan.range_max > 0.0 ? scan.range_max : opts.max_range);
+  const double limit = std::min<double>(range_cap, scan.range_max > 0.0 ? scan.range_max : range_cap);
   for (size_t i = 0; i < n; ++i) {
-    if (i % static_cast<size_t>(opts.beam_stride) != 0) {
+    if (i % static_cast<size_t>(stride) != 0) {
       ++c.strided_out;
       continue;
     }
@@ -89,7 +134,7 @@ std::vector<PreparedBeam> prepareScan(const mbot_common::LaserScanData& scan, co
     } else if (r < scan.range_min || r > scan.range_max) {
       ++c.out_of_range;
       continue;
-    } else if (r >= opts.max_range) {
+    } else if (r >= range_cap) {
       max_range = true;
     }
     if (max_range) {
@@ -118,7 +163,18 @@ std::vector<PreparedBeam> prepareScan(const mbot_common::LaserScanData& scan, co
   return out;
 }
 
-SensorModel::SensorModel(const SensorModelOptions& opts) : opts_(opts) {
+namespace {
+// Unset (0) values: those of a nominal laser (no scan, 0.05 m cells).
+SensorModelOptions completed(const SensorModelOptions& o) {
+  std::string why;
+  if (!o.valid(&why, true)) throw std::invalid_argument(why);
+  SensorModelOptions r;
+  resolveSensorModelDefaults(o, nullptr, 0.05, SensorDefaultsRule(), &r);
+  return r;
+}
+}  // namespace
+
+SensorModel::SensorModel(const SensorModelOptions& opts) : opts_(completed(opts)) {
   std::string why;
   if (!opts_.valid(&why)) throw std::invalid_argument(why);
   const double norm = 1.0 / (std::sqrt(2.0 * M_PI) * opts_.sigma_hit);

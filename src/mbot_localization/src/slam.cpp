@@ -59,43 +59,20 @@ Eigen::Matrix3d planarRotation(double theta) {
   r.block<2, 2>(0, 0) << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
   return r;
 }
-constexpr double kAutoRangeCap = 15.0;          // [m]
-constexpr double kAutoBeamStep = M_PI / 180.0;  // [rad]
-constexpr double kAutoSigmaPerCell = 0.6;
 }  // namespace
 
 std::string resolveSensorDefaults(const SlamOptions& requested, const mbot_common::LaserScanData* scan, SlamOptions* out) {
   *out = requested;
-  char buf[320];
-  std::string summary;
-  auto note = [&](const char* name, double v, const char* unit, bool derived) {
-    std::snprintf(buf, sizeof(buf), "%s%s %.3g%s (%s)", summary.empty() ? "" : ", ", name, v, unit, derived ? "derived" : "set");
-    summary += buf;
-  };
-  SensorModelOptions& so = out->filter.sensor;
-  const bool auto_range = !(so.max_range > 0.0);
-  if (auto_range) {
-    const double rmax = scan ? scan->range_max : kAutoRangeCap;
-    so.max_range = (std::isfinite(rmax) && rmax > 0.0) ? std::min(rmax, kAutoRangeCap) : kAutoRangeCap;
-  }
-  note("max_range", so.max_range, " m", auto_range);
+  SensorDefaultsRule rule;
+  rule.stride_step = M_PI / 180.0;  // SLAM scan-matches every beam of a 1 degree step
+  std::string summary =
+      resolveSensorModelDefaults(requested.filter.sensor, scan, out->mapper.grid.resolution, rule, &out->filter.sensor);
   const bool auto_insert = !(out->mapper.insert.max_range > 0.0);
-  if (auto_insert) out->mapper.insert.max_range = so.max_range;
-  note("map_max_range", out->mapper.insert.max_range, " m", auto_insert);
-  const bool auto_sigma = !(so.sigma_hit > 0.0);
-  if (auto_sigma) so.sigma_hit = kAutoSigmaPerCell * out->mapper.grid.resolution;
-  note("sigma_hit", so.sigma_hit, " m", auto_sigma);
-  const bool auto_stride = so.beam_stride < 1;
-  if (auto_stride) {
-    const double inc = scan ? std::abs(scan->angle_increment) : kAutoBeamStep;
-    so.beam_stride = (std::isfinite(inc) && inc > 0.0) ? std::max(1, static_cast<int>(std::lround(kAutoBeamStep / inc))) : 1;
-  }
-  note("beam_stride", so.beam_stride, "", auto_stride);
-  if (scan) {
-    std::snprintf(buf, sizeof(buf), "; laser: %zu beams, %.3g deg steps, range %.3g .. %.3g m", scan->ranges.size(),
-                  scan->angle_increment * 180.0 / M_PI, scan->range_min, scan->range_max);
-    summary += buf;
-  }
+  if (auto_insert) out->mapper.insert.max_range = out->filter.sensor.max_range;
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), ", map_max_range %.3g m (%s)", out->mapper.insert.max_range, auto_insert ? "derived" : "set");
+  summary += buf;
+  if (scan) summary += "; laser: " + describeLaser(*scan);
   return summary;
 }
 

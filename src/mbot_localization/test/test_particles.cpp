@@ -235,7 +235,13 @@ TEST(ParticleFilter, KidnappedRobotRecovers) {
   // One lap tracked from the true start, then the robot is carried 1 m to the left (odometry
   // does not see it) and drives the same loop there: augmented MCL must inject and recover.
   pf.initialize(d.truth.front(), 0.03, 0.03);
-  for (size_t k = 0; k < d.truth.size(); ++k) pf.update(test_world::scanFrom(g, d.truth[k]), d.odom[k], d.odom[k], Pose2D());
+  double stamp = 0.0;  // 10 Hz scans: the recovery waits recovery_delay of scan time
+  auto scanAt = [&](const Pose2D& p) {
+    mbot_common::LaserScanData sc = test_world::scanFrom(g, p);
+    sc.stamp = (stamp += 0.1);
+    return sc;
+  };
+  for (size_t k = 0; k < d.truth.size(); ++k) pf.update(scanAt(d.truth[k]), d.odom[k], d.odom[k], Pose2D());
   ASSERT_EQ(pf.status(), LocalizationStatus::kLocalized);
   const double fit_tracking = pf.fitSlow();
   size_t injected = 0;
@@ -256,7 +262,7 @@ TEST(ParticleFilter, KidnappedRobotRecovers) {
       const Pose2D step{c * (cur.x - prev.x) + s * (cur.y - prev.y), -s * (cur.x - prev.x) + c * (cur.y - prev.y),
                         mbot_common::wrapAngle(cur.theta - prev.theta)};
       odom_end = mbot_common::compose(odom_end, step);
-      const UpdateResult r = pf.update(test_world::scanFrom(g, t), odom_end, odom_end, Pose2D());
+      const UpdateResult r = pf.update(scanAt(t), odom_end, odom_end, Pose2D());
       injected += r.injected;
       if (r.updated) {
         ++updates;

@@ -179,11 +179,20 @@ TEST(SensorModel, WeighAddsLogLikelihoodAndTempering) {
 
 TEST(SensorModel, InvalidOptionsThrow) {
   SensorModelOptions o;
-  o.beam_stride = 0;
+  o.beam_stride = -1;
   EXPECT_THROW(SensorModel m(o), std::invalid_argument);
   o = SensorModelOptions();
-  o.sigma_hit = 0.0;
+  o.sigma_hit = -0.01;
   EXPECT_THROW(SensorModel m(o), std::invalid_argument);
+  o = SensorModelOptions();
+  o.max_range = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(SensorModel m(o), std::invalid_argument);
+  // 0 = unset: a nominal laser's values.
+  o = SensorModelOptions();
+  const SensorModel nominal(o);
+  EXPECT_EQ(nominal.options().beam_stride, 1);
+  EXPECT_DOUBLE_EQ(nominal.options().max_range, 15.0);
+  EXPECT_DOUBLE_EQ(nominal.options().sigma_hit, 0.03);
   o = SensorModelOptions();
   o.beam_z_after = 1.0;  // below beam_z_on
   EXPECT_THROW(SensorModel m(o), std::invalid_argument);

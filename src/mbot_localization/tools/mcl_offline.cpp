@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
     if (seed >= 0) po.seed = static_cast<unsigned>(seed);
     if (!model.empty() && !parseSensorModelType(model, &po.sensor.type)) throw std::invalid_argument("--model must be beam or likelihood");
     if (!po.valid(&why)) throw std::invalid_argument(why);
+    if (global && !globalLocalizationSupported(po, &why)) throw std::invalid_argument("--global: " + why);
 
     const auto t0 = std::chrono::steady_clock::now();
     const mbot_common::BagData data = readBagWithProgress(bo);
@@ -130,6 +131,7 @@ int main(int argc, char** argv) {
         global ? "global start" : "known start", data.odom_source.c_str(), data.laser_from_tf ? "from tf" : "at base_link (no tf)",
         data.scans.size(), poses.size(), updates, resamples, injected, no_odom, first_localized, localized_at,
         statusName(pf.status()), read_s, run_s, updates ? 1000.0 * filter_s / updates : 0.0, run_s > 0 ? span / run_s : 0.0);
+    std::printf("  sensor: %s\n", pf.sensorSummary().c_str());
     std::printf("  status changes (s after the first scan):");
     for (const auto& c : changes) std::printf(" %.2f %s", c.first, statusName(c.second));
     std::printf("\n");

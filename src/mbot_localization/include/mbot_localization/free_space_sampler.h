@@ -21,10 +21,14 @@ class FreeSpaceSampler {
   /// A pose uniform over the free cells (uniform inside the cell) with a uniform heading.
   /// Requires !empty().
   mbot_common::Pose2D sample(std::mt19937& rng) const;
+  /// A pose uniform over the free part of the disc of `radius` [m] around (x, y), uniform
+  /// heading; sample() when 32 tries find no free cell there. Requires !empty().
+  mbot_common::Pose2D sampleNear(double x, double y, double radius, std::mt19937& rng) const;
 
  private:
   std::vector<int> free_;
-  int width_ = 0;
+  std::vector<unsigned char> is_free_;
+  int width_ = 0, height_ = 0;
   double res_ = 0.05, ox_ = 0.0, oy_ = 0.0;
 };
 

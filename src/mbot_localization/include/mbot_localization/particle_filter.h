@@ -41,6 +41,21 @@ struct ParticleFilterOptions {
   double lost_fit_drop = 0.1;
   /// ... or when the fit's fast average (alpha_fast) is more than this below it; [0, 1], 1 disables.
   double lost_mean_fit_drop = 0.03;
+  /// Both margins grow with the fit's long-run std: at least this many std for the fast average,
+  /// twice as many for one update; >= 0 (0: the fixed margins only).
+  double lost_fit_sigmas = 4.0;
+  /// The fast average must stay below its margin this long before a localized filter reports
+  /// lost [s of scan time], >= 0.
+  double lost_hold_time = 1.0;
+  /// A global start reports localized only once the cloud stayed tight while the robot moved
+  /// this far [m; a turn counts 0.5 m per radian], >= 0.
+  double global_confirm_travel = 1.0;
+  /// Recovery injects around the estimate at the moment the filter got lost, in a disc of this
+  /// radius [m] that grows by recovery_growth [m/s] while lost; 0: over the whole map at once.
+  double recovery_radius = 1.0;
+  double recovery_growth = 0.5;
+  /// ... starting this long after the filter got lost [s of scan time], >= 0.
+  double recovery_delay = 3.0;
   unsigned seed = 1;                  ///< random seed (0: from std::random_device)
   /// KLD-adaptive particle count while tracking (Fox 2003): each resampling draws until the KLD
   /// bound for the occupied bins is met, within [min_particles, max_particles]; num_particles is
@@ -57,6 +72,10 @@ struct ParticleFilterOptions {
   ClusterOptions cluster;
   bool valid(std::string* why) const;
 };
+
+/// False (with the reason) for the beam model: from a global start its sharp, unforgiving score
+/// can settle at a wrong pose and report it as localized, so it tracks from a known pose only.
+bool globalLocalizationSupported(const ParticleFilterOptions& o, std::string* why);
 
 enum class LocalizationStatus { kUninitialized, kGlobal, kLocalized, kLost };
 const char* statusName(LocalizationStatus s);
@@ -81,11 +100,19 @@ class ParticleFilter {
   explicit ParticleFilter(const ParticleFilterOptions& opts = ParticleFilterOptions());
   const ParticleFilterOptions& options() const { return opts_; }
 
-  /// Sets the map (rebuilds the distance field and the free-cell list).
+  /// Sets the map (rebuilds the distance field and the free-cell list). When sensor options are
+  /// left at 0 (SensorModelOptions::hasUnset), the sensor model is built at the next update,
+  /// from that scan and this map's resolution (resolveSensorModelDefaults, about 90 beams).
   void setMap(const mbot_mapping::OccupancyGrid& grid);
+  /// What the sensor model uses, with the values derived from the laser ("" before the first
+  /// update with a map when some are derived).
+  const std::string& sensorSummary() const { return sensor_summary_; }
   /// SLAM: replaces the map for tracking only (no free-cell list; the distance field only when
   /// `rebuild_field`).
-  void updateTrackingMap(const mbot_mapping::OccupancyGrid& grid, bool rebuild_field) { sensor_.setMap(grid, rebuild_field); }
+  void updateTrackingMap(const mbot_mapping::OccupancyGrid& grid, bool rebuild_field) {
+    sensor_.setMap(grid, rebuild_field);
+    have_map_ = true;
+  }
   /// Scan-to-map refinement: hill-climbs the sensor model's log-likelihood (all usable beams of
   /// the last update, likelihood field or beam model as configured) from the estimate, then
   /// moves every particle rigidly by the correction. Returns the refined pose.
@@ -95,14 +122,17 @@ class ParticleFilter {
   void moveRigidly(const mbot_common::Pose2D& target);
   /// Beams of the last sensor update (robot frame).
   const std::vector<PreparedBeam>& lastBeams() const { return beams_; }
-  bool hasMap() const { return sensor_.hasMap(); }
+  bool hasMap() const { return have_map_; }
   const SensorModel& sensorModel() const { return sensor_; }
+  /// The map given to setMap (or the tracking map).
+  const mbot_mapping::OccupancyGrid& map() const { return sensor_pending_ ? pending_map_ : sensor_.map(); }
   size_t freeCells() const { return free_.freeCells(); }
 
   /// Gaussian cloud around `pose` (std in x, y [m] and theta [rad]).
   void initialize(const mbot_common::Pose2D& pose, double std_xy, double std_theta);
   /// Global localization: global_particles uniform over the free cells. False when the map has
-  /// no free cell (or there is no map).
+  /// no free cell (or there is no map). Throws std::invalid_argument with the beam model
+  /// (globalLocalizationSupported).
   bool initializeGlobal();
   bool initialized() const { return !particles_.empty(); }
   /// Clears the particles and the stored odometry (a time jump, a new map).
@@ -136,11 +166,19 @@ class ParticleFilter {
 
  private:
   void refineGlobal();
-  /// fit_low: this update's fit or its fast average fell too far below the long-run mean.
-  void updateStatus(bool fit_low);
+  /// Builds the sensor model from the requested options, the scan and the map (see setMap).
+  void resolveSensor(const mbot_common::LaserScanData& scan);
+  /// fit_drop: this update's fit fell far below the long-run mean; fit_low: the fast average is
+  /// below its margin; low_held: ... for lost_hold_time.
+  void updateStatus(bool fit_drop, bool fit_low, bool low_held, double stamp);
   double fit(size_t beams) const;
 
   ParticleFilterOptions opts_;
+  SensorModelOptions requested_sensor_;  ///< as given (0 = from the laser)
+  bool have_map_ = false;
+  bool sensor_pending_ = false;          ///< the sensor model waits for the first scan
+  mbot_mapping::OccupancyGrid pending_map_;
+  std::string sensor_summary_;
   ActionModel action_;
   SensorModel sensor_;
   FreeSpaceSampler free_;
@@ -153,8 +191,15 @@ class ParticleFilter {
   bool global_ = false;
   LocalizationStatus status_ = LocalizationStatus::kUninitialized;
   double w_slow_ = 0.0, w_fast_ = 0.0;
-  double fit_slow_ = 0.0, fit_fast_ = 0.0;
+  double fit_slow_ = 0.0, fit_fast_ = 0.0, fit_var_ = 0.0;
   size_t fit_count_ = 0;
+  double low_since_ = -1.0;      ///< scan stamp since which the fast fit is low (-1: it is not)
+  double global_travel_ = 0.0;   ///< travel while the global cloud is tight
+  mbot_common::Pose2D global_odom_;
+  bool global_odom_valid_ = false;
+  bool known_start_ = false;
+  double lost_since_ = -1.0;     ///< scan stamp when a localized filter got lost (-1: it did not)
+  mbot_common::Pose2D lost_at_;  ///< the estimate then     ///< initialize() was called and the filter has not been localized since
   std::vector<double> prior_log_w_;
   double last_log_sum_ = 0.0;
   std::vector<PreparedBeam> beams_;

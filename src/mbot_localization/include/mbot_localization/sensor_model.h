@@ -22,11 +22,13 @@ const char* sensorModelTypeName(SensorModelType t);
 
 struct SensorModelOptions {
   SensorModelType type = SensorModelType::kLikelihoodField;
-  int beam_stride = 4;         ///< use every n-th beam, >= 1
-  double max_range = 5.5;      ///< usable range [m], > 0; longer or +Inf beams are max-range readings
+  /// Use every n-th beam, >= 1; 0: from the laser (resolveSensorModelDefaults).
+  int beam_stride = 0;
+  /// Usable range [m], > 0; longer or +Inf beams are max-range readings; 0: from the laser.
+  double max_range = 0.0;
   bool use_max_range = true;   ///< score max-range readings (else drop them)
   // Likelihood field.
-  double sigma_hit = 0.05;     ///< std of the hit Gaussian [m], > 0
+  double sigma_hit = 0.0;      ///< std of the hit Gaussian [m], > 0; 0: from the map resolution
   double z_hit = 0.9;          ///< weight of the hit term, [0, 1]
   double z_rand = 0.1;         ///< weight of the uniform random term, [0, 1], z_hit + z_rand > 0
   double z_max = 0.05;         ///< weight of the max-range term, [0, 1]
@@ -39,8 +41,30 @@ struct SensorModelOptions {
   double beam_z_after = 12.0;  ///< >= beam_z_on
   /// Every particle's log-likelihood is multiplied by this (tempering of correlated beams), (0, 1].
   double log_likelihood_scale = 1.0;
-  bool valid(std::string* why) const;
+  /// `allow_unset`: beam_stride, max_range and sigma_hit may be 0 (still to be derived).
+  bool valid(std::string* why, bool allow_unset = false) const;
+  /// beam_stride, max_range or sigma_hit is 0.
+  bool hasUnset() const { return beam_stride == 0 || max_range == 0.0 || sigma_hit == 0.0; }
 };
+
+/// How resolveSensorModelDefaults derives the options left at 0.
+struct SensorDefaultsRule {
+  double range_cap = 15.0;      ///< max_range = min(range_max, this) [m]
+  double sigma_per_cell = 0.6;  ///< sigma_hit = this x map resolution
+  /// > 0: beam_stride = max(1, round(stride_step / angle_increment)) [rad] (SLAM: 1 degree);
+  /// 0: beam_stride = max(1, round(beams / target_beams)) (MCL: about target_beams beams).
+  double stride_step = 0.0;
+  int target_beams = 90;
+};
+
+/// Copies `requested` to `out` and fills what is 0 there: max_range from the laser's range_max
+/// (capped; the cap when range_max is unusable or there is no scan), sigma_hit from
+/// `map_resolution` [m], beam_stride from the scan's angular step or beam count (1 without a
+/// scan). Returns what was chosen, e.g. "max_range 12 m (derived), sigma_hit 0.03 m (set), ...".
+std::string resolveSensorModelDefaults(const SensorModelOptions& requested, const mbot_common::LaserScanData* scan,
+                                       double map_resolution, const SensorDefaultsRule& rule, SensorModelOptions* out);
+/// The laser's description for those summaries: "360 beams, 1 deg steps, range 0.15 .. 12 m".
+std::string describeLaser(const mbot_common::LaserScanData& scan);
 
 /// One usable beam in the robot (base) frame at the scan's reference time.
 struct PreparedBeam {
@@ -66,7 +90,9 @@ std::vector<PreparedBeam> prepareScan(const mbot_common::LaserScanData& scan, co
 
 class SensorModel {
  public:
-  /// Throws std::invalid_argument when the options are invalid.
+  /// Throws std::invalid_argument when the options are invalid. Values left at 0 take those of
+  /// a nominal laser (15 m, sigma_hit 0.03 m, every beam); ParticleFilter derives them from the
+  /// real one instead.
   explicit SensorModel(const SensorModelOptions& opts = SensorModelOptions());
   const SensorModelOptions& options() const { return opts_; }
   /// Sets the map (copied) and rebuilds the distance field when the likelihood field is used
