@@ -117,7 +117,7 @@ sensor_model: likelihood    # likelihood (likelihood field) or beam (the report'
 beam_stride: 0              # use every n-th beam; >= 1; 0 = from the laser: max(1, round(1 deg / angle_increment))
 max_range: 0.0              # [m] usable range; longer and +Inf beams are max-range readings; 0 = from the laser: min(range_max, 15)
 use_max_range: true         # score max-range readings (false: drop them)
-sigma_hit: 0.0              # [m] likelihood field: std of the hit Gaussian; 0 = 0.6 x map_resolution
+sigma_hit: 0.0              # [m] likelihood field: std of the hit Gaussian; 0 = max(0.6 x map_resolution, 0.02)
 z_hit: 0.9                  # likelihood field: weight of the hit term; [0, 1]
 z_rand: 0.1                 # likelihood field: weight of the uniform term; [0, 1]
 z_max: 0.05                 # likelihood field: weight of the max-range term; [0, 1]

@@ -74,7 +74,7 @@ std::string resolveSensorModelDefaults(const SensorModelOptions& requested, cons
   }
   note("max_range", out->max_range, " m", auto_range);
   const bool auto_sigma = out->sigma_hit == 0.0;
-  if (auto_sigma) out->sigma_hit = rule.sigma_per_cell * (map_resolution > 0.0 ? map_resolution : 0.05);
+  if (auto_sigma) out->sigma_hit = std::max(rule.sigma_floor, rule.sigma_per_cell * (map_resolution > 0.0 ? map_resolution : 0.05));
   note("sigma_hit", out->sigma_hit, " m", auto_sigma);
   const bool auto_stride = out->beam_stride == 0;
   if (auto_stride) {

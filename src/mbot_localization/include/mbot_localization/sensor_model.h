@@ -50,7 +50,8 @@ struct SensorModelOptions {
 /// How resolveSensorModelDefaults derives the options left at 0.
 struct SensorDefaultsRule {
   double range_cap = 15.0;      ///< max_range = min(range_max, this) [m]
-  double sigma_per_cell = 0.6;  ///< sigma_hit = this x map resolution
+  double sigma_per_cell = 0.6;  ///< sigma_hit = max(this x map resolution, sigma_floor)
+  double sigma_floor = 0.02;    ///< [m] about an indoor lidar's range noise (fine maps)
   /// > 0: beam_stride = max(1, round(stride_step / angle_increment)) [rad] (SLAM: 1 degree);
   /// 0: beam_stride = max(1, round(beams / target_beams)) (MCL: about target_beams beams).
   double stride_step = 0.0;
@@ -59,7 +60,7 @@ struct SensorDefaultsRule {
 
 /// Copies `requested` to `out` and fills what is 0 there: max_range from the laser's range_max
 /// (capped; the cap when range_max is unusable or there is no scan), sigma_hit from
-/// `map_resolution` [m], beam_stride from the scan's angular step or beam count (1 without a
+/// `map_resolution` [m] (not below the floor), beam_stride from the scan's angular step or beam count (1 without a
 /// scan). Returns what was chosen, e.g. "max_range 12 m (derived), sigma_hit 0.03 m (set), ...".
 std::string resolveSensorModelDefaults(const SensorModelOptions& requested, const mbot_common::LaserScanData* scan,
                                        double map_resolution, const SensorDefaultsRule& rule, SensorModelOptions* out);

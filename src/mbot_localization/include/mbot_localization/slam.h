@@ -116,7 +116,7 @@ SlamOptions defaultSlamOptions();
 ///   positive number): beyond 15 m indoor returns are sparse and their angular spacing exceeds
 ///   the map's cells;
 /// - mapper.insert.max_range = the sensor model's max_range;
-/// - filter.sensor.sigma_hit = 0.6 x map resolution (the map's quantisation dominates the
+/// - filter.sensor.sigma_hit = max(0.6 x map resolution, 0.02 m) (the map's quantisation dominates the
 ///   range noise of indoor lidars at 0.05 m cells);
 /// - filter.sensor.beam_stride = max(1, round(1 degree / angle_increment)) (a 0.5 degree
 ///   laser uses every other beam, a 1 degree laser every beam).
