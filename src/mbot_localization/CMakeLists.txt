@@ -38,6 +38,7 @@ add_library(${PROJECT_NAME}_core
   src/action_model.cpp
   src/distance_field.cpp
   src/free_space_sampler.cpp
+  src/global_matcher.cpp
   src/particle.cpp
   src/particle_filter.cpp
   src/pose_graph.cpp
@@ -110,6 +111,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_action_model.cpp
     test/test_config.cpp
     test/test_eval.cpp
+    test/test_global.cpp
     test/test_sensor_model.cpp
     test/test_graph.cpp
     test/test_particles.cpp

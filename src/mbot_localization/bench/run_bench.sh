@@ -21,3 +21,5 @@ fi
 taskset -c 0 "$bin" "$bags/maze_turns.bag" "$bags/maze_world.yaml" "${1:-600000}"
 # SLAM on the real datasets (skipped when they are absent).
 "$here/slam_datasets.sh"
+# MCL on the real datasets (skipped when they are absent).
+"$here/mcl_datasets.sh"

@@ -25,6 +25,11 @@ refine_keep: 10             # global localization refinement: best particles kep
 refine_spawn: 25            # new particles spawned around each kept one; >= 0
 refine_xy: 0.05             # [m] spawn offset half-width in x and y; >= 0
 refine_heading: 3.14159265358979  # [rad] spawn heading half-width; >= 0
+global_seed: true           # global start: seed around the best poses of a branch-and-bound scan match over the whole map (false: uniform particles only)
+global_seed_std_xy: 0.1     # [m] std of the particles around each candidate; > 0
+global_seed_std_theta: 0.05 # [rad] ... in heading; > 0
+global_candidates: 20       # distinct candidate poses kept (1 m / 20 deg apart, within 0.7 x the best score); >= 1
+global_match_sigma: 0.15    # [m] width of the scan match's hit score exp(-d^2 / 2 sigma^2); > 0
 localized_std_xy: 0.10      # [m] localized when the estimate's x and y std are below this; > 0
 localized_std_theta: 0.15   # [rad] ... and its heading std is below this; > 0
 localized_cluster_weight: 0.6  # ... and the dominant cluster holds more than this weight fraction; (0, 1]

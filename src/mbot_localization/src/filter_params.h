@@ -24,6 +24,11 @@ bool readFilterOptionsUnchecked(Get&& get, ParticleFilterOptions* o, std::string
   get("refine_spawn", &o->refine_spawn);
   get("refine_xy", &o->refine_xy);
   get("refine_heading", &o->refine_heading);
+  get("global_seed", &o->global_seed);
+  get("global_seed_std_xy", &o->global_seed_std_xy);
+  get("global_seed_std_theta", &o->global_seed_std_theta);
+  get("global_candidates", &o->global_matcher.candidates);
+  get("global_match_sigma", &o->global_matcher.sigma);
   get("localized_std_xy", &o->localized_std_xy);
   get("localized_std_theta", &o->localized_std_theta);
   get("localized_cluster_weight", &o->localized_cluster_weight);

@@ -32,6 +32,9 @@ bool ParticleFilterOptions::valid(std::string* why) const {
   if (refine_spawn < 0) return bad("refine_spawn must be >= 0");
   if (!(refine_xy >= 0.0)) return bad("refine_xy must be >= 0 m");
   if (!(refine_heading >= 0.0)) return bad("refine_heading must be >= 0 rad");
+  if (!(global_seed_std_xy > 0.0)) return bad("global_seed_std_xy must be > 0 m");
+  if (!(global_seed_std_theta > 0.0)) return bad("global_seed_std_theta must be > 0 rad");
+  if (!global_matcher.valid(why)) return false;
   if (!(localized_std_xy > 0.0)) return bad("localized_std_xy must be > 0 m");
   if (!(localized_std_theta > 0.0)) return bad("localized_std_theta must be > 0 rad");
   if (!(localized_cluster_weight > 0.0 && localized_cluster_weight <= 1.0))
@@ -94,6 +97,8 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& opts)
 
 void ParticleFilter::setMap(const mbot_mapping::OccupancyGrid& grid) {
   free_ = FreeSpaceSampler(grid);
+  map_for_matcher_ = grid;
+  matcher_ready_ = false;
   have_map_ = true;
   if (requested_sensor_.hasUnset()) {
     pending_map_ = grid;  // the sensor model is built at the next scan
@@ -168,9 +173,36 @@ bool ParticleFilter::initializeGlobal() {
   }
   global_ = true;
   force_update_ = true;
+  seed_pending_ = opts_.global_seed;
+  seeds_.clear();
   estimate_ = estimatePose(particles_, opts_.cluster);
   status_ = LocalizationStatus::kGlobal;
   return true;
+}
+
+void ParticleFilter::seedGlobal() {
+  seed_pending_ = false;
+  if (!matcher_ready_) {
+    matcher_ = GlobalMatcher(opts_.global_matcher);
+    matcher_.setMap(map_for_matcher_);
+    matcher_ready_ = true;
+  }
+  seeds_ = matcher_.search(beams_);
+  if (seeds_.empty()) return;  // nothing matched: keep the uniform cloud
+  const size_t n = particles_.size(), uniform = n / 10, per = (n - uniform) / seeds_.size();
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const double lw = -std::log(static_cast<double>(n));
+  size_t i = 0;
+  for (const GlobalCandidate& c : seeds_) {
+    for (size_t k = 0; k < per; ++k, ++i) {
+      particles_[i] = {c.pose.x + opts_.global_seed_std_xy * n01(rng_), c.pose.y + opts_.global_seed_std_xy * n01(rng_),
+                       wrapAngle(c.pose.theta + opts_.global_seed_std_theta * n01(rng_)), lw};
+    }
+  }
+  for (; i < n; ++i) {
+    const Pose2D s = free_.sample(rng_);
+    particles_[i] = {s.x, s.y, s.theta, lw};
+  }
 }
 
 void ParticleFilter::refineGlobal() {
@@ -215,6 +247,7 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
   res.beams = beams_.size();
   if (moved) action_.apply(&particles_, rng_);
   odom_ref_ = odom_at_start;
+  if (seed_pending_ && global_ && !beams_.empty()) seedGlobal();
   if (beams_.empty()) {  // motion only: keep the weights
     estimate_ = estimatePose(particles_, opts_.cluster);
     force_update_ = false;

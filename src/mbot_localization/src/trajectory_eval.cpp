@@ -48,6 +48,41 @@ void writePoseFile(const std::string& path, const std::vector<StampedPose>& pose
   if (std::fclose(f) != 0) throw std::runtime_error("cannot write '" + path + "'");
 }
 
+LocalizationEval evaluateLocalization(const std::vector<StampedPose>& estimate, const std::vector<bool>& localized,
+                                      const std::vector<StampedPose>& reference, double wrong_error, double tolerance) {
+  if (localized.size() != estimate.size()) throw std::invalid_argument("evaluateLocalization: one status per pose");
+  mbot_common::PoseHistory ref;
+  for (const StampedPose& r : reference) ref.add(r.t, r.p);
+  LocalizationEval e;
+  std::vector<double> errs;
+  bool seen = false, prev = false;
+  for (size_t i = 0; i < estimate.size(); ++i) {
+    Pose2D g;
+    if (!ref.at(estimate[i].t, &g, tolerance)) continue;
+    ++e.evaluated;
+    const double d = std::hypot(estimate[i].p.x - g.x, estimate[i].p.y - g.y);
+    const double since = estimate[i].t - estimate.front().t;
+    if (localized[i]) {
+      if (!seen) e.localized_after = since;
+      if (d > wrong_error) ++e.wrong_localized;
+      if (d <= wrong_error && e.converged_after < 0.0) e.converged_after = since;
+    }
+    if (seen && localized[i] != prev) ++e.status_changes;
+    if (localized[i]) seen = true;
+    prev = localized[i];
+    if (seen) errs.push_back(d);
+  }
+  if (!errs.empty()) {
+    std::sort(errs.begin(), errs.end());
+    auto q = [&](double f) { return errs[std::min(errs.size() - 1, static_cast<size_t>(f * (errs.size() - 1) + 0.5))]; };
+    e.median = q(0.5);
+    e.p95 = q(0.95);
+    e.p99 = q(0.99);
+    e.max = errs.back();
+  }
+  return e;
+}
+
 TrajectoryError evaluateTrajectory(const std::vector<StampedPose>& estimate, const mbot_common::PoseHistory& truth,
                                    double tolerance, double skip_before) {
   TrajectoryError e;

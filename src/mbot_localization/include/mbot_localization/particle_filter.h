@@ -11,6 +11,7 @@
 #include "mbot_common/pose2d.h"
 #include "mbot_localization/action_model.h"
 #include "mbot_localization/free_space_sampler.h"
+#include "mbot_localization/global_matcher.h"
 #include "mbot_localization/particle.h"
 #include "mbot_localization/resampler.h"
 #include "mbot_localization/sensor_model.h"
@@ -30,6 +31,14 @@ struct ParticleFilterOptions {
   int refine_spawn = 25;      ///< new particles around each kept one, >= 0
   double refine_xy = 0.05;    ///< spawn offset half-width in x and y [m], >= 0
   double refine_heading = 3.14159265358979;  ///< spawn heading half-width [rad], >= 0
+  /// A global start is seeded around the best poses of a branch-and-bound scan match over the
+  /// whole map (GlobalMatcher) at its first scan: global_particles split over the candidates
+  /// (Gaussian, global_seed_std_xy / _theta), a tenth of them uniform over the free cells.
+  /// false: all uniform (the report's start).
+  bool global_seed = true;
+  double global_seed_std_xy = 0.1;      ///< [m], > 0
+  double global_seed_std_theta = 0.05;  ///< [rad], > 0
+  GlobalMatcherOptions global_matcher;
   // Localized / lost status from the filter's own statistics.
   double localized_std_xy = 0.10;     ///< estimate position std below this [m], > 0
   double localized_std_theta = 0.15;  ///< heading std below this [rad], > 0
@@ -127,6 +136,8 @@ class ParticleFilter {
   /// The map given to setMap (or the tracking map).
   const mbot_mapping::OccupancyGrid& map() const { return sensor_pending_ ? pending_map_ : sensor_.map(); }
   size_t freeCells() const { return free_.freeCells(); }
+  /// The candidates the last global start was seeded around (best first; empty when none).
+  const std::vector<GlobalCandidate>& globalSeeds() const { return seeds_; }
 
   /// Gaussian cloud around `pose` (std in x, y [m] and theta [rad]).
   void initialize(const mbot_common::Pose2D& pose, double std_xy, double std_theta);
@@ -203,6 +214,13 @@ class ParticleFilter {
   std::vector<double> prior_log_w_;
   double last_log_sum_ = 0.0;
   std::vector<PreparedBeam> beams_;
+  /// Replaces the global cloud by one around the global matcher's candidates (see global_seed).
+  void seedGlobal();
+  GlobalMatcher matcher_;
+  bool matcher_ready_ = false;   ///< matcher_ has the current map
+  mbot_mapping::OccupancyGrid map_for_matcher_;
+  bool seed_pending_ = false;    ///< a global start waits for its first scan
+  std::vector<GlobalCandidate> seeds_;
 };
 
 }  // namespace mbot_localization

@@ -38,6 +38,25 @@ struct TrajectoryError {
 TrajectoryError evaluateTrajectory(const std::vector<StampedPose>& estimate, const mbot_common::PoseHistory& truth,
                                    double tolerance = 0.0, double skip_before = -1e300);
 
+/// A localization run judged against a reference trajectory (ground truth, or the trajectory
+/// SLAM optimised on the same data, in the same map frame).
+struct LocalizationEval {
+  size_t evaluated = 0;            ///< poses with a reference at their stamp
+  double localized_after = -1.0;   ///< [s] from the first pose to the first `localized` one (-1: never)
+  double converged_after = -1.0;   ///< [s] ... to the first `localized` pose within `wrong_error` (-1: never)
+  size_t wrong_localized = 0;      ///< `localized` poses farther than `wrong_error` from the reference
+  size_t status_changes = 0;       ///< changes of the localized flag after the first `localized` pose
+  /// Position error [m] of the poses from the first `localized` one on: median, 95th and 99th
+  /// percentile, maximum (0 when there are none).
+  double median = 0.0, p95 = 0.0, p99 = 0.0, max = 0.0;
+};
+
+/// `localized[i]` is the status at `estimate[i]`. The reference is interpolated (linearly,
+/// within `tolerance` [s] of its samples) at each pose's stamp; poses outside it are skipped.
+LocalizationEval evaluateLocalization(const std::vector<StampedPose>& estimate, const std::vector<bool>& localized,
+                                      const std::vector<StampedPose>& reference, double wrong_error = 0.5,
+                                      double tolerance = 0.5);
+
 /// A ground-truth relation: the pose of the robot at t2 in the frame of the robot at t1.
 struct Relation {
   double t1 = 0.0, t2 = 0.0;
