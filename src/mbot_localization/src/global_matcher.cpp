@@ -75,7 +75,8 @@ void GlobalMatcher::setMap(const mbot_mapping::OccupancyGrid& grid) {
   }
 }
 
-std::vector<GlobalCandidate> GlobalMatcher::search(const std::vector<PreparedBeam>& beams) const {
+std::vector<GlobalCandidate> GlobalMatcher::search(const std::vector<PreparedBeam>& beams, double cx_w, double cy_w,
+                                                   double radius) const {
   nodes_ = 0;
   std::vector<GlobalCandidate> out;
   if (!hasMap()) return out;
@@ -113,11 +114,29 @@ std::vector<GlobalCandidate> GlobalMatcher::search(const std::vector<PreparedBea
     int k, x, y, j;
     bool operator<(const Node& o) const { return bound < o.bound; }
   };
+  // The search window in cells: the whole padded grid, or the disc's bounding box (tiles
+  // outside it are never pushed, leaves outside the disc are skipped).
+  const bool windowed = radius >= 0.0;
+  const double gx = (cx_w - ox_) / res_ - 0.5, gy = (cy_w - oy_) / res_ - 0.5, gr = radius / res_;
+  int x_lo = 0, y_lo = 0, x_hi = width_ - 1, y_hi = height_ - 1;
+  if (windowed) {
+    x_lo = std::max(0, static_cast<int>(std::floor(gx - gr)));
+    y_lo = std::max(0, static_cast<int>(std::floor(gy - gr)));
+    x_hi = std::min(width_ - 1, static_cast<int>(std::ceil(gx + gr)));
+    y_hi = std::min(height_ - 1, static_cast<int>(std::ceil(gy + gr)));
+    if (x_lo > x_hi || y_lo > y_hi) return out;
+  }
+  auto overlaps = [&](int k, int x, int y) {
+    const int e = (1 << k) - 1;
+    return x + e >= x_lo && x <= x_hi && y + e >= y_lo && y <= y_hi;
+  };
   std::priority_queue<Node> queue;
   const int top = opts_.levels, edge = 1 << top;
+  // Root tiles on the level's lattice so that the window's tiles split like the whole map's.
+  const int x_first = (x_lo / edge) * edge, y_first = (y_lo / edge) * edge;
   for (int j = 0; j < headings; ++j) {
-    for (int y = 0; y < height_; y += edge) {
-      for (int x = 0; x < width_; x += edge) queue.push({bound(top, x, y, j), top, x, y, j});
+    for (int y = y_first; y <= y_hi; y += edge) {
+      for (int x = x_first; x <= x_hi; x += edge) queue.push({bound(top, x, y, j), top, x, y, j});
     }
   }
   const size_t want = static_cast<size_t>(opts_.candidates);
@@ -137,6 +156,7 @@ std::vector<GlobalCandidate> GlobalMatcher::search(const std::vector<PreparedBea
     if (n.bound <= threshold()) break;  // nothing left can enter the list
     if (n.k == 0) {
       if (!free_[static_cast<size_t>(n.y) * width_ + n.x]) continue;
+      if (windowed && std::hypot(n.x - gx, n.y - gy) > gr) continue;
       GlobalCandidate c{{ox_ + (n.x + 0.5) * res_, oy_ + (n.y + 0.5) * res_, mbot_common::wrapAngle(-M_PI + n.j * step)}, n.bound};
       // Best-first: every candidate found later scores at most as well, so a near one is a
       // duplicate of the one already kept.
@@ -151,7 +171,7 @@ std::vector<GlobalCandidate> GlobalMatcher::search(const std::vector<PreparedBea
     for (int dy = 0; dy < 2; ++dy) {
       for (int dx = 0; dx < 2; ++dx) {
         const int x = n.x + dx * h, y = n.y + dy * h;
-        if (x >= width_ || y >= height_) continue;
+        if (x >= width_ || y >= height_ || !overlaps(n.k - 1, x, y)) continue;
         const double b = bound(n.k - 1, x, y, n.j);
         if (b > threshold()) queue.push({b, n.k - 1, x, y, n.j});
       }

@@ -1,6 +1,7 @@
 #include "mbot_localization/particle_filter.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -13,6 +14,8 @@ using mbot_common::wrapAngle;
 namespace {
 // A turn counts as travel for global_confirm_travel at this many metres per radian.
 constexpr double kTurnToTravel = 0.5;
+// [s of scan time] between the scan-match searches of a lost filter (at least).
+constexpr double kRecoverySearchInterval = 2.0;
 }  // namespace
 
 bool ParticleFilterOptions::valid(std::string* why) const {
@@ -133,6 +136,7 @@ void ParticleFilter::reset() {
   global_odom_valid_ = false;
   known_start_ = false;
   lost_since_ = -1.0;
+  recovery_seeds_.clear();
 }
 
 void ParticleFilter::initialize(const Pose2D& pose, double std_xy, double std_theta) {
@@ -180,14 +184,19 @@ bool ParticleFilter::initializeGlobal() {
   return true;
 }
 
+void ParticleFilter::ensureMatcher() {
+  if (matcher_ready_) return;
+  matcher_ = GlobalMatcher(opts_.global_matcher);
+  matcher_.setMap(map_for_matcher_);
+  matcher_ready_ = true;
+}
+
 void ParticleFilter::seedGlobal() {
   seed_pending_ = false;
-  if (!matcher_ready_) {
-    matcher_ = GlobalMatcher(opts_.global_matcher);
-    matcher_.setMap(map_for_matcher_);
-    matcher_ready_ = true;
-  }
+  const auto t0 = std::chrono::steady_clock::now();
+  ensureMatcher();
   seeds_ = matcher_.search(beams_);
+  seed_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (seeds_.empty()) return;  // nothing matched: keep the uniform cloud
   const size_t n = particles_.size(), uniform = n / 10, per = (n - uniform) / seeds_.size();
   std::normal_distribution<double> n01(0.0, 1.0);
@@ -347,11 +356,30 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
     for (Particle& q : particles_) q.log_w = lw;
     // Recovery searches outwards: around the last localized estimate first, over a disc that
     // grows with the time spent lost (a nudged robot is found at once, a carried one later).
+    // Half the injected particles go around the best poses of a scan match over that disc
+    // (global_seed; repeated every few seconds, at most a tenth of the time), half uniformly
+    // over it.
+    // The disc follows the lost estimate by odometry (the robot kept driving).
+    const Pose2D centre = lost_since_ >= 0.0 ? mbot_common::compose(lost_at_, mbot_common::between(lost_odom_, odom_at_start)) : Pose2D();
     const double radius = lost_since_ >= 0.0 && opts_.recovery_radius > 0.0
                               ? opts_.recovery_radius + opts_.recovery_growth * (scan.stamp - lost_since_ - opts_.recovery_delay)
                               : 0.0;
+    if (inject > 0 && opts_.global_seed && !beams_.empty() && scan.stamp >= next_recovery_search_) {
+      const auto t0 = std::chrono::steady_clock::now();
+      ensureMatcher();
+      recovery_seeds_ = matcher_.search(beams_, centre.x, centre.y, radius > 0.0 ? radius : -1.0);
+      const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      next_recovery_search_ = scan.stamp + std::max(kRecoverySearchInterval, 10.0 * took);
+    }
+    std::normal_distribution<double> n01(0.0, 1.0);
     for (size_t k = 0; k < inject; ++k) {
-      const Pose2D s = radius > 0.0 ? free_.sampleNear(lost_at_.x, lost_at_.y, radius, rng_) : free_.sample(rng_);
+      if (!recovery_seeds_.empty() && k % 2 == 0) {
+        const Pose2D& c = recovery_seeds_[(k / 2) % recovery_seeds_.size()].pose;
+        particles_.push_back({c.x + opts_.global_seed_std_xy * n01(rng_), c.y + opts_.global_seed_std_xy * n01(rng_),
+                              wrapAngle(c.theta + opts_.global_seed_std_theta * n01(rng_)), lw});
+        continue;
+      }
+      const Pose2D s = radius > 0.0 ? free_.sampleNear(centre.x, centre.y, radius, rng_) : free_.sample(rng_);
       particles_.push_back({s.x, s.y, s.theta, lw});
     }
     res.resampled = true;
@@ -389,6 +417,9 @@ void ParticleFilter::updateStatus(bool fit_drop, bool fit_low, bool low_held, do
       status_ = LocalizationStatus::kLost;
       lost_since_ = stamp;
       lost_at_ = estimate_.pose;
+      lost_odom_ = odom_ref_;
+      recovery_seeds_.clear();
+      next_recovery_search_ = -1e300;
     }
     return;
   }

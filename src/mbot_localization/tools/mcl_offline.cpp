@@ -158,8 +158,8 @@ int main(int argc, char** argv) {
     for (const auto& c : changes) std::printf(" %.2f %s", c.first, statusName(c.second));
     std::printf("\n");
     if (!pf.globalSeeds().empty()) {
-      std::printf("  global start seeded around %zu scan-match candidates (best score %.3f)\n", pf.globalSeeds().size(),
-                  pf.globalSeeds().front().score);
+      std::printf("  global start seeded around %zu scan-match candidates (best score %.3f; %zu tiles scored, %.2f s)\n",
+                  pf.globalSeeds().size(), pf.globalSeeds().front().score, pf.globalSearchNodes(), pf.globalSearchSeconds());
     }
     if (!ref.empty()) {
       const LocalizationEval e = evaluateLocalization(poses, localized_flags, ref, wrong_error);

@@ -39,7 +39,10 @@ class GlobalMatcher {
   bool hasMap() const { return width_ > 0; }
   /// The best distinct poses for the beams (robot frame; max-range readings are ignored), best
   /// first; a pose's cell is a known free cell. Empty without a map or without a returned beam.
-  std::vector<GlobalCandidate> search(const std::vector<PreparedBeam>& beams) const;
+  std::vector<GlobalCandidate> search(const std::vector<PreparedBeam>& beams) const { return search(beams, 0.0, 0.0, -1.0); }
+  /// The same over the cells whose centre lies within `radius` [m] of (x, y) (radius < 0: the
+  /// whole map): a lost filter's search around where it got lost.
+  std::vector<GlobalCandidate> search(const std::vector<PreparedBeam>& beams, double x, double y, double radius) const;
   /// Tiles scored by the last search (a cost measure for tests and benchmarks).
   size_t lastNodes() const { return nodes_; }
 

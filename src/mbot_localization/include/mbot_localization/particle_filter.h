@@ -138,6 +138,10 @@ class ParticleFilter {
   size_t freeCells() const { return free_.freeCells(); }
   /// The candidates the last global start was seeded around (best first; empty when none).
   const std::vector<GlobalCandidate>& globalSeeds() const { return seeds_; }
+  /// Tiles the last global search scored and its time [s] (with the map's score pyramid when it
+  /// was built for it).
+  size_t globalSearchNodes() const { return matcher_.lastNodes(); }
+  double globalSearchSeconds() const { return seed_seconds_; }
 
   /// Gaussian cloud around `pose` (std in x, y [m] and theta [rad]).
   void initialize(const mbot_common::Pose2D& pose, double std_xy, double std_theta);
@@ -210,17 +214,23 @@ class ParticleFilter {
   bool global_odom_valid_ = false;
   bool known_start_ = false;
   double lost_since_ = -1.0;     ///< scan stamp when a localized filter got lost (-1: it did not)
-  mbot_common::Pose2D lost_at_;  ///< the estimate then     ///< initialize() was called and the filter has not been localized since
+  mbot_common::Pose2D lost_at_;  ///< the estimate then
+  mbot_common::Pose2D lost_odom_;  ///< odometry then     ///< initialize() was called and the filter has not been localized since
   std::vector<double> prior_log_w_;
   double last_log_sum_ = 0.0;
   std::vector<PreparedBeam> beams_;
   /// Replaces the global cloud by one around the global matcher's candidates (see global_seed).
   void seedGlobal();
+  /// Builds the matcher's score pyramid for the current map when it has none yet.
+  void ensureMatcher();
+  std::vector<GlobalCandidate> recovery_seeds_;  ///< a lost filter's last search around where it got lost
+  double next_recovery_search_ = -1e300;          ///< scan stamp of its next search
   GlobalMatcher matcher_;
   bool matcher_ready_ = false;   ///< matcher_ has the current map
   mbot_mapping::OccupancyGrid map_for_matcher_;
   bool seed_pending_ = false;    ///< a global start waits for its first scan
   std::vector<GlobalCandidate> seeds_;
+  double seed_seconds_ = 0.0;
 };
 
 }  // namespace mbot_localization
