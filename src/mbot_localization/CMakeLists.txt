@@ -102,7 +102,7 @@ install(TARGETS bench_mcl eval_relations eval_trajectory ${PROJECT_NAME}_core ${
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS bench/run_bench.sh bench/slam_datasets.sh scripts/record_corridor_bag.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS bench/run_bench.sh bench/slam_datasets.sh bench/mcl_datasets.sh scripts/record_corridor_bag.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # Core tests (and the config check through mbot_common's helpers): no roscore, no catkin
@@ -124,7 +124,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
   catkin_install_python(PROGRAMS test/mcl_bad_input_test.py test/mcl_bag_check.py test/offline_tools_test.py
-    test/slam_bad_input_test.py test/tf_relay.py
+    test/slam_bad_input_test.py test/tf_relay.py test/scan_mangler.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/offline_tools.test)
   add_rostest(test/mcl_known.test)
@@ -133,4 +133,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/mcl_bad_input.test)
   add_rostest(test/slam_bad_input.test)
   add_rostest(test/slam_node.test)
+  add_rostest(test/slam_mixed_beams.test)
 endif()

@@ -45,6 +45,8 @@ class MclBagCheck(unittest.TestCase):
         self.status = []
         self.bad_status = []  # messages whose state_name does not match the state constant
         self.scan_stamps = set()
+        self.beam_counts = set()
+        self.odd_scans = 0  # scans with an Inf or NaN reading
         self.tf_stamps = []
         self.last_msg = rospy.get_time()
         rospy.Subscriber("/ground_truth/odom", Odometry, self.on_gt, queue_size=500)
@@ -76,6 +78,9 @@ class MclBagCheck(unittest.TestCase):
     def on_scan(self, m):
         with self.lock:
             self.scan_stamps.add(round(m.header.stamp.to_sec(), 6))
+            self.beam_counts.add(len(m.ranges))
+            if any(math.isinf(r) or math.isnan(r) for r in m.ranges):
+                self.odd_scans += 1
 
     def on_tf(self, m):
         with self.lock:
@@ -120,6 +125,11 @@ class MclBagCheck(unittest.TestCase):
             bad_status = list(self.bad_status)
             tf_stamps = list(self.tf_stamps)
             scans = set(self.scan_stamps)
+            beam_counts, odd_scans = set(self.beam_counts), self.odd_scans
+        # ~mixed_scans: the scans must really have come with mixed beam counts and Inf / NaN readings.
+        if rospy.get_param("~mixed_scans", False):
+            self.assertGreaterEqual(len(beam_counts), 2, "scans with one beam count only: %s" % sorted(beam_counts))
+            self.assertGreater(odd_scans, 50, "too few scans with Inf / NaN readings")
         self.assertEqual(bad_status, [], "state_name does not match state")
         self.assertGreater(len(errs), 300, "too few poses with ground truth (%d)" % len(errs))
         tol = rospy.get_param("/%s/transform_tolerance" % rospy.get_param("~node", "mcl_node"))
