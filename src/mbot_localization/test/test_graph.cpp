@@ -443,3 +443,53 @@ TEST(Slam, OdometryFarFromTheOriginGivesTheSameResult) {
   EXPECT_EQ(cb, ca);
   EXPECT_LT(cb, 200000u);  // a grid reaching back to the origin would hold > 10^8 cells
 }
+
+TEST(Slam, OffCentreLaserIsPlacedThroughItsMounting) {
+  // The laser sits 0.15 m ahead, 0.08 m right of the base, turned 0.4 rad: the scans are taken
+  // from there. Given the mounting, SLAM tracks the base as well as with a centred laser; told
+  // the laser is centred, it does not (so the mounting really is used).
+  const auto room = test_world::room();
+  const Drive d = lapDrive(2);
+  const Pose2D mount{0.15, -0.08, 0.4};
+  auto run = [&](const Pose2D& told) {
+    SlamOptions o = defaultSlamOptions();
+    o.local_map_nodes = 8;
+    o.loop_min_path = 3.0;
+    Slam slam(o);
+    for (size_t k = 0; k < d.truth.size(); ++k) {
+      slam.addScan(test_world::scanFrom(room, compose(d.truth[k], mount)), d.odom[k], d.odom[k], told);
+    }
+    return rmsInFirstFrame(slam.trajectory(), d);
+  };
+  EXPECT_LT(run(mount), 0.03);
+  EXPECT_GT(run(Pose2D()), 0.06);
+}
+
+TEST(Slam, OdometryJumpsAreAbsorbed) {
+  // Wheel slip: at two moments odometry jumps 0.25 m / 0.15 rad that the robot never moved (and
+  // keeps the offset). Scan matching must take the robot's real motion, not the jump.
+  const auto room = test_world::room();
+  Drive d = lapDrive(2);
+  const size_t n = d.truth.size();
+  Pose2D w;  // odometry frame offset accumulated by the jumps
+  for (size_t k = 0; k < n; ++k) {
+    if (k == n / 3 || k == 2 * n / 3) {
+      // A jump in the robot frame at that moment; odometry then integrates on from there.
+      w = compose(compose(compose(w, d.odom[k]), Pose2D{0.25, 0.0, 0.15}), mbot_common::inverse(d.odom[k]));
+    }
+    d.odom[k] = compose(w, d.odom[k]);
+  }
+  SlamOptions o = defaultSlamOptions();
+  o.local_map_nodes = 8;
+  o.loop_min_path = 3.0;
+  Slam slam(o);
+  for (size_t k = 0; k < n; ++k) slam.addScan(test_world::scanFrom(room, d.truth[k]), d.odom[k], d.odom[k], Pose2D());
+  const auto traj = slam.trajectory();
+  // Against the truth in the first pose's frame (the odometry is not the truth after a jump).
+  double s2 = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    const Pose2D e = between(traj.front(), traj[k]), t = between(d.truth.front(), d.truth[k]);
+    s2 += std::pow(std::hypot(e.x - t.x, e.y - t.y), 2);
+  }
+  EXPECT_LT(std::sqrt(s2 / n), 0.03);
+}
