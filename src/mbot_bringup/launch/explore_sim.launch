@@ -6,7 +6,7 @@
        roslaunch mbot_bringup explore_sim.launch world:=maze speedup:=4 seed:=0 output:=DIR rviz:=false
 
        Arguments:
-         world      built-in world (empty | convex | maze | maze_gen | corridor_loop) or a map_server YAML (maze)
+         world      built-in world (empty | convex | maze | maze_gen | corridor_loop | large_floor) or a map_server YAML (maze)
          speedup    simulated s per wall s (4; 1 = real time; tested up to 5)
          seed       the simulator's noise seed (0)
          output     directory of map.yaml/.pgm, world.yaml/.pgm, path.csv, report.json

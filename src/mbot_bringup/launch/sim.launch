@@ -6,7 +6,7 @@
        value; meanings in mbot_sim's README): resolution, unknown_is_wall, maze_seed, maze_cells,
        maze_cells_y, maze_cell_size, maze_wall_thickness, maze_loops, maze_rooms, maze_start,
        maze_closed_rooms, maze_boxed_start, start_x, start_y, start_yaw. -->
-  <arg name="world" default="maze"/>            <!-- empty | convex | maze | maze_gen | corridor_loop | path/to/map.yaml -->
+  <arg name="world" default="maze"/>            <!-- empty | convex | maze | maze_gen | corridor_loop | large_floor | path/to/map.yaml -->
   <arg name="rviz" default="true"/>
   <arg name="speedup" default="1.0"/>           <!-- simulated s per wall s; 0 = as fast as possible -->
   <arg name="seed" default="0"/>

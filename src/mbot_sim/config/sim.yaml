@@ -3,7 +3,7 @@
 # launch/sim_core.launch); its controller (~controller) is mbot_firmware_bridge's.
 
 # --- world and time ---
-world: maze                # built-in world (empty | convex | maze | maze_gen | corridor_loop) or the path of a map_server YAML
+world: maze                # built-in world (empty | convex | maze | maze_gen | corridor_loop | large_floor) or the path of a map_server YAML
 resolution: 0.01           # built-in world grid resolution [m], 0.005..0.1
 unknown_is_wall: true      # a map YAML's unknown cells (neither free nor occupied, 205 in trinary PGM) are walls
 seed: 1                    # seed of every noise generator (same seed + same commands = same output)

@@ -6,7 +6,7 @@
 
        World arguments (empty = the value of config/sim.yaml, where every default lives; see the
        README's parameter table):
-         world                empty | convex | maze | maze_gen | corridor_loop | path of a map_server YAML
+         world                empty | convex | maze | maze_gen | corridor_loop | large_floor | path of a map_server YAML
          resolution           built-in world grid resolution [m], 0.005..0.1
          unknown_is_wall      true | false: a map YAML's unknown cells are walls
          maze_seed            maze_gen: seed of the maze (same arguments = same maze)
@@ -22,7 +22,7 @@
        Start pose (empty = sim.yaml's, the world origin facing +x):
          start_x, start_y     [m] in map
          start_yaw            [rad] -->
-  <arg name="world" default="maze" doc="empty | convex | maze | maze_gen | corridor_loop | path of a map_server YAML"/>
+  <arg name="world" default="maze" doc="empty | convex | maze | maze_gen | corridor_loop | large_floor | path of a map_server YAML"/>
   <arg name="seed" default="1"/>
   <arg name="speedup" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>
   <arg name="calibration" default="$(find mbot_firmware_bridge)/config/calibration_default.yaml"

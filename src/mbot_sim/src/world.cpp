@@ -205,6 +205,114 @@ GridWorld makeCorridorLoop(double res) {
   return g;
 }
 
+// Frees every cell whose centre lies strictly inside [x0, x1] x [y0, y1]: an opening cut
+// through walls already drawn.
+void clearBox(GridWorld& g, double x0, double y0, double x1, double y1) {
+  const double res = g.resolution();
+  const int cx0 = std::max(0, static_cast<int>(std::floor((x0 - g.originX()) / res)));
+  const int cy0 = std::max(0, static_cast<int>(std::floor((y0 - g.originY()) / res)));
+  const int cx1 = std::min(g.width() - 1, static_cast<int>(std::floor((x1 - g.originX()) / res)));
+  const int cy1 = std::min(g.height() - 1, static_cast<int>(std::floor((y1 - g.originY()) / res)));
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      const auto [px, py] = g.cellCentre(cx, cy);
+      if (px > x0 && px < x1 && py > y0 && py < y1) g.setOccupied(cx, cy, false);
+    }
+  }
+}
+
+GridWorld makeLargeFloor(double res) {
+  // A 50 m x 50 m office floor: outer walls (0.2 m) on x, y = -10 and 40, inner walls 0.1 m, all
+  // given by their centre lines. The big loop is the 2 m corridor ring between the rectangles
+  // [-5, 29] x [-1, 23] and [-3, 27] x [1, 21] (centre lines y = 0 and 22, x = -4 and 28: 108 m);
+  // south of it a band of rooms 9 m deep, west of it one 5 m deep, east of it a lab, two offices
+  // and an 11 m x 11 m hall; inside it rows of offices north and south of an open-plan office
+  // [-3, 27] x [7, 15] with columns and desks. North, a 9 m spur corridor (x = 6) leads to a
+  // 50 m corridor (y = 33) with rooms on both sides. Rooms differ in size and their doors
+  // (0.9-1.2 m) are placed irregularly and the loop's corners differ (doors straight ahead at
+  // the south-east and north-east, a column at the south-west), so no two places look alike;
+  // the south corridor has a 9 m stretch with no door on either side (x in [14, 22.5]).
+  // Start (0, 0): on the south corridor's centre line, 4 m east of the south-west corner.
+  struct Segment { double x1, y1, x2, y2; };
+  struct Door { double x, y, width; bool in_wall_along_x; };  // centre of the opening
+  struct Box { double x0, y0, x1, y1; };
+  static const Segment kWalls[] = {
+      // the ring around the central block, and the bands beyond it
+      {-10, -1, 40, -1}, {-10, 23, 40, 23}, {-5, -10, -5, 23}, {29, -1, 29, 23},
+      {-3, 1, 27, 1}, {27, 1, 27, 21}, {27, 21, -3, 21}, {-3, 21, -3, 1},
+      // the central block: the open-plan office between a south and a north row of rooms
+      {-3, 7, 27, 7}, {-3, 15, 27, 15},
+      {3, 1, 3, 7}, {8, 1, 8, 7}, {16, 1, 16, 7}, {21, 1, 21, 7},
+      {4, 15, 4, 21}, {10, 15, 10, 21}, {19, 15, 19, 21},
+      // south band (rooms S1..S8 from the west), west band (W1..W4 from the south)
+      {1, -10, 1, -1}, {5, -10, 5, -1}, {12, -10, 12, -1}, {20, -10, 20, -1}, {24, -10, 24, -1},
+      {33, -10, 33, -1},
+      {-10, 5, -5, 5}, {-10, 9, -5, 9}, {-10, 16, -5, 16},
+      // east band: lab (y < 7), two offices, hall (y > 12)
+      {29, 7, 40, 7}, {29, 12, 40, 12}, {35, 7, 35, 12},
+      // north: the spur (x = 6), rooms either side of it, the north corridor (y = 33), its rooms
+      {5, 23, 5, 32}, {7, 23, 7, 32}, {-2, 23, -2, 32}, {-2, 27.5, 5, 27.5}, {7, 27.5, 14, 27.5},
+      {14, 23, 14, 32}, {22, 23, 22, 32}, {31, 23, 31, 32},
+      {-10, 32, 40, 32}, {-10, 34, 40, 34},
+      {-3, 34, -3, 40}, {4, 34, 4, 40}, {12, 34, 12, 40}, {18, 34, 18, 40}, {27, 34, 27, 40},
+      {33, 34, 33, 40},
+  };
+  static const Door kDoors[] = {
+      // south corridor, south side (S2..S7), and the suites S1-S2, S8-lab
+      {-1.5, -1, 0.9, true}, {3.5, -1, 0.9, true}, {10.5, -1, 1.0, true}, {13, -1, 1.2, true},
+      {23, -1, 0.9, true}, {28, -1, 1.0, true}, {-5, -6, 0.9, false}, {36.5, -1, 1.0, true},
+      // south corridor, north side; open-plan office (west, east, from two rooms)
+      {1, 1, 0.9, true}, {6.5, 1, 1.0, true}, {9, 1, 1.0, true}, {24.5, 1, 1.0, true},
+      {-3, 11, 1.2, false}, {27, 11, 1.2, false}, {18.5, 7, 1.0, true}, {14.5, 15, 1.0, true},
+      // north corridor, south side, and north side (the spur's opening is 1.8 m)
+      {2, 21, 0.9, true}, {8, 21, 1.0, true}, {17, 21, 1.0, true}, {25, 21, 0.9, true},
+      {1.5, 23, 0.9, true}, {6, 23, 1.8, true}, {17.5, 23, 1.0, true}, {28, 23, 1.0, true},
+      // west corridor (W1..W4); east corridor (lab, office, the hall's two doors), office suite
+      {-5, 2.5, 0.9, false}, {-5, 7.5, 0.9, false}, {-5, 12.5, 1.0, false}, {-5, 21, 0.9, false},
+      {29, 4, 1.2, false}, {29, 9.5, 0.9, false}, {29, 14, 1.2, false}, {29, 20.5, 1.0, false},
+      {35, 10.5, 0.9, false},
+      // the spur's side doors; the north corridor's south and north sides
+      {7, 25, 0.9, false}, {7, 30, 0.9, false},
+      {-6, 32, 1.0, true}, {0, 32, 0.9, true}, {6, 32, 1.8, true}, {20, 32, 1.0, true},
+      {35, 32, 1.0, true},
+      {-6.5, 34, 0.9, true}, {0.5, 34, 0.9, true}, {8, 34, 1.0, true}, {15, 34, 0.9, true},
+      {22.5, 34, 1.2, true}, {30, 34, 0.9, true}, {36.5, 34, 1.0, true},
+  };
+  static const Box kClutter[] = {
+      // against corridor walls (>= 0.55 m from the centre lines)
+      {4.3, 0.55, 4.9, 0.95}, {28.55, 16.5, 28.95, 17.7}, {20.0, 21.05, 21.2, 21.45},
+      {-4.95, 15.0, -4.55, 16.2}, {-4.95, -0.95, -4.55, -0.55},
+      // open-plan office: four columns, five desks
+      {0.3, 10.8, 0.7, 11.2}, {6.8, 10.8, 7.2, 11.2}, {13.3, 10.8, 13.7, 11.2}, {19.8, 10.8, 20.2, 11.2},
+      {1.8, 8.2, 3.4, 9.0}, {9.0, 12.8, 11.5, 13.6}, {15.5, 8.4, 18.5, 9.2}, {22.5, 12.4, 24.1, 13.2},
+      {4.0, 12.6, 4.8, 14.2},
+      // meeting room S5 (table, column), hall (three columns, a stage), lab benches
+      {14.5, -6.5, 17.5, -4.5}, {15.8, -9.0, 16.2, -8.6},
+      {32.75, 15.25, 33.25, 15.75}, {36.25, 15.25, 36.75, 15.75}, {32.75, 19.25, 33.25, 19.75},
+      {38.3, 16.5, 39.3, 19.5}, {31, 2.2, 37, 3.0}, {31, 5.0, 37, 5.6},
+      // shelves in W3 and the library, a desk in S2, boxes in the store S7
+      {-9.9, 9.6, -9.4, 11.8}, {-9, 26, -3, 26.4}, {-9, 28.5, -3, 28.9}, {-3.5, -7.0, -1.5, -6.2},
+      {26, -8, 27, -7}, {29.2, -6, 30.4, -5}, {31, -3.5, 32, -2.5},
+  };
+  GridWorld g = boundedGrid(-10.3, -10.3, 40.3, 40.3, res);
+  const double outer = 0.2, inner = 0.1;
+  g.addWall(-10, -10, 40, -10, outer);
+  g.addWall(40, -10, 40, 40, outer);
+  g.addWall(40, 40, -10, 40, outer);
+  g.addWall(-10, 40, -10, -10, outer);
+  for (const auto& w : kWalls) g.addWall(w.x1, w.y1, w.x2, w.y2, inner);
+  for (const auto& d : kDoors) {
+    const double along = 0.5 * d.width, across = 0.15;  // beyond the 0.1 m wall
+    if (d.in_wall_along_x) {
+      clearBox(g, d.x - along, d.y - across, d.x + along, d.y + across);
+    } else {
+      clearBox(g, d.x - across, d.y - along, d.x + across, d.y + along);
+    }
+  }
+  for (const auto& b : kClutter) g.fillConvexPolygon({{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}});
+  return g;
+}
+
 GridWorld makeConvex(double res) {
   GridWorld g = boundedGrid(-2.3, -2.3, 3.3, 3.3, res);
   // Octagonal room around (0.5, 0.5), flat sides 2.5 m from the centre.
@@ -517,7 +625,7 @@ void saveMapYaml(const std::string& yaml_path, const mbot_common::GridGeometry& 
   if (!pgm || !yaml) throw WorldError("map file '" + yaml_path + "': write failed");
 }
 
-std::vector<std::string> builtinWorldNames() { return {"empty", "convex", "maze", "maze_gen", "corridor_loop"}; }
+std::vector<std::string> builtinWorldNames() { return {"empty", "convex", "maze", "maze_gen", "corridor_loop", "large_floor"}; }
 
 GridWorld makeBuiltinWorld(const std::string& name, double resolution) {
   return makeBuiltinWorld(name, resolution, MazeOptions());
@@ -540,8 +648,10 @@ GridWorld makeBuiltinWorld(const std::string& name, double resolution, const Maz
     g = makeMazeWorld(maze, resolution);
   } else if (name == "corridor_loop") {
     g = makeCorridorLoop(resolution);
+  } else if (name == "large_floor") {
+    g = makeLargeFloor(resolution);
   } else {
-    throw WorldError("unknown built-in world '" + name + "' (expected empty, convex, maze, maze_gen or corridor_loop)");
+    throw WorldError("unknown built-in world '" + name + "' (expected empty, convex, maze, maze_gen, corridor_loop or large_floor)");
   }
   g.setName(name);
   return g;

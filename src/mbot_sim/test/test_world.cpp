@@ -1,6 +1,7 @@
 // World grid: exact ray casting, distance field, built-in worlds, map_server file loading.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "mbot_sim/world.h"
 
@@ -145,6 +147,59 @@ TEST(World, BuiltinWorldsHaveAFreeStartAndRoomForTheSquare) {
       }
       EXPECT_NEAR(g.clearance(28.0, 3.0), 0.95, 0.02);  // the east corridor
       EXPECT_NEAR(g.clearance(14.0, 6.0), 0.95, 0.02);  // the north one
+      continue;
+    }
+    if (name == "large_floor") {
+      // 50 m x 50 m: the outer walls' centre lines on x, y = -10 and 40, faces 0.1 m inside.
+      EXPECT_NEAR(g.width() * g.resolution(), 50.6, 0.05);
+      EXPECT_NEAR(g.height() * g.resolution(), 50.6, 0.05);
+      EXPECT_NEAR(g.clearance(0.0, 0.0), 0.95, 0.02);  // the start: mid-corridor
+      // The 108 m loop's centre lines are free (>= 0.55 m: cabinets along the walls), and the
+      // south corridor is plain for x in [14, 22.5]: both walls 0.95 m away, nothing else.
+      const double loop[5][2] = {{-4, 0}, {28, 0}, {28, 22}, {-4, 22}, {-4, 0}};
+      double loop_length = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        const double dx = loop[k + 1][0] - loop[k][0], dy = loop[k + 1][1] - loop[k][1];
+        const double len = std::hypot(dx, dy);
+        loop_length += len;
+        for (double s = 0.0; s <= len; s += 0.05) {
+          const double x = loop[k][0] + dx * s / len, y = loop[k][1] + dy * s / len;
+          ASSERT_GE(g.clearance(x, y), 0.54) << x << ", " << y;
+        }
+      }
+      EXPECT_DOUBLE_EQ(loop_length, 108.0);
+      for (double x = 14.0; x <= 22.5; x += 0.25) EXPECT_NEAR(g.clearance(x, 0.0), 0.95, 0.02) << x;
+      // Walls, doors and clutter by ray: the block's south wall; through a door into the room
+      // behind it (its far wall at y = 6.95); through the meeting room's door to the south outer
+      // wall (face y = -9.9), and its table; through another south room's door to the outer
+      // wall; through the hall's door to the east outer wall; through the open-plan office's
+      // door to a column; up the spur to the north corridor's far wall.
+      EXPECT_NEAR(g.castRay(0.0, 0.0, M_PI / 2, 50.0), 0.95, 0.02);
+      EXPECT_NEAR(g.castRay(1.0, 0.0, M_PI / 2, 50.0), 6.95, 0.02);
+      EXPECT_NEAR(g.castRay(13.0, 0.0, -M_PI / 2, 50.0), 9.9, 0.02);
+      EXPECT_NEAR(g.castRay(16.0, -3.0, -M_PI / 2, 50.0), 1.5, 0.02);
+      EXPECT_NEAR(g.castRay(3.5, 0.0, -M_PI / 2, 50.0), 9.9, 0.02);
+      EXPECT_NEAR(g.castRay(28.0, 14.0, 0.0, 50.0), 11.9, 0.02);
+      EXPECT_NEAR(g.castRay(-4.0, 11.0, 0.0, 50.0), 4.3, 0.02);
+      EXPECT_NEAR(g.castRay(6.0, 22.0, M_PI / 2, 50.0), 11.95, 0.02);
+      EXPECT_NEAR(g.castRay(2.0, 0.0, M_PI / 2, 50.0), 0.95, 0.02);  // no door at x = 2
+      // Not symmetric: the 360-beam, 12 m scans at the loop's four corners differ from each
+      // other under every rotation by a multiple of 90 degrees (mean difference > 0.3 m).
+      std::vector<std::vector<double>> scans;
+      for (int k = 0; k < 4; ++k) {
+        std::vector<double> r(360);
+        for (int b = 0; b < 360; ++b) r[b] = std::min(12.0, g.castRay(loop[k][0], loop[k][1], b * M_PI / 180, 12.0));
+        scans.push_back(r);
+      }
+      for (int i = 0; i < 4; ++i) {
+        for (int j = i + 1; j < 4; ++j) {
+          for (int rot = 0; rot < 360; rot += 90) {
+            double diff = 0.0;
+            for (int b = 0; b < 360; ++b) diff += std::abs(scans[i][b] - scans[j][(b + rot) % 360]) / 360;
+            EXPECT_GT(diff, 0.3) << "corners " << i << " and " << j << " rotated " << rot;
+          }
+        }
+      }
       continue;
     }
     // The 1 m square forward-left, with the robot's 0.1 m radius and margin.

@@ -93,7 +93,8 @@ GridWorld loadMapYaml(const std::string& yaml_path, bool unknown_is_wall = true)
 /// be written.
 void saveMapYaml(const std::string& yaml_path, const mbot_common::GridGeometry& geo, const std::vector<int8_t>& cells);
 
-/// Names of the built-in worlds: "empty", "convex", "maze", "maze_gen".
+/// Names of the built-in worlds: "empty", "convex", "maze", "maze_gen", "corridor_loop",
+/// "large_floor".
 std::vector<std::string> builtinWorldNames();
 /// A built-in world at `resolution` [m]:
 ///  - empty:  a 4 x 4 m arena (wall centre lines at x, y = -1.5 and 2.5), walls 0.05 m;
@@ -102,7 +103,12 @@ std::vector<std::string> builtinWorldNames();
 ///  - maze:   a BotLab-style 5 x 5 cell maze, 3 x 3 m, 0.6 m corridors, 0.05 m walls, with the
 ///            start (0, 0) in the middle of the west column;
 ///  - maze_gen: a generated maze (mbot_sim/maze_generator.h) from `maze`, the start cell's
-///            centre at (0, 0) (default MazeOptions in the overload without `maze`).
+///            centre at (0, 0) (default MazeOptions in the overload without `maze`);
+///  - corridor_loop: a 68 m loop of plain 2 m corridors around a 26 m x 4 m block;
+///  - large_floor: a 50 x 50 m office floor (outer walls on x, y = -10 and 40): a 108 m loop of
+///            2 m corridors (centre lines y = 0 and 22, x = -4 and 28) with rooms, an open-plan
+///            office, a hall and a second corridor off it, doors 0.9-1.2 m, some clutter; the
+///            start (0, 0) on the south corridor's centre line.
 /// Throws WorldError for an unknown name, a resolution outside [0.005, 0.1] m or invalid maze
 /// options (the message names the parameter).
 GridWorld makeBuiltinWorld(const std::string& name, double resolution);
