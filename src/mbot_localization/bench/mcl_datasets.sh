@@ -40,27 +40,43 @@ for ds in intel aces; do
   "$mcl" "${common[@]}" --particles 1000 --init "$x0" "$y0" "$a0" 2>/dev/null | json > "$tmp/$ds.known.json"
   "$mcl" "${common[@]}" --particles 1000 --init "$x0" "$y0" "$a0" --kidnap 300 0.6 -0.4 0.8 --status-log "$tmp/st.txt" \
     2>/dev/null > "$tmp/$ds.kidnap.out"
-  for k in $(/usr/bin/python3 -c "import random; r = random.Random(1); print(' '.join('%.1f' % r.uniform(0, $span - 70) for _ in range($starts)))"); do
+  /usr/bin/python3 -c "import random; r = random.Random(1); print('\n'.join('%.1f' % r.uniform(0, $span - 70) for _ in range($starts)))" \
+    > "$tmp/$ds.starts"
+  for k in $(cat "$tmp/$ds.starts"); do
     echo "$ds: global start at $k s" >&2
     "$mcl" "${common[@]}" --global --start "$k" --duration 60 2>/dev/null | json >> "$tmp/$ds.global.json"
     "$mcl" "${common[@]}" --global --start "$k" --duration 60 --params "$tmp/report_start.yaml" 2>/dev/null | json \
       >> "$tmp/$ds.report.json"
   done
   rows+=("$(/usr/bin/python3 - "$ds" "$tmp" <<'PY'
-import json, sys
+import json, math, sys
 ds, tmp = sys.argv[1], sys.argv[2]
 def load(name):
     return [json.loads(l) for l in open("%s/%s.%s.json" % (tmp, ds, name)) if l.strip()]
+ref = [tuple(map(float, l.split())) for l in open("%s/%s.ref.txt" % (tmp, ds)) if l.strip()]
+starts = [float(l) for l in open("%s/%s.starts" % (tmp, ds)) if l.strip()]
+def moves(start):
+    # The robot travels 1 m (a turn counting 0.5 m per radian, as global_confirm_travel) within
+    # the first 10 s: a filter that updates on motion can converge within 10 s.
+    t0 = ref[0][0] + start
+    seg = [p for p in ref if t0 <= p[0] <= t0 + 10.0]
+    d = sum(math.hypot(b[1] - a[1], b[2] - a[2]) + 0.5 * abs(math.remainder(b[3] - a[3], 2 * math.pi))
+            for a, b in zip(seg, seg[1:]))
+    return d >= 1.0
 k = load("known")[0]
 out = open("%s/%s.kidnap.out" % (tmp, ds)).read()
 kid = [l for l in out.splitlines() if "status changes" in l]
 def glob(runs):
     n = len(runs)
-    ok = [r for r in runs if r.get("converged_after", -1) >= 0 and r["converged_after"] <= 10.0]
-    wrong = [r for r in runs if r.get("wrong_localized", 0) > 0]
+    conv = lambda r: 0.0 <= r.get("converged_after", -1) <= 10.0
+    ok = sum(1 for r in runs if conv(r))
+    moving = [r for r, s in zip(runs, starts) if moves(s)]
+    okm = sum(1 for r in moving if conv(r))
+    off = sum(1 for r in runs if r.get("wrong_localized", 0) > 0)
+    wrong_place = sum(1 for r in runs if r.get("localized_after", -1) >= 0 and r.get("max", 0.0) > 2.0)
     p99 = max([r["p99"] for r in runs if r.get("localized_after", -1) >= 0] or [float("nan")])
     changes = sum(r.get("status_changes", 0) for r in runs)
-    return "%d / %d | %d | %.2f | %d" % (len(ok), n, len(wrong), p99, changes)
+    return "%d / %d | %d / %d | %d | %d | %.2f | %d" % (ok, n, okm, len(moving), off, wrong_place, p99, changes)
 print("| %s | %.3f / %.2f / %.2f | %d | %s | %s | %s |" % (ds, k["median"], k["p95"], k["p99"], k["status_changes"],
       glob(load("global")), glob(load("report")), kid[0].split(":", 1)[1].strip() if kid else "?"))
 PY
@@ -69,6 +85,8 @@ done
 echo
 echo "MCL on the Kümmerle datasets ($(date +%F), $(nproc) cores; defaults; reference: the trajectory slam_offline optimised on the same log)"
 echo
-echo "| dataset | known start: median / p95 / p99 error m | status changes | ours, global: converged <= 10 s | runs ever localized > 0.5 m off | max p99 m | status changes | report start (uniform): converged <= 10 s | wrong | max p99 m | status changes | kidnapped at 300 s: status changes (s) |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+echo "Global starts: converged = localized within 0.5 m of the reference within 10 s; 'moving' = the starts where the robot travels 1 m (turns 0.5 m/rad) in those 10 s; > 0.5 m = runs with any localized pose that far off (corridor drift included); wrong place = localized more than 2 m off at some time; p99 over each run from its first localized pose."
+echo
+echo "| dataset | known start: median / p95 / p99 m | status changes | ours: converged | ... of moving | > 0.5 m | wrong place | max p99 m | status changes | report start (uniform): converged | ... of moving | > 0.5 m | wrong place | max p99 m | status changes | kidnapped at 300 s: status changes (s) |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 printf '%s\n' "${rows[@]}"

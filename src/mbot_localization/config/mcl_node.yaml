@@ -30,6 +30,7 @@ global_seed_std_xy: 0.1     # [m] std of the particles around each candidate; > 
 global_seed_std_theta: 0.05 # [rad] ... in heading; > 0
 global_candidates: 20       # distinct candidate poses kept (1 m / 20 deg apart, within 0.7 x the best score); >= 1
 global_match_sigma: 0.15    # [m] width of the scan match's hit score exp(-d^2 / 2 sigma^2); > 0
+global_likelihood_scale: 0.1 # while global, each scan's log-likelihood is multiplied by this (look-alike places survive until the data tells them apart); (0, 1]
 localized_std_xy: 0.10      # [m] localized when the estimate's x and y std are below this; > 0
 localized_std_theta: 0.15   # [rad] ... and its heading std is below this; > 0
 localized_cluster_weight: 0.6  # ... and the dominant cluster holds more than this weight fraction; (0, 1]

@@ -29,6 +29,7 @@ bool readFilterOptionsUnchecked(Get&& get, ParticleFilterOptions* o, std::string
   get("global_seed_std_theta", &o->global_seed_std_theta);
   get("global_candidates", &o->global_matcher.candidates);
   get("global_match_sigma", &o->global_matcher.sigma);
+  get("global_likelihood_scale", &o->global_likelihood_scale);
   get("localized_std_xy", &o->localized_std_xy);
   get("localized_std_theta", &o->localized_std_theta);
   get("localized_cluster_weight", &o->localized_cluster_weight);

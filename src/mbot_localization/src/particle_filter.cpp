@@ -36,6 +36,7 @@ bool ParticleFilterOptions::valid(std::string* why) const {
   if (!(refine_xy >= 0.0)) return bad("refine_xy must be >= 0 m");
   if (!(refine_heading >= 0.0)) return bad("refine_heading must be >= 0 rad");
   if (!(global_seed_std_xy > 0.0)) return bad("global_seed_std_xy must be > 0 m");
+  if (!(global_likelihood_scale > 0.0 && global_likelihood_scale <= 1.0)) return bad("global_likelihood_scale must be in (0, 1]");
   if (!(global_seed_std_theta > 0.0)) return bad("global_seed_std_theta must be > 0 rad");
   if (!global_matcher.valid(why)) return false;
   if (!(localized_std_xy > 0.0)) return bad("localized_std_xy must be > 0 m");
@@ -238,7 +239,7 @@ void ParticleFilter::refineGlobal() {
   sensor_.weigh(beams_, &spawned);
   for (size_t k = 0; k < spawn; ++k) {
     Particle p = spawned[k];
-    p.log_w = p.log_w - log_n - last_log_sum_;
+    p.log_w = opts_.global_likelihood_scale * p.log_w - log_n - last_log_sum_;
     particles_[order[particles_.size() - 1 - k]] = p;
   }
   normalizeLogWeights(&particles_);
@@ -267,6 +268,14 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
   prior_log_w_.resize(particles_.size());
   for (size_t i = 0; i < particles_.size(); ++i) prior_log_w_[i] = particles_[i].log_w;
   res.mean_likelihood = sensor_.weigh(beams_, &particles_);
+  if (global_ && opts_.global_likelihood_scale < 1.0) {
+    // Global phase: each scan counts as fewer independent beams, so look-alike places (a long
+    // corridor's stretches) stay in the cloud until the data really tells them apart, instead of
+    // the first scan's small differences deciding.
+    for (size_t i = 0; i < particles_.size(); ++i) {
+      particles_[i].log_w = prior_log_w_[i] + opts_.global_likelihood_scale * (particles_[i].log_w - prior_log_w_[i]);
+    }
+  }
   last_log_sum_ = normalizeLogWeights(&particles_);
   res.fit = fit(res.beams);
   if (global_) refineGlobal();

@@ -160,6 +160,9 @@ int main(int argc, char** argv) {
     if (!pf.globalSeeds().empty()) {
       std::printf("  global start seeded around %zu scan-match candidates (best score %.3f; %zu tiles scored, %.2f s)\n",
                   pf.globalSeeds().size(), pf.globalSeeds().front().score, pf.globalSearchNodes(), pf.globalSearchSeconds());
+      std::printf("  candidates (x y theta score):");
+      for (const GlobalCandidate& c : pf.globalSeeds()) std::printf("  %.2f %.2f %.2f %.3f", c.pose.x, c.pose.y, c.pose.theta, c.score);
+      std::printf("\n");
     }
     if (!ref.empty()) {
       const LocalizationEval e = evaluateLocalization(poses, localized_flags, ref, wrong_error);

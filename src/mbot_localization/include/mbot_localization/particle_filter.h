@@ -39,6 +39,9 @@ struct ParticleFilterOptions {
   double global_seed_std_xy = 0.1;      ///< [m], > 0
   double global_seed_std_theta = 0.05;  ///< [rad], > 0
   GlobalMatcherOptions global_matcher;
+  /// While global, every scan's log-likelihood is multiplied by this (on top of
+  /// log_likelihood_scale), (0, 1]: look-alike places survive until the data tells them apart.
+  double global_likelihood_scale = 0.1;
   // Localized / lost status from the filter's own statistics.
   double localized_std_xy = 0.10;     ///< estimate position std below this [m], > 0
   double localized_std_theta = 0.15;  ///< heading std below this [rad], > 0
