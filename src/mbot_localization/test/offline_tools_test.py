@@ -9,12 +9,17 @@
  - slam_offline on bags/corridor_loop.bag (a 68 m loop of featureless 2 m corridors, default
    options): RMS <= 10 cm (measured 5.5 cm; 43 cm when the front end slid along a corridor,
    before frontend_odom_fusion), the health line printed and no doubt raised.
+ - bags/large_floor.bag (a 50 m x 50 m office floor): slam_offline RMS <= 10 cm (measured 5.7 cm),
+   no doubt raised, a map no wider than 70 m; then mcl_offline --global on that map from 60 s in,
+   judged against SLAM's trajectory: within 0.5 m after at most 10 s, never localized farther off,
+   99th percentile error below 0.3 m.
  - eval_relations against relations made from the ground truth at the scan stamps: the MCL
    trajectory's translational error is below 2 cm, all relations used; the PNG plots are written.
  - bad arguments: a clear error and exit code 1."""
 import json
 import math
 import os
+import re
 import subprocess
 import tempfile
 import unittest
@@ -108,6 +113,34 @@ class OfflineToolsTest(unittest.TestCase):
         print("corridor_loop", json.dumps(r))
         self.assertGreater(r["evaluated"], 1300)
         self.assertLessEqual(r["rms_position"], 0.10)
+
+    def test_slam_and_global_mcl_large_floor(self):
+        # bags/large_floor.bag: a 50 m x 50 m office floor, 156 m driven (the 108 m loop, three
+        # rooms). SLAM with the defaults, then MCL's global start on the map SLAM built, judged
+        # against SLAM's own trajectory (same map frame).
+        bag = os.path.join(self.bags, "large_floor.bag")
+        p = os.path.join(self.dir, "floor.txt")
+        m = os.path.join(self.dir, "floor.yaml")
+        out, _ = tool("slam_offline", "--bag", bag, "--out-poses", p, "--out-map", m)
+        self.assertNotIn("WARNING", out)
+        size = re.search(r"map (\d+) x (\d+) at ([0-9.]+) m", out)
+        self.assertIsNotNone(size, out)
+        w, h, res = int(size.group(1)), int(size.group(2)), float(size.group(3))
+        self.assertLess(max(w, h) * res, 70.0, "the map should cover the 50 m floor, not more")
+        r = last_json(tool("eval_trajectory", "--poses", p, "--bag", bag)[0])
+        print("large_floor slam", json.dumps(r))
+        self.assertGreater(r["evaluated"], 2500)
+        self.assertLessEqual(r["rms_position"], 0.10)  # measured 5.7 cm
+        # Global localization 60 s into the drive (the robot on the loop's north corridor).
+        g = os.path.join(self.dir, "floor_global.txt")
+        out, _ = tool("mcl_offline", "--bag", bag, "--map", m, "--global", "--out-poses", g, "--reference", p,
+                      "--start", 60, "--duration", 60)
+        e = last_json(out)
+        print("large_floor global", json.dumps(e))
+        self.assertGreaterEqual(e["converged_after"], 0.0, "never localized within 0.5 m")
+        self.assertLessEqual(e["converged_after"], 10.0)
+        self.assertEqual(e["wrong_localized"], 0)
+        self.assertLess(e["p99"], 0.3)
 
     def test_slam_mapping_only(self):
         p = os.path.join(self.dir, "mapping.txt")
