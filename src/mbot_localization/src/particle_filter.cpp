@@ -14,6 +14,8 @@ using mbot_common::wrapAngle;
 namespace {
 // A turn counts as travel for global_confirm_travel at this many metres per radian.
 constexpr double kTurnToTravel = 0.5;
+// Sensor updates before the fit statistics judge a localized filter.
+constexpr size_t kFitWarmup = 100;
 // [s of scan time] between the scan-match searches of a lost filter (at least).
 constexpr double kRecoverySearchInterval = 2.0;
 }  // namespace
@@ -302,8 +304,12 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
     } else {
       fit_fast_ += opts_.alpha_fast * (res.fit - fit_fast_);
       const double sd = std::sqrt(std::max(0.0, fit_var_));
-      fit_drop = res.fit < fit_slow_ - std::max(opts_.lost_fit_drop, 2.0 * opts_.lost_fit_sigmas * sd);
-      fit_low = fit_fast_ < fit_slow_ - std::max(opts_.lost_mean_fit_drop, opts_.lost_fit_sigmas * sd);
+      // Judged only once the statistics rest on kFitWarmup updates: right after a global start
+      // converged, a spread estimated from a handful of fits is too small.
+      if (fit_count_ >= kFitWarmup) {
+        fit_drop = res.fit < fit_slow_ - std::max(opts_.lost_fit_drop, 2.0 * opts_.lost_fit_sigmas * sd);
+        fit_low = fit_fast_ < fit_slow_ - std::max(opts_.lost_mean_fit_drop, opts_.lost_fit_sigmas * sd);
+      }
       if (!fit_drop && !fit_low) {
         ++fit_count_;
         const double a = std::max(opts_.alpha_slow, 1.0 / static_cast<double>(fit_count_)), d = res.fit - fit_slow_;
@@ -427,6 +433,7 @@ void ParticleFilter::updateStatus(bool fit_drop, bool fit_low, bool low_held, do
       lost_since_ = stamp;
       lost_at_ = estimate_.pose;
       lost_odom_ = odom_ref_;
+      global_travel_ = 0.0;  // back to localized only after global_confirm_travel again
       recovery_seeds_.clear();
       next_recovery_search_ = -1e300;
     }
