@@ -10,13 +10,20 @@ namespace mbot_localization {
 namespace {
 constexpr double kBig = 1e12;  // "no obstacle" squared distance (finite: keeps the envelope exact)
 
-// 1D squared distance transform of f (Felzenszwalb & Huttenlocher 2012).
+// 1D squared distance transform of f (Felzenszwalb & Huttenlocher 2012). Points at kBig are left
+// out of the lower envelope: with n below 10^6 a finite parabola lies under every kBig one
+// everywhere on the line, so they never form it (unless all are kBig: then d is kBig too).
 void edt1d(const std::vector<double>& f, int n, std::vector<double>* d, std::vector<int>* v, std::vector<double>* z) {
-  int k = 0;
-  (*v)[0] = 0;
-  (*z)[0] = -std::numeric_limits<double>::infinity();
-  (*z)[1] = std::numeric_limits<double>::infinity();
-  for (int q = 1; q < n; ++q) {
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] >= kBig) continue;
+    if (k < 0) {
+      k = 0;
+      (*v)[0] = q;
+      (*z)[0] = -std::numeric_limits<double>::infinity();
+      (*z)[1] = std::numeric_limits<double>::infinity();
+      continue;
+    }
     double s;
     while (true) {
       const int p = (*v)[k];
@@ -31,6 +38,10 @@ void edt1d(const std::vector<double>& f, int n, std::vector<double>* d, std::vec
     (*v)[k] = q;
     (*z)[k] = s;
     (*z)[k + 1] = std::numeric_limits<double>::infinity();
+  }
+  if (k < 0) {
+    std::fill(d->begin(), d->begin() + n, kBig);
+    return;
   }
   k = 0;
   for (int q = 0; q < n; ++q) {
@@ -55,10 +66,23 @@ ObstacleDistanceField::ObstacleDistanceField(const mbot_mapping::OccupancyGrid& 
   for (size_t i = 0; i < sq.size(); ++i) sq[i] = cells[i] > 0 ? 0.0 : kBig;
   std::vector<double> f(n), d(n), z(n + 1);
   std::vector<int> v(n);
-  for (int x = 0; x < width_; ++x) {  // columns
-    for (int y = 0; y < height_; ++y) f[y] = sq[static_cast<size_t>(y) * width_ + x];
-    edt1d(f, height_, &d, &v, &z);
-    for (int y = 0; y < height_; ++y) sq[static_cast<size_t>(y) * width_ + x] = d[y];
+  // Squared distances beyond the cap (in cells, rounded up) cannot make a capped distance:
+  // they count as "no obstacle", which keeps most of the envelope work away.
+  const double cap_cells = std::ceil(max_distance * inv_res_) + 1.0, cap_sq = cap_cells * cap_cells;
+  for (int x = 0; x < width_; ++x) {  // columns: the nearest occupied cell above or below, two sweeps
+    double last = -kBig;
+    for (int y = 0; y < height_; ++y) {
+      const size_t i = static_cast<size_t>(y) * width_ + x;
+      if (sq[i] == 0.0) last = y;
+      d[y] = y - last;
+    }
+    last = kBig;
+    for (int y = height_ - 1; y >= 0; --y) {
+      const size_t i = static_cast<size_t>(y) * width_ + x;
+      if (sq[i] == 0.0) last = y;
+      const double g = std::min(d[y], last - y);
+      sq[i] = g * g <= cap_sq ? g * g : kBig;
+    }
   }
   for (int y = 0; y < height_; ++y) {  // rows
     for (int x = 0; x < width_; ++x) f[x] = sq[static_cast<size_t>(y) * width_ + x];

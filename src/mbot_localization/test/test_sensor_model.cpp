@@ -35,6 +35,25 @@ TEST(DistanceField, MatchesBruteForce) {
   EXPECT_FLOAT_EQ(f.atWorld(-100.0, 0.0), 10.0f);
 }
 
+TEST(DistanceField, CappedMatchesBruteForce) {
+  // A cap of 3.5 cells: every distance up to it exact, everything farther at the cap.
+  std::mt19937 rng(11);
+  OccupancyGrid g(41, 29, 0.1, 0.0, 0.0);
+  std::uniform_int_distribution<int> u(0, 99);
+  for (int cy = 0; cy < g.height(); ++cy)
+    for (int cx = 0; cx < g.width(); ++cx) g.set(cx, cy, u(rng) < 2 ? 50 : -20);
+  const ObstacleDistanceField f(g, 0.35);
+  for (int cy = 0; cy < g.height(); ++cy) {
+    for (int cx = 0; cx < g.width(); ++cx) {
+      double best = 0.35;
+      for (int oy = 0; oy < g.height(); ++oy)
+        for (int ox = 0; ox < g.width(); ++ox)
+          if (g.at(ox, oy) > 0) best = std::min(best, 0.1 * std::hypot(ox - cx, oy - cy));
+      ASSERT_NEAR(f.at(cx, cy), best, 1e-5) << cx << "," << cy;
+    }
+  }
+}
+
 TEST(DistanceField, CapAndEmptyGrid) {
   OccupancyGrid g(10, 10, 0.1, 0.0, 0.0);  // all unknown: no obstacle
   const ObstacleDistanceField f(g, 0.7);
