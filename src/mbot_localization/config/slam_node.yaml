@@ -95,6 +95,8 @@ lost_fit_drop: 0.1          # ... and the update's fit (posterior-weighted per-b
 lost_mean_fit_drop: 0.03    # ... and the fit's fast average (alpha_fast) is not more than this below it; [0, 1], 1 = off
 lost_fit_sigmas: 4.0        # both margins are at least this many long-run std of the fit (one update: twice as many); >= 0
 lost_hold_time: 1.0         # [s] a localized filter reports lost when the fast average stays below its margin this long (or one update drops below its own); >= 0
+lost_long_sigmas: 2.0       # ... or when the fast average stays more than this many long-run std below the mean ...; >= 0
+lost_long_time: 10.0        # [s] ... for this long; > 0
 recovery_radius: 1.0        # [m] lost: random particles around the estimate at the moment it got lost, in a disc of this radius; 0 = the whole map; >= 0
 recovery_growth: 0.5        # [m/s] ... growing this fast while lost; >= 0
 recovery_delay: 3.0         # [s] ... starting this long after the filter got lost; >= 0

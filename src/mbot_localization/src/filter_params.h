@@ -38,6 +38,8 @@ bool readFilterOptionsUnchecked(Get&& get, ParticleFilterOptions* o, std::string
   get("lost_mean_fit_drop", &o->lost_mean_fit_drop);
   get("lost_fit_sigmas", &o->lost_fit_sigmas);
   get("lost_hold_time", &o->lost_hold_time);
+  get("lost_long_sigmas", &o->lost_long_sigmas);
+  get("lost_long_time", &o->lost_long_time);
   get("global_confirm_travel", &o->global_confirm_travel);
   get("recovery_radius", &o->recovery_radius);
   get("recovery_growth", &o->recovery_growth);

@@ -50,6 +50,8 @@ bool ParticleFilterOptions::valid(std::string* why) const {
   if (!(lost_mean_fit_drop >= 0.0 && lost_mean_fit_drop <= 1.0)) return bad("lost_mean_fit_drop must be in [0, 1]");
   if (!(lost_fit_sigmas >= 0.0)) return bad("lost_fit_sigmas must be >= 0");
   if (!(lost_hold_time >= 0.0)) return bad("lost_hold_time must be >= 0 s");
+  if (!(lost_long_sigmas >= 0.0)) return bad("lost_long_sigmas must be >= 0");
+  if (!(lost_long_time > 0.0)) return bad("lost_long_time must be > 0 s");
   if (!(global_confirm_travel >= 0.0)) return bad("global_confirm_travel must be >= 0 m");
   if (!(recovery_radius >= 0.0)) return bad("recovery_radius must be >= 0 m (0: the whole map)");
   if (!(recovery_growth >= 0.0)) return bad("recovery_growth must be >= 0 m/s");
@@ -134,7 +136,7 @@ void ParticleFilter::reset() {
   w_slow_ = w_fast_ = 0.0;
   fit_slow_ = fit_fast_ = fit_var_ = 0.0;
   fit_count_ = 0;
-  low_since_ = -1.0;
+  low_since_ = dim_since_ = -1.0;
   global_travel_ = 0.0;
   global_odom_valid_ = false;
   known_start_ = false;
@@ -295,7 +297,7 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
   // fits must not lower the reference it is judged against. The margins scale with the fit's
   // own spread, so a cluttered building (people, glass, a map with holes) is judged against
   // its usual dips, a clean simulator against its small ones.
-  bool fit_drop = false, fit_low = false;
+  bool fit_drop = false, fit_low = false, fit_dim = false;
   if (!global_ && opts_.alpha_slow > 0.0) {
     if (fit_count_ == 0) {
       fit_slow_ = fit_fast_ = res.fit;
@@ -309,6 +311,7 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
       if (fit_count_ >= kFitWarmup) {
         fit_drop = res.fit < fit_slow_ - std::max(opts_.lost_fit_drop, 2.0 * opts_.lost_fit_sigmas * sd);
         fit_low = fit_fast_ < fit_slow_ - std::max(opts_.lost_mean_fit_drop, opts_.lost_fit_sigmas * sd);
+        fit_dim = fit_fast_ < fit_slow_ - std::max(opts_.lost_mean_fit_drop, opts_.lost_long_sigmas * sd);
       }
       if (!fit_drop && !fit_low) {
         ++fit_count_;
@@ -323,7 +326,15 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
   } else if (low_since_ < 0.0) {
     low_since_ = scan.stamp;
   }
-  const bool low_held = fit_low && scan.stamp - low_since_ >= opts_.lost_hold_time;
+  if (!fit_dim) {
+    dim_since_ = -1.0;
+  } else if (dim_since_ < 0.0) {
+    dim_since_ = scan.stamp;
+  }
+  // Lost after lost_hold_time clearly low, or after lost_long_time moderately low (a track that
+  // slipped off by a metre: Intel, a 40 s stretch at a third of the usual fit).
+  const bool low_held = (fit_low && scan.stamp - low_since_ >= opts_.lost_hold_time) ||
+                        (fit_dim && scan.stamp - dim_since_ >= opts_.lost_long_time);
   // Travel while not localized, for the convergence test.
   if (status_ != LocalizationStatus::kLocalized && global_odom_valid_) {
     const double dx = odom_at_start.x - global_odom_.x, dy = odom_at_start.y - global_odom_.y;
@@ -450,7 +461,7 @@ void ParticleFilter::updateStatus(bool fit_drop, bool fit_low, bool low_held, do
   const bool confirmed = known_start_ || global_travel_ >= opts_.global_confirm_travel;
   if (tight && plausible && confirmed) {
     status_ = LocalizationStatus::kLocalized;
-    low_since_ = -1.0;
+    low_since_ = dim_since_ = -1.0;
     known_start_ = false;
     lost_since_ = -1.0;
     if (global_) {

@@ -59,6 +59,10 @@ struct ParticleFilterOptions {
   /// The fast average must stay below its margin this long before a localized filter reports
   /// lost [s of scan time], >= 0.
   double lost_hold_time = 1.0;
+  /// ... or when it stays more than lost_long_sigmas long-run std below the mean (>= 0) for
+  /// lost_long_time [s of scan time] (> 0).
+  double lost_long_sigmas = 2.0;
+  double lost_long_time = 10.0;
   /// A global start reports localized only once the cloud stayed tight while the robot moved
   /// this far [m; a turn counts 0.5 m per radian], >= 0.
   double global_confirm_travel = 1.0;
@@ -212,6 +216,7 @@ class ParticleFilter {
   double fit_slow_ = 0.0, fit_fast_ = 0.0, fit_var_ = 0.0;
   size_t fit_count_ = 0;
   double low_since_ = -1.0;      ///< scan stamp since which the fast fit is low (-1: it is not)
+  double dim_since_ = -1.0;      ///< ... below the lost_long_sigmas margin
   double global_travel_ = 0.0;   ///< travel while the global cloud is tight
   mbot_common::Pose2D global_odom_;
   bool global_odom_valid_ = false;
