@@ -87,25 +87,15 @@ const ParticleFilterOptions& checked(const ParticleFilterOptions& o) {
 }
 }  // namespace
 
-namespace {
-// A complete set of sensor options to construct with before the laser is known.
-SensorModelOptions nominalSensor(const SensorModelOptions& o) {
-  SensorModelOptions r;
-  resolveSensorModelDefaults(o, nullptr, 0.05, SensorDefaultsRule(), &r);
-  return r;
-}
-}  // namespace
-
 ParticleFilter::ParticleFilter(const ParticleFilterOptions& opts)
     : opts_(checked(opts)),
       requested_sensor_(opts.sensor),
       action_(opts.action),
-      sensor_(nominalSensor(opts.sensor)),
+      sensor_(opts.sensor),  // unset values: a nominal laser's until the first scan
       rng_(opts.seed != 0 ? opts.seed : std::random_device()()) {}
 
 void ParticleFilter::setMap(const mbot_mapping::OccupancyGrid& grid) {
   free_ = FreeSpaceSampler(grid);
-  map_for_matcher_ = grid;
   matcher_ready_ = false;
   have_map_ = true;
   if (requested_sensor_.hasUnset()) {
@@ -137,8 +127,8 @@ void ParticleFilter::reset() {
   fit_slow_ = fit_fast_ = fit_var_ = 0.0;
   fit_count_ = 0;
   low_since_ = dim_since_ = -1.0;
-  global_travel_ = 0.0;
-  global_odom_valid_ = false;
+  confirm_travel_ = 0.0;
+  travel_odom_valid_ = false;
   known_start_ = false;
   lost_since_ = -1.0;
   recovery_seeds_.clear();
@@ -192,8 +182,14 @@ bool ParticleFilter::initializeGlobal() {
 void ParticleFilter::ensureMatcher() {
   if (matcher_ready_) return;
   matcher_ = GlobalMatcher(opts_.global_matcher);
-  matcher_.setMap(map_for_matcher_);
+  matcher_.setMap(map());
   matcher_ready_ = true;
+}
+
+Particle ParticleFilter::aroundCandidate(const Pose2D& c, double log_w, std::normal_distribution<double>& n01) {
+  const double x = c.x + opts_.global_seed_std_xy * n01(rng_);
+  const double y = c.y + opts_.global_seed_std_xy * n01(rng_);
+  return {x, y, wrapAngle(c.theta + opts_.global_seed_std_theta * n01(rng_)), log_w};
 }
 
 void ParticleFilter::seedGlobal() {
@@ -209,8 +205,7 @@ void ParticleFilter::seedGlobal() {
   size_t i = 0;
   for (const GlobalCandidate& c : seeds_) {
     for (size_t k = 0; k < per; ++k, ++i) {
-      particles_[i] = {c.pose.x + opts_.global_seed_std_xy * n01(rng_), c.pose.y + opts_.global_seed_std_xy * n01(rng_),
-                       wrapAngle(c.pose.theta + opts_.global_seed_std_theta * n01(rng_)), lw};
+      particles_[i] = aroundCandidate(c.pose, lw, n01);
     }
   }
   for (; i < n; ++i) {
@@ -336,12 +331,12 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
   const bool low_held = (fit_low && scan.stamp - low_since_ >= opts_.lost_hold_time) ||
                         (fit_dim && scan.stamp - dim_since_ >= opts_.lost_long_time);
   // Travel while not localized, for the convergence test.
-  if (status_ != LocalizationStatus::kLocalized && global_odom_valid_) {
-    const double dx = odom_at_start.x - global_odom_.x, dy = odom_at_start.y - global_odom_.y;
-    global_travel_ += std::hypot(dx, dy) + std::abs(wrapAngle(odom_at_start.theta - global_odom_.theta)) * kTurnToTravel;
+  if (status_ != LocalizationStatus::kLocalized && travel_odom_valid_) {
+    const double dx = odom_at_start.x - travel_odom_.x, dy = odom_at_start.y - travel_odom_.y;
+    confirm_travel_ += std::hypot(dx, dy) + std::abs(wrapAngle(odom_at_start.theta - travel_odom_.theta)) * kTurnToTravel;
   }
-  global_odom_ = odom_at_start;
-  global_odom_valid_ = true;
+  travel_odom_ = odom_at_start;
+  travel_odom_valid_ = true;
   res.ess = effectiveSampleSize(particles_);
   estimate_ = estimatePose(particles_, opts_.cluster);
   updateStatus(fit_drop, fit_low, low_held, scan.stamp);
@@ -400,9 +395,7 @@ UpdateResult ParticleFilter::update(const mbot_common::LaserScanData& scan, cons
     std::normal_distribution<double> n01(0.0, 1.0);
     for (size_t k = 0; k < inject; ++k) {
       if (!recovery_seeds_.empty() && k % 2 == 0) {
-        const Pose2D& c = recovery_seeds_[(k / 2) % recovery_seeds_.size()].pose;
-        particles_.push_back({c.x + opts_.global_seed_std_xy * n01(rng_), c.y + opts_.global_seed_std_xy * n01(rng_),
-                              wrapAngle(c.theta + opts_.global_seed_std_theta * n01(rng_)), lw});
+        particles_.push_back(aroundCandidate(recovery_seeds_[(k / 2) % recovery_seeds_.size()].pose, lw, n01));
         continue;
       }
       const Pose2D s = radius > 0.0 ? free_.sampleNear(centre.x, centre.y, radius, rng_) : free_.sample(rng_);
@@ -444,7 +437,7 @@ void ParticleFilter::updateStatus(bool fit_drop, bool fit_low, bool low_held, do
       lost_since_ = stamp;
       lost_at_ = estimate_.pose;
       lost_odom_ = odom_ref_;
-      global_travel_ = 0.0;  // back to localized only after global_confirm_travel again
+      confirm_travel_ = 0.0;  // back to localized only after global_confirm_travel again
       recovery_seeds_.clear();
       next_recovery_search_ = -1e300;
     }
@@ -457,8 +450,8 @@ void ParticleFilter::updateStatus(bool fit_drop, bool fit_low, bool low_held, do
   // From a global start or when lost the cloud must also stay tight while the robot travels
   // global_confirm_travel: one scan can make a wrong pose the only survivor. (A known start
   // is trusted at once.)
-  if (!tight) global_travel_ = 0.0;
-  const bool confirmed = known_start_ || global_travel_ >= opts_.global_confirm_travel;
+  if (!tight) confirm_travel_ = 0.0;
+  const bool confirmed = known_start_ || confirm_travel_ >= opts_.global_confirm_travel;
   if (tight && plausible && confirmed) {
     status_ = LocalizationStatus::kLocalized;
     low_since_ = dim_since_ = -1.0;

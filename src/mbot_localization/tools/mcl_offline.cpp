@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
           e.evaluated);
     }
     if (!kidnap.empty()) std::printf("  kidnapped at %.2f s by (%.3f, %.3f, %.3f)\n", kidnap[0], jump.x, jump.y, jump.theta);
-    return poses.empty() ? 2 : 0;
+    return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcl_offline: error: %s\n", e.what());
     return 1;

@@ -128,6 +128,7 @@ class ParticleFilter {
   void updateTrackingMap(const mbot_mapping::OccupancyGrid& grid, bool rebuild_field) {
     sensor_.setMap(grid, rebuild_field);
     have_map_ = true;
+    matcher_ready_ = false;  // a global search scores the map the filter scores
   }
   /// Scan-to-map refinement: hill-climbs the sensor model's log-likelihood (all usable beams of
   /// the last update, likelihood field or beam model as configured) from the estimate, then
@@ -217,9 +218,9 @@ class ParticleFilter {
   size_t fit_count_ = 0;
   double low_since_ = -1.0;      ///< scan stamp since which the fast fit is low (-1: it is not)
   double dim_since_ = -1.0;      ///< ... below the lost_long_sigmas margin
-  double global_travel_ = 0.0;   ///< travel while the global cloud is tight
-  mbot_common::Pose2D global_odom_;
-  bool global_odom_valid_ = false;
+  double confirm_travel_ = 0.0;  ///< travel while not localized and tight (global_confirm_travel)
+  mbot_common::Pose2D travel_odom_;  ///< odometry at the last update, for that travel
+  bool travel_odom_valid_ = false;
   bool known_start_ = false;
   double lost_since_ = -1.0;     ///< scan stamp when a localized filter got lost (-1: it did not)
   mbot_common::Pose2D lost_at_;  ///< the estimate then
@@ -229,13 +230,14 @@ class ParticleFilter {
   std::vector<PreparedBeam> beams_;
   /// Replaces the global cloud by one around the global matcher's candidates (see global_seed).
   void seedGlobal();
+  /// A particle around a scan-match candidate (global_seed_std_xy / _theta).
+  Particle aroundCandidate(const mbot_common::Pose2D& c, double log_w, std::normal_distribution<double>& n01);
   /// Builds the matcher's score pyramid for the current map when it has none yet.
   void ensureMatcher();
   std::vector<GlobalCandidate> recovery_seeds_;  ///< a lost filter's last search around where it got lost
   double next_recovery_search_ = -1e300;          ///< scan stamp of its next search
   GlobalMatcher matcher_;
-  bool matcher_ready_ = false;   ///< matcher_ has the current map
-  mbot_mapping::OccupancyGrid map_for_matcher_;
+  bool matcher_ready_ = false;   ///< matcher_ has the current map (map())
   bool seed_pending_ = false;    ///< a global start waits for its first scan
   std::vector<GlobalCandidate> seeds_;
   double seed_seconds_ = 0.0;
