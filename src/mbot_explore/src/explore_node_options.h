@@ -72,7 +72,7 @@ bool readExploreNodeOptions(Get&& get, ExploreNodeOptions* o, std::string* why) 
   o->goals.robot_radius = o->astar.robot_radius;
   o->goals.safety_margin = o->astar.safety_margin;
   if (!readFrontierGoalOptions(get, &o->goals, why)) return false;
-  o->staging.robot_radius = o->astar.robot_radius;
+  o->staging.planner = o->astar;
   if (!readStagingOptions(get, &o->staging, why)) return false;
   if (!readTargetSelectorOptions(get, &o->selector, why)) return false;
   if (!readExplorerOptions(get, &o->explorer, why)) return false;

@@ -13,7 +13,8 @@ namespace mbot_explore {
 
 bool StagingOptions::valid(std::string* why) const {
   mbot_common::ParamCheck c(why);
-  c.rangeOpenLow("robot_radius", robot_radius, 0.0, 10.0, "m")
+  std::string planner_why;
+  c.require(planner.valid(&planner_why), planner_why)
       .range("staging_unknown_cost", staging_unknown_cost, 1.0, 1000.0)
       .rangeOpenLow("staging_max_distance", staging_max_distance, 0.0, 100.0, "m");
   return c.ok();
@@ -48,7 +49,7 @@ void StagingSearch::compute(const mbot_planner::CostField& strict, const mbot_pl
     counter_ = 1;
   }
   const int w = g.width, h = g.height;
-  const float radius = static_cast<float>(opts_.robot_radius);
+  const float radius = static_cast<float>(opts_.planner.robot_radius);
   auto reached = [&](int32_t i) { return std::isfinite(strict_[i]); };
   auto passable = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < w && y < h && relaxed.distances()[g.index(x, y)] >= radius;
@@ -64,14 +65,27 @@ void StagingSearch::compute(const mbot_planner::CostField& strict, const mbot_pl
   }
   if (open_targets == 0) return;
 
+  // Multi-source: every reached cell next to a passable unreached one starts at the planner's
+  // cost; only unreached cells get relaxed labels. (One search from the robot over the relaxed
+  // graph would let the shortest relaxed path hug walls outside the safe region on its way to the
+  // safe region's edge, and spend staging_max_distance before it leaves it.)
   using Item = std::pair<float, int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  const int32_t start = static_cast<int32_t>(g.index(sx, sy));
-  stamp_[start] = counter_;
-  cost_[start] = 0.0f;
-  outside_[start] = 0.0f;
-  parent_[start] = -1;
-  open.push({0.0f, start});
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int32_t i = static_cast<int32_t>(g.index(x, y));
+      if (!reached(i)) continue;
+      bool edge = false;
+      for (int dy = -1; dy <= 1 && !edge; ++dy)
+        for (int dx = -1; dx <= 1 && !edge; ++dx)
+          edge = (dx || dy) && passable(x + dx, y + dy) && !reached(static_cast<int32_t>(g.index(x + dx, y + dy)));
+      if (!edge) continue;
+      stamp_[i] = counter_;
+      cost_[i] = strict_[i];
+      outside_[i] = 0.0f;
+      parent_[i] = -1;
+      open.push({cost_[i], i});
+    }
   const double res = g.resolution;
   const float unknown_cost = static_cast<float>(opts_.staging_unknown_cost);
   const float max_outside = static_cast<float>(opts_.staging_max_distance);
@@ -93,10 +107,12 @@ void StagingSearch::compute(const mbot_planner::CostField& strict, const mbot_pl
         if (!passable(nx, ny)) continue;
         if (dx != 0 && dy != 0 && (!passable(cx + dx, cy) || !passable(cx, cy + dy))) continue;
         const int32_t j = static_cast<int32_t>(g.index(nx, ny));
+        if (reached(j)) continue;  // the planner's own cost holds there
         const float step = static_cast<float>(((dx != 0 && dy != 0) ? M_SQRT2 : 1.0) * res);
-        const float no = outside_[i] + (reached(j) ? 0.0f : step);
+        const float no = outside_[i] + step;
         if (no > max_outside) continue;
-        const float nc = it.first + step * (values[j] < 0 ? unknown_cost : 1.0f);
+        const float nc = it.first + static_cast<float>(mbot_planner::clearanceStepCost(opts_.planner, step, relaxed.distances()[j])) *
+                                        (values[j] < 0 ? unknown_cost : 1.0f);
         if (stamp_[j] != counter_ || nc < cost_[j]) {
           stamp_[j] = counter_;
           cost_[j] = nc;

@@ -87,6 +87,51 @@ TEST(Staging, GoalBehindAStripOfUnknownGetsAStagingPointInTheReachableRoom) {
   EXPECT_GT(search.lastSettled(), 0u);
 }
 
+// A 5 m corridor crossed by eight unknown bars (0.15 m wide, the shadows of pillars the lidar
+// has not seen behind yet) with a gap at the top that the planner's safe region goes round, and
+// at its end a 0.2 m door only the relaxed graph passes, with a known area behind. The cheapest
+// relaxed path from the robot runs straight through the bars, leaving the safe region for
+// about 0.35 m at each: 2.8 m in all, more than staging_max_distance. A relaxed search from the
+// robot would prune the goal; one started where the safe region ends (at the door) finds it.
+TEST(Staging, ShortcutsOutsideTheSafeRegionDoNotSpendTheRelaxedDistance) {
+  TextGrid g = mbot_explore_test::filled(120, 20, 0);
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 120; ++x) {
+      int8_t v = 0;
+      for (int k = 0; k < 8; ++k)
+        if (x >= 10 + 11 * k && x <= 12 + 11 * k && y <= 10) v = -1;
+      if (x == 100) v = (y >= 3 && y <= 6) ? 0 : 100;
+      if (x == 0 || y == 0 || x == 119 || y == 19) v = 100;
+      g.at(x, y) = v;
+    }
+  mbot_planner::ObstacleDistanceGrid strict;
+  strict.build(g.geometry, g.values);
+  mbot_planner::ObstacleDistanceGridOptions ro;
+  ro.unknown_is_obstacle = false;
+  mbot_planner::ObstacleDistanceGrid relaxed(ro);
+  relaxed.build(g.geometry, g.values);
+  mbot_planner::AStarOptions a;  // radius 0.1 + margin 0.02
+  a.landmarks = 0;
+  const mbot_planner::CostField field = mbot_planner::AStarPlanner(a).costField(strict, mbot_planner::Point2{0.175, 0.275});
+  ASSERT_EQ(field.error, mbot_planner::PlanError::kNone);
+  const auto index = [&](int x, int y) { return static_cast<int32_t>(g.geometry.index(x, y)); };
+  const int gx = 110, gy = 10;
+  ASSERT_FALSE(std::isfinite(field.cost[index(gx, gy)]));
+  ASSERT_TRUE(std::isfinite(field.cost[index(96, 5)]));  // the corridor's end, before the door
+  StagingOptions o;
+  o.planner = a;
+  StagingSearch search(o);
+  search.compute(field, relaxed, g.values, {index(gx, gy)});
+  const StagingPoint p = search.find(gx, gy);
+  ASSERT_TRUE(p.found);
+  EXPECT_GE(p.sx, 94);  // at the door
+  EXPECT_LT(p.sx, 100);
+  EXPECT_NEAR(p.strict_cost, field.cost[index(p.sx, p.sy)], 1e-4);
+  // The relaxed rest runs from the door to the goal: at most twice the straight distance (the
+  // door's clearance cost), far below the corridor's length.
+  EXPECT_LT(p.cost - p.strict_cost, 2.0 * std::hypot(gx - p.sx, gy - p.sy) * 0.05);
+}
+
 TEST(Staging, ReachableCellsNeedNoStagingAndClosedWallsHaveNone) {
   StagingWorld open(world());
   StagingSearch search;

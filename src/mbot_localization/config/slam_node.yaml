@@ -50,6 +50,8 @@ loop_min_path: 5.0          # [m] ... when the robot travelled at least this bet
 loop_submap_nodes: 30       # the closure's submap: the n candidate nodes nearest the new node; >= 1
 loop_every: 1               # try a closure at every n-th node; >= 1
 loop_min_score: 0.55        # accept a match whose fine score is at least this; (0, 1]
+loop_short_path: 50.0       # [m] a loop shorter than this (path between the two nodes) ...; >= 0
+loop_short_min_score: 0.7   # ... needs at least this fine score (a partly overlapping match is biased by cm); [loop_min_score, 1]
 loop_sigma_xy: 0.03         # [m] std of a loop edge in x and y; > 0
 loop_sigma_theta: 0.01      # [rad] std of a loop edge in heading; > 0
 loop_max_chi2: 30.0         # undo a loop edge whose own chi^2 after optimising exceeds this; > 0

@@ -260,6 +260,15 @@ ScanMatch ScanMatcher::match(const std::vector<std::pair<float, float>>& points,
     best.score = bs;
     fine.push_back(best);
   }
+  {
+    // The guess itself, polished: the grid search samples whole cells from the guess and its
+    // best cell can polish into a neighbouring, lower peak; where the guess is already right
+    // (a closure that only confirms the front end) that would move the pose by a few cm.
+    double bs = 0.0;
+    Pose2D p = polish(pts, guess, 0.5 * res_, 0.5 * fine_dt, &bs);
+    p.theta = wrapAngle(p.theta);
+    fine.push_back({bs, p});
+  }
   std::sort(fine.begin(), fine.end(), [](const Fine& a, const Fine& b) { return a.score > b.score; });
   out.ok = true;
   out.pose = fine.front().pose;

@@ -146,6 +146,10 @@ bool SlamOptions::valid(std::string* why) const {
     *why = "loop_min_score must be in (0, 1]";
     return false;
   }
+  if (!(loop_short_path >= 0.0) || !(loop_short_min_score >= loop_min_score && loop_short_min_score <= 1.0)) {
+    *why = "loop_short_path must be >= 0 and loop_short_min_score in [loop_min_score, 1]";
+    return false;
+  }
   if (filter.sensor.max_range < 0.0 || mapper.insert.max_range < 0.0 || filter.sensor.sigma_hit < 0.0 || filter.sensor.beam_stride < 0) {
     *why = "max_range, map_max_range, sigma_hit and beam_stride must be > 0, or 0 (from the laser)";
     return false;
@@ -394,6 +398,11 @@ bool Slam::tryLoopClosure(int k) {
   window = std::min(opts_.matcher.window_xy, window);
   const ScanMatch m = matcher_.match(nk.points, pk, window);
   if (!m.ok || m.score < opts_.loop_min_score || m.second_score > opts_.matcher.ambiguity_ratio * m.score) return false;
+  // A short loop must overlap the old submap well: a partial overlap biases the match by a few
+  // cm and degrees, more than the front end drifts over a few tens of metres (generated mazes:
+  // 0.7-75 cm RMS with such closures, 0.4-2.7 cm without).
+  if (nk.path - nodes_[static_cast<size_t>(best)].path < opts_.loop_short_path && m.score < opts_.loop_short_min_score)
+    return false;
   const PoseGraphEdge e =
       makeEdge(best, k, between(graph_.pose(best), m.pose), opts_.loop_sigma_xy, opts_.loop_sigma_theta, true);
   if (!graph_.addCheckedEdge(e, opts_.loop_max_chi2, opts_.loop_max_chi2_increase)) {

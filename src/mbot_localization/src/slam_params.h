@@ -58,6 +58,8 @@ bool readSlamOptions(Get&& get, SlamOptions* o, std::string* why) {
   get("loop_submap_nodes", &o->loop_submap_nodes);
   get("loop_every", &o->loop_every);
   get("loop_min_score", &o->loop_min_score);
+  get("loop_short_path", &o->loop_short_path);
+  get("loop_short_min_score", &o->loop_short_min_score);
   get("loop_sigma_xy", &o->loop_sigma_xy);
   get("loop_sigma_theta", &o->loop_sigma_theta);
   get("loop_max_chi2", &o->loop_max_chi2);

@@ -24,7 +24,10 @@ namespace mbot_explore {
 
 struct StagingOptions {
   bool staging = true;                 ///< false: unreachable goals are simply unreachable
-  double robot_radius = 0.1;           ///< [m] > 0; the relaxed path keeps this from occupied cells (the planner's)
+  /// The planner's options (explore_node copies its own): the relaxed path keeps robot_radius
+  /// from occupied cells and its steps cost what the planner's do (clearanceStepCost, from the
+  /// distance to occupied cells), so a relaxed path is no cheaper than a safe one where both exist
+  mbot_planner::AStarOptions planner;
   double staging_unknown_cost = 2.0;   ///< cost per metre of a relaxed step through an unknown cell, >= 1
   double staging_max_distance = 2.0;   ///< [m] > 0; the relaxed part of a path (outside the safe region) is at most this
   bool valid(std::string* why) const;
@@ -45,13 +48,15 @@ class StagingSearch {
   explicit StagingSearch(const StagingOptions& opts = StagingOptions());
   const StagingOptions& options() const { return opts_; }
 
-  /// One Dijkstra from the start of `strict` (the planner's cost field from the robot) over the
-  /// relaxed graph: a cell is passable when `relaxed` (a distance grid of occupied cells only,
+  /// One Dijkstra over the relaxed graph outside the cells `strict` (the planner's cost field
+  /// from the robot) reaches, started from every reached cell at its edge with the planner's
+  /// cost there: a cell is passable when `relaxed` (a distance grid of occupied cells only,
   /// unknown not an obstacle) gives it at least robot_radius; diagonal steps need both side cells
-  /// passable; a step costs its length, times staging_unknown_cost into an unknown cell. Paths
-  /// leave the cells `strict` reaches for at most staging_max_distance in total. Stops once every
-  /// cell of `targets` (cell indices) is settled. The geometries must be equal (else nothing is
-  /// found).
+  /// passable; a step costs what the planner's step with that clearance costs, times
+  /// staging_unknown_cost into an unknown cell. A path
+  /// leaves the reached cells once and runs at most staging_max_distance outside them. Stops once
+  /// every cell of `targets` (cell indices) is settled. The geometries must be equal (else
+  /// nothing is found).
   void compute(const mbot_planner::CostField& strict, const mbot_planner::ObstacleDistanceGrid& relaxed,
                const std::vector<int8_t>& values, const std::vector<int32_t>& targets);
   /// The staging point of a cell the strict field does not reach: walking back from the cell

@@ -48,7 +48,8 @@ class ScanMatcher {
   void setGrid(const mbot_mapping::OccupancyGrid& grid);
   bool hasGrid() const { return width_ > 0; }
   /// Matches points given in the robot frame around `guess` (the robot pose in the grid frame)
-  /// within +- window_xy [m] (negative: the options' window_xy) and +- window_theta.
+  /// within +- window_xy [m] (negative: the options' window_xy) and +- window_theta. The guess
+  /// itself, polished, is one of the candidates: the result never scores below it.
   ScanMatch match(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& guess, double window_xy = -1.0) const;
   /// Fine score of one pose (bilinear interpolation between cell centres).
   double score(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& pose) const;

@@ -87,6 +87,12 @@ struct SlamOptions {
   int loop_submap_nodes = 30;     ///< the closure's submap: the n candidates nearest the new node, >= 1
   int loop_every = 1;             ///< try a closure at every n-th node, >= 1
   double loop_min_score = 0.55;   ///< accept a match with at least this fine score, (0, 1]
+  /// A loop shorter than loop_short_path [m] (path travelled between the two nodes, >= 0) needs
+  /// a fine score of at least loop_short_min_score, in [loop_min_score, 1]: over a short loop the
+  /// front end has drifted less than the bias of a match that only partly overlaps the old
+  /// nodes' submap, so only a well-overlapping match may move the graph.
+  double loop_short_path = 50.0;
+  double loop_short_min_score = 0.7;
   double loop_sigma_xy = 0.03;    ///< std of a loop edge in x and y [m], > 0
   double loop_sigma_theta = 0.01;  ///< ... in heading [rad], > 0
   double loop_max_chi2 = 30.0;    ///< undo a loop edge whose own chi^2 after optimising exceeds this, > 0

@@ -98,6 +98,17 @@ std::vector<Point2> dropCollinear(const std::vector<Point2>& path);
 std::vector<Point2> shortcutPath(const ObstacleDistanceGrid& grid, const std::vector<Point2>& path, double safe,
                                  double preferred);
 
+/// The planner's cost of moving `length` metres into a cell with obstacle distance d [m]:
+/// length * (1 + cost_factor * (max_distance_with_cost - d)^cost_exponent) below
+/// max_distance_with_cost, else length (AStarPlanner::stepCost; other searches that must price
+/// steps like the planner use this).
+inline double clearanceStepCost(const AStarOptions& o, double length, double d) {
+  if (d >= o.max_distance_with_cost) return length;
+  const double e = o.max_distance_with_cost - d;
+  const double p = o.cost_exponent == 1.0 ? e : std::pow(e, o.cost_exponent);
+  return length * (1.0 + o.cost_factor * p);
+}
+
 class AStarPlanner {
  public:
   /// Throws std::invalid_argument when the options are invalid.
@@ -115,12 +126,7 @@ class AStarPlanner {
   PlanResult plan(const ObstacleDistanceGrid& grid, const Point2& start, const Point2& goal, double goal_tolerance);
 
   /// Cost of moving `length` metres into a cell with obstacle distance d [m].
-  double stepCost(double length, double d) const {
-    if (d >= opts_.max_distance_with_cost) return length;
-    const double e = opts_.max_distance_with_cost - d;
-    const double p = opts_.cost_exponent == 1.0 ? e : std::pow(e, opts_.cost_exponent);
-    return length * (1.0 + opts_.cost_factor * p);
-  }
+  double stepCost(double length, double d) const { return clearanceStepCost(opts_, length, d); }
   bool traversable(float d) const { return d >= safe_; }
 
   /// Dijkstra from `start` over the prepared grid with exactly plan()'s moves and costs (see
