@@ -35,7 +35,7 @@ revisit_delay: 5.0            # default 5.0 [s] a reached target's area is skipp
 # State machine.
 stuck_timeout: 60.0           # default 60.0 [s] FAILED when the robot moves less than stuck_distance this long
 stuck_distance: 0.1           # default 0.1 [m] movement that counts as progress
-localization_grace: 5.0       # default 5.0 [s] localization LOST longer than this: FAILED
+localization_grace: 5.0       # default 5.0 [s] localization LOST (or no fresh robot pose) longer than this: FAILED
 home_tolerance: 0.05          # default 0.05 [m] home reached within this
 home_plan_attempts: 5         # default 5 [count] consecutive failed plans home before FAILED
 min_free_area: 1.0            # default 1.0 [m^2] no reachable frontier with less free space known: FAILED (boxed in)
@@ -53,3 +53,4 @@ turn_angle: 1.57              # default 1.57 [rad] recovery: turn in place by th
 turn_speed: 1.0               # default 1.0 [rad/s] recovery: turning speed
 home_retry_period: 2.0        # default 2.0 [s] between two plans home after a failure
 completion_delay: 3.0         # default 3.0 [s] no target left this long (the map catches up) before returning home
+pose_timeout: 2.0             # default 2.0 [s] a robot pose (tf map -> base_link) older than this is stale: stop (after localization_grace: FAILED)

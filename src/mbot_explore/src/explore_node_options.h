@@ -33,6 +33,7 @@ struct ExploreNodeOptions {
   double turn_speed = 1.0;           ///< [rad/s] recovery: turning speed, > 0
   double home_retry_period = 2.0;    ///< [s] between two plans home after a failure, > 0
   double completion_delay = 3.0;     ///< [s] no target left for this long before returning home, >= 0
+  double pose_timeout = 2.0;         ///< [s] a robot pose (tf map -> base_link) older than this is stale: stop, > 0
 
   ExploreNodeOptions() { astar.landmarks = 0; }  // cost fields need no landmarks
 
@@ -47,6 +48,7 @@ struct ExploreNodeOptions {
         .above("turn_speed", turn_speed, 0.0, "rad/s")
         .above("home_retry_period", home_retry_period, 0.0, "s")
         .range("completion_delay", completion_delay, 0.0, 600.0, "s")
+        .above("pose_timeout", pose_timeout, 0.0, "s")
         .notEmpty("map_frame", map_frame)
         .notEmpty("base_frame", base_frame)
         .require(grid.cap() >= astar.safeDistance(),
@@ -89,6 +91,7 @@ bool readExploreNodeOptions(Get&& get, ExploreNodeOptions* o, std::string* why) 
   get("turn_speed", &o->turn_speed);
   get("home_retry_period", &o->home_retry_period);
   get("completion_delay", &o->completion_delay);
+  get("pose_timeout", &o->pose_timeout);
   return o->valid(why);
 }
 

@@ -134,6 +134,7 @@ bool ExploreRos::startExploring(std::string* why) {
   exhausted_since_ = -1.0;
   recovery_ = Recovery::kNone;
   recovery_for_target_ = -1.0;
+  looked_around_ = false;
   ROS_INFO("explore_node: exploring from (%.2f, %.2f)", pose.pose.x, pose.pose.y);
   onStateChange(now);
   return true;
@@ -301,11 +302,25 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
                         finder_->count(), goals_.size(), d.reachable, d.unreachable, opts_.completion_delay);
       return;
     }
-    in->exploration_done = true;
     size_t free_cells = 0;
     for (int8_t v : values_) free_cells += (v >= 0 && v < opts_.grid.occupied_threshold) ? 1 : 0;
     const double res = finder_->geometry().resolution;
-    in->free_area = static_cast<double>(free_cells) * res * res;
+    const double free_area = static_cast<double>(free_cells) * res * res;
+    if (free_area < opts_.explorer.min_free_area && !looked_around_) {
+      // Before "boxed in": turn in place once. SLAM inserts scans only when the robot moves, so
+      // a robot that has not moved yet may know little more than its first scan (a map
+      // published before the scan was in, a partial first scan).
+      looked_around_ = true;
+      exhausted_since_ = -1.0;
+      ROS_INFO("explore_node: no reachable frontier with only %.2f m^2 known: turning in place once before giving up",
+               free_area);
+      recovery_ = Recovery::kTurn;
+      recovery_started_ = now;
+      recovery_start_pose_ = pose;
+      return;
+    }
+    in->exploration_done = true;
+    in->free_area = free_area;
     const size_t left = finder_->count();
     if (left > 0) in->done_note = std::to_string(left) + " frontier(s) left unreachable";
     return;
@@ -386,10 +401,18 @@ void ExploreRos::tick(const ros::TimerEvent&) {
   if (!explorer_->running()) return;
   ExplorerInputs in;
   const auto pose = tf_lookup_.lookup(opts_.map_frame, opts_.base_frame, ros::Time(0), 0.0);
-  in.pose_valid = pose.ok();
+  // A pose as old as pose_timeout means the localization stopped (a static transform, stamp 0,
+  // is always current).
+  const double age = pose.ok() && !pose.stamp.isZero() ? (ros::Time::now() - pose.stamp).toSec() : 0.0;
+  const bool fresh = pose.ok() && age <= opts_.pose_timeout;
+  if (pose.ok() && !fresh)
+    ROS_WARN_THROTTLE(2.0, "explore_node: the robot pose (%s -> %s) is %.1f s old (pose_timeout %.1f s): stopped",
+                      opts_.map_frame.c_str(), opts_.base_frame.c_str(), age, opts_.pose_timeout);
+  in.pose_valid = fresh;
   in.pose = pose.pose;
   in.localization_lost = localization_lost_;
-  if (pose.ok() && have_map_ && !localization_lost_) {
+  in.pose_missing = !fresh;
+  if (fresh && have_map_ && !localization_lost_) {
     if (recovery_ != Recovery::kNone && recoveryStep(now, pose.pose)) {
       // driving the recovery
     } else if (explorer_->state() == ExploreState::kInProgress) {
@@ -397,7 +420,7 @@ void ExploreRos::tick(const ros::TimerEvent&) {
     } else if (explorer_->state() == ExploreState::kReturningHome) {
       homeStep(now, pose.pose, &in);
     }
-  } else if (localization_lost_) {
+  } else if (localization_lost_ || !fresh) {
     stopDriving();
   }
   const ExploreState before = explorer_->state();

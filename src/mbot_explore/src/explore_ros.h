@@ -102,6 +102,7 @@ class ExploreRos {
   double start_blocked_since_ = -1.0;
   double exhausted_since_ = -1.0;  ///< since when no target is left  ///< since when no cost field can start at the robot
   double recovery_for_target_ = -1.0;  ///< chosen_at of the target the recovery was done for
+  bool looked_around_ = false;  ///< the one turn in place before "boxed in" was done
   mbot_common::Pose2D recovery_start_pose_;
   ExploreState last_state_ = ExploreState::kIdle;
 };

@@ -59,6 +59,7 @@ bool Explorer::start(double now, const mbot_common::Pose2D& home, std::string* w
   anchor_ = home;
   anchor_at_ = now;
   lost_since_ = -1.0;
+  missing_since_ = -1.0;
   home_failures_ = 0;
   enter(ExploreState::kInProgress, "exploring", now);
   return true;
@@ -94,6 +95,18 @@ bool Explorer::update(double now, const ExplorerInputs& in) {
     }
   } else {
     lost_since_ = -1.0;
+  }
+  if (in.pose_missing) {
+    if (missing_since_ < 0.0) missing_since_ = now;
+    if (now - missing_since_ > opts_.localization_grace) {
+      std::ostringstream s;
+      s << "no robot pose for " << now - missing_since_
+        << " s (tf map -> base_link stale or missing: is the localization running?)";
+      enter(ExploreState::kFailed, s.str(), now);
+      return true;
+    }
+  } else {
+    missing_since_ = -1.0;
   }
   if (now - anchor_at_ > opts_.stuck_timeout) {
     std::ostringstream s;

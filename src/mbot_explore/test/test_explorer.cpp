@@ -113,6 +113,25 @@ TEST(Explorer, LocalizationLostAfterGrace) {
   EXPECT_NE(e.reason().find("localization lost"), std::string::npos);
 }
 
+TEST(Explorer, NoFreshPoseFailsAfterTheGrace) {
+  // The localization died: no pose at all (pose_valid false), so no progress either; FAILED
+  // after localization_grace with its own reason, long before stuck_timeout.
+  Explorer e;  // grace 5 s, stuck_timeout 60 s
+  std::string why;
+  ASSERT_TRUE(e.start(0.0, Pose2D{0, 0, 0}, &why));
+  ExplorerInputs missing;
+  missing.pose_missing = true;
+  EXPECT_FALSE(e.update(1.0, missing));
+  EXPECT_FALSE(e.update(4.0, missing));
+  EXPECT_FALSE(e.update(5.0, at(0.2, 0)));  // back within the grace: clock reset
+  EXPECT_FALSE(e.update(6.0, missing));
+  EXPECT_FALSE(e.update(10.5, missing));
+  EXPECT_TRUE(e.update(11.5, missing));
+  EXPECT_EQ(e.state(), ExploreState::kFailed);
+  EXPECT_NE(e.reason().find("no robot pose"), std::string::npos);
+  EXPECT_EQ(e.reason().find("no progress"), std::string::npos);
+}
+
 TEST(Explorer, HomeUnreachableAfterAttempts) {
   ExplorerOptions o;
   o.home_plan_attempts = 3;

@@ -9,7 +9,7 @@
  - slam_offline on bags/corridor_loop.bag (a 68 m loop of featureless 2 m corridors, default
    options): RMS <= 10 cm (measured 5.5 cm; 43 cm when the front end slid along a corridor,
    before frontend_odom_fusion), the health line printed and no doubt raised.
- - bags/large_floor.bag (a 50 m x 50 m office floor): slam_offline RMS <= 10 cm (measured 5.7 cm),
+ - bags/large_floor.bag (a 50 m x 50 m office floor): slam_offline RMS <= 10 cm (measured 4.2 cm),
    no doubt raised, a map no wider than 70 m; then mcl_offline --global on that map from 60 s in,
    judged against SLAM's trajectory: within 0.5 m after at most 10 s, never localized farther off,
    99th percentile error below 0.3 m.
@@ -130,7 +130,7 @@ class OfflineToolsTest(unittest.TestCase):
         r = last_json(tool("eval_trajectory", "--poses", p, "--bag", bag)[0])
         print("large_floor slam", json.dumps(r))
         self.assertGreater(r["evaluated"], 2500)
-        self.assertLessEqual(r["rms_position"], 0.10)  # measured 5.7 cm
+        self.assertLessEqual(r["rms_position"], 0.10)  # measured 4.2 cm
         # Global localization 60 s into the drive (the robot on the loop's north corridor).
         g = os.path.join(self.dir, "floor_global.txt")
         out, _ = tool("mcl_offline", "--bag", bag, "--map", m, "--global", "--out-poses", g, "--reference", p,

@@ -29,6 +29,9 @@ struct ExplorerInputs {
   bool pose_valid = false;
   mbot_common::Pose2D pose;
   bool localization_lost = false;   ///< localization reports LOST now
+  /// no fresh robot pose now (tf map -> base_link missing, or older than the node's
+  /// pose_timeout: the localization stopped publishing); FAILED after localization_grace too
+  bool pose_missing = false;
   bool exploration_done = false;    ///< IN_PROGRESS: no reachable frontier target is left
   std::string done_note;            ///< e.g. "2 unreachable frontiers" (kept in the reason)
   double free_area = 0.0;           ///< [m^2] known free area of the map (with exploration_done)
@@ -70,6 +73,7 @@ class Explorer {
   mbot_common::Pose2D last_, anchor_;
   double anchor_at_ = 0.0;
   double lost_since_ = -1.0;
+  double missing_since_ = -1.0;
   int home_failures_ = 0;
   int transitions_ = 0;
 };
