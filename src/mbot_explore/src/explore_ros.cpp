@@ -321,8 +321,14 @@ void ExploreRos::exploreStep(double now, const Pose2D& pose, ExplorerInputs* in)
     }
     in->exploration_done = true;
     in->free_area = free_area;
+    // Every frontier left is out of reach: those with a goal cell the planner cannot reach (a
+    // pocket behind a narrow gap), and those with no safe cell that sees them at all (specks of
+    // unknown cells at wall surfaces, the outside of the outer wall).
     const size_t left = finder_->count();
-    if (left > 0) in->done_note = std::to_string(left) + " frontier(s) left unreachable";
+    if (left > 0)
+      in->done_note = std::to_string(left) + " frontier(s) left unreachable: " + std::to_string(goals_.size()) +
+                      " with a goal cell the planner cannot reach, " + std::to_string(left - goals_.size()) +
+                      " without a safe viewpoint";
     return;
   }
   if (!d.why.empty() || d.new_target)
