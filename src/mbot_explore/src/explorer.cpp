@@ -84,29 +84,24 @@ bool Explorer::update(double now, const ExplorerInputs& in) {
       anchor_at_ = now;
     }
   }
-  // Localization lost for longer than the grace period.
-  if (in.localization_lost) {
-    if (lost_since_ < 0.0) lost_since_ = now;
-    if (now - lost_since_ > opts_.localization_grace) {
-      std::ostringstream s;
-      s << "localization lost for " << now - lost_since_ << " s";
-      enter(ExploreState::kFailed, s.str(), now);
-      return true;
-    }
-  } else {
-    lost_since_ = -1.0;
+  // Localization lost, or no fresh pose, for longer than the grace period.
+  const auto graceOver = [&](bool bad, double* since) {
+    if (!bad) *since = -1.0;
+    else if (*since < 0.0) *since = now;
+    return bad && now - *since > opts_.localization_grace;
+  };
+  if (graceOver(in.localization_lost, &lost_since_)) {
+    std::ostringstream s;
+    s << "localization lost for " << now - lost_since_ << " s";
+    enter(ExploreState::kFailed, s.str(), now);
+    return true;
   }
-  if (in.pose_missing) {
-    if (missing_since_ < 0.0) missing_since_ = now;
-    if (now - missing_since_ > opts_.localization_grace) {
-      std::ostringstream s;
-      s << "no robot pose for " << now - missing_since_
-        << " s (tf map -> base_link stale or missing: is the localization running?)";
-      enter(ExploreState::kFailed, s.str(), now);
-      return true;
-    }
-  } else {
-    missing_since_ = -1.0;
+  if (graceOver(in.pose_missing, &missing_since_)) {
+    std::ostringstream s;
+    s << "no robot pose for " << now - missing_since_
+      << " s (tf map -> base_link stale or missing: is the localization running?)";
+    enter(ExploreState::kFailed, s.str(), now);
+    return true;
   }
   if (now - anchor_at_ > opts_.stuck_timeout) {
     std::ostringstream s;

@@ -57,13 +57,25 @@ void StagingSearch::compute(const mbot_planner::CostField& strict, const mbot_pl
   // The targets still to settle: those the strict field misses.
   std::vector<uint8_t> is_target;
   size_t open_targets = 0;
+  int bx0 = w, by0 = h, bx1 = -1, by1 = -1;  // the targets' bounding box
   for (int32_t t : targets) {
     if (t < 0 || static_cast<size_t>(t) >= g.size() || reached(t)) continue;
     if (is_target.empty()) is_target.assign(g.size(), 0);
     if (!is_target[t]) ++open_targets;
     is_target[t] = 1;
+    bx0 = std::min(bx0, t % w);
+    bx1 = std::max(bx1, t % w);
+    by0 = std::min(by0, t / w);
+    by1 = std::max(by1, t / w);
   }
   if (open_targets == 0) return;
+  // A seed farther than staging_max_distance from every target cannot reach one: its path would
+  // run longer than that outside the reached cells.
+  const int reach = static_cast<int>(std::ceil(opts_.staging_max_distance / g.resolution)) + 1;
+  bx0 = std::max(0, bx0 - reach);
+  by0 = std::max(0, by0 - reach);
+  bx1 = std::min(w - 1, bx1 + reach);
+  by1 = std::min(h - 1, by1 + reach);
 
   // Multi-source: every reached cell next to a passable unreached one starts at the planner's
   // cost; only unreached cells get relaxed labels. (One search from the robot over the relaxed
@@ -71,8 +83,8 @@ void StagingSearch::compute(const mbot_planner::CostField& strict, const mbot_pl
   // safe region's edge, and spend staging_max_distance before it leaves it.)
   using Item = std::pair<float, int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
+  for (int y = by0; y <= by1; ++y)
+    for (int x = bx0; x <= bx1; ++x) {
       const int32_t i = static_cast<int32_t>(g.index(x, y));
       if (!reached(i)) continue;
       bool edge = false;

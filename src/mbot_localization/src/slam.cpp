@@ -388,7 +388,8 @@ bool Slam::tryLoopClosure(int k) {
   matcher_.setGrid(buildGrid(sub));
   // The search window grows with the distance travelled since the candidate (odometry and
   // local-map drift), up to the matcher's window.
-  double window = opts_.loop_window_base + opts_.loop_window_per_m * (nk.path - nodes_[static_cast<size_t>(best)].path);
+  const double loop_path = nk.path - nodes_[static_cast<size_t>(best)].path;
+  double window = opts_.loop_window_base + opts_.loop_window_per_m * loop_path;
   if (opts_.loop_window_sigmas > 0.0) {
     const std::array<double, 9> c = chainCovariance(best, k);
     const double a = c[0], b = c[1], d = c[4];
@@ -401,7 +402,7 @@ bool Slam::tryLoopClosure(int k) {
   // A short loop must overlap the old submap well: a partial overlap biases the match by a few
   // cm and degrees, more than the front end drifts over a few tens of metres (generated mazes:
   // 0.7-75 cm RMS with such closures, 0.4-2.7 cm without).
-  if (nk.path - nodes_[static_cast<size_t>(best)].path < opts_.loop_short_path && m.score < opts_.loop_short_min_score)
+  if (loop_path < opts_.loop_short_path && m.score < opts_.loop_short_min_score)
     return false;
   const PoseGraphEdge e =
       makeEdge(best, k, between(graph_.pose(best), m.pose), opts_.loop_sigma_xy, opts_.loop_sigma_theta, true);
