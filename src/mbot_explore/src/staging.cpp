@@ -49,7 +49,12 @@ void StagingSearch::compute(const mbot_planner::CostField& strict, const mbot_pl
     counter_ = 1;
   }
   const int w = g.width, h = g.height;
-  const float radius = static_cast<float>(opts_.planner.robot_radius);
+  // The planner's own clearance from occupied cells: only unknown cells are relaxed. (With
+  // robot_radius alone, the cheapest relaxed path rounded a wall end at 0.1 m right by the
+  // robot, so the staging point was where the robot stood, while the way to the goal led on
+  // through the safe region to a gap narrowed by the wall end's unknown shadow: generated maze 6
+  // ended COMPLETE at coverage 0.65.)
+  const float radius = static_cast<float>(opts_.planner.safeDistance());
   auto reached = [&](int32_t i) { return std::isfinite(strict_[i]); };
   auto passable = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < w && y < h && relaxed.distances()[g.index(x, y)] >= radius;

@@ -89,7 +89,8 @@ TEST(Staging, GoalBehindAStripOfUnknownGetsAStagingPointInTheReachableRoom) {
 
 // A 5 m corridor crossed by eight unknown bars (0.15 m wide, the shadows of pillars the lidar
 // has not seen behind yet) with a gap at the top that the planner's safe region goes round, and
-// at its end a 0.2 m door only the relaxed graph passes, with a known area behind. The cheapest
+// at its end a 0.35 m door with a strip of unknown right behind it (the wall's shadow), which
+// only the relaxed graph passes, with a known area behind. The cheapest
 // relaxed path from the robot runs straight through the bars, leaving the safe region for
 // about 0.35 m at each: 2.8 m in all, more than staging_max_distance. A relaxed search from the
 // robot would prune the goal; one started where the safe region ends (at the door) finds it.
@@ -100,7 +101,8 @@ TEST(Staging, ShortcutsOutsideTheSafeRegionDoNotSpendTheRelaxedDistance) {
       int8_t v = 0;
       for (int k = 0; k < 8; ++k)
         if (x >= 10 + 11 * k && x <= 12 + 11 * k && y <= 10) v = -1;
-      if (x == 100) v = (y >= 3 && y <= 6) ? 0 : 100;
+      if (x == 100) v = (y >= 3 && y <= 9) ? 0 : 100;
+      if (x >= 101 && x <= 103) v = -1;
       if (x == 0 || y == 0 || x == 119 || y == 19) v = 100;
       g.at(x, y) = v;
     }
@@ -130,6 +132,47 @@ TEST(Staging, ShortcutsOutsideTheSafeRegionDoNotSpendTheRelaxedDistance) {
   // The relaxed rest runs from the door to the goal: at most twice the straight distance (the
   // door's clearance cost), far below the corridor's length.
   EXPECT_LT(p.cost - p.strict_cost, 2.0 * std::hypot(gx - p.sx, gy - p.sy) * 0.05);
+}
+
+// The robot stands 0.2 m right of a wall's end; left of the wall, a known room behind a band of
+// unknown (the wall's shadow) that comes up to 0.1 m below the wall's end. The way to a goal in
+// the room leads over the wall's end, through the safe region, to where the shadow starts. A
+// relaxed graph that relaxed the planner's margin too rounded the wall's end at 0.1 m, right by
+// the robot: the staging point was where the robot stood (generated maze 6 ended COMPLETE with
+// coverage 0.65). With only unknown cells relaxed, the staging point lies past the wall's end.
+TEST(Staging, StagingPointLiesWhereTheUnknownBeginsNotBesideTheRobot) {
+  TextGrid g = mbot_explore_test::filled(60, 50, 0);
+  for (int y = 0; y < 50; ++y)
+    for (int x = 0; x < 60; ++x) {
+      int8_t v = 0;
+      if (x == 20 && y <= 24) v = 100;                 // the wall, its end at y = 24
+      if (x < 20 && y >= 19 && y <= 22) v = -1;        // the shadow band below the wall's end
+      if (x == 0 || y == 0 || x == 59 || y == 49) v = 100;
+      g.at(x, y) = v;
+    }
+  mbot_planner::ObstacleDistanceGrid strict;
+  strict.build(g.geometry, g.values);
+  mbot_planner::ObstacleDistanceGridOptions ro;
+  ro.unknown_is_obstacle = false;
+  mbot_planner::ObstacleDistanceGrid relaxed(ro);
+  relaxed.build(g.geometry, g.values);
+  mbot_planner::AStarOptions a;
+  a.safety_margin = 0.1;  // explore_sim's: clearance 0.2 m
+  a.landmarks = 0;
+  const double rx = 24.5 * 0.05, ry = 22.5 * 0.05;  // 0.2 m right of the wall, 0.1 m below its end
+  const mbot_planner::CostField field = mbot_planner::AStarPlanner(a).costField(strict, mbot_planner::Point2{rx, ry});
+  ASSERT_EQ(field.error, mbot_planner::PlanError::kNone);
+  const auto index = [&](int x, int y) { return static_cast<int32_t>(g.geometry.index(x, y)); };
+  const int gx = 10, gy = 10;  // in the room below the shadow
+  ASSERT_FALSE(std::isfinite(field.cost[index(gx, gy)]));
+  StagingOptions o;
+  o.planner = a;
+  StagingSearch search(o);
+  search.compute(field, relaxed, g.values, {index(gx, gy)});
+  const StagingPoint p = search.find(gx, gy);
+  ASSERT_TRUE(p.found);
+  EXPECT_LT(p.sx, 20);  // past the wall's end, on the room's side
+  EXPECT_GT(std::hypot(p.x - rx, p.y - ry), 0.3);
 }
 
 TEST(Staging, ReachableCellsNeedNoStagingAndClosedWallsHaveNone) {

@@ -18,5 +18,5 @@ rate: 20.0                # default 20 Hz: control rate, [1, 1000]
 pose_timeout: 0.5         # default 0.5 s: a tf map -> base_link older than this stops the robot, (0, 10]
 map_frame: map            # default map: frame of the plan
 base_frame: base_link     # default base_link: the robot frame
-odom_frame: odom          # default odom: map -> base_link too old: the latest map -> odom x the latest odom -> base_link ('' = off)
+odom_frame: odom          # default odom: the pose is the latest map -> odom x the latest odom -> base_link when newer than tf's map -> base_link ('' = off)
 correction_timeout: 2.0   # default 2.0 s: the oldest map -> odom (SLAM's correction) that composition may use, (0, 60]

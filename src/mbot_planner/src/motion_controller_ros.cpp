@@ -113,14 +113,16 @@ void MotionControllerRos::timerCallback(const ros::TimerEvent& e) {
   }
   mbot_common::TfPoseResult pose = tf_lookup_.lookup(opts_.map_frame, opts_.base_frame, ros::Time(0));
   double age = pose ? (now - pose.stamp).toSec() : 0.0;
-  if ((!pose || age > opts_.pose_timeout) && !opts_.odom_frame.empty()) {
-    // tf's latest common time is SLAM's last correction, which lags under load (a scan's
-    // processing time, x4 at speed-up 4): the fresh odometry on the latest correction instead.
+  if (!opts_.odom_frame.empty()) {
+    // tf's latest common time is SLAM's last correction: a scan period plus its processing old
+    // (x5 in sim time at speed-up 5). Steering on it lags the robot by up to 0.35 s, enough to
+    // swing past a corner into a wall end. The latest correction with the fresh odometry on top
+    // is the robot's pose now; the correction itself changes slowly.
     ros::Time correction;
     const mbot_common::TfPoseResult composed =
         tf_lookup_.lookupThrough(opts_.map_frame, opts_.odom_frame, opts_.base_frame, &correction, false);
     if (composed && (now - correction).toSec() <= opts_.correction_timeout &&
-        (now - composed.stamp).toSec() <= opts_.pose_timeout) {
+        (!pose || composed.stamp > pose.stamp)) {
       pose = composed;
       age = (now - composed.stamp).toSec();
     }

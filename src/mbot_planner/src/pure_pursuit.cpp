@@ -149,7 +149,14 @@ Command PurePursuit::update(const mbot_common::Pose2D& pose, double dt) {
   const double alpha = std::atan2(yl, xl);
   if (state_ == FollowState::kTracking && std::abs(alpha) > opts_.turn_in_place_angle) state_ = FollowState::kTurning;
   if (state_ == FollowState::kTurning && std::abs(alpha) < opts_.turn_in_place_exit) state_ = FollowState::kTracking;
-  if (state_ == FollowState::kTurning) return limit(0.0, opts_.turn_gain * mbot_common::wrapAngle(alpha), dt);
+  if (state_ == FollowState::kTurning) {
+    // Proportional, but never faster than the robot can stop in before the error is zero
+    // (w^2 <= 2 a |error|): a turn that ends at full rate overshoots by w^2 / 2a (0.5 rad at
+    // 2.5 rad/s) and then drives off along the overshoot.
+    const double e = mbot_common::wrapAngle(alpha);
+    const double w = std::min(opts_.turn_gain * std::abs(e), std::sqrt(2.0 * opts_.max_angular_accel * std::abs(e)));
+    return limit(0.0, std::copysign(w, e), dt);
+  }
   // Forward speed from the distance to go; never faster than the robot can stop in.
   double v = opts_.linear_gain * remaining;
   v = std::min(v, std::sqrt(2.0 * opts_.max_linear_accel * remaining));

@@ -320,6 +320,17 @@ class Nodes(unittest.TestCase):
         rospy.sleep(1.0)
         self.assertGreater(self.cmds[-1][1], 0.0)
         self.assertIn(self.follow[-1].state, (FollowStatus.TRACKING, FollowStatus.TURNING))
+        # A correction 0.4 s old (a scan period plus SLAM's processing; under pose_timeout): the pose
+        # is that correction on the fresh odometry, not tf's map -> base_link at their latest common
+        # time, 0.4 s behind the robot. The robot jumps to the plan's end: 0.2 s later it has arrived.
+        self.__class__.correction_lag = 0.4
+        rospy.sleep(1.0)
+        self.__class__.robot = (2.5, 0.5, 0.0)
+        rospy.sleep(0.2)
+        self.assertEqual(self.follow[-1].state, FollowStatus.ARRIVED, "steering on a pose 0.4 s old")
+        self.__class__.robot = (0.5, 0.5, 0.0)
+        self.plan_pub.publish(path_msg([(0.5, 0.5), (2.5, 0.5)]))
+        rospy.sleep(0.5)
         # SLAM's correction lags by 1 s (> pose_timeout 0.5, < correction_timeout 2): map -> base_link
         # is 1 s old, but the latest correction on the fresh odometry keeps it driving.
         self.__class__.correction_lag = 1.0

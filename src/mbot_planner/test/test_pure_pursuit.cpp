@@ -77,6 +77,37 @@ TEST(PurePursuit, TurnsInPlaceWhenTheHeadingErrorIsLarge) {
   EXPECT_LT(max_x, 0.01);  // it never drove forward away from the goal
 }
 
+// A turn in place that ends at full rate (2.5 rad/s) goes on for w^2 / 2a = 0.5 rad after its
+// exit, and the robot drives off along that overshoot. With a stiff turn_gain (10: w = 2.5 rad/s
+// down to 0.25 rad of error) the proportional law alone did; the turn now slows down so that
+// it can stop at zero error.
+TEST(PurePursuit, TurnInPlaceStopsWithoutOvershoot) {
+  PurePursuitOptions o;
+  o.turn_gain = 10.0;
+  PurePursuit pp(o);
+  pp.setPath({{0, 0}, {0.0, -1.0}});  // behind the robot
+  Sim sim;
+  sim.pose.theta = M_PI / 2;  // facing away: a half turn
+  const double dt = 1.0 / 20.0;  // the node's rate
+  double max_overshoot = 0.0, max_dev = 0.0, side = 0.0;
+  bool turned = false;
+  for (int k = 0; k < 2000 && pp.state() != FollowState::kArrived; ++k) {
+    const Command c = pp.update(sim.pose, dt);
+    turned = turned || pp.state() == FollowState::kTurning;
+    sim.step(c, dt);
+    // The path heads to -pi/2: the overshoot is the heading past it, on the other side from
+    // the one the turn came from.
+    const double e = mbot_common::wrapAngle(sim.pose.theta + M_PI / 2);
+    if (side == 0.0 && std::abs(e) < M_PI / 2 && std::abs(e) > 1e-9) side = e > 0 ? 1.0 : -1.0;
+    if (side != 0.0 && e * side < 0.0 && std::abs(e) < M_PI / 2) max_overshoot = std::max(max_overshoot, std::abs(e));
+    max_dev = std::max(max_dev, std::abs(sim.pose.x));
+  }
+  EXPECT_TRUE(turned);
+  EXPECT_EQ(pp.state(), FollowState::kArrived);
+  EXPECT_LT(max_overshoot, 0.1);  // proportional alone: 0.23 rad
+  EXPECT_LT(max_dev, 0.01);  // it leaves along the path (proportional alone: 0.026 m off)
+}
+
 TEST(PurePursuit, FourLapsOfTheSquareEndAtTheStart) {
   std::vector<Point2> path{{0, 0}};
   for (int lap = 0; lap < 4; ++lap) {

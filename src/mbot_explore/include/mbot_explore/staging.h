@@ -5,8 +5,9 @@
 // a strip the lidar saw through a gap. Those cells are seen as soon as the robot comes closer,
 // but with no reachable goal the robot never does, and exploration ends early. A staging point
 // is where the robot should go instead: on a relaxed shortest path from the robot to the goal,
-// the last cell of the planner's safe, reachable region. The relaxed path keeps robot_radius
-// from occupied cells only and may cross unknown cells (at a higher cost per metre); the robot
+// the last cell of the planner's safe, reachable region. The relaxed path keeps the planner's
+// clearance (robot_radius + safety_margin) from occupied cells and may cross unknown cells
+// (at a higher cost per metre); the robot
 // itself only ever drives to the staging point, on a normal, safe plan. (SLAM inserts scans
 // only while the robot moves, so standing still where the goal became unreachable shows
 // nothing new: the staging point is ahead, towards the goal.)
@@ -24,7 +25,7 @@ namespace mbot_explore {
 
 struct StagingOptions {
   bool staging = true;                 ///< false: unreachable goals are simply unreachable
-  /// The planner's options (explore_node copies its own): the relaxed path keeps robot_radius
+  /// The planner's options (explore_node copies its own): the relaxed path keeps safeDistance()
   /// from occupied cells and its steps cost what the planner's do (clearanceStepCost, from the
   /// distance to occupied cells), so a relaxed path is no cheaper than a safe one where both exist
   mbot_planner::AStarOptions planner;
@@ -51,7 +52,7 @@ class StagingSearch {
   /// One Dijkstra over the relaxed graph outside the cells `strict` (the planner's cost field
   /// from the robot) reaches, started from every reached cell at its edge with the planner's
   /// cost there: a cell is passable when `relaxed` (a distance grid of occupied cells only,
-  /// unknown not an obstacle) gives it at least robot_radius; diagonal steps need both side cells
+  /// unknown not an obstacle) gives it at least safeDistance(); diagonal steps need both side cells
   /// passable; a step costs what the planner's step with that clearance costs, times
   /// staging_unknown_cost into an unknown cell. A path
   /// leaves the reached cells once and runs at most staging_max_distance outside them. Stops once
