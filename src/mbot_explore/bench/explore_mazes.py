@@ -6,12 +6,17 @@ report writer) on `--mazes` generated mazes (mbot_sim's maze_gen, seeds 1..N) on
 and reads each run's report.json:
   ours    explore_node's shipped configuration (path cost traded against information gain,
           commitment with replan_period + hysteresis);
-  report  the BotLab report's algorithm: the nearest frontier by planned path cost, no gain term,
-          a new target only after a time threshold (gain_weight 0, hysteresis 0,
-          replan_period = --report-threshold).
+  report  the BotLab report's algorithm as the report describes it: the nearest frontier by
+          planned path cost, no gain term, a new target only when the current one is reached or
+          after a time threshold, also when its frontier was seen on the way (gain_weight 0,
+          hysteresis 0, replan_period = --report-threshold, keep_target_when_seen);
+  nearest the report's choice with our commitment: a target whose frontier disappears is
+          dropped at once (as report, keep_target_when_seen false): where ours' advantage comes
+          from, the choice or the commitment.
 Prints a table per maze and a summary (COMPLETE count, coverage, median time and distance, the
 time ratio). A benchmark, not a test: it never fails on its numbers.
-Usage: explore_mazes.py [--mazes 20] [--cells 6] [--speedup 5] [--report-threshold 10] [--out DIR]
+Usage: explore_mazes.py [--mazes 20] [--cells 6] [--speedup 5] [--report-threshold 10]
+                        [--strategies ours,report,nearest] [--out DIR]
 """
 import argparse
 import json
@@ -44,15 +49,22 @@ def package_dir(name):
     return subprocess.run(["rospack", "find", name], capture_output=True, text=True, check=True).stdout.strip()
 
 
-def strategy_configs(tmp, threshold):
-    """{strategy: explore_node yaml}: the shipped one, and the report's algorithm."""
+def strategy_configs(tmp, threshold, names):
+    """{strategy: explore_node yaml}: the shipped one, the report's algorithm, the report's choice
+    with our commitment; those in `names`, in that order."""
     shipped = os.path.join(package_dir("mbot_explore"), "config", "explore_node.yaml")
-    cfg = yaml.safe_load(open(shipped))
-    cfg.update(gain_weight=0.0, hysteresis=0.0, replan_period=float(threshold))
-    report = os.path.join(tmp, "explore_report_algorithm.yaml")
-    with open(report, "w") as f:
-        yaml.safe_dump(cfg, f)
-    return {"ours": shipped, "report": report}
+    configs = {"ours": shipped}
+    for name, keep in (("report", True), ("nearest", False)):
+        cfg = yaml.safe_load(open(shipped))
+        cfg.update(gain_weight=0.0, hysteresis=0.0, replan_period=float(threshold), keep_target_when_seen=keep)
+        path = os.path.join(tmp, "explore_%s.yaml" % name)
+        with open(path, "w") as f:
+            yaml.safe_dump(cfg, f)
+        configs[name] = path
+    unknown = [n for n in names if n not in configs]
+    if unknown:
+        raise SystemExit("explore_mazes.py: unknown strategy %s (ours, report, nearest)" % ", ".join(unknown))
+    return {n: configs[n] for n in configs if n in names}
 
 
 def run_one(world_args, config, out, speedup, timeout_wall):
@@ -89,12 +101,13 @@ def main():
     ap.add_argument("--cell-size", type=float, default=0.6)
     ap.add_argument("--speedup", type=float, default=5.0)
     ap.add_argument("--report-threshold", type=float, default=10.0, help="the report's time threshold [s]")
+    ap.add_argument("--strategies", default="ours,report,nearest", help="comma-separated: ours, report, nearest")
     ap.add_argument("--out", default="")
     ap.add_argument("--timeout-wall", type=float, default=600.0)
     a = ap.parse_args()
     out = os.path.abspath(a.out) if a.out else tempfile.mkdtemp(prefix="explore_mazes_")
     os.makedirs(out, exist_ok=True)
-    configs = strategy_configs(out, a.report_threshold)
+    configs = strategy_configs(out, a.report_threshold, [n.strip() for n in a.strategies.split(",") if n.strip()])
     rows = []
     jobs = [(seed, s) for seed in range(1, a.mazes + 1) for s in configs]
     for seed, strategy in tqdm(jobs, desc="explore_mazes", unit="run", file=sys.stderr):
@@ -127,6 +140,9 @@ def main():
     if med.get("ours") and med.get("report"):
         print("median time: ours %.1f s vs the report's %.1f s: %.0f %% shorter (target >= 20 %%)"
               % (med["ours"], med["report"], 100.0 * (1.0 - med["ours"] / med["report"])))
+    if med.get("ours") and med.get("nearest"):
+        print("median time: ours %.1f s vs nearest (the report's choice, our commitment) %.1f s: %.0f %% shorter"
+              % (med["ours"], med["nearest"], 100.0 * (1.0 - med["ours"] / med["nearest"])))
     print("runs in %s" % out)
     return 0
 

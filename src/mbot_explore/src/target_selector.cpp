@@ -152,8 +152,17 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
       target_.active = false;
       build();
     } else if (!match) {
-      d.why = "target's frontier gone, unreachable or unsafe";
-      target_.active = false;
+      // The report's algorithm drives on to a target whose frontier it has seen on the way, until
+      // it is reached or its time threshold (replan_period) has passed.
+      const double kept = opts_.keep_target_when_seen && now - evaluated_at_ < opts_.replan_period
+                              ? cost_fn(target_.x, target_.y)
+                              : std::numeric_limits<double>::infinity();
+      if (std::isfinite(kept)) {
+        target_.cost = kept;
+      } else {
+        d.why = "target's frontier gone, unreachable or unsafe";
+        target_.active = false;
+      }
     } else {
       d.goal_moved = std::hypot(match->c->x - target_.x, match->c->y - target_.y) > opts_.reached_distance;
       target_.frontier_id = match->c->frontier_id;

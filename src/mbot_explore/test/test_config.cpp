@@ -32,7 +32,7 @@ TEST(Config, TableNamesEveryFieldOnceAndSharesThePlannersValues) {
   mbot_common::ParamRecorder r;
   std::string why;
   ASSERT_TRUE(readExploreNodeOptions(r, &o, &why)) << why;
-  EXPECT_EQ(r.names().size(), 48u);
+  EXPECT_EQ(r.names().size(), 49u);
   // robot_radius and safety_margin are read once and reach the goal finder.
   auto get = mbot_common::YamlParams::fromString("robot_radius: 0.15\nsafety_margin: 0.05\noccupied_threshold: 65\n");
   ExploreNodeOptions p;

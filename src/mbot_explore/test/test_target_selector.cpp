@@ -262,3 +262,53 @@ TEST(TargetSelector, ReachedAreaWaitsThenComesBackOnceThenSkipped) {
   EXPECT_EQ(d.kind, Decision::Kind::kExhausted);
   EXPECT_EQ(s.blacklistedCount(), 0);  // reached areas are not failures
 }
+
+// The report's commitment (keep_target_when_seen, the benchmark's baseline): a target whose
+// frontier was seen on the way is still driven to until it is reached or replan_period has
+// passed; by default it is dropped at once.
+TEST(TargetSelector, ReportCommitmentKeepsASeenTargetUntilTheTimeThreshold) {
+  for (bool keep : {false, true}) {
+    TargetSelectorOptions o;
+    o.gain_weight = 0.0;
+    o.hysteresis = 0.0;
+    o.replan_period = 10.0;
+    o.keep_target_when_seen = keep;
+    TargetSelector s(o);
+    Costs costs;
+    std::vector<Candidate> c{cand(1, 2.0, 0.0), cand(2, 0.0, 3.0)};
+    ASSERT_EQ(s.decide(0, 0, 0, c, costs.fn()).target.frontier_id, 1);
+    c.erase(c.begin());  // frontier 1 seen on the way
+    costs.rx = 0.5;
+    Decision d = s.decide(1.0, 0.5, 0, c, costs.fn());
+    if (!keep) {
+      EXPECT_EQ(d.why, "target's frontier gone, unreachable or unsafe");
+      EXPECT_TRUE(d.new_target);
+      EXPECT_EQ(d.target.frontier_id, 2);
+      continue;
+    }
+    EXPECT_FALSE(d.new_target);
+    EXPECT_TRUE(d.target.active);
+    EXPECT_NEAR(d.target.x, 2.0, 1e-12);
+    EXPECT_NEAR(d.target.cost, 1.5, 1e-12);  // the path cost to the kept goal
+    costs.rx = 1.5;
+    EXPECT_FALSE(s.decide(9.0, 1.5, 0, c, costs.fn()).new_target);
+    // The time threshold has passed: the nearest frontier.
+    costs.rx = 1.6;
+    d = s.decide(10.5, 1.6, 0, c, costs.fn());
+    EXPECT_TRUE(d.new_target);
+    EXPECT_EQ(d.target.frontier_id, 2);
+    EXPECT_EQ(s.switches(), 0);
+  }
+  // A kept target that becomes unreachable is dropped at once.
+  TargetSelectorOptions o;
+  o.keep_target_when_seen = true;
+  TargetSelector s(o);
+  Costs costs;
+  std::vector<Candidate> c{cand(1, 2.0, 0.0), cand(2, 0.0, 3.0)};
+  ASSERT_EQ(s.decide(0, 0, 0, c, costs.fn()).target.frontier_id, 1);
+  c.erase(c.begin());
+  costs.fixed[{2.0, 0.0}] = kInf;
+  const Decision d = s.decide(1.0, 0, 0, c, costs.fn());
+  EXPECT_TRUE(d.new_target);
+  EXPECT_EQ(d.target.frontier_id, 2);
+}

@@ -97,8 +97,12 @@ double ScanMatcher::score(const std::vector<std::pair<float, float>>& points, co
 }
 
 Pose2D ScanMatcher::polish(const std::vector<std::pair<float, float>>& points, const Pose2D& start, double step_xy,
-                           double step_theta, double* final_score) const {
+                           double step_theta, double* final_score, double max_shift_xy, double max_shift_theta) const {
   Pose2D b = start;
+  auto inside = [&](const Pose2D& p) {
+    return (max_shift_xy <= 0.0 || (std::abs(p.x - start.x) <= max_shift_xy && std::abs(p.y - start.y) <= max_shift_xy)) &&
+           (max_shift_theta <= 0.0 || std::abs(p.theta - start.theta) <= max_shift_theta);
+  };
   double bs = scoreAt(fine_, points, b.x, b.y, b.theta);
   const double stop = 0.02 * res_;
   for (int k = 0; k < 40 && step_xy > stop; ++k) {
@@ -106,6 +110,7 @@ Pose2D ScanMatcher::polish(const std::vector<std::pair<float, float>>& points, c
                             {b.x, b.y - step_xy, b.theta}, {b.x, b.y, b.theta + step_theta}, {b.x, b.y, b.theta - step_theta}};
     int arg = -1;
     for (int q = 0; q < 6; ++q) {
+      if (!inside(cand[q])) continue;
       const double v = scoreAt(fine_, points, cand[q].x, cand[q].y, cand[q].theta);
       if (v > bs) {
         bs = v;
@@ -234,7 +239,8 @@ ScanMatch ScanMatcher::match(const std::vector<std::pair<float, float>>& points,
     }
     if (!near) picked.push_back(c);
   }
-  // Fine pass around each: every cell within the coarse step, headings at a quarter of the step.
+  // Fine pass around each: every cell within the coarse step (and the window), headings at a
+  // quarter of the step.
   struct Fine {
     double score;
     Pose2D pose;
@@ -246,16 +252,18 @@ ScanMatch ScanMatcher::match(const std::vector<std::pair<float, float>>& points,
     for (int kt = -4; kt <= 4; ++kt) {
       const double theta = guess.theta + c.it * opts_.coarse_step_theta + kt * fine_dt;
       cellsAt(theta);
-      for (int oy = c.iy - sc; oy <= c.iy + sc; ++oy) {
-        for (int ox = c.ix - sc; ox <= c.ix + sc; ++ox) {
+      for (int oy = std::max(-wc, c.iy - sc); oy <= std::min(wc, c.iy + sc); ++oy) {
+        for (int ox = std::max(-wc, c.ix - sc); ox <= std::min(wc, c.ix + sc); ++ox) {
           const double s = offsetScore(fine_, ox, oy);
           if (s > best.score) best = {s, {guess.x + ox * res_, guess.y + oy * res_, wrapAngle(theta)}};
         }
       }
     }
-    // Sub-cell polish on the interpolated fine score.
+    // Sub-cell polish on the interpolated fine score, within a cell and a fine step of the grid
+    // pose: unbounded, a polish from a wrong candidate walked 0.6 m along a maze corridor, out
+    // of the search window, into the next cell (a closure 0.6 m and 7 degrees off).
     double bs = 0.0;
-    best.pose = polish(pts, best.pose, 0.5 * res_, 0.5 * fine_dt, &bs);
+    best.pose = polish(pts, best.pose, 0.5 * res_, 0.5 * fine_dt, &bs, res_, fine_dt);
     best.pose.theta = wrapAngle(best.pose.theta);
     best.score = bs;
     fine.push_back(best);
@@ -265,7 +273,7 @@ ScanMatch ScanMatcher::match(const std::vector<std::pair<float, float>>& points,
     // best cell can polish into a neighbouring, lower peak; where the guess is already right
     // (a closure that only confirms the front end) that would move the pose by a few cm.
     double bs = 0.0;
-    Pose2D p = polish(pts, guess, 0.5 * res_, 0.5 * fine_dt, &bs);
+    Pose2D p = polish(pts, guess, 0.5 * res_, 0.5 * fine_dt, &bs, res_, fine_dt);
     p.theta = wrapAngle(p.theta);
     fine.push_back({bs, p});
   }

@@ -189,6 +189,37 @@ TEST(ScanMatcher, PolishClimbsToASubCellMaximum) {
   }
 }
 
+TEST(ScanMatcher, PolishAndMatchStayInTheirBounds) {
+  // 40 polish steps of half a cell reach 20 cells: from a wrong candidate a polish walked 0.6 m
+  // along a maze corridor, out of the closure's search window. Bounded, it stays in its box, and
+  // a match stays within its window (+ the cell a polish may move).
+  const auto room = test_world::room();
+  const Pose2D truth{1.7, 1.3, 0.4};
+  mbot_mapping::Mapper mapper{mbot_mapping::MapperOptions()};
+  for (const Pose2D& q : {truth, Pose2D{1.0, 1.5, 0.0}, Pose2D{2.0, 1.0, 1.5}}) {
+    mapper.addScan(test_world::scanFrom(room, q), q, q, Pose2D());
+  }
+  ScanMatcher m;
+  m.setGrid(mapper.grid());
+  const auto pts = hitPoints(test_world::scanFrom(room, truth));
+  const Pose2D start{truth.x + 0.09, truth.y - 0.07, truth.theta + 0.02};
+  double free_score = 0.0, boxed_score = 0.0;
+  const Pose2D p = m.polish(pts, start, 0.025, 0.005, &free_score);
+  EXPECT_GT(std::max(std::abs(p.x - start.x), std::abs(p.y - start.y)), 0.05);  // it walks out of the box
+  const Pose2D q = m.polish(pts, start, 0.025, 0.005, &boxed_score, 0.05, 0.01);
+  EXPECT_LE(std::abs(q.x - start.x), 0.05 + 1e-9);
+  EXPECT_LE(std::abs(q.y - start.y), 0.05 + 1e-9);
+  EXPECT_LE(std::abs(q.theta - start.theta), 0.01 + 1e-9);
+  EXPECT_GE(boxed_score, m.score(pts, start));
+  EXPECT_LE(boxed_score, free_score + 1e-9);
+  // A guess 0.4 m off, searched within 0.1 m: the result is where the window allows, not the truth.
+  const Pose2D guess{truth.x + 0.4, truth.y, truth.theta};
+  const ScanMatch r = m.match(pts, guess, 0.1);
+  ASSERT_TRUE(r.ok);
+  EXPECT_LE(std::abs(r.pose.x - guess.x), 0.1 + 0.05 + 1e-9);
+  EXPECT_LE(std::abs(r.pose.y - guess.y), 0.1 + 0.05 + 1e-9);
+}
+
 namespace {
 // A 20 m corridor along x: walls at y = -1 and +1, nothing else.
 mbot_mapping::OccupancyGrid corridorGrid() {

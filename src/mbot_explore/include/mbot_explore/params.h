@@ -47,6 +47,7 @@ bool readTargetSelectorOptions(Get&& get, TargetSelectorOptions* o, std::string*
   get("blacklist_radius", &o->blacklist_radius);
   get("match_radius", &o->match_radius);
   get("revisit_delay", &o->revisit_delay);
+  get("keep_target_when_seen", &o->keep_target_when_seen);
   return o->valid(why);
 }
 

@@ -28,6 +28,9 @@ struct TargetSelectorOptions {
   /// [s] > 0; a reached target's area is skipped this long (the map catches up with the scans);
   /// reached a second time it is skipped until the final retry
   double revisit_delay = 5.0;
+  /// The BotLab report's commitment: a target whose frontier disappeared (seen on the way) is
+  /// still driven to until it is reached or replan_period has passed. false: dropped at once.
+  bool keep_target_when_seen = false;
   bool valid(std::string* why) const;
 };
 

@@ -48,15 +48,19 @@ class ScanMatcher {
   void setGrid(const mbot_mapping::OccupancyGrid& grid);
   bool hasGrid() const { return width_ > 0; }
   /// Matches points given in the robot frame around `guess` (the robot pose in the grid frame)
-  /// within +- window_xy [m] (negative: the options' window_xy) and +- window_theta. The guess
+  /// within +- window_xy [m] (negative: the options' window_xy) and +- window_theta (the final
+  /// sub-cell polish moves it by at most one more cell and a fine heading step). The guess
   /// itself, polished, is one of the candidates: the result never scores below it.
   ScanMatch match(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& guess, double window_xy = -1.0) const;
   /// Fine score of one pose (bilinear interpolation between cell centres).
   double score(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& pose) const;
   /// Hill-climbs the fine score from `start` (steps halve from step_xy [m] / step_theta [rad]
-  /// down to 2% of a cell): sub-cell precision, which a per-cell likelihood field lacks.
+  /// down to 2% of a cell): sub-cell precision, which a per-cell likelihood field lacks. With
+  /// max_shift_xy / max_shift_theta > 0 it never leaves that box around `start` (40 steps of
+  /// half a cell otherwise walk up to 20 cells, along a corridor into the next maze cell).
   mbot_common::Pose2D polish(const std::vector<std::pair<float, float>>& points, const mbot_common::Pose2D& start, double step_xy,
-                double step_theta, double* final_score = nullptr) const;
+                double step_theta, double* final_score = nullptr, double max_shift_xy = 0.0,
+                double max_shift_theta = 0.0) const;
   /// Covariance of a matched pose from the shape of the score around it (Olson 2009): the
   /// scan's likelihood L(p) = prod_i (0.9 s_i(p) + 0.1)^w, s_i the interpolated fine score of
   /// point i and w = min(1, independent_points / points) (neighbouring beams are not independent
