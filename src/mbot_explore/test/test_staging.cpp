@@ -39,18 +39,26 @@ TextGrid world(bool door_open = true) {
   return g;
 }
 
+// A grid with its planner distance grid, its relaxed one (unknown not an obstacle) and the
+// planner's cost field from `start` (default: the room's robot; planner radius 0.1 + margin 0.02).
 struct StagingWorld {
   TextGrid g;
   mbot_planner::ObstacleDistanceGrid strict_grid;
   mbot_planner::ObstacleDistanceGrid relaxed_grid;
+  mbot_planner::AStarOptions planner;
   mbot_planner::CostField field;
-  explicit StagingWorld(TextGrid grid) : g(std::move(grid)), relaxed_grid(relaxedOptions()) {
+  explicit StagingWorld(TextGrid grid, mbot_planner::Point2 start = {0.525, 1.025},
+                        mbot_planner::AStarOptions a = mbot_planner::AStarOptions())
+      : g(std::move(grid)), relaxed_grid(relaxedOptions()), planner(a) {
     strict_grid.build(g.geometry, g.values);
     relaxed_grid.build(g.geometry, g.values);
-    mbot_planner::AStarOptions a;  // radius 0.1 + margin 0.02
-    a.landmarks = 0;
-    mbot_planner::AStarPlanner planner(a);
-    field = planner.costField(strict_grid, mbot_planner::Point2{0.525, 1.025});
+    planner.landmarks = 0;
+    field = mbot_planner::AStarPlanner(planner).costField(strict_grid, start);
+  }
+  StagingOptions stagingOptions() const {
+    StagingOptions o;
+    o.planner = planner;
+    return o;
   }
   static mbot_planner::ObstacleDistanceGridOptions relaxedOptions() {
     mbot_planner::ObstacleDistanceGridOptions o;
@@ -106,29 +114,18 @@ TEST(Staging, ShortcutsOutsideTheSafeRegionDoNotSpendTheRelaxedDistance) {
       if (x == 0 || y == 0 || x == 119 || y == 19) v = 100;
       g.at(x, y) = v;
     }
-  mbot_planner::ObstacleDistanceGrid strict;
-  strict.build(g.geometry, g.values);
-  mbot_planner::ObstacleDistanceGridOptions ro;
-  ro.unknown_is_obstacle = false;
-  mbot_planner::ObstacleDistanceGrid relaxed(ro);
-  relaxed.build(g.geometry, g.values);
-  mbot_planner::AStarOptions a;  // radius 0.1 + margin 0.02
-  a.landmarks = 0;
-  const mbot_planner::CostField field = mbot_planner::AStarPlanner(a).costField(strict, mbot_planner::Point2{0.175, 0.275});
-  ASSERT_EQ(field.error, mbot_planner::PlanError::kNone);
-  const auto index = [&](int x, int y) { return static_cast<int32_t>(g.geometry.index(x, y)); };
+  const StagingWorld s(std::move(g), mbot_planner::Point2{0.175, 0.275});
+  ASSERT_EQ(s.field.error, mbot_planner::PlanError::kNone);
   const int gx = 110, gy = 10;
-  ASSERT_FALSE(std::isfinite(field.cost[index(gx, gy)]));
-  ASSERT_TRUE(std::isfinite(field.cost[index(96, 5)]));  // the corridor's end, before the door
-  StagingOptions o;
-  o.planner = a;
-  StagingSearch search(o);
-  search.compute(field, relaxed, g.values, {index(gx, gy)});
+  ASSERT_FALSE(std::isfinite(s.field.cost[s.index(gx, gy)]));
+  ASSERT_TRUE(std::isfinite(s.field.cost[s.index(96, 5)]));  // the corridor's end, before the door
+  StagingSearch search(s.stagingOptions());
+  search.compute(s.field, s.relaxed_grid, s.g.values, {s.index(gx, gy)});
   const StagingPoint p = search.find(gx, gy);
   ASSERT_TRUE(p.found);
   EXPECT_GE(p.sx, 94);  // at the door
   EXPECT_LT(p.sx, 100);
-  EXPECT_NEAR(p.strict_cost, field.cost[index(p.sx, p.sy)], 1e-4);
+  EXPECT_NEAR(p.strict_cost, s.field.cost[s.index(p.sx, p.sy)], 1e-4);
   // The relaxed rest runs from the door to the goal: at most twice the straight distance (the
   // door's clearance cost), far below the corridor's length.
   EXPECT_LT(p.cost - p.strict_cost, 2.0 * std::hypot(gx - p.sx, gy - p.sy) * 0.05);
@@ -150,25 +147,15 @@ TEST(Staging, StagingPointLiesWhereTheUnknownBeginsNotBesideTheRobot) {
       if (x == 0 || y == 0 || x == 59 || y == 49) v = 100;
       g.at(x, y) = v;
     }
-  mbot_planner::ObstacleDistanceGrid strict;
-  strict.build(g.geometry, g.values);
-  mbot_planner::ObstacleDistanceGridOptions ro;
-  ro.unknown_is_obstacle = false;
-  mbot_planner::ObstacleDistanceGrid relaxed(ro);
-  relaxed.build(g.geometry, g.values);
   mbot_planner::AStarOptions a;
   a.safety_margin = 0.1;  // explore_sim's: clearance 0.2 m
-  a.landmarks = 0;
   const double rx = 24.5 * 0.05, ry = 22.5 * 0.05;  // 0.2 m right of the wall, 0.1 m below its end
-  const mbot_planner::CostField field = mbot_planner::AStarPlanner(a).costField(strict, mbot_planner::Point2{rx, ry});
-  ASSERT_EQ(field.error, mbot_planner::PlanError::kNone);
-  const auto index = [&](int x, int y) { return static_cast<int32_t>(g.geometry.index(x, y)); };
+  const StagingWorld s(std::move(g), mbot_planner::Point2{rx, ry}, a);
+  ASSERT_EQ(s.field.error, mbot_planner::PlanError::kNone);
   const int gx = 10, gy = 10;  // in the room below the shadow
-  ASSERT_FALSE(std::isfinite(field.cost[index(gx, gy)]));
-  StagingOptions o;
-  o.planner = a;
-  StagingSearch search(o);
-  search.compute(field, relaxed, g.values, {index(gx, gy)});
+  ASSERT_FALSE(std::isfinite(s.field.cost[s.index(gx, gy)]));
+  StagingSearch search(s.stagingOptions());
+  search.compute(s.field, s.relaxed_grid, s.g.values, {s.index(gx, gy)});
   const StagingPoint p = search.find(gx, gy);
   ASSERT_TRUE(p.found);
   EXPECT_LT(p.sx, 20);  // past the wall's end, on the room's side

@@ -129,6 +129,15 @@ std::vector<std::pair<float, float>> hitPoints(const mbot_common::LaserScanData&
   }
   return pts;
 }
+// The room mapped from `truth` and two other poses (a submap that has seen the scan's walls).
+mbot_mapping::OccupancyGrid roomGridSeenFrom(const Pose2D& truth) {
+  const auto room = test_world::room();
+  mbot_mapping::Mapper mapper{mbot_mapping::MapperOptions()};
+  for (const Pose2D& q : {truth, Pose2D{1.0, 1.5, 0.0}, Pose2D{2.0, 1.0, 1.5}}) {
+    mapper.addScan(test_world::scanFrom(room, q), q, q, Pose2D());
+  }
+  return mapper.grid();
+}
 }  // namespace
 
 TEST(ScanMatcher, FindsTheTruePoseFromAnOffsetGuess) {
@@ -167,15 +176,10 @@ TEST(ScanMatcher, PolishClimbsToASubCellMaximum) {
   // From 3 cm / 0.03 rad off, the polish on the interpolated score ends closer to the truth, at
   // a higher score, and at a maximum at millimetre scale (a per-cell score has no such maximum:
   // it is flat within a cell).
-  const auto room = test_world::room();
   const Pose2D truth{1.7, 1.3, 0.4};
-  mbot_mapping::Mapper mapper{mbot_mapping::MapperOptions()};
-  for (const Pose2D& q : {truth, Pose2D{1.0, 1.5, 0.0}, Pose2D{2.0, 1.0, 1.5}}) {
-    mapper.addScan(test_world::scanFrom(room, q), q, q, Pose2D());
-  }
   ScanMatcher m;
-  m.setGrid(mapper.grid());
-  const auto pts = hitPoints(test_world::scanFrom(room, truth));
+  m.setGrid(roomGridSeenFrom(truth));
+  const auto pts = hitPoints(test_world::scanFrom(test_world::room(), truth));
   const Pose2D start{truth.x + 0.03, truth.y - 0.03, truth.theta + 0.03};
   double s = 0.0;
   const Pose2D p = m.polish(pts, start, 0.01, 0.005, &s);
@@ -193,15 +197,10 @@ TEST(ScanMatcher, PolishAndMatchStayInTheirBounds) {
   // 40 polish steps of half a cell reach 20 cells: from a wrong candidate a polish walked 0.6 m
   // along a maze corridor, out of the closure's search window. Bounded, it stays in its box, and
   // a match stays within its window (+ the cell a polish may move).
-  const auto room = test_world::room();
   const Pose2D truth{1.7, 1.3, 0.4};
-  mbot_mapping::Mapper mapper{mbot_mapping::MapperOptions()};
-  for (const Pose2D& q : {truth, Pose2D{1.0, 1.5, 0.0}, Pose2D{2.0, 1.0, 1.5}}) {
-    mapper.addScan(test_world::scanFrom(room, q), q, q, Pose2D());
-  }
   ScanMatcher m;
-  m.setGrid(mapper.grid());
-  const auto pts = hitPoints(test_world::scanFrom(room, truth));
+  m.setGrid(roomGridSeenFrom(truth));
+  const auto pts = hitPoints(test_world::scanFrom(test_world::room(), truth));
   const Pose2D start{truth.x + 0.09, truth.y - 0.07, truth.theta + 0.02};
   double free_score = 0.0, boxed_score = 0.0;
   const Pose2D p = m.polish(pts, start, 0.025, 0.005, &free_score);
