@@ -31,7 +31,7 @@ progress_timeout: 20.0        # default 20.0 [s] no approach within this: the ta
 progress_distance: 0.2        # default 0.2 [m] path-cost decrease that counts as progress
 blacklist_radius: 0.4         # default 0.4 [m] radius of a blacklisted area
 match_radius: 0.5             # default 0.5 [m] the target follows its frontier's goal within this
-revisit_delay: 5.0            # default 5.0 [s] a reached target's area is skipped this long (twice reached: until the final retry)
+revisit_delay: 5.0            # default 5.0 [s] a reached target's area, or one whose frontier disappeared, is skipped this long (the second time: until the final retry)
 keep_target_when_seen: false  # default false [-] true: the report's commitment, a target whose frontier disappeared is driven to until reached or replan_period passed
 # State machine.
 stuck_timeout: 60.0           # default 60.0 [s] FAILED when the robot moves less than stuck_distance this long

@@ -48,14 +48,17 @@ bool TargetSelector::isBlacklisted(double x, double y, double now, bool staged) 
   return false;
 }
 
-void TargetSelector::addReached(double now, double x, double y, bool staged) {
+void TargetSelector::addReached(double now, double x, double y, bool staged, const char* why) {
   for (auto& b : blacklist_) {
     if (b.reached && b.staged == staged && std::hypot(b.x - x, b.y - y) <= opts_.blacklist_radius) {
-      b.until = -1.0;  // reached twice: the frontier is not seen from there; skipped until the retry
+      // Twice here: a frontier that is not seen from there, or one that keeps coming back as the
+      // map is redrawn (a few cells at a wall end); skipped until the retry.
+      b.until = -1.0;
+      b.why = why;
       return;
     }
   }
-  BlacklistEntry e{x, y, "reached", retried_};
+  BlacklistEntry e{x, y, why, retried_};
   e.until = now + opts_.revisit_delay;
   e.reached = true;
   e.staged = staged;
@@ -148,7 +151,7 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
       d.why = "target reached";
       // A frontier that is still there once its goal is reached cannot be seen from there: its
       // area is skipped like a blacklisted one (not counted as given up; retried at the end).
-      addReached(now, target_.x, target_.y, target_.staged);
+      addReached(now, target_.x, target_.y, target_.staged, "reached");
       target_.active = false;
       build();
     } else if (!match) {
@@ -161,6 +164,10 @@ Decision TargetSelector::decide(double now, double rx, double ry, const std::vec
         target_.cost = kept;
       } else {
         d.why = "target's frontier gone, unreachable or unsafe";
+        // Like a reached target: a frontier that comes back here within revisit_delay waits, and
+        // one that is gone a second time is left for the final retry (frontiers that flicker as
+        // SLAM redraws the map once cost a generated maze 80 s of driving between them).
+        addReached(now, target_.x, target_.y, target_.staged, "frontier gone");
         target_.active = false;
       }
     } else {

@@ -312,3 +312,42 @@ TEST(TargetSelector, ReportCommitmentKeepsASeenTargetUntilTheTimeThreshold) {
   EXPECT_TRUE(d.new_target);
   EXPECT_EQ(d.target.frontier_id, 2);
 }
+
+// A frontier that disappears and comes back (a few cells at a wall end, redrawn by SLAM) is
+// skipped for revisit_delay after the first time and until the final retry after the second:
+// other frontiers go first, and the run does not shuttle between two such spots.
+TEST(TargetSelector, FrontierGoneTwiceIsLeftForTheFinalRetry) {
+  TargetSelectorOptions o;
+  o.gain_weight = 0.0;
+  o.revisit_delay = 5.0;
+  o.replan_period = 100.0;
+  TargetSelector s(o);
+  Costs costs;
+  std::vector<Candidate> c{cand(1, 2.0, 0.0), cand(2, 0.0, 3.0)};
+  ASSERT_EQ(s.decide(0, 0, 0, c, costs.fn()).target.frontier_id, 1);
+  // Gone: the next frontier; the spot is skipped while revisit_delay runs.
+  Decision d = s.decide(1, 0, 0, {cand(2, 0.0, 3.0)}, costs.fn());
+  EXPECT_EQ(d.why, "target's frontier gone, unreachable or unsafe");
+  EXPECT_EQ(d.target.frontier_id, 2);
+  EXPECT_TRUE(s.isBlacklisted(2.0, 0.0, 1.0));
+  EXPECT_FALSE(s.isBlacklisted(2.0, 0.0, 6.5));
+  // Back at once (cheaper than the current target, but skipped): no switch to it.
+  c = {cand(3, 2.0, 0.0), cand(2, 0.0, 3.0)};
+  EXPECT_EQ(s.decide(2, 0, 0, c, costs.fn()).target.frontier_id, 2);
+  // After revisit_delay it is a candidate again: frontier 2 gone, so it is the target.
+  d = s.decide(7, 0, 0, {cand(4, 2.0, 0.0)}, costs.fn());
+  EXPECT_EQ(d.target.frontier_id, 4);
+  // Gone a second time: while any other frontier is left, the others go first.
+  d = s.decide(8, 0, 0, {cand(6, 0.0, 5.0)}, costs.fn());
+  EXPECT_EQ(d.target.frontier_id, 6);
+  d = s.decide(9, 0, 0, {cand(5, 2.0, 0.0), cand(8, 0.0, -4.0)}, costs.fn());
+  EXPECT_EQ(d.target.frontier_id, 8);
+  EXPECT_TRUE(s.isBlacklisted(2.0, 0.0, 30.0));
+  // Nothing else left: the final retry brings it back once (never declared complete before).
+  d = s.decide(30, 0, 0, {cand(7, 2.0, 0.0)}, costs.fn());
+  EXPECT_EQ(d.kind, Decision::Kind::kTarget);
+  EXPECT_EQ(d.target.frontier_id, 7);
+  EXPECT_TRUE(s.retried());
+  EXPECT_EQ(s.blacklistedCount(), 0);  // not failures
+  EXPECT_EQ(s.switches(), 0);
+}

@@ -25,8 +25,8 @@ struct TargetSelectorOptions {
   double progress_distance = 0.2;     ///< [m] path-cost decrease that counts as progress, > 0
   double blacklist_radius = 0.4;      ///< [m] goals within this of a blacklisted one are skipped, > 0
   double match_radius = 0.5;          ///< [m] the target follows the nearest goal within this as the map grows, > 0
-  /// [s] > 0; a reached target's area is skipped this long (the map catches up with the scans);
-  /// reached a second time it is skipped until the final retry
+  /// [s] > 0; a reached target's area, or one whose frontier disappeared, is skipped this long
+  /// (the map catches up with the scans); a second time it is skipped until the final retry
   double revisit_delay = 5.0;
   /// The BotLab report's commitment: a target whose frontier disappeared (seen on the way) is
   /// still driven to until it is reached or replan_period has passed. false: dropped at once.
@@ -56,7 +56,7 @@ struct BlacklistEntry {
   std::string why;
   bool after_retry = false;  ///< added after the final retry (permanent)
   double until = -1.0;       ///< [s] a reached area: skipped until then (< 0: until the final retry)
-  bool reached = false;      ///< a reached target, not a failure
+  bool reached = false;      ///< a reached target or one whose frontier disappeared, not a failure
   bool staged = false;       ///< a reached staging point: skips staged candidates only
 };
 
@@ -102,7 +102,7 @@ class TargetSelector {
 
  private:
   void addBlacklist(double x, double y, const std::string& why);
-  void addReached(double now, double x, double y, bool staged);
+  void addReached(double now, double x, double y, bool staged, const char* why);
   bool applies(const BlacklistEntry& b, double x, double y, double now, bool staged) const;
   void commit(double now, const Candidate& c, double cost);
 
