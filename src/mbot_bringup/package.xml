@@ -13,13 +13,16 @@
   <exec_depend>mbot_firmware_bridge</exec_depend>
   <exec_depend>mbot_msgs</exec_depend>
   <exec_depend>mbot_sim</exec_depend>
-  <!-- explore_stack.launch also starts mbot_localization, mbot_planner and mbot_explore nodes;
-       they are not declared here because their rostests depend on mbot_bringup (a cycle). -->
+  <exec_depend>mbot_localization</exec_depend>
+  <exec_depend>mbot_mapping</exec_depend>
+  <exec_depend>mbot_planner</exec_depend>
+  <exec_depend>mbot_explore</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>std_msgs</exec_depend>

@@ -90,11 +90,9 @@ if(CATKIN_ENABLE_TESTING)
 
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
-  catkin_install_python(PROGRAMS test/explore_check.py test/nodes_check.py test/pose_lost_check.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  add_rostest(test/explore_maze.test)
-  add_rostest(test/explore_maze_gen.test)
-  add_rostest(test/explore_pocket.test)
-  add_rostest(test/explore_boxed_start.test)
+  # The explorations in the simulator need mbot_bringup's sim.launch: they are mbot_bringup's
+  # rostests (explore_maze*.test, explore_pocket.test, explore_boxed_start.test).
+  catkin_install_python(PROGRAMS test/nodes_check.py test/pose_lost_check.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/nodes.test)
   add_rostest(test/pose_lost.test)
   roslaunch_add_file_check(launch)

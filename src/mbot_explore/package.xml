@@ -17,7 +17,6 @@
   <depend>std_srvs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
-  <test_depend>mbot_bringup</test_depend>
   <test_depend>mbot_sim</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>

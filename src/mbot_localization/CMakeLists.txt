@@ -102,7 +102,7 @@ install(TARGETS bench_mcl eval_relations eval_trajectory ${PROJECT_NAME}_core ${
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS bench/mcl_datasets.sh bench/run_bench.sh bench/slam_datasets.sh scripts/record_corridor_bag.sh scripts/record_large_floor_bag.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS bench/mcl_datasets.sh bench/run_bench.sh bench/slam_datasets.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # Core tests (and the config check through mbot_common's helpers): no roscore, no catkin

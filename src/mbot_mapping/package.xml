@@ -19,7 +19,6 @@
   <depend>tf2_ros</depend>
   <depend>yaml-cpp</depend>
   <depend>mrpt2</depend>
-  <exec_depend>mbot_bringup</exec_depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>

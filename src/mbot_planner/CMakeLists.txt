@@ -95,10 +95,9 @@ if(CATKIN_ENABLE_TESTING)
 
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
-  catkin_install_python(PROGRAMS test/maze_follow_check.py test/nodes_check.py test/square_check.py
-    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  add_rostest(test/maze_follow.test)
+  # Following plans in the simulator needs mbot_bringup's sim.launch: maze_follow.test and
+  # square_drive.test are mbot_bringup's rostests.
+  catkin_install_python(PROGRAMS test/nodes_check.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/nodes.test)
-  add_rostest(test/square_drive.test)
   roslaunch_add_file_check(launch)
 endif()

@@ -17,7 +17,6 @@
   <depend>mrpt2</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
-  <test_depend>mbot_bringup</test_depend>
   <test_depend>mbot_sim</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>

@@ -1,6 +1,5 @@
-"""The exploration launch files, checked like roslaunch-check does minus its dependency rule
-(see CMakeLists.txt: declaring mbot_localization, mbot_planner and mbot_explore would be a
-cycle): each file loads with its defaults and with the headless interface's arguments, every
+"""The exploration launch files beyond roslaunch-check (CMakeLists.txt runs it on every launch
+file): each file loads with its defaults and with the headless interface's arguments, every
 node's package and executable exist, and explore_sim.launch passes the maze and start
 arguments through to the simulator and the report writer. Needs the workspace's ROS
 environment (devel/setup.bash); skipped without it."""

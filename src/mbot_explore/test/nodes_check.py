@@ -2,14 +2,16 @@
 """rostest for explore_node's interface without a simulator: IDLE with autostart off,
 explore/start refused without a (valid) map, rotated / wrong-frame / wrong-size maps ignored,
 start with a valid map -> IN_PROGRESS with frontiers and markers, a missing plan_path does not
-blacklist the target, explore/stop -> IDLE with an empty plan and a zero cmd_vel."""
+blacklist the target, explore/stop -> IDLE with an empty plan and a zero cmd_vel. The robot
+stands still at (0.5, 0.5) in `map`: this test publishes that transform itself."""
 import sys
 import time
 import unittest
 
 import rospy
 import rostest
-from geometry_msgs.msg import Twist
+import tf2_ros
+from geometry_msgs.msg import TransformStamped, Twist
 from mbot_msgs.msg import ExplorationStatus
 from nav_msgs.msg import OccupancyGrid, Path
 from std_srvs.srv import Trigger
@@ -36,6 +38,17 @@ def room_map(frame="map", rotated=False, wrong_size=False):
     return m
 
 
+def robot_pose():
+    """tf map -> base_link with the robot at (0.5, 0.5) in the room of room_map(), stamped now."""
+    t = TransformStamped()
+    t.header.stamp = rospy.Time.now()
+    t.header.frame_id = "map"
+    t.child_frame_id = "base_link"
+    t.transform.translation.x = t.transform.translation.y = 0.5
+    t.transform.rotation.w = 1.0
+    return t
+
+
 class NodesCheck(unittest.TestCase):
     def wait(self, cond, timeout=5.0):
         end = time.time() + timeout
@@ -46,6 +59,8 @@ class NodesCheck(unittest.TestCase):
         return cond()
 
     def test_interface(self):
+        tf_pub = tf2_ros.StaticTransformBroadcaster()
+        tf_pub.sendTransform(robot_pose())
         st = {"status": None, "plans": [], "cmds": [], "markers": None}
         rospy.Subscriber("exploration_status", ExplorationStatus, lambda m: st.update(status=m))
         rospy.Subscriber("plan", Path, lambda m: st["plans"].append(m))

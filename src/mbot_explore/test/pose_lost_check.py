@@ -12,13 +12,13 @@ import unittest
 import rospy
 import rostest
 import tf2_ros
-from geometry_msgs.msg import TransformStamped, Twist
+from geometry_msgs.msg import Twist
 from mbot_msgs.msg import ExplorationStatus
 from nav_msgs.msg import OccupancyGrid
 from std_srvs.srv import Trigger
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # the source dir (catkin relays exec it)
-from nodes_check import room_map  # noqa: E402
+from nodes_check import robot_pose, room_map  # noqa: E402
 
 
 class PoseLostCheck(unittest.TestCase):
@@ -33,13 +33,7 @@ class PoseLostCheck(unittest.TestCase):
         def publish_pose():
             r = rospy.Rate(20)
             while not rospy.is_shutdown() and alive["on"]:
-                t = TransformStamped()
-                t.header.stamp = rospy.Time.now()
-                t.header.frame_id = "map"
-                t.child_frame_id = "base_link"
-                t.transform.translation.x = t.transform.translation.y = 0.5
-                t.transform.rotation.w = 1.0
-                br.sendTransform(t)
+                br.sendTransform(robot_pose())
                 r.sleep()
 
         threading.Thread(target=publish_pose, daemon=True).start()

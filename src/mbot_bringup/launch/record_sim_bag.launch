@@ -3,7 +3,7 @@
        place at each corner), has mbot_bringup publish map -> odom from ground truth
        (localization:=ground_truth), and records scan, tf,
        tf_static, odom, ground_truth/odom, wheel_state and imu (bz2-compressed).
-       scripts/record_maze_bag.sh wraps this for bags/maze_turns.bag. -->
+       scripts/record_bag.sh wraps this for the bags of bags/README.md. -->
   <arg name="bag" default="mbot_sim.bag" doc="output bag path (relative: to ~/.ros)"/>
   <arg name="world" default="maze"/>
   <arg name="seed" default="1"/>

@@ -110,4 +110,4 @@ class ExploreCheck(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("explore_check")
-    rostest.rosrun("mbot_explore", "explore_check", ExploreCheck, sys.argv)
+    rostest.rosrun("mbot_bringup", "explore_check", ExploreCheck, sys.argv)

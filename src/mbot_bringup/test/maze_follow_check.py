@@ -158,4 +158,4 @@ class MazeFollow(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("maze_follow_check")
-    rostest.rosrun("mbot_planner", "maze_follow", MazeFollow, sys.argv)
+    rostest.rosrun("mbot_bringup", "maze_follow", MazeFollow, sys.argv)

@@ -50,5 +50,5 @@ class SquareDrive(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rospy.init_node("square_check")
-    rostest.rosrun("mbot_planner", "square_drive", SquareDrive, sys.argv)
+    rospy.init_node("square_drive_check")
+    rostest.rosrun("mbot_bringup", "square_drive", SquareDrive, sys.argv)
