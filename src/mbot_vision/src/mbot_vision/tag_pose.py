@@ -1,0 +1,179 @@
+"""Pose of a square tag from its four image corners, with a 6x6 covariance; no ROS.
+
+Tag frame (the apriltag_ros convention): origin at the centre of the tag's black square, x to
+the right and y up as the printed tag is seen from the front, z out of the tag face toward the
+viewer. A tag facing the camera therefore has its z axis pointing at the camera (-z of
+camera_optical). The library's corners lb, rb, rt, lt are the object points
+(-h, -h), (h, -h), (h, h), (-h, h) with h = size / 2.
+
+`tag_pose(corners, size, camera, ...)`:
+
+1. undistorts the corners with the camera model (`PinholeCamera.undistort_pixels`);
+2. solves the planar PnP with OpenCV's IPPE square solver (`cv2.solvePnPGeneric`,
+   `SOLVEPNP_IPPE_SQUARE`), which returns both poses of the two-fold planar ambiguity;
+3. keeps the one with the smaller reprojection error (`ambiguity` = best / other error, in
+   [0, 1]: near 1 the two are indistinguishable, e.g. a small tag seen head-on), optionally
+   refined by Levenberg-Marquardt (`cv2.solvePnPRefineLM`);
+4. covariance (ROS order: x, y, z, then small rotations about the X, Y, Z axes of the parent
+   frame camera_optical, i.e. R = exp([dtheta]x) R0) = s^2 (J^T J)^-1, J the 8x6 Jacobian of
+   the reprojected corners at the solution (analytic, pinhole). The corner variance s^2 is the
+   prior `corner_sigma`^2 unless the residuals contradict it: with 8 residuals and 6 unknowns,
+   RSS / sigma^2 is chi-square with 2 dof when the prior holds; above its 99 % quantile (9.21)
+   the residual estimate RSS / 2 is used instead (the corners are worse than the prior says:
+   blur, partial occlusion). Two residual degrees of freedom are too few to estimate s^2 on
+   their own when the prior holds, so the prior is not mixed with them.
+"""
+import collections
+import math
+
+import numpy as np
+
+CHI2_2DOF_99 = 9.2103  # 99 % quantile of chi-square with 2 degrees of freedom
+
+TagPose = collections.namedtuple("TagPose", "R t covariance reprojection_error ambiguity sigma")
+TagPose.__doc__ = """R (3x3, tag -> camera_optical), t (3, m: tag centre in camera_optical),
+covariance (6x6, ROS order, m^2 / m rad / rad^2), reprojection_error (RMS over the 4 corners,
+px, undistorted pixels), ambiguity (best / second reprojection error of IPPE's two solutions,
+0..1; 0 when the other is impossible), sigma (the corner standard deviation used, px)."""
+
+
+def tag_object_points(size):
+    """4x3 object points of the library's corners lb, rb, rt, lt in the tag frame [m]."""
+    h = 0.5 * float(size)
+    return np.array([[-h, -h, 0.0], [h, -h, 0.0], [h, h, 0.0], [-h, h, 0.0]])
+
+
+# cv2's IPPE square solver wants (-h, h), (h, h), (h, -h), (-h, -h): our lt, rt, rb, lb.
+_IPPE_ORDER = [3, 2, 1, 0]
+
+
+def rotation_from_rvec(rvec):
+    import cv2
+
+    return cv2.Rodrigues(np.asarray(rvec, dtype=np.float64).reshape(3, 1))[0]
+
+
+def quaternion_from_rotation(R):
+    """(x, y, z, w) of a rotation matrix, w >= 0."""
+    R = np.asarray(R, dtype=np.float64)
+    tr = R[0, 0] + R[1, 1] + R[2, 2]
+    if tr > 0:
+        s = 2.0 * math.sqrt(tr + 1.0)
+        q = [(R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s, 0.25 * s]
+    elif R[0, 0] > R[1, 1] and R[0, 0] > R[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + R[0, 0] - R[1, 1] - R[2, 2])
+        q = [0.25 * s, (R[0, 1] + R[1, 0]) / s, (R[0, 2] + R[2, 0]) / s, (R[2, 1] - R[1, 2]) / s]
+    elif R[1, 1] > R[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + R[1, 1] - R[0, 0] - R[2, 2])
+        q = [(R[0, 1] + R[1, 0]) / s, 0.25 * s, (R[1, 2] + R[2, 1]) / s, (R[0, 2] - R[2, 0]) / s]
+    else:
+        s = 2.0 * math.sqrt(1.0 + R[2, 2] - R[0, 0] - R[1, 1])
+        q = [(R[0, 2] + R[2, 0]) / s, (R[1, 2] + R[2, 1]) / s, 0.25 * s, (R[1, 0] - R[0, 1]) / s]
+    q = np.array(q)
+    q /= np.linalg.norm(q)
+    return q if q[3] >= 0 else -q
+
+
+def rotation_from_quaternion(q):
+    x, y, z, w = np.asarray(q, dtype=np.float64) / np.linalg.norm(q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def rotation_angle(R_a, R_b):
+    """Angle [rad] of the rotation between two rotation matrices."""
+    c = (np.trace(np.asarray(R_a).T @ np.asarray(R_b)) - 1.0) / 2.0
+    return math.acos(max(-1.0, min(1.0, c)))
+
+
+def _skew(v):
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+def reprojection_jacobian(R, t, object_points, fx, fy):
+    """8x6 Jacobian of the pinhole projections of `object_points` (4x3, tag frame) with respect
+    to (t, dtheta), dtheta a rotation about the camera axes applied on the left of R."""
+    J = np.zeros((2 * len(object_points), 6))
+    for i, p in enumerate(object_points):
+        Rp = R @ p
+        X, Y, Z = Rp + t
+        dproj = np.array([[fx / Z, 0.0, -fx * X / (Z * Z)], [0.0, fy / Z, -fy * Y / (Z * Z)]])
+        J[2 * i:2 * i + 2, :3] = dproj
+        J[2 * i:2 * i + 2, 3:] = dproj @ (-_skew(Rp))
+    return J
+
+
+def project_ideal(R, t, object_points, K):
+    """Pinhole projection (no distortion) of tag-frame points with pose (R, t): Nx2 pixels."""
+    X = (np.asarray(object_points) @ R.T) + t
+    return np.column_stack((K[0, 0] * X[:, 0] / X[:, 2] + K[0, 2], K[1, 1] * X[:, 1] / X[:, 2] + K[1, 2]))
+
+
+class PoseError(ValueError):
+    """No pose: degenerate corners or a solver failure."""
+
+
+def tag_pose(corners, size, camera, corner_sigma=0.5, refine=True):
+    """TagPose of a tag of edge `size` [m] from its 4x2 corners (library order, distorted image
+    pixels) seen by `camera` (a PinholeCamera). PoseError when there is no valid pose."""
+    import cv2
+
+    if not size > 0:
+        raise PoseError("tag size must be > 0, got %r" % size)
+    uv = camera.undistort_pixels(np.asarray(corners, dtype=np.float64).reshape(4, 2))
+    if not np.all(np.isfinite(uv)):
+        raise PoseError("corners are not finite after undistortion")
+    obj = tag_object_points(size)
+    K = camera.K
+    ok, rvecs, tvecs, errs = cv2.solvePnPGeneric(obj[_IPPE_ORDER].reshape(4, 1, 3), uv[_IPPE_ORDER].reshape(4, 1, 2),
+                                                 K, None, flags=cv2.SOLVEPNP_IPPE_SQUARE)
+    if not ok or len(rvecs) == 0:
+        raise PoseError("IPPE found no pose")
+    candidates = []
+    for rv, tv in zip(rvecs, tvecs):
+        R, t = rotation_from_rvec(rv), np.asarray(tv, dtype=np.float64).reshape(3)
+        if t[2] <= 0:
+            continue
+        res = project_ideal(R, t, obj, K) - uv
+        candidates.append((float(np.sqrt(np.mean(np.sum(res * res, axis=1)))), rv, tv))
+    if not candidates:
+        raise PoseError("both IPPE poses put the tag behind the camera")
+    candidates.sort(key=lambda c: c[0])
+    best_err, rv, tv = candidates[0]
+    ambiguity = 0.0
+    if len(candidates) > 1:
+        ambiguity = best_err / candidates[1][0] if candidates[1][0] > 0 else 1.0
+    rv, tv = np.array(rv, dtype=np.float64).reshape(3, 1), np.array(tv, dtype=np.float64).reshape(3, 1)
+    if refine:
+        rv, tv = cv2.solvePnPRefineLM(obj.reshape(4, 1, 3), uv.reshape(4, 1, 2), K, None, rv, tv,
+                                      (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 20, 1e-12))
+    R, t = rotation_from_rvec(rv), tv.reshape(3)
+    if not (np.all(np.isfinite(R)) and np.all(np.isfinite(t)) and t[2] > 0):
+        raise PoseError("refined pose is not valid")
+    res = (project_ideal(R, t, obj, K) - uv).ravel()
+    rss = float(res @ res)
+    rms = math.sqrt(rss / 4.0)
+    sigma2 = float(corner_sigma) ** 2
+    if sigma2 <= 0 or rss > CHI2_2DOF_99 * sigma2:
+        sigma2 = max(sigma2, rss / 2.0)
+    J = reprojection_jacobian(R, t, obj, K[0, 0], K[1, 1])
+    try:
+        cov = sigma2 * np.linalg.inv(J.T @ J)
+    except np.linalg.LinAlgError:
+        raise PoseError("the corners do not constrain the pose (singular Jacobian)")
+    cov = 0.5 * (cov + cov.T)
+    if not np.all(np.isfinite(cov)):
+        raise PoseError("covariance is not finite")
+    return TagPose(R, t, cov, rms, ambiguity, math.sqrt(sigma2))
+
+
+def pose_dict(pose):
+    """A TagPose as plain JSON-ready numbers (what detect_tags prints)."""
+    return {
+        "position": [float(v) for v in pose.t],
+        "orientation": [float(v) for v in quaternion_from_rotation(pose.R)],
+        "covariance": [float(v) for v in pose.covariance.ravel()],
+        "reprojection_error": float(pose.reprojection_error),
+        "ambiguity": float(pose.ambiguity),
+    }
