@@ -17,6 +17,9 @@ find_package(catkin REQUIRED COMPONENTS
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+# AprilTag 3.3 (Debian libapriltag-dev; no rosdep key): the simulated camera takes the true
+# tag36h11 patterns from it, the tests detect the rendered tags with its detector.
+pkg_check_modules(APRILTAG REQUIRED apriltag)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -29,16 +32,18 @@ set(OWN_WARNINGS -Wall -Wextra -Werror)
 # Core library: no ROS. Built with its own include directory; it links only the ROS-free cores
 # of mbot_firmware_bridge (wheel calibration, wheel controller) and mbot_common, never glue.
 add_library(${PROJECT_NAME}_core
+  src/camera_renderer.cpp
   src/diff_drive.cpp
   src/imu_model.cpp
   src/lidar_model.cpp
   src/maze_generator.cpp
   src/motor_model.cpp
+  src/scene.cpp
   src/simulator.cpp
   src/world.cpp
 )
-target_include_directories(${PROJECT_NAME}_core PUBLIC include PRIVATE ${YAML_CPP_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_core mbot_firmware_bridge_core mbot_common_core ${YAML_CPP_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_core PUBLIC include PRIVATE ${YAML_CPP_INCLUDE_DIRS} ${APRILTAG_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_core mbot_firmware_bridge_core mbot_common_core ${YAML_CPP_LIBRARIES} ${APRILTAG_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
 # Node: ROS glue + main (parameters through src/sim_node_options.h; messages through
@@ -53,12 +58,17 @@ target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core mbot_firmware_br
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_node PRIVATE ${OWN_WARNINGS})
 
+# Offline tool (no roscore): one camera image of a world at a pose, as a PPM.
+add_executable(render_camera tools/render_camera.cpp)
+target_link_libraries(render_camera ${PROJECT_NAME}_core mbot_common_core)
+target_compile_options(render_camera PRIVATE ${OWN_WARNINGS})
+
 # Benchmark (not a test): simulated seconds per wall second, core only.
 add_executable(bench_sim bench/bench_sim.cpp)
 target_link_libraries(bench_sim ${PROJECT_NAME}_core)
 target_compile_options(bench_sim PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS bench_sim ${PROJECT_NAME}_core ${PROJECT_NAME}_node
+install(TARGETS bench_sim render_camera ${PROJECT_NAME}_core ${PROJECT_NAME}_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -72,6 +82,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
 
   catkin_add_gtest(test_${PROJECT_NAME}
+    test/test_camera.cpp
     test/test_world.cpp
     test/test_maze.cpp
     test/test_models.cpp
@@ -80,8 +91,9 @@ if(CATKIN_ENABLE_TESTING)
   )
   # test_config.cpp: the node's parameter table (src/sim_node_options.h, no ROS) against
   # config/sim.yaml and the README.
-  target_include_directories(test_${PROJECT_NAME} PRIVATE src)
-  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
+  # test_camera.cpp: the rendered tags through libapriltag's detector.
+  target_include_directories(test_${PROJECT_NAME} PRIVATE src ${APRILTAG_INCLUDE_DIRS})
+  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core ${APRILTAG_LIBRARIES} gtest_main)
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE
     MBOT_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
