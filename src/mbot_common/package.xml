@@ -16,6 +16,7 @@
   <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>yaml-cpp</depend>
+  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

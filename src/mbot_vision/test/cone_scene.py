@@ -25,8 +25,8 @@ def _fill_hull(img, mount, points, bgr):
     if len(px) < 3:
         return
     hull = cv2.convexHull(px)
-    # 4 bits of sub-pixel precision so the silhouette is where the projection says.
-    cv2.fillConvexPoly(img, np.round(hull * 16).astype(np.int32), bgr, lineType=cv2.LINE_AA, shift=4)
+    # 4 bits of sub-pixel precision and no anti-aliasing: the pixels whose centre is inside.
+    cv2.fillConvexPoly(img, np.round(hull * 16).astype(np.int32), bgr, lineType=cv2.LINE_8, shift=4)
 
 
 def draw_cone(img, mount, x, y, colour, height=0.15, radius=0.05, shade=True):

@@ -287,11 +287,37 @@ class ConeDetector:
     def _locate(self, name, blob, bbox, area, score, mount):
         x, y, w, h = bbox
         # The bottom centre: the middle of the lowest rows' extent; the apex: the top row.
+        # Pixel centres are at integer coordinates: row r covers [r - 0.5, r + 0.5].
         cols = np.flatnonzero(blob[max(0, h - 3):].any(axis=0))
-        base = (x + 0.5 * (cols[0] + cols[-1] + 1), float(y + h))  # the lower edge of the lowest row
-        top_cols = np.flatnonzero(blob[0])
-        apex = (x + 0.5 * (top_cols[0] + top_cols[-1] + 1), float(y))
-        return locate_cone(self.o, mount, name, bbox, area, score, base, apex)
+        base = (x + 0.5 * (cols[0] + cols[-1]), y + h - 0.5)  # the lower edge of the lowest row
+        return locate_cone(self.o, mount, name, bbox, area, score, base, apex_of(blob, x, y))
+
+
+def apex_of(blob, x, y):
+    """The apex (u, v) of a cone silhouette (mask cropped at (x, y)): where the straight line
+    fitted to the row widths of its middle part reaches width zero. The mask's top row would put
+    it too low: the tip, narrower than the opening's structuring element and anti-aliased, is
+    lost in segmentation (at 1.5 m a 0.15 m cone loses ~10 % of its height, and the range from
+    the apparent height as much)."""
+    h = blob.shape[0]
+    top_cols = np.flatnonzero(blob[0])
+    fallback = (x + 0.5 * (top_cols[0] + top_cols[-1]), y - 0.5)  # the upper edge of the top row
+    rows = np.arange(int(0.15 * h), int(0.75 * h) + 1)
+    if rows.size < 4:
+        return fallback
+    widths, centres = [], []
+    for r in rows:
+        cols = np.flatnonzero(blob[r])
+        widths.append(0.0 if cols.size == 0 else cols[-1] - cols[0] + 1.0)
+        centres.append(0.0 if cols.size == 0 else 0.5 * (cols[0] + cols[-1]))
+    slope, intercept = np.polyfit(rows, widths, 1)
+    if not slope > 0:
+        return fallback
+    v_top = -intercept / slope  # rows below the crop's top edge (negative: above it)
+    if not (-0.25 * h <= v_top <= 0.25 * h):
+        return fallback
+    c_slope, c_int = np.polyfit(rows, centres, 1)
+    return x + c_int + c_slope * v_top, y + v_top
 
 
 def locate_cone(o, mount, colour, bbox, area, score, base, apex):
