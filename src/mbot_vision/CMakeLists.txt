@@ -8,6 +8,8 @@ catkin_package()
 catkin_install_python(PROGRAMS
   scripts/cone_detector_node
   scripts/detect_cones
+  scripts/detect_tags
+  scripts/tag_detector_node
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -16,7 +18,9 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_install_python(PROGRAMS
     test/cone_detector_check.py
+    test/tag_detector_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   )
   add_rostest(test/cone_detector.test)
+  add_rostest(test/tag_detector.test)
 endif()

@@ -16,13 +16,13 @@ TAG_DETECTOR_PARAMS = (
     Param("families", ["tag36h11"], "string list", "",
           "tag families to detect, one detector each (tag36h11, tag25h9, tag16h5, tagCircle21h7, tagCircle49h12, tagStandard41h12, tagStandard52h13, tagCustom48h12)"),
     Param("decimate", 1.0, "double", "",
-          "quad search on an image shrunk by this factor, >= 1 (2 loses 32 of the 61 real tags; 1 runs at 68 fps on 640x480)"),
+          "quad search on an image shrunk by this factor, >= 1 (1.5 loses 7, 2 loses 22 of the 71 real tags)"),
     Param("threads", 1, "int", "", "library threads, >= 1"),
-    Param("blur", 0.0, "double", "px", "Gaussian sigma applied before the quad search, >= 0 (0.8 loses 9 of the 61 real tags)"),
+    Param("blur", 0.0, "double", "px", "Gaussian sigma applied before the quad search, >= 0 (0.8 loses 6 of the 71 real tags; below 0.5 the library does not blur)"),
     Param("refine_edges", True, "bool", "", "snap the quad edges to the image gradient (sub-pixel corners)"),
     # filters against false detections
     Param("max_hamming", 0, "int", "bits", "corrected bits accepted, 0..2 (every real tag decodes with 0)"),
-    Param("min_margin", 30.0, "double", "", "smallest decision margin, >= 0 (real tags: 51 and more; false decodes: below 30)"),
+    Param("min_margin", 30.0, "double", "", "smallest decision margin, >= 0 (real tags: 52 and more; rendered tags above 20 px: 45 and more)"),
     Param("min_side_px", 10.0, "double", "px", "shortest quad edge, >= 0 (a 36h11 bit is then 1.25 px)"),
     Param("min_edge_ratio", 0.15, "double", "", "shortest / longest quad edge, 0..1 (a sliver is an edge, not a tag)"),
     # pose

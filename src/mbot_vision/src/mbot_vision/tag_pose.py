@@ -11,9 +11,11 @@ camera_optical). The library's corners lb, rb, rt, lt are the object points
 1. undistorts the corners with the camera model (`PinholeCamera.undistort_pixels`);
 2. solves the planar PnP with OpenCV's IPPE square solver (`cv2.solvePnPGeneric`,
    `SOLVEPNP_IPPE_SQUARE`), which returns both poses of the two-fold planar ambiguity;
-3. keeps the one with the smaller reprojection error (`ambiguity` = best / other error, in
-   [0, 1]: near 1 the two are indistinguishable, e.g. a small tag seen head-on), optionally
-   refined by Levenberg-Marquardt (`cv2.solvePnPRefineLM`);
+3. adds SQPNP's solution (OpenCV 4.6's IPPE square is fragile for a tag seen exactly
+   head-on), keeps the candidate with the smallest reprojection error (`ambiguity` = best /
+   error of the best candidate rotated more than 1 degree from it, in [0, 1]: near 1 the two
+   are indistinguishable, e.g. a small tag seen head-on; 0 when there is no such candidate)
+   and refines it by Levenberg-Marquardt (`cv2.solvePnPRefineLM`, unless refine=False);
 4. covariance (ROS order: x, y, z, then small rotations about the X, Y, Z axes of the parent
    frame camera_optical, i.e. R = exp([dtheta]x) R0) = s^2 (J^T J)^-1, J the 8x6 Jacobian of
    the reprojected corners at the solution (analytic, pinhole). The corner variance s^2 is the
@@ -126,29 +128,39 @@ def tag_pose(corners, size, camera, corner_sigma=0.5, refine=True):
         raise PoseError("corners are not finite after undistortion")
     obj = tag_object_points(size)
     K = camera.K
-    ok, rvecs, tvecs, errs = cv2.solvePnPGeneric(obj[_IPPE_ORDER].reshape(4, 1, 3), uv[_IPPE_ORDER].reshape(4, 1, 2),
-                                                 K, None, flags=cv2.SOLVEPNP_IPPE_SQUARE)
-    if not ok or len(rvecs) == 0:
-        raise PoseError("IPPE found no pose")
+    ok, rvecs, tvecs, _ = cv2.solvePnPGeneric(obj[_IPPE_ORDER].reshape(4, 1, 3), uv[_IPPE_ORDER].reshape(4, 1, 2),
+                                              K, None, flags=cv2.SOLVEPNP_IPPE_SQUARE)
+    seeds = list(zip(rvecs, tvecs)) if ok else []
+    # OpenCV 4.6's IPPE square is fragile for a tag seen exactly head-on (exact corners of a
+    # fronto-parallel tag on the optical axis give a 50 px solution, off the axis 0.06-0.35 px):
+    # SQPNP's solution joins the candidates, and every candidate is refined.
+    try:
+        ok2, rv2, tv2 = cv2.solvePnP(obj.reshape(4, 1, 3), uv.reshape(4, 1, 2), K, None, flags=cv2.SOLVEPNP_SQPNP)
+        if ok2:
+            seeds.append((rv2, tv2))
+    except cv2.error:
+        pass
     candidates = []
-    for rv, tv in zip(rvecs, tvecs):
-        R, t = rotation_from_rvec(rv), np.asarray(tv, dtype=np.float64).reshape(3)
-        if t[2] <= 0:
+    for rv, tv in seeds:
+        rv, tv = np.array(rv, dtype=np.float64).reshape(3, 1), np.array(tv, dtype=np.float64).reshape(3, 1)
+        if not (np.all(np.isfinite(rv)) and np.all(np.isfinite(tv))) or tv[2, 0] <= 0:
             continue
-        res = project_ideal(R, t, obj, K) - uv
-        candidates.append((float(np.sqrt(np.mean(np.sum(res * res, axis=1)))), rv, tv))
+        R = rotation_from_rvec(rv)
+        res = project_ideal(R, tv.reshape(3), obj, K) - uv
+        candidates.append((float(np.sqrt(np.mean(np.sum(res * res, axis=1)))), R, rv, tv))
     if not candidates:
-        raise PoseError("both IPPE poses put the tag behind the camera")
+        raise PoseError("no pose puts the tag in front of the camera")
     candidates.sort(key=lambda c: c[0])
-    best_err, rv, tv = candidates[0]
+    best_err, R, rv, tv = candidates[0]
     ambiguity = 0.0
-    if len(candidates) > 1:
-        ambiguity = best_err / candidates[1][0] if candidates[1][0] > 0 else 1.0
-    rv, tv = np.array(rv, dtype=np.float64).reshape(3, 1), np.array(tv, dtype=np.float64).reshape(3, 1)
-    if refine:
+    other = [c for c in candidates[1:] if rotation_angle(c[1], R) > math.radians(1.0)]
+    if other:
+        ambiguity = min(1.0, best_err / other[0][0]) if other[0][0] > 0 else 1.0
+    if refine:  # only the chosen one: refining the others costs 0.14 ms each and changes no choice
         rv, tv = cv2.solvePnPRefineLM(obj.reshape(4, 1, 3), uv.reshape(4, 1, 2), K, None, rv, tv,
-                                      (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 20, 1e-12))
-    R, t = rotation_from_rvec(rv), tv.reshape(3)
+                                      (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 30, 1e-12))
+        R = rotation_from_rvec(rv)
+    t = tv.reshape(3)
     if not (np.all(np.isfinite(R)) and np.all(np.isfinite(t)) and t[2] > 0):
         raise PoseError("refined pose is not valid")
     res = (project_ideal(R, t, obj, K) - uv).ravel()

@@ -25,6 +25,11 @@ the 51 real tags of test_image_multiple_*; a fresh process with 0.8 finds 46, wi
 `TagDetector` therefore allows one library detector with blur > 0 per process and no detector
 after it (TagOptionsError): a blur > 0 works with one family only. The default blur is 0.
 
+A second defect of the binding: when a detection call finds no tag and errno happens to hold
+EAGAIN (left by anything else in the process: in a worker thread of a rospy node it does), it
+raises RuntimeError("Unable to create N threads for detector") instead of returning no tags.
+`detect_raw` clears errno before each call and reads that error as "no tag".
+
 Pixel convention: the corners and centres are in the convention of OpenCV and of ROS camera
 calibration (the centre of the top-left pixel is (0, 0)), the one the camera_info's K is in.
 The AprilTag 3.3 library returns coordinates in which that pixel centre is (0.5, 0.5) (its quad
@@ -159,7 +164,17 @@ class TagDetector:
     def detect_raw(self, gray):
         """The library's detections (family, dict) with no filter: what the benchmark compares."""
         gray = _as_gray_u8(gray)
-        return [(f, d) for f, det in self._detectors for d in det.detect(gray)]
+        out = []
+        for f, det in self._detectors:
+            _clear_errno()
+            try:
+                found = det.detect(gray)
+            except RuntimeError as e:
+                if not str(e).startswith("Unable to create"):
+                    raise
+                found = ()  # the binding's spurious error for "no detection" (module doc)
+            out.extend((f, d) for d in found)
+        return out
 
     def detect(self, gray):
         """The tags in a grey uint8 image (HxW; a 3-channel image is taken as BGR)."""
@@ -180,6 +195,20 @@ class TagDetector:
             out.append(TagDetection(int(d["id"]), family, corners, float(d["margin"]), int(d["hamming"]),
                                     np.asarray(d["center"], dtype=np.float64).reshape(2) - LIBRARY_PIXEL_OFFSET))
         return out
+
+
+_libc = None
+
+
+def _clear_errno():
+    """errno = 0 in this thread (a ctypes call with use_errno swaps ctypes' copy in)."""
+    global _libc
+    import ctypes
+
+    if _libc is None:
+        _libc = ctypes.CDLL(None, use_errno=True)
+    ctypes.set_errno(0)
+    _libc.getpid()
 
 
 def _as_gray_u8(image):
