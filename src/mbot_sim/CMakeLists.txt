@@ -12,6 +12,7 @@ find_package(catkin REQUIRED COMPONENTS
   nav_msgs
   roscpp
   rosgraph_msgs
+  roslib
   sensor_msgs
   std_msgs
 )
@@ -24,7 +25,7 @@ pkg_check_modules(APRILTAG REQUIRED apriltag)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_common mbot_firmware_bridge mbot_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
+  CATKIN_DEPENDS geometry_msgs mbot_common mbot_firmware_bridge mbot_msgs nav_msgs roscpp rosgraph_msgs roslib sensor_msgs std_msgs
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
@@ -68,14 +69,14 @@ add_executable(bench_sim bench/bench_sim.cpp)
 target_link_libraries(bench_sim ${PROJECT_NAME}_core)
 target_compile_options(bench_sim PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS bench_sim render_camera ${PROJECT_NAME}_core ${PROJECT_NAME}_node
+install(TARGETS bench_sim ${PROJECT_NAME}_core ${PROJECT_NAME}_node render_camera
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS bench/camera_rtf.sh bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -99,8 +100,9 @@ if(CATKIN_ENABLE_TESTING)
     MBOT_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-  catkin_install_python(PROGRAMS test/sim_drive_tester.py test/config_check.py test/maze_world_check.py
+  catkin_install_python(PROGRAMS test/camera_check.py test/config_check.py test/maze_world_check.py test/sim_drive_tester.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/sim_camera.test)
   add_rostest(test/sim_drive.test)
   add_rostest(test/sim_configs.test)
   add_rostest(test/sim_maze.test)

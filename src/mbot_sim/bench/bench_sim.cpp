@@ -1,7 +1,7 @@
 // Benchmark (not a test): simulated seconds per wall second of the simulator core on one
 // thread, driving a fixed command pattern, in the built-in maze, a generated 8 x 8 maze
-// (maze_gen) and a BotLab-sized map file (800 x 800 cells at 0.025 m, unknown cells as walls).
-// Prints a table.
+// (maze_gen) and a BotLab-sized map file (800 x 800 cells at 0.025 m, unknown cells as walls);
+// then the camera: render time per frame and the simulator with the camera on. Prints tables.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,11 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+
+#include "mbot_sim/camera_renderer.h"
 #include "mbot_sim/maze_generator.h"
+#include "mbot_sim/scene.h"
 #include "mbot_sim/simulator.h"
 #include "mbot_sim/world.h"
 
@@ -83,6 +87,68 @@ double runOnce(const Config& c, double sim_seconds, size_t* scans_out, double* s
   return sim_seconds / wall;
 }
 
+// The simulator in the built-in maze with the camera rendering at `camera_rate` (0 = off) of
+// simulated time, at the pose of each image; simulated s per wall s, and each frame's time.
+double runWithCamera(double sim_seconds, double camera_rate, std::vector<double>* frame_ms) {
+  mbot_sim::SimulatorOptions o;
+  o.seed = 7;
+  mbot_sim::Simulator sim(o, mbot_sim::makeWorld("maze", 0.01));
+  const mbot_sim::Scene scene = mbot_sim::makeScene("maze", sim.world());
+  mbot_sim::CameraRendererOptions co;  // the defaults: noise and exposure jitter, no motion blur
+  mbot_sim::CameraRenderer renderer(co, sim.world(), scene);
+  const mbot_sim::Transform3 mount = mbot_sim::CameraMount().baseToOptical();
+  std::vector<uint8_t> rgb;
+  mbot_sim::SimOutputs out;
+  int64_t index = 0;
+  const int64_t step = sim.physicsStepNs();
+  const int64_t end = static_cast<int64_t>(sim_seconds * 1e9);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (sim.timeNs() < end) {
+    sim.commandVelocity(0.05 * std::sin(sim.time()), 1.0);
+    out.clear();
+    sim.advanceTo(sim.timeNs() + step, &out);
+    if (camera_rate > 0.0 && sim.timeNs() >= static_cast<int64_t>(std::llround(index * 1e9 / camera_rate))) {
+      ++index;
+      const auto f0 = std::chrono::steady_clock::now();
+      renderer.render(mbot_sim::cameraPoseInWorld(sim.pose(), mount), sim.yawRate(), &rgb);
+      frame_ms->push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count());
+    }
+  }
+  return sim_seconds / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Render time per frame [ms] over a fixed set of maze views (every cell centre, 8 headings).
+// effects 0: none; 1: the defaults (noise, exposure); 2: also motion blur (8 ms at 1 rad/s).
+std::vector<double> renderTimes(int effects) {
+  const mbot_sim::GridWorld world = mbot_sim::makeWorld("maze", 0.01);
+  const mbot_sim::Scene scene = mbot_sim::makeScene("maze", world);
+  mbot_sim::CameraRendererOptions co;
+  if (effects == 0) co.noise_sigma = co.exposure_jitter = 0.0;
+  if (effects == 2) co.exposure_time = 0.008;
+  mbot_sim::CameraRenderer renderer(co, world, scene);
+  const mbot_sim::Transform3 mount = mbot_sim::CameraMount().baseToOptical();
+  std::vector<uint8_t> rgb;
+  std::vector<double> ms;
+  for (int rep = 0; rep < 2; ++rep) {
+    for (int c = 0; c < 5; ++c) {
+      for (int r = 0; r < 5; ++r) {
+        for (int k = 0; k < 8; ++k) {
+          const mbot_common::Pose2D p{0.6 * c, 0.6 * (r - 2), k * M_PI / 4};
+          const auto f0 = std::chrono::steady_clock::now();
+          renderer.render(mbot_sim::cameraPoseInWorld(p, mount), 1.0, &rgb);
+          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count());
+        }
+      }
+    }
+  }
+  return ms;
+}
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -112,6 +178,26 @@ int main(int argc, char** argv) {
     const std::string cells = std::to_string(w.width()) + "x" + std::to_string(w.height());
     std::printf("| %-14s | %-9s | %5d | %8.1f | %12.3f | %8.1f | %5zu | %14.1f |\n", c.label.c_str(), cells.c_str(),
                 c.beams, c.lidar_rate, w.resolution(), setup_ms, scans, factor);
+    std::fflush(stdout);
+  }
+
+  std::printf("\ncamera: 640 x 480 rgb8 in the built-in maze (4 tags, 6 cones), one thread\n\n");
+  std::printf("| camera render                                  | frames | median ms | p95 ms |\n");
+  std::printf("|------------------------------------------------|--------|-----------|--------|\n");
+  const char* labels[] = {"200 maze views x2, no effects", "200 maze views x2, defaults (noise, exposure)",
+                          "200 maze views x2, defaults + 8 ms blur"};
+  for (int effects : {0, 1, 2}) {
+    const auto ms = renderTimes(effects);
+    std::printf("| %-46s | %6zu | %9.2f | %6.2f |\n", labels[effects], ms.size(), percentile(ms, 0.5),
+                percentile(ms, 0.95));
+  }
+  std::printf("\n| simulator in the maze (360 beams, 8 Hz) | frames | median ms | p95 ms | sim s / wall s |\n");
+  std::printf("|-----------------------------------------|--------|-----------|--------|----------------|\n");
+  for (double rate : {0.0, 10.0}) {
+    std::vector<double> ms;
+    const double factor = runWithCamera(sim_seconds, rate, &ms);
+    std::printf("| %-39s | %6zu | %9.2f | %6.2f | %14.1f |\n", rate > 0 ? "camera on (defaults), 10 Hz, every frame" : "camera off",
+                ms.size(), percentile(ms, 0.5), percentile(ms, 0.95), factor);
     std::fflush(stdout);
   }
   return 0;

@@ -21,6 +21,20 @@ laser_frame: laser         # frame of scan
 imu_frame: imu_link        # frame of imu
 publish_world_map: true    # publish the world on ground_truth/map (latched nav_msgs/OccupancyGrid)
 
+# --- the simulated camera (camera/image_raw rgb8 in camera_optical, camera/camera_info); the
+#     mount comes from ~robot_description's camera joints when that is set, else camera_x..pitch ---
+camera_enabled: true         # publish camera/camera_info, and render camera/image_raw while subscribed
+camera_rate: 10.0            # images per simulated second [Hz], 0.1..100
+camera_info_file: ""         # ROS camera_calibration YAML; "" = $(find mbot_sim)/config/camera_info.yaml
+camera_frame: camera_optical # frame_id of both topics (optical: z forward, x right, y down)
+camera_x: 0.08               # camera_link on base_link without a robot_description [m] (URDF camera_joint)
+camera_y: 0.0                # [m]
+camera_z: 0.10               # [m]
+camera_pitch: 0.0            # camera_link pitch on base_link, positive looks down [rad]
+camera_noise_sigma: 2.0      # Gaussian pixel noise [grey levels], 0 = off, 0..50
+camera_exposure_jitter: 0.05 # std dev of the per-frame exposure gain around 1, 0 = off, 0..0.5
+camera_exposure_time: 0.0    # motion blur: exposure [s] of a horizontal blur by the yaw rotation (8 ms is typical), 0 = off, 0..0.1
+
 # --- the generated maze (world: maze_gen); the start cell's centre is the origin, facing +x ---
 maze_seed: 1               # seed of the maze's generator (same options = same maze), >= 0
 maze_cells: 6              # cells along x (and y when maze_cells_y is 0), 2..20

@@ -366,10 +366,19 @@ struct CameraRenderer::Impl {
   std::vector<Cone> cones;
   std::vector<Mark> marks;
   std::vector<float> floor_grain;  // 256 x 256 texels of 1 cm, periodic
-  std::vector<float> noise;        // 65536 Gaussian samples of std dev noise_sigma
+  std::vector<int16_t> noise;      // Gaussian samples of std dev noise_sigma [1/16 grey level], 2 images long
   std::vector<float> depth;        // optical depth per pixel [m]; +Inf = nothing
   std::vector<uint8_t> labels;
   std::vector<double> col_a;       // (u - cx) / fx per column
+  struct Column {
+    double hx, hy, h;   // horizontal part of the ray per unit depth, its length
+    float t_wall;       // optical depth of the wall, +Inf when none
+    int v_lo, v_hi;     // the wall's rows
+    uint8_t wall[3];    // its colour
+  };
+  std::vector<Column> columns;
+  std::vector<float> cone_t;                  // a cone's centre samples over its box
+  std::vector<std::array<float, 3>> cone_c;
   std::vector<float> row_tmp;
 };
 
@@ -456,15 +465,17 @@ CameraRenderer::CameraRenderer(const CameraRendererOptions& opts, const GridWorl
   }
   // Pixel noise: a table of Gaussian samples (own Box-Muller on a fully specified generator).
   if (opts_.noise_sigma > 0.0) {
-    m.noise.resize(65536);
+    m.noise.resize(static_cast<size_t>(opts_.intrinsics.width) * opts_.intrinsics.height * 3 * 2);
     XorShift n{splitmix(static_cast<uint64_t>(opts_.seed) * 2 + 1)};
-    for (float& v : m.noise) v = static_cast<float>(opts_.noise_sigma * n.gaussian());
+    for (int16_t& v : m.noise) {
+      v = static_cast<int16_t>(std::lround(std::min(std::max(16.0 * opts_.noise_sigma * n.gaussian(), -30000.0), 30000.0)));
+    }
   }
   const CameraIntrinsics& in = opts_.intrinsics;
   m.col_a.resize(in.width);
   for (int u = 0; u < in.width; ++u) m.col_a[u] = (u - in.cx) / in.fx;
   m.depth.resize(static_cast<size_t>(in.width) * in.height);
-  m.row_tmp.resize(static_cast<size_t>(in.width + 1) * 3);
+  m.columns.resize(in.width);
 }
 
 CameraRenderer::~CameraRenderer() = default;
@@ -598,40 +609,55 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
   // --- base pass: floor, walls, background ---
   // Fast path: a level camera (optical y straight down) has vertical image columns: one 2D
   // ray per column gives the wall's distance, and the wall's rows follow from the pinhole model.
-  const bool level = std::abs(Y.z + 1.0) < 1e-9;
+  // (A camera at or above the wall tops sees over walls: the general path.)
+  const bool level = std::abs(Y.z + 1.0) < 1e-9 && o.z < wh;
   uint8_t dummy_label;
   if (level) {
+    // Per column: the wall's distance, colour and rows; then the image row by row.
     for (int u = 0; u < W; ++u) {
       const double a = m.col_a[u];
       const double hxv = a * X.x + Z.x, hyv = a * X.y + Z.y;  // horizontal part of the ray per unit depth
       const double h = std::hypot(hxv, hyv);
       const double ux = hxv / h, uy = hyv / h;
       const double dist = world_.castRay(o.x, o.y, std::atan2(hyv, hxv), kMaxRange);
-      const double t_wall = dist / h;
-      uint8_t wall_px[3];
-      if (std::isfinite(dist)) wallColour(faceNormal(o.x + dist * ux, o.y + dist * uy, ux, uy), dist, 1.0, wall_px);
-      for (int v = 0; v < H; ++v) {
-        const double b = (v - in.cy) / in.fy;  // the ray rises by -b per unit depth
+      Impl::Column& col = m.columns[u];
+      col.hx = hxv;
+      col.hy = hyv;
+      col.h = h;
+      if (std::isfinite(dist)) {
+        const double t_wall = dist / h;
+        col.t_wall = static_cast<float>(t_wall);
+        // Rows with o.z - b t_wall in [0, wh], b = (v - cy) / fy.
+        col.v_lo = static_cast<int>(std::max(-1.0, std::ceil(in.cy + in.fy * (o.z - wh) / t_wall)));
+        col.v_hi = static_cast<int>(std::min(static_cast<double>(H), std::floor(in.cy + in.fy * o.z / t_wall)));
+        wallColour(faceNormal(o.x + dist * ux, o.y + dist * uy, ux, uy), dist, 1.0, col.wall);
+      } else {
+        col.t_wall = static_cast<float>(kInf);
+        col.v_lo = H + 1;  // no wall: background above the horizon, floor below
+        col.v_hi = -2;
+      }
+    }
+    for (int v = 0; v < H; ++v) {
+      const double b = (v - in.cy) / in.fy;  // the ray rises by -b per unit depth
+      const double t_floor = b > 0.0 ? o.z / b : kInf;
+      for (int u = 0; u < W; ++u) {
+        const Impl::Column& col = m.columns[u];
         const size_t i = static_cast<size_t>(v) * W + u;
         uint8_t* px = &rgb[i * 3];
         uint8_t* label = lab ? lab + i : &dummy_label;
-        const double zw = o.z - b * t_wall;
-        if (std::isfinite(dist) && zw >= 0.0 && zw <= wh) {
-          px[0] = wall_px[0];
-          px[1] = wall_px[1];
-          px[2] = wall_px[2];
-          depth[i] = static_cast<float>(t_wall);
+        if (v >= col.v_lo && v <= col.v_hi) {
+          px[0] = col.wall[0];
+          px[1] = col.wall[1];
+          px[2] = col.wall[2];
+          depth[i] = col.t_wall;
           *label = static_cast<uint8_t>(PixelLabel::kWall);
-        } else if (b > 0.0 && (!std::isfinite(dist) || zw < 0.0)) {
-          const double t = o.z / b;
-          depth[i] = static_cast<float>(t);
-          floorColour(o.x + t * hxv, o.y + t * hyv, t * h, px, label);
-        } else if (b <= 0.0 || !std::isfinite(dist)) {
+        } else if (b > 0.0 && (v > col.v_hi || !std::isfinite(col.t_wall))) {
+          depth[i] = static_cast<float>(t_floor);
+          floorColour(o.x + t_floor * col.hx, o.y + t_floor * col.hy, t_floor * col.h, px, label);
+        } else {
           background(px);
           depth[i] = static_cast<float>(kInf);
           *label = static_cast<uint8_t>(PixelLabel::kBackground);
-        } else {
-          traceBase(V3{hxv, hyv, -b}, dist, px, label, &depth[i]);
         }
       }
     }
@@ -720,8 +746,15 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
         if (cc1 <= cc0 || rr1 <= rr0) continue;
         const double area = (c1 - c0) * (w1 - w0);
         const double covered = (cc1 - cc0) * (rr1 - rr0) / area;
-        const double white =
-            (satAt(q, cc1, rr1) - satAt(q, cc0, rr1) - satAt(q, cc1, rr0) + satAt(q, cc0, rr0)) / area;
+        double white;
+        const int ci = static_cast<int>(cc0), ri = static_cast<int>(rr0);
+        if (covered == 1.0 && ci == static_cast<int>(cc1) && ri == static_cast<int>(rr1)) {
+          // The footprint inside one cell: that cell's value.
+          const int w = q.cells + 1;
+          white = q.sat[(ri + 1) * w + ci + 1] - q.sat[ri * w + ci + 1] - q.sat[(ri + 1) * w + ci] + q.sat[ri * w + ci];
+        } else {
+          white = (satAt(q, cc1, rr1) - satAt(q, cc0, rr1) - satAt(q, cc1, rr0) + satAt(q, cc0, rr0)) / area;
+        }
         const double black = covered - white, rest = 1.0 - covered;
         uint8_t* px = &rgb[i * 3];
         px[0] = clampByte(white * wr + black * br + rest * px[0]);
@@ -746,58 +779,106 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
     }
     int u0, u1, v0, v1;
     if (!bbox(box, &u0, &u1, &v0, &v1)) continue;
+    if (u0 == 0 && u1 == W - 1 && v0 == 0 && v1 == H - 1 && level) {
+      // The box straddles the image plane (a cone beside the camera): bound its columns by
+      // its horizontal angular extent seen from the camera instead (the camera is level).
+      const double fx_h = dot({c.apex.x - o.x, c.apex.y - o.y, 0.0}, Z), lat = dot({c.apex.x - o.x, c.apex.y - o.y, 0.0}, X);
+      const double d = std::hypot(fx_h, lat);
+      if (d > c.radius) {
+        const double beta = std::atan2(lat, fx_h), alpha = std::asin(c.radius / d);
+        const double lo = beta - alpha, hi = beta + alpha;
+        if (hi <= -M_PI / 2 || lo >= M_PI / 2) continue;
+        const double ulo = lo <= -M_PI / 2 + 1e-6 ? -kInf : in.cx + in.fx * std::tan(lo);
+        const double uhi = hi >= M_PI / 2 - 1e-6 ? kInf : in.cx + in.fx * std::tan(hi);
+        u0 = static_cast<int>(std::max(0.0, std::floor(ulo) - 1));
+        u1 = static_cast<int>(std::min(W - 1.0, std::ceil(uhi) + 1));
+        if (u0 > u1) continue;
+      }
+    }
     const V3 w = o - c.apex;
     const double dist = std::hypot(w.x, w.y);
     const double fall = falloff(dist);
     const double norm_z = c.radius / c.height;
-    for (int v = v0; v <= v1; ++v) {
-      for (int u = u0; u <= u1; ++u) {
-        const size_t i = static_cast<size_t>(v) * W + u;
-        double acc[3] = {0, 0, 0};
-        int hits = 0;
-        double t_min = kInf;
-        for (int k = 0; k < 4; ++k) {
-          const V3 d = rayDir(u + ((k & 1) ? 0.25 : -0.25), v + ((k & 2) ? 0.25 : -0.25));
-          const double A = d.x * d.x + d.y * d.y - c.k * d.z * d.z;
-          const double B = 2.0 * (w.x * d.x + w.y * d.y - c.k * w.z * d.z);
-          const double C = w.x * w.x + w.y * w.y - c.k * w.z * w.z;
-          double roots[2];
-          int nr = 0;
-          if (std::abs(A) < 1e-12) {
-            if (std::abs(B) > 1e-12) roots[nr++] = -C / B;
-          } else {
-            const double disc = B * B - 4 * A * C;
-            if (disc >= 0.0) {
-              const double sq = std::sqrt(disc);
-              const double q1 = (-B - sq) / (2 * A), q2 = (-B + sq) / (2 * A);
-              roots[nr++] = std::min(q1, q2);
-              roots[nr++] = std::max(q1, q2);
-            }
-          }
-          double t_hit = kInf;
-          V3 qh;
-          for (int ri = 0; ri < nr; ++ri) {
-            const double t = roots[ri];
-            if (t <= kNear) continue;
-            const V3 qq = w + t * d;  // relative to the apex
-            if (qq.z <= 0.0 && qq.z >= -c.height) {
-              t_hit = t;
-              qh = qq;
-              break;
-            }
-          }
-          if (!(t_hit < depth[i])) continue;
+    // The cone along the ray through (u, v): optical depth (+Inf: missed) and shaded colour.
+    auto sample = [&](double u, double v, double* rgb_out) {
+      const V3 d = rayDir(u, v);
+      const double A = d.x * d.x + d.y * d.y - c.k * d.z * d.z;
+      const double B = 2.0 * (w.x * d.x + w.y * d.y - c.k * w.z * d.z);
+      const double C = w.x * w.x + w.y * w.y - c.k * w.z * w.z;
+      double roots[2];
+      int nr = 0;
+      if (std::abs(A) < 1e-12) {
+        if (std::abs(B) > 1e-12) roots[nr++] = -C / B;
+      } else {
+        const double disc = B * B - 4 * A * C;
+        if (disc < 0.0) return kInf;
+        const double sq = std::sqrt(disc);
+        const double q1 = (-B - sq) / (2 * A), q2 = (-B + sq) / (2 * A);
+        roots[nr++] = std::min(q1, q2);
+        roots[nr++] = std::max(q1, q2);
+      }
+      for (int ri = 0; ri < nr; ++ri) {
+        const double t = roots[ri];
+        if (t <= kNear) continue;
+        const V3 qh = w + t * d;  // relative to the apex
+        if (qh.z <= 0.0 && qh.z >= -c.height) {
           const double rho = std::hypot(qh.x, qh.y);
           const V3 nrm = rho > 1e-12 ? normalized({qh.x / rho, qh.y / rho, norm_z}) : V3{0, 0, 1};
           const double k_shade = (0.8 + 0.3 * dot(nrm, kLight)) * fall;  // wrapped Lambert
-          acc[0] += c.colour.r * k_shade;
-          acc[1] += c.colour.g * k_shade;
-          acc[2] += c.colour.b * k_shade;
+          rgb_out[0] = c.colour.r * k_shade;
+          rgb_out[1] = c.colour.g * k_shade;
+          rgb_out[2] = c.colour.b * k_shade;
+          return t;
+        }
+      }
+      return kInf;
+    };
+    // Pass 1: the pixel centres; pass 2: a pixel whose 4-neighbourhood agrees (all hit or all
+    // miss) takes its centre sample, an edge pixel 2 x 2 samples.
+    const int bw = u1 - u0 + 1, bh = v1 - v0 + 1;
+    std::vector<float>& centre_t = m.cone_t;
+    std::vector<std::array<float, 3>>& centre_c = m.cone_c;
+    centre_t.resize(static_cast<size_t>(bw) * bh);
+    centre_c.resize(centre_t.size());
+    for (int v = v0; v <= v1; ++v) {
+      for (int u = u0; u <= u1; ++u) {
+        double col[3] = {0, 0, 0};
+        const size_t k = static_cast<size_t>(v - v0) * bw + (u - u0);
+        centre_t[k] = static_cast<float>(sample(u, v, col));
+        if (std::isfinite(centre_t[k])) centre_c[k] = {{static_cast<float>(col[0]), static_cast<float>(col[1]), static_cast<float>(col[2])}};
+      }
+    }
+    auto hitAt = [&](int u, int v) {
+      if (u < u0 || u > u1 || v < v0 || v > v1) return false;
+      return std::isfinite(centre_t[static_cast<size_t>(v - v0) * bw + (u - u0)]);
+    };
+    for (int v = v0; v <= v1; ++v) {
+      for (int u = u0; u <= u1; ++u) {
+        const size_t i = static_cast<size_t>(v) * W + u;
+        const size_t k = static_cast<size_t>(v - v0) * bw + (u - u0);
+        const bool hit = std::isfinite(centre_t[k]);
+        const int agree = (hitAt(u - 1, v) == hit) + (hitAt(u + 1, v) == hit) + (hitAt(u, v - 1) == hit) +
+                          (hitAt(u, v + 1) == hit);
+        uint8_t* px = &rgb[i * 3];
+        if (agree == 4) {
+          if (!hit || !(centre_t[k] < depth[i])) continue;
+          for (int ch = 0; ch < 3; ++ch) px[ch] = clampByte(centre_c[k][ch]);
+          depth[i] = centre_t[k];
+          if (lab) lab[i] = static_cast<uint8_t>(PixelLabel::kCone);
+          continue;
+        }
+        double acc[3] = {0, 0, 0};
+        int hits = 0;
+        double t_min = kInf;
+        for (int s4 = 0; s4 < 4; ++s4) {
+          double col[3] = {0, 0, 0};
+          const double t = sample(u + ((s4 & 1) ? 0.25 : -0.25), v + ((s4 & 2) ? 0.25 : -0.25), col);
+          if (!(t < depth[i])) continue;
+          for (int ch = 0; ch < 3; ++ch) acc[ch] += col[ch];
           ++hits;
-          t_min = std::min(t_min, t_hit);
+          t_min = std::min(t_min, t);
         }
         if (hits == 0) continue;
-        uint8_t* px = &rgb[i * 3];
         const double rest = 4 - hits;
         for (int ch = 0; ch < 3; ++ch) px[ch] = clampByte((acc[ch] + rest * px[ch]) / 4.0);
         if (hits >= 2) {
@@ -808,55 +889,57 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
     }
   }
 
-  // --- motion blur: a horizontal box over the shift of a yaw rotation during the exposure ---
-  const double blur_px = std::abs(yaw_rate) * opts_.exposure_time * in.fx;
-  if (blur_px > 0.05) {
-    float* pre = m.row_tmp.data();  // prefix sums per channel: pre[(x) * 3 + ch], x = 0..W
-    const double half = 0.5 * blur_px;
-    for (int v = 0; v < H; ++v) {
-      uint8_t* row = &rgb[static_cast<size_t>(v) * W * 3];
-      pre[0] = pre[1] = pre[2] = 0.0f;
-      for (int x = 0; x < W; ++x) {
-        for (int ch = 0; ch < 3; ++ch) pre[(x + 1) * 3 + ch] = pre[x * 3 + ch] + row[x * 3 + ch];
-      }
-      // F(s): integral of the row over pixel-edge coordinates [0, s] (pixel x covers [x, x + 1)).
-      auto F = [&](double s, int ch) {
-        const int k = static_cast<int>(s);
-        const double f = s - k;
-        return k >= W ? pre[W * 3 + ch] : pre[k * 3 + ch] + f * (pre[(k + 1) * 3 + ch] - pre[k * 3 + ch]);
-      };
-      for (int x = 0; x < W; ++x) {
-        const double s0 = std::max(0.0, x + 0.5 - half), s1 = std::min(static_cast<double>(W), x + 0.5 + half);
-        for (int ch = 0; ch < 3; ++ch) row[x * 3 + ch] = clampByte((F(s1, ch) - F(s0, ch)) / (s1 - s0));
-      }
-    }
-  }
-
-  // --- exposure and noise ---
+  // --- motion blur, exposure and noise, fused into one pass per row (float, vectorisable) ---
+  // Blur: a horizontal box over the image shift of a yaw rotation during the exposure, width
+  // L = |yaw rate| * exposure_time * fx = 2 m + 1 + 2 f pixels centred on each pixel (f the
+  // weight of the two end pixels), edges replicated. Exposure: a per-frame gain drawn around 1.
+  // Noise: consecutive samples of a Gaussian table from a random start each frame (the table
+  // is two images long, so a frame's samples never repeat).
   XorShift gen{splitmix(splitmix(static_cast<uint64_t>(opts_.seed)) ^ (frame_ * 0x9E3779B97F4A7C15ull))};
   gen.next();
   double gain = 1.0;
   if (opts_.exposure_jitter > 0.0) gain = std::min(1.5, std::max(0.5, 1.0 + opts_.exposure_jitter * gen.gaussian()));
   const bool noisy = opts_.noise_sigma > 0.0;
-  if (noisy || gain != 1.0) {
-    float lut[256];
-    for (int k = 0; k < 256; ++k) lut[k] = static_cast<float>(gain * k) + 0.5f;
-    const float* noise = m.noise.data();
-    const size_t n = rgb.size();
-    uint8_t* p = rgb.data();
-    if (noisy) {
-      size_t i = 0;
-      while (i < n) {
-        uint64_t r = gen.next();
-        for (int k = 0; k < 4 && i < n; ++k, ++i, r >>= 16) {
-          const float val = lut[p[i]] + noise[r & 0xFFFF];
-          p[i] = static_cast<uint8_t>(val <= 0.0f ? 0 : (val >= 255.0f ? 255 : static_cast<int>(val)));
+  const size_t row_len = static_cast<size_t>(W) * 3;
+  const int16_t* noise = noisy ? m.noise.data() + gen.next() % (m.noise.size() - rgb.size()) : nullptr;
+  const double blur_px = std::abs(yaw_rate) * opts_.exposure_time * in.fx;
+  const bool blur = blur_px > 0.25;
+  if (blur || noisy || gain != 1.0) {
+    const int mm = blur ? std::max(0, static_cast<int>(std::floor((blur_px - 1.0) / 2.0 + 1e-9))) : 0;
+    const float fw = blur ? static_cast<float>(std::max(0.0, (blur_px - (2 * mm + 1)) / 2.0)) : 0.0f;
+    const float scale = static_cast<float>(gain / (blur ? (2 * mm + 1) + 2.0 * fw : 1.0));
+    const int pad = mm + 1;
+    m.row_tmp.resize((row_len + 6 * pad) * 2);
+    float* ext = m.row_tmp.data();             // the row with pad replicated pixels each side
+    float* acc = ext + row_len + 6 * pad;      // the blurred row
+    const float noise_scale = 1.0f / 16.0f;
+    for (int v = 0; v < H; ++v) {
+      uint8_t* row = &rgb[static_cast<size_t>(v) * row_len];
+      if (blur) {
+        for (int x = -pad; x < W + pad; ++x) {
+          const int sx = std::min(std::max(x, 0), W - 1);
+          for (int ch = 0; ch < 3; ++ch) ext[(x + pad) * 3 + ch] = row[sx * 3 + ch];
         }
+        const float* e0 = ext + 3 * pad;  // e0[j] is row[j]
+        for (size_t j = 0; j < row_len; ++j) acc[j] = fw * (e0[j - 3 * (mm + 1)] + e0[j + 3 * (mm + 1)]);
+        for (int k = -mm; k <= mm; ++k) {
+          const float* ek = e0 + 3 * k;
+          for (size_t j = 0; j < row_len; ++j) acc[j] += ek[j];
+        }
+      } else {
+        for (size_t j = 0; j < row_len; ++j) acc[j] = row[j];
       }
-    } else {
-      for (size_t i = 0; i < n; ++i) {
-        const float val = lut[p[i]];
-        p[i] = static_cast<uint8_t>(val >= 255.0f ? 255 : static_cast<int>(val));
+      if (noisy) {
+        const int16_t* nr = noise + static_cast<size_t>(v) * row_len;
+        for (size_t j = 0; j < row_len; ++j) {
+          const float val = acc[j] * scale + nr[j] * noise_scale + 0.5f;
+          row[j] = static_cast<uint8_t>(val <= 0.0f ? 0.0f : (val >= 255.0f ? 255.0f : val));
+        }
+      } else {
+        for (size_t j = 0; j < row_len; ++j) {
+          const float val = acc[j] * scale + 0.5f;
+          row[j] = static_cast<uint8_t>(val <= 0.0f ? 0.0f : (val >= 255.0f ? 255.0f : val));
+        }
       }
     }
   }

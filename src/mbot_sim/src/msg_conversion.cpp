@@ -62,4 +62,17 @@ nav_msgs::OccupancyGrid toMsg(const GridWorld& world, const std::string& frame, 
   return mbot_common::gridToRos(g, data, frame, stamp);
 }
 
+sensor_msgs::CameraInfo toMsg(const CameraInfoFile& info, const std::string& frame) {
+  sensor_msgs::CameraInfo m;
+  m.header.frame_id = frame;
+  m.width = static_cast<uint32_t>(info.intrinsics.width);
+  m.height = static_cast<uint32_t>(info.intrinsics.height);
+  m.distortion_model = info.distortion_model;
+  m.D = info.distortion;
+  std::copy(info.camera_matrix.begin(), info.camera_matrix.end(), m.K.begin());
+  std::copy(info.rectification_matrix.begin(), info.rectification_matrix.end(), m.R.begin());
+  std::copy(info.projection_matrix.begin(), info.projection_matrix.end(), m.P.begin());
+  return m;
+}
+
 }  // namespace mbot_sim

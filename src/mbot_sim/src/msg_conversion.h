@@ -7,11 +7,13 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
 
 #include <string>
 
+#include "mbot_sim/camera_renderer.h"
 #include "mbot_sim/simulator.h"
 
 namespace mbot_sim {
@@ -25,5 +27,7 @@ nav_msgs::Odometry toMsg(const GroundTruthSample& s, const std::string& frame,
 /// The world as an occupancy grid stamped `stamp`: 100 where occupied, 0 elsewhere (the world
 /// has no unknown).
 nav_msgs::OccupancyGrid toMsg(const GridWorld& world, const std::string& frame, const ros::Time& stamp);
+/// camera/camera_info from a camera_calibration file (binning 0, full-image ROI), unstamped.
+sensor_msgs::CameraInfo toMsg(const CameraInfoFile& info, const std::string& frame);
 
 }  // namespace mbot_sim

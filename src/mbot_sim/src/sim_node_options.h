@@ -6,6 +6,7 @@
 
 #include "mbot_common/params.h"
 #include "mbot_firmware_bridge/wheel_calibration.h"
+#include "mbot_sim/camera_renderer.h"
 #include "mbot_sim/maze_generator.h"
 #include "mbot_sim/simulator.h"
 #include "mbot_sim/simulator_params.h"
@@ -50,10 +51,50 @@ bool readSimNodeOptions(Get&& get, SimNodeOptions* o, std::string* why) {
   return o->valid(why);
 }
 
+/// The simulated camera's node parameters (`camera_*`); the renderer's own options are
+/// CameraRendererOptions (noise, exposure, motion blur; the intrinsics come from the file).
+struct CameraNodeOptions {
+  bool enabled = true;              ///< publish camera/camera_info, and camera/image_raw when subscribed
+  double rate = 10.0;               ///< images per simulated second [Hz]
+  std::string info_file;            ///< camera_calibration YAML; "" = mbot_sim's config/camera_info.yaml
+  std::string frame = "camera_optical";
+  /// camera_link on base_link when ~robot_description has no camera joints (the URDF's values).
+  CameraMount mount;
+  CameraRendererOptions render;
+
+  bool valid(std::string* why) const {
+    mbot_common::ParamCheck c(why);
+    c.range("camera_rate", rate, 0.1, 100.0, "Hz")
+        .notEmpty("camera_frame", frame)
+        .finite("camera_x", mount.x, "m")
+        .finite("camera_y", mount.y, "m")
+        .range("camera_z", mount.z, 0.0, 10.0, "m")
+        .range("camera_pitch", mount.pitch, -1.5, 1.5, "rad");
+    return c.ok() && render.valid(why);
+  }
+};
+
+template <typename Get>
+bool readCameraNodeOptions(Get&& get, CameraNodeOptions* o, std::string* why) {
+  get("camera_enabled", &o->enabled);
+  get("camera_rate", &o->rate);
+  get("camera_info_file", &o->info_file);
+  get("camera_frame", &o->frame);
+  get("camera_x", &o->mount.x);
+  get("camera_y", &o->mount.y);
+  get("camera_z", &o->mount.z);
+  get("camera_pitch", &o->mount.pitch);
+  get("camera_noise_sigma", &o->render.noise_sigma);
+  get("camera_exposure_jitter", &o->render.exposure_jitter);
+  get("camera_exposure_time", &o->render.exposure_time);
+  return o->valid(why);
+}
+
 /// Everything mbot_sim_node reads.
 struct SimNodeConfig {
   SimNodeOptions node;
   MazeOptions maze;  ///< the `maze_gen` world (read whatever ~world is, so a typo is caught)
+  CameraNodeOptions camera;
   SimulatorOptions sim;
 };
 
@@ -63,6 +104,7 @@ struct SimNodeConfig {
 template <typename Get>
 bool readSimNodeConfig(Get&& get, SimNodeConfig* c, std::string* why) {
   return readSimNodeOptions(get, &c->node, why) && readMazeOptions(get, &c->maze, why) &&
+         readCameraNodeOptions(get, &c->camera, why) &&
          mbot_firmware_bridge::readCalibration(get, &c->sim.calibration, why, "calibration") &&
          readSimulatorOptions(get, &c->sim, why);
 }

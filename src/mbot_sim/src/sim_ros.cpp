@@ -2,10 +2,13 @@
 
 #include <geometry_msgs/Twist.h>
 #include <mbot_msgs/WheelPwm.h>
+#include <ros/package.h>
 #include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/Image.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Float32.h>
 
+#include <boost/make_shared.hpp>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -34,8 +37,13 @@ bool SimNode::init() {
                     << world.height() << " cells at " << world.resolution() << " m, "
                     << world.occupiedCount() << " occupied");
     sim_ = std::make_unique<Simulator>(opts, std::move(world));
+    scene_ = makeScene(node_opts_.world, sim_->world());
   } catch (const std::exception& e) {
     ROS_FATAL_STREAM("mbot_sim: parameter '~world' ('" << node_opts_.world << "'): " << e.what());
+    ros::shutdown();
+    return false;
+  }
+  if (config.camera.enabled && !initCamera(config.camera, opts.seed)) {
     ros::shutdown();
     return false;
   }
@@ -60,6 +68,72 @@ bool SimNode::init() {
                   << (node_opts_.speedup > 0.0 ? std::to_string(node_opts_.speedup) : "max")
                   << ", start (" << opts.start.x << ", " << opts.start.y << ", " << opts.start.theta << ")");
   return true;
+}
+
+bool SimNode::initCamera(const CameraNodeOptions& opts, int seed) {
+  camera_opts_ = opts;
+  const std::string path =
+      opts.info_file.empty() ? ros::package::getPath("mbot_sim") + "/config/camera_info.yaml" : opts.info_file;
+  CameraInfoFile info;
+  try {
+    info = loadCameraInfoYaml(path);
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("mbot_sim: parameter '~camera_info_file': " << e.what());
+    return false;
+  }
+  // The mount: the URDF's camera joints when robot_description is set (as robot_state_publisher
+  // publishes them), else ~camera_x, camera_y, camera_z, camera_pitch.
+  camera_mount_ = opts.mount.baseToOptical();
+  std::string key, urdf;
+  if (nh_.searchParam("robot_description", key) && nh_.getParam(key, urdf)) {
+    try {
+      camera_mount_ = cameraFromUrdf(urdf);
+      ROS_INFO_STREAM("mbot_sim: camera mount from " << key << ": camera_optical at (" << camera_mount_.translation[0]
+                      << ", " << camera_mount_.translation[1] << ", " << camera_mount_.translation[2]
+                      << ") on base_link");
+    } catch (const std::exception& e) {
+      ROS_WARN_STREAM("mbot_sim: " << key << " has no usable camera joints (" << e.what()
+                      << "); using ~camera_x, camera_y, camera_z, camera_pitch");
+    }
+  }
+  CameraRendererOptions ro = opts.render;
+  ro.intrinsics = info.intrinsics;
+  ro.seed = seed;
+  try {
+    renderer_ = std::make_unique<CameraRenderer>(ro, sim_->world(), scene_);
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("mbot_sim: camera: " << e.what());
+    return false;
+  }
+  camera_info_ = toMsg(info, opts.frame);
+  image_pub_ = nh_.advertise<sensor_msgs::Image>("camera/image_raw", 2);
+  info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 10);
+  ROS_INFO_STREAM("mbot_sim: camera " << info.intrinsics.width << " x " << info.intrinsics.height << " at "
+                  << opts.rate << " Hz (" << path << "), " << scene_.tags.size() << " tags, " << scene_.cones.size()
+                  << " cones, walls " << scene_.wall_height << " m high");
+  return true;
+}
+
+void SimNode::stepCamera() {
+  const int64_t due = static_cast<int64_t>(std::llround(camera_index_ * 1e9 / camera_opts_.rate));
+  if (sim_->timeNs() < due) return;
+  ++camera_index_;
+  const ros::Time stamp = toRosTime(sim_->time());
+  if (image_pub_.getNumSubscribers() > 0) {
+    // The ground-truth pose at the stamp: the simulator has just stepped to this instant.
+    boost::shared_ptr<sensor_msgs::Image> img = boost::make_shared<sensor_msgs::Image>();
+    img->header.stamp = stamp;
+    img->header.frame_id = camera_opts_.frame;
+    img->width = static_cast<uint32_t>(renderer_->options().intrinsics.width);
+    img->height = static_cast<uint32_t>(renderer_->options().intrinsics.height);
+    img->encoding = "rgb8";
+    img->is_bigendian = 0;
+    img->step = img->width * 3;
+    renderer_->render(cameraPoseInWorld(sim_->pose(), camera_mount_), sim_->yawRate(), &img->data);
+    image_pub_.publish(img);
+  }
+  camera_info_.header.stamp = stamp;
+  info_pub_.publish(camera_info_);
 }
 
 void SimNode::onCmdVel(const geometry_msgs::TwistConstPtr& msg) {
@@ -139,6 +213,7 @@ void SimNode::run() {
       next_clock_ns += clock_period_ns;
     }
     publish(out);
+    if (renderer_) stepCamera();
     const Clock::time_point now = Clock::now();
     if (speedup > 0.0) {
       const double ahead_s = (sim_->timeNs() - sim_ref_ns) * 1e-9 / speedup -

@@ -10,6 +10,10 @@
 #include <memory>
 #include <string>
 
+#include <sensor_msgs/CameraInfo.h>
+
+#include "mbot_sim/camera_renderer.h"
+#include "mbot_sim/scene.h"
 #include "mbot_sim/simulator.h"
 #include "sim_node_options.h"
 
@@ -29,6 +33,11 @@ class SimNode {
   void onPwm(const mbot_msgs::WheelPwmConstPtr& msg);
   void publish(const SimOutputs& out);
   void publishClock();
+  /// Sets up the camera (calibration file, mount, renderer); false (after ROS_FATAL) on error.
+  bool initCamera(const CameraNodeOptions& opts, int seed);
+  /// At each camera time: camera_info, and the image rendered at the current pose when
+  /// image_raw has a subscriber, both stamped with the current simulated time.
+  void stepCamera();
 
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue queue_;
@@ -38,6 +47,15 @@ class SimNode {
       map_pub_;
   ros::Subscriber cmd_sub_, pwm_sub_;
   bool was_collided_ = false;
+
+  // Camera.
+  CameraNodeOptions camera_opts_;
+  Scene scene_;
+  std::unique_ptr<CameraRenderer> renderer_;
+  Transform3 camera_mount_;  ///< base_link -> camera_optical
+  sensor_msgs::CameraInfo camera_info_;
+  ros::Publisher image_pub_, info_pub_;
+  int64_t camera_index_ = 0;  ///< the next image is at round(index * 1e9 / camera_rate) ns
 };
 
 }  // namespace mbot_sim

@@ -18,7 +18,7 @@ const std::string kDir = PACKAGE_DIR;
 
 auto readSimYaml = [](auto& get, SimNodeConfig* c, std::string* why) {
   return readSimNodeOptions(get, &c->node, why) && readMazeOptions(get, &c->maze, why) &&
-         readSimulatorOptions(get, &c->sim, why);
+         readCameraNodeOptions(get, &c->camera, why) && readSimulatorOptions(get, &c->sim, why);
 };
 auto readAll = [](auto& get, SimNodeConfig* c, std::string* why) { return readSimNodeConfig(get, c, why); };
 }  // namespace
@@ -54,6 +54,14 @@ TEST(Config, TableErrorsNameTheParameter) {
   EXPECT_FALSE(readAll(beams, &e, &why));
   EXPECT_NE(why.find("beams"), std::string::npos) << why;
   SimNodeConfig f;
+  SimNodeConfig g;
+  auto rate = mbot_common::YamlParams::fromString("camera_rate: 0.0");
+  EXPECT_FALSE(readAll(rate, &g, &why));
+  EXPECT_NE(why.find("camera_rate"), std::string::npos) << why;
+  SimNodeConfig h;
+  auto sigma = mbot_common::YamlParams::fromString("camera_noise_sigma: -2.0");
+  EXPECT_FALSE(readAll(sigma, &h, &why));
+  EXPECT_NE(why.find("camera_noise_sigma"), std::string::npos) << why;
   auto seed = mbot_common::YamlParams::fromString("seed: -1");
   EXPECT_FALSE(readAll(seed, &f, &why));
   EXPECT_NE(why.find("seed"), std::string::npos) << why;

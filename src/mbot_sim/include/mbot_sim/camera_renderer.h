@@ -88,9 +88,10 @@ struct CameraRendererOptions {
   double floor_texture = 6.0;   ///< amplitude of the floor's smooth grain [grey levels], 0 = uniform
   double noise_sigma = 2.0;     ///< Gaussian pixel noise [grey levels], 0 = off
   double exposure_jitter = 0.05;  ///< std dev of the per-frame gain around 1, 0 = off
-  /// Exposure time [s] for motion blur, 0 = off: a horizontal box blur over the image shift a
+  /// Exposure time [s] for motion blur, 0 = off (the default: it costs ~1-2 ms a frame, which
+  /// the 20x real-time budget does not leave): a horizontal box blur over the image shift a
   /// pure yaw rotation at the given yaw rate makes during the exposure (centred on the stamp).
-  double exposure_time = 0.008;
+  double exposure_time = 0.0;
   int seed = 1;  ///< noise and exposure generator seed (frame k of a seed is always the same)
 
   bool valid(std::string* why) const;
