@@ -37,8 +37,16 @@ from mbot_vision.params import CONE_DETECTOR_PARAMS  # noqa: E402
 try:
     from tqdm import tqdm
 except ImportError:  # a plain loop when tqdm is missing
-    def tqdm(x, **_):
-        return x
+    class tqdm:  # noqa: N801 (tqdm's interface)
+        def __init__(self, x, **_):
+            self.x = x
+
+        def __iter__(self):
+            return iter(self.x)
+
+        @staticmethod
+        def write(s):
+            print(s)
 
 ROOM, RES = 5.0, 0.05
 DISTRACTOR_RGB = {"red": [200, 30, 30], "orange": [240, 120, 20], "yellow": [230, 210, 30], "green": [40, 160, 60],
@@ -153,6 +161,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--render", default="", help="path of mbot_sim's render_camera")
     ap.add_argument("--out", default="", help="keep the scenes and images here")
+    ap.add_argument("--verbose", action="store_true", help="list the detections more than 5 cm off")
     args = ap.parse_args()
     render = find_render(args.render)
     rng = np.random.default_rng(args.seed)
@@ -206,6 +215,9 @@ def main():
             rng_true = math.hypot(t["x"] - rx, t["y"] - ry)
             key = "0.3-1.0 m" if rng_true < 1.0 else "1.0-1.5 m" if rng_true < 1.5 else "1.5-2.0 m"
             errors[key].append(math.hypot(t["x"] - mx, t["y"] - my))
+            if args.verbose and errors[key][-1] > 0.05:
+                tqdm.write("scene %d: %s cone at %.2f m off by %.3f m (range from height %.3f, from floor %.3f)"
+                           % (i, t["colour"], rng_true, errors[key][-1], f.range_height, f.range_floor))
         n_true += sum(t["in_view"] for t in truth)
         n_cut += sum(not t["in_view"] for t in truth)
     print("\nCone detection on %d rendered scenes (%d cones in full view, %d cut by the image border and not"

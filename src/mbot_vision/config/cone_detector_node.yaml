@@ -9,6 +9,7 @@ border_margin: 2               # blobs this close to the image border are trunca
 aspect_min: 0.6                # blob height / width, lower limit
 aspect_max: 4.0                # blob height / width, upper limit
 taper_max: 0.75                # width at 25 % from the top / width at 80 %, upper limit (a cone narrows)
+symmetry_min: 0.75            # smaller / larger slope of the left and right edges, lower limit (an edge cut by an occluder is straight)
 fill_min: 0.3                  # blob area / bounding-box area, lower limit (a cone fills about 0.55)
 fill_max: 0.82                 # blob area / bounding-box area, upper limit (a rectangle fills 1)
 range_agreement: 0.25          # largest relative difference between the range from the apparent height and from the floor contact

@@ -101,6 +101,22 @@ def test_a_cone_shaped_picture_on_a_wall_fails_the_range_check(z_bottom, x):
     assert detector().detect(img, m) == []  # but is not where a cone would be
 
 
+@pytest.mark.parametrize("cover", ["right side", "tip"])
+def test_a_partly_hidden_cone_is_not_measured(cover):
+    """A cone behind a wall edge (one side cut straight) or with its tip behind a poster: the
+    silhouette's geometry would give a wrong position, so it is dropped (another frame sees it
+    whole)."""
+    m = mount()
+    img = draw_cone(blank(), m, 1.0, 0.0, "violet")
+    (whole,) = detector().detect(img, m)
+    x, y, w, h = whole.bbox
+    if cover == "right side":
+        img[:, x + int(0.5 * w):] = (150, 150, 150)
+    else:
+        img[: y + int(0.3 * h)] = (190, 190, 190)
+    assert detector().detect(img, m) == []
+
+
 def test_a_cone_cut_by_the_image_border_is_dropped():
     m = mount()
     # Bearing at the edge of the 65 degree field of view.

@@ -7,7 +7,8 @@ A cone is found in three steps:
    around hue 0), then cleaned by a morphological opening and closing.
 2. **Shape.** Each connected blob must look like a cone standing on the floor: large enough, not
    cut by the image border, taller than wide within limits, narrowing towards the top (the
-   width near the top is a fraction of the width near the bottom), filling about half of its
+   width near the top is a fraction of the width near the bottom), symmetric (both edges slope
+   alike: a cone cut by an occluding edge is not measured), filling about half of its
    bounding box (a triangle fills 0.5, a rectangle 1.0), and with its lowest row below the
    horizon, so that the ray through it meets the floor in front of the camera.
 3. **Range.** Two independent ranges: from the *apparent height* (the apex at the known cone
@@ -85,6 +86,7 @@ ConeOptions = namedtuple("ConeOptions", [
     "aspect_min",       # height / width of the bounding box, lower limit
     "aspect_max",       # upper limit
     "taper_max",        # width at 25 % from the top / width at 80 % from the top, upper limit
+    "symmetry_min",     # smaller / larger slope of the left and right edges, lower limit
     "fill_min",         # blob area / bounding-box area, lower limit
     "fill_max",         # upper limit
     "range_agreement",  # |height range - floor range| / their mean, upper limit
@@ -142,6 +144,8 @@ def check_options(o):
         raise ConeConfigError("need 0 < fill_min < fill_max <= 1")
     if not (0 < o.taper_max <= 1):
         raise ConeConfigError("taper_max must be in (0, 1]")
+    if not (0 <= o.symmetry_min <= 1):
+        raise ConeConfigError("symmetry_min must be in [0, 1]")
     for name in ("min_area", "min_height_px", "morph_kernel", "border_margin"):
         if int(getattr(o, name)) < 0:
             raise ConeConfigError("%s must be >= 0" % name)
@@ -179,6 +183,28 @@ def _row_width(blob, row):
     return 0 if cols.size == 0 else int(cols[-1] - cols[0] + 1)
 
 
+def symmetry(blob):
+    """How alike the slopes of the left and right edges of a blob are (rows 15-75 % of its
+    height): 1 for a cone seen from anywhere (a level camera keeps its axis vertical), near 0
+    when one side is cut straight by an occluding edge."""
+    h = blob.shape[0]
+    rows = np.arange(int(0.15 * h), int(0.75 * h) + 1)
+    lefts, rights, rr = [], [], []
+    for r in rows:
+        cols = np.flatnonzero(blob[r])
+        if cols.size:
+            lefts.append(cols[0])
+            rights.append(cols[-1])
+            rr.append(r)
+    if len(rr) < 4:
+        return 1.0  # too small to tell; the other checks decide
+    sl = -np.polyfit(rr, lefts, 1)[0]  # the left edge moves left going down
+    sr = np.polyfit(rr, rights, 1)[0]
+    if sl <= 0 or sr <= 0:
+        return 0.0
+    return float(min(sl, sr) / max(sl, sr))
+
+
 def shape_score(blob, o):
     """(score in [0, 1], why) for one blob's mask cropped to its bounding box; score 0 is a
     rejection and `why` names the failed check."""
@@ -197,6 +223,9 @@ def shape_score(blob, o):
     taper = top / float(bottom)
     if taper > o.taper_max:
         return 0.0, "taper %.2f" % taper
+    sym = symmetry(blob)
+    if sym < o.symmetry_min:
+        return 0.0, "symmetry %.2f" % sym
     # Soft scores: a cone's silhouette fills ~0.55 of its box and tapers to ~0.3 at 25 %.
     s_fill = 1.0 - min(1.0, abs(fill - 0.55) / 0.3)
     s_taper = 1.0 - taper / o.taper_max * 0.5
@@ -290,7 +319,12 @@ class ConeDetector:
         # Pixel centres are at integer coordinates: row r covers [r - 0.5, r + 0.5].
         cols = np.flatnonzero(blob[max(0, h - 3):].any(axis=0))
         base = (x + 0.5 * (cols[0] + cols[-1]), y + h - 0.5)  # the lower edge of the lowest row
-        return locate_cone(self.o, mount, name, bbox, area, score, base, apex_of(blob, x, y))
+        apex = apex_of(blob, x, y)
+        if (y - 0.5) - apex[1] > 3.0 + 0.2 * h:
+            # The sides meet far above the blob's top: the tip is hidden (behind something in
+            # front, or above the image), so the apparent height would be wrong.
+            return None
+        return locate_cone(self.o, mount, name, bbox, area, score, base, apex)
 
 
 def apex_of(blob, x, y):
@@ -314,8 +348,8 @@ def apex_of(blob, x, y):
     if not slope > 0:
         return fallback
     v_top = -intercept / slope  # rows below the crop's top edge (negative: above it)
-    if not (-0.25 * h <= v_top <= 0.25 * h):
-        return fallback
+    if v_top > 0.25 * h:
+        return fallback  # not a cone's width profile; the caller's checks decide
     c_slope, c_int = np.polyfit(rows, centres, 1)
     return x + c_int + c_slope * v_top, y + v_top
 

@@ -55,6 +55,8 @@ CONE_DETECTOR_PARAMS = (
     Param("aspect_min", 0.6, "double", "", "blob height / width, lower limit"),
     Param("aspect_max", 4.0, "double", "", "blob height / width, upper limit"),
     Param("taper_max", 0.75, "double", "", "width at 25 % from the top / width at 80 %, upper limit (a cone narrows)"),
+    Param("symmetry_min", 0.75, "double", "",
+          "smaller / larger slope of the left and right edges, lower limit (an edge cut by an occluder is straight)"),
     Param("fill_min", 0.3, "double", "", "blob area / bounding-box area, lower limit (a cone fills about 0.55)"),
     Param("fill_max", 0.82, "double", "", "blob area / bounding-box area, upper limit (a rectangle fills 1)"),
     Param("range_agreement", 0.25, "double", "",
