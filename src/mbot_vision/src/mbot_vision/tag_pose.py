@@ -11,8 +11,8 @@ camera_optical). The library's corners lb, rb, rt, lt are the object points
 1. undistorts the corners with the camera model (`PinholeCamera.undistort_pixels`);
 2. solves the planar PnP with OpenCV's IPPE square solver (`cv2.solvePnPGeneric`,
    `SOLVEPNP_IPPE_SQUARE`), which returns both poses of the two-fold planar ambiguity;
-3. adds SQPNP's solution (OpenCV 4.6's IPPE square is fragile for a tag seen exactly
-   head-on), keeps the candidate with the smallest reprojection error (`ambiguity` = best /
+3. adds SQPNP's solution when IPPE's best is more than `SQPNP_WHEN` px off (OpenCV 4.6's
+   IPPE square is fragile for a tag seen exactly head-on), keeps the candidate with the smallest reprojection error (`ambiguity` = best /
    error of the best candidate rotated more than 1 degree from it, in [0, 1]: near 1 the two
    are indistinguishable, e.g. a small tag seen head-on; 0 when there is no such candidate)
    and refines it by Levenberg-Marquardt (`cv2.solvePnPRefineLM`, unless refine=False);
@@ -31,6 +31,9 @@ import math
 import numpy as np
 
 CHI2_2DOF_99 = 9.2103  # 99 % quantile of chi-square with 2 degrees of freedom
+# IPPE's best candidate further off than this [px RMS] calls SQPNP in (IPPE's head-on failure
+# is tens of px; corner noise of real tags gives well under 1 px).
+SQPNP_WHEN = 1.0
 
 TagPose = collections.namedtuple("TagPose", "R t covariance reprojection_error ambiguity sigma")
 TagPose.__doc__ = """R (3x3, tag -> camera_optical), t (3, m: tag centre in camera_optical),
@@ -130,24 +133,29 @@ def tag_pose(corners, size, camera, corner_sigma=0.5, refine=True):
     K = camera.K
     ok, rvecs, tvecs, _ = cv2.solvePnPGeneric(obj[_IPPE_ORDER].reshape(4, 1, 3), uv[_IPPE_ORDER].reshape(4, 1, 2),
                                               K, None, flags=cv2.SOLVEPNP_IPPE_SQUARE)
-    seeds = list(zip(rvecs, tvecs)) if ok else []
+
+    def evaluate(seeds):
+        out = []
+        for rv, tv in seeds:
+            rv, tv = np.array(rv, dtype=np.float64).reshape(3, 1), np.array(tv, dtype=np.float64).reshape(3, 1)
+            if not (np.all(np.isfinite(rv)) and np.all(np.isfinite(tv))) or tv[2, 0] <= 0:
+                continue
+            R = rotation_from_rvec(rv)
+            res = project_ideal(R, tv.reshape(3), obj, K) - uv
+            out.append((float(np.sqrt(np.mean(np.sum(res * res, axis=1)))), R, rv, tv))
+        return out
+
+    candidates = evaluate(zip(rvecs, tvecs)) if ok else []
     # OpenCV 4.6's IPPE square is fragile for a tag seen exactly head-on (exact corners of a
     # fronto-parallel tag on the optical axis give a 50 px solution, off the axis 0.06-0.35 px):
-    # SQPNP's solution joins the candidates, and every candidate is refined.
-    try:
-        ok2, rv2, tv2 = cv2.solvePnP(obj.reshape(4, 1, 3), uv.reshape(4, 1, 2), K, None, flags=cv2.SOLVEPNP_SQPNP)
-        if ok2:
-            seeds.append((rv2, tv2))
-    except cv2.error:
-        pass
-    candidates = []
-    for rv, tv in seeds:
-        rv, tv = np.array(rv, dtype=np.float64).reshape(3, 1), np.array(tv, dtype=np.float64).reshape(3, 1)
-        if not (np.all(np.isfinite(rv)) and np.all(np.isfinite(tv))) or tv[2, 0] <= 0:
-            continue
-        R = rotation_from_rvec(rv)
-        res = project_ideal(R, tv.reshape(3), obj, K) - uv
-        candidates.append((float(np.sqrt(np.mean(np.sum(res * res, axis=1)))), R, rv, tv))
+    # when IPPE's best candidate is more than SQPNP_WHEN px off, SQPNP's solution joins them.
+    if not candidates or min(c[0] for c in candidates) > SQPNP_WHEN:
+        try:
+            ok2, rv2, tv2 = cv2.solvePnP(obj.reshape(4, 1, 3), uv.reshape(4, 1, 2), K, None, flags=cv2.SOLVEPNP_SQPNP)
+            if ok2:
+                candidates += evaluate([(rv2, tv2)])
+        except cv2.error:
+            pass
     if not candidates:
         raise PoseError("no pose puts the tag in front of the camera")
     candidates.sort(key=lambda c: c[0])
