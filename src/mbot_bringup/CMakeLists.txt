@@ -29,6 +29,7 @@ if(CATKIN_ENABLE_TESTING)
     test/explore_sim_check.py
     test/explore_check.py
     test/maze_follow_check.py
+    test/sim_vision_check.py
     test/square_drive_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/ground_truth_localization.test)
@@ -42,4 +43,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/explore_maze_gen.test)
   add_rostest(test/explore_pocket.test)
   add_rostest(test/explore_boxed_start.test)
+  # mbot_vision's detectors on the simulated camera.
+  add_rostest(test/sim_vision.test)
+  add_rostest(test/sim_vision_empty.test)
 endif()

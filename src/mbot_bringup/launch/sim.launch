@@ -17,6 +17,10 @@
        is the true pose (for testing planning and control without localization). -->
   <arg name="localization" default="none"/>
   <arg name="rviz_config" default="$(find mbot_bringup)/rviz/sim.rviz"/>
+  <!-- vision: true starts tag_detector_node and cone_detector_node (mbot_vision) on the
+       simulated camera; tag_sizes: their per-id tag sizes. -->
+  <arg name="vision" default="false"/>
+  <arg name="tag_sizes" default="$(find mbot_vision)/config/tag_sizes.yaml"/>
   <arg name="resolution" default=""/>
   <arg name="unknown_is_wall" default=""/>
   <arg name="maze_seed" default=""/>
@@ -72,6 +76,13 @@
         name="ground_truth_localization">
     <rosparam command="load" file="$(find mbot_bringup)/config/ground_truth_localization.yaml"/>
   </node>
+
+  <group if="$(arg vision)">
+    <include file="$(find mbot_vision)/launch/tag_detector.launch">
+      <arg name="tag_sizes" value="$(arg tag_sizes)"/>
+    </include>
+    <include file="$(find mbot_vision)/launch/cone_detector.launch"/>
+  </group>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>
