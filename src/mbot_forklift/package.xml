@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>mbot_forklift</name>
+  <version>0.1.0</version>
+  <description>The MBot forklift's core (no ROS): the DC lift controller (homing on the bottom stop, trapezoidal PID position control with gravity feedforward, soft limits, stall / timeout / wrong-polarity faults), the tag approach controller (polar pose control to a standoff pose that never passes the standoff line, tag carried by odometry between sightings) and the pick / place / set-height state machine. The node, the simulator's lift and pallets and the rostests come later.</description>
+  <maintainer email="mbot@example.org">MBot workspace team</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>mbot_common</depend>
+  <test_depend>rosunit</test_depend>
+</package>
