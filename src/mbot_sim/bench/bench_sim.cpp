@@ -118,7 +118,9 @@ double runWithCamera(double sim_seconds, double camera_rate, std::vector<double>
 }
 
 // Render time per frame [ms] over a fixed set of maze views (every cell centre, 8 headings).
-// effects 0: none; 1: the defaults (noise, exposure); 2: also motion blur (8 ms at 1 rad/s).
+// effects 0: none; 1: the defaults (noise, exposure); 2: also motion blur (8 ms at 1 rad/s);
+// 3: the defaults at the start pose only (camera_rtf.sh's view: wall and tag 0, 22 % of the
+// image, no floor), 400 times.
 std::vector<double> renderTimes(int effects) {
   const mbot_sim::GridWorld world = mbot_sim::makeWorld("maze", 0.01);
   const mbot_sim::Scene scene = mbot_sim::makeScene("maze", world);
@@ -129,6 +131,14 @@ std::vector<double> renderTimes(int effects) {
   const mbot_sim::Transform3 mount = mbot_sim::CameraMount().baseToOptical();
   std::vector<uint8_t> rgb;
   std::vector<double> ms;
+  if (effects == 3) {
+    for (int k = 0; k < 400; ++k) {
+      const auto f0 = std::chrono::steady_clock::now();
+      renderer.render(mbot_sim::cameraPoseInWorld(mbot_common::Pose2D{0.0, 0.0, 0.0}, mount), 0.0, &rgb);
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count());
+    }
+    return ms;
+  }
   for (int rep = 0; rep < 2; ++rep) {
     for (int c = 0; c < 5; ++c) {
       for (int r = 0; r < 5; ++r) {
@@ -185,8 +195,8 @@ int main(int argc, char** argv) {
   std::printf("| camera render                                  | frames | median ms | p95 ms |\n");
   std::printf("|------------------------------------------------|--------|-----------|--------|\n");
   const char* labels[] = {"200 maze views x2, no effects", "200 maze views x2, defaults (noise, exposure)",
-                          "200 maze views x2, defaults + 8 ms blur"};
-  for (int effects : {0, 1, 2}) {
+                          "200 maze views x2, defaults + 8 ms blur", "start view (tag 0 close), defaults"};
+  for (int effects : {0, 1, 2, 3}) {
     const auto ms = renderTimes(effects);
     std::printf("| %-46s | %6zu | %9.2f | %6.2f |\n", labels[effects], ms.size(), percentile(ms, 0.5),
                 percentile(ms, 0.95));

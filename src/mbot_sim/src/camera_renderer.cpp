@@ -72,6 +72,7 @@ struct Quad {
   double width = 0, height = 0;
   int cells = 1;                     // pattern cells per side (10 for a tag, 1 for a patch)
   std::array<double, 121> sat{};     // (cells + 1)^2 summed-area table of "white"
+  std::array<uint8_t, 100> pattern{};  // cells^2, row-major: 1 = white
   Rgb white, black;
   PixelLabel label = PixelLabel::kTag;
 };
@@ -377,6 +378,8 @@ struct CameraRenderer::Impl {
     uint8_t wall[3];    // its colour
   };
   std::vector<Column> columns;
+  std::vector<uint8_t> wall_row;   // the columns' wall colours: a row that is wall everywhere
+  std::vector<float> wall_depth;   // and its depths
   std::vector<float> cone_t;                  // a cone's centre samples over its box
   std::vector<std::array<float, 3>> cone_c;
   std::vector<float> row_tmp;
@@ -400,6 +403,46 @@ inline double satAt(const Quad& q, double s, double r) {
 
 }  // namespace
 
+namespace {
+
+// The last pass's loops are compiled for AVX2 too on x86-64 with GCC (chosen at load time;
+// the same IEEE single-precision operations, no FMA: identical bytes either way).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define MBOT_SIM_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define MBOT_SIM_CLONES
+#endif
+
+// val truncated and clamped to [0, 255] (the same byte as clamping first, for any val > -2^31:
+// (-1, 0] truncates to 0); integer min / max vectorise well.
+inline uint8_t toByte(float val) {
+  const int i = static_cast<int>(val);
+  return static_cast<uint8_t>(std::min(std::max(i, 0), 255));
+}
+
+// px[j] = px[j] * scale + noise[j] / 16 (noise null: none), rounded and clamped.
+MBOT_SIM_CLONES void gainNoiseInPlace(uint8_t* __restrict px, const int16_t* __restrict noise, size_t n, float scale) {
+  const float noise_scale = 1.0f / 16.0f;
+  if (noise != nullptr) {
+    for (size_t j = 0; j < n; ++j) px[j] = toByte(static_cast<float>(px[j]) * scale + noise[j] * noise_scale + 0.5f);
+  } else {
+    for (size_t j = 0; j < n; ++j) px[j] = toByte(static_cast<float>(px[j]) * scale + 0.5f);
+  }
+}
+
+// out[j] = acc[j] * scale + noise[j] / 16 (noise null: none), rounded and clamped.
+MBOT_SIM_CLONES void gainNoise(const float* __restrict acc, const int16_t* __restrict noise, size_t n, float scale,
+                               uint8_t* __restrict out) {
+  const float noise_scale = 1.0f / 16.0f;
+  if (noise != nullptr) {
+    for (size_t j = 0; j < n; ++j) out[j] = toByte(acc[j] * scale + noise[j] * noise_scale + 0.5f);
+  } else {
+    for (size_t j = 0; j < n; ++j) out[j] = toByte(acc[j] * scale + 0.5f);
+  }
+}
+
+}  // namespace
+
 CameraRenderer::CameraRenderer(const CameraRendererOptions& opts, const GridWorld& world, const Scene& scene)
     : opts_(opts), world_(world), scene_(scene), impl_(std::make_unique<Impl>()) {
   std::string why;
@@ -416,6 +459,7 @@ CameraRenderer::CameraRenderer(const CameraRendererOptions& opts, const GridWorl
     q.width = q.height = t.size * 10.0 / 8.0;
     q.cells = 10;
     const auto pattern = tag36h11Pattern(t.id);
+    q.pattern = pattern;
     for (int r = 0; r <= 10; ++r) {
       for (int c = 0; c <= 10; ++c) {
         q.sat[r * 11 + c] = (r == 0 || c == 0) ? 0.0
@@ -439,6 +483,7 @@ CameraRenderer::CameraRenderer(const CameraRendererOptions& opts, const GridWorl
     q.cells = 1;
     q.sat[0] = q.sat[1] = q.sat[2] = 0.0;
     q.sat[3] = 1.0;  // the 2 x 2 table of one white cell
+    q.pattern[0] = 1;
     q.white = q.black = p.colour;
     q.label = PixelLabel::kWallPatch;
     m.quads.push_back(q);
@@ -476,6 +521,8 @@ CameraRenderer::CameraRenderer(const CameraRendererOptions& opts, const GridWorl
   for (int u = 0; u < in.width; ++u) m.col_a[u] = (u - in.cx) / in.fx;
   m.depth.resize(static_cast<size_t>(in.width) * in.height);
   m.columns.resize(in.width);
+  m.wall_row.resize(static_cast<size_t>(in.width) * 3);
+  m.wall_depth.resize(in.width);
 }
 
 CameraRenderer::~CameraRenderer() = default;
@@ -637,9 +684,26 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
         col.v_hi = -2;
       }
     }
+    // Rows that are wall in every column (between the lowest top and the highest bottom of
+    // the walls; none when a column has no wall) are copies of one row.
+    int all_lo = 0, all_hi = H - 1;
+    for (int u = 0; u < W; ++u) {
+      const Impl::Column& col = m.columns[u];
+      all_lo = std::max(all_lo, col.v_lo);
+      all_hi = std::min(all_hi, col.v_hi);
+      std::copy(col.wall, col.wall + 3, &m.wall_row[static_cast<size_t>(u) * 3]);
+      m.wall_depth[u] = col.t_wall;
+    }
     for (int v = 0; v < H; ++v) {
       const double b = (v - in.cy) / in.fy;  // the ray rises by -b per unit depth
       const double t_floor = b > 0.0 ? o.z / b : kInf;
+      if (v >= all_lo && v <= all_hi) {
+        const size_t i = static_cast<size_t>(v) * W;
+        std::copy(m.wall_row.begin(), m.wall_row.end(), &rgb[i * 3]);
+        std::copy(m.wall_depth.begin(), m.wall_depth.end(), depth + i);
+        if (lab) std::fill(lab + i, lab + i + W, static_cast<uint8_t>(PixelLabel::kWall));
+        continue;
+      }
       for (int u = 0; u < W; ++u) {
         const Impl::Column& col = m.columns[u];
         const size_t i = static_cast<size_t>(v) * W + u;
@@ -719,29 +783,54 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
     const double shade = lambert(q.n) * falloff(std::sqrt(dot(oc, oc)));
     const double wr = q.white.r * shade, wg = q.white.g * shade, wb = q.white.b * shade;
     const double br = q.black.r * shade, bg = q.black.g * shade, bb = q.black.b * shade;
+    // Per pixel, the hit's quad coordinates s, r are ratios of functions linear in (a, b) over
+    // the common denominator dn = d.n. Their derivatives per pixel (quotient rule) are
+    // f = t / dn times numerators linear in b alone (d/du) or in a alone (d/dv): ksu, kru per
+    // row, ksv, krv per column. One division per pixel.
+    const double inv_fx = 1.0 / in.fx, inv_fy = 1.0 / in.fy;
+    const double ksv1 = (rY * nX - nY * rX) * inv_fy, ksv0 = (rY * nZ - nY * rZ) * inv_fy;
+    const double krv1 = (pY * nX - nY * pX) * inv_fy, krv0 = (pY * nZ - nY * pZ) * inv_fy;
+    const double n = q.cells;
+    const int sat_w = q.cells + 1;
+    // A footprint inside one cell is that cell's colour: the blend below with white 0 or 1 and
+    // full cover gives exactly these bytes.
+    const uint8_t white_px[3] = {clampByte(wr), clampByte(wg), clampByte(wb)};
+    const uint8_t black_px[3] = {clampByte(br), clampByte(bg), clampByte(bb)};
     for (int v = v0; v <= v1; ++v) {
       const double b = (v - in.cy) / in.fy;
+      const double bn = b * nY + nZ, bs = b * rY + rZ, bp = b * pY + pZ;
+      const double ksu = std::abs((rX * bn - nX * bs) * inv_fx), kru = std::abs((pX * bn - nX * bp) * inv_fx);
+      const size_t row_i = static_cast<size_t>(v) * W;
       for (int u = u0; u <= u1; ++u) {
         const double a = m.col_a[u];
-        const double dn = a * nX + b * nY + nZ;
+        const double dn = a * nX + bn;
         if (dn >= 0.0) continue;  // parallel or from behind
-        const double t = num / dn;
-        const size_t i = static_cast<size_t>(v) * W + u;
+        const double inv_dn = 1.0 / dn;
+        const double t = num * inv_dn;
+        const size_t i = row_i + u;
         if (t <= kNear || t >= depth[i]) continue;
-        const double dr = a * rX + b * rY + rZ, dp = a * pX + b * pY + pZ;
-        // Quad coordinates of the hit and their derivatives per pixel (quotient rule).
-        const double s = s0 + t * dr, r = r0 + t * dp;
-        const double dn_du = nX / in.fx, dn_dv = nY / in.fy;
-        const double ds_du = num * (rX / in.fx * dn - dr * dn_du) / (dn * dn);
-        const double ds_dv = num * (rY / in.fy * dn - dr * dn_dv) / (dn * dn);
-        const double dr_du = num * (pX / in.fx * dn - dp * dn_du) / (dn * dn);
-        const double dr_dv = num * (pY / in.fy * dn - dp * dn_dv) / (dn * dn);
-        // Pattern coordinates: column from the left edge, row from the top edge (cells).
+        // Pattern coordinates: column from the left edge, row from the top edge (cells), and
+        // the half extents of the pixel's footprint.
+        const double s = s0 + t * (a * rX + bs), r = r0 + t * (a * pX + bp);
+        const double f = std::abs(t * inv_dn);
         const double col = (s + hw) * cell_s, row = (hh - r) * cell_r;
-        const double hc = 0.5 * (std::abs(ds_du) + std::abs(ds_dv)) * cell_s;
-        const double hr = 0.5 * (std::abs(dr_du) + std::abs(dr_dv)) * cell_r;
+        const double hc = 0.5 * f * (ksu + std::abs(a * ksv1 + ksv0)) * cell_s;
+        const double hr = 0.5 * f * (kru + std::abs(a * krv1 + krv0)) * cell_r;
         const double c0 = col - hc, c1 = col + hc, w0 = row - hr, w1 = row + hr;
-        const double n = q.cells;
+        uint8_t* px = &rgb[i * 3];
+        if (c0 >= 0.0 && c1 <= n && w0 >= 0.0 && w1 <= n) {
+          const int ci = static_cast<int>(c0), ri = static_cast<int>(w0);
+          if (ci == static_cast<int>(c1) && ri == static_cast<int>(w1)) {  // inside one cell
+            const uint8_t* cp = q.pattern[ri * q.cells + ci] ? white_px : black_px;
+            px[0] = cp[0];
+            px[1] = cp[1];
+            px[2] = cp[2];
+            depth[i] = static_cast<float>(t);
+            if (lab) lab[i] = static_cast<uint8_t>(q.label);
+            continue;
+          }
+        }
+        // Straddling a cell edge or the quad's border: the box filter over the footprint.
         const double cc0 = std::max(c0, 0.0), cc1 = std::min(c1, n), rr0 = std::max(w0, 0.0), rr1 = std::min(w1, n);
         if (cc1 <= cc0 || rr1 <= rr0) continue;
         const double area = (c1 - c0) * (w1 - w0);
@@ -749,14 +838,12 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
         double white;
         const int ci = static_cast<int>(cc0), ri = static_cast<int>(rr0);
         if (covered == 1.0 && ci == static_cast<int>(cc1) && ri == static_cast<int>(rr1)) {
-          // The footprint inside one cell: that cell's value.
-          const int w = q.cells + 1;
-          white = q.sat[(ri + 1) * w + ci + 1] - q.sat[ri * w + ci + 1] - q.sat[(ri + 1) * w + ci] + q.sat[ri * w + ci];
+          white = q.sat[(ri + 1) * sat_w + ci + 1] - q.sat[ri * sat_w + ci + 1] - q.sat[(ri + 1) * sat_w + ci] +
+                  q.sat[ri * sat_w + ci];
         } else {
           white = (satAt(q, cc1, rr1) - satAt(q, cc0, rr1) - satAt(q, cc1, rr0) + satAt(q, cc0, rr0)) / area;
         }
         const double black = covered - white, rest = 1.0 - covered;
-        uint8_t* px = &rgb[i * 3];
         px[0] = clampByte(white * wr + black * br + rest * px[0]);
         px[1] = clampByte(white * wg + black * bg + rest * px[1]);
         px[2] = clampByte(white * wb + black * bb + rest * px[2]);
@@ -912,10 +999,11 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
     m.row_tmp.resize((row_len + 6 * pad) * 2);
     float* ext = m.row_tmp.data();             // the row with pad replicated pixels each side
     float* acc = ext + row_len + 6 * pad;      // the blurred row
-    const float noise_scale = 1.0f / 16.0f;
-    for (int v = 0; v < H; ++v) {
-      uint8_t* row = &rgb[static_cast<size_t>(v) * row_len];
-      if (blur) {
+    if (!blur) {
+      gainNoiseInPlace(rgb.data(), noise, rgb.size(), scale);
+    } else {
+      for (int v = 0; v < H; ++v) {
+        uint8_t* row = &rgb[static_cast<size_t>(v) * row_len];
         for (int x = -pad; x < W + pad; ++x) {
           const int sx = std::min(std::max(x, 0), W - 1);
           for (int ch = 0; ch < 3; ++ch) ext[(x + pad) * 3 + ch] = row[sx * 3 + ch];
@@ -926,20 +1014,7 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
           const float* ek = e0 + 3 * k;
           for (size_t j = 0; j < row_len; ++j) acc[j] += ek[j];
         }
-      } else {
-        for (size_t j = 0; j < row_len; ++j) acc[j] = row[j];
-      }
-      if (noisy) {
-        const int16_t* nr = noise + static_cast<size_t>(v) * row_len;
-        for (size_t j = 0; j < row_len; ++j) {
-          const float val = acc[j] * scale + nr[j] * noise_scale + 0.5f;
-          row[j] = static_cast<uint8_t>(val <= 0.0f ? 0.0f : (val >= 255.0f ? 255.0f : val));
-        }
-      } else {
-        for (size_t j = 0; j < row_len; ++j) {
-          const float val = acc[j] * scale + 0.5f;
-          row[j] = static_cast<uint8_t>(val <= 0.0f ? 0.0f : (val >= 255.0f ? 255.0f : val));
-        }
+        gainNoise(acc, noisy ? noise + static_cast<size_t>(v) * row_len : nullptr, row_len, scale, row);
       }
     }
   }

@@ -23,6 +23,8 @@ SimNode::SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh
   nh_.setCallbackQueue(&queue_);
 }
 
+SimNode::~SimNode() { stopCamera(); }
+
 bool SimNode::init() {
   SimNodeConfig config;
   if (!mbot_common::readRosParams(pnh_, "mbot_sim", &config, readSimNodeConfig<mbot_common::RosParams&>)) {
@@ -120,20 +122,58 @@ void SimNode::stepCamera() {
   ++camera_index_;
   const ros::Time stamp = toRosTime(sim_->time());
   if (image_pub_.getNumSubscribers() > 0) {
-    // The ground-truth pose at the stamp: the simulator has just stepped to this instant.
+    // The ground-truth pose at the stamp (the simulator has just stepped to this instant), for
+    // the render thread; the physics goes on while it renders. Every frame is rendered: wait
+    // while the previous one is still in progress.
+    CameraFrame frame;
+    frame.stamp = stamp;
+    frame.camera = cameraPoseInWorld(sim_->pose(), camera_mount_);
+    frame.yaw_rate = sim_->yawRate();
+    std::unique_lock<std::mutex> lock(camera_mutex_);
+    camera_cv_.wait(lock, [this] { return !camera_busy_; });
+    camera_frame_ = frame;
+    camera_busy_ = true;
+    camera_cv_.notify_all();
+  }
+  camera_info_.header.stamp = stamp;
+  info_pub_.publish(camera_info_);
+}
+
+void SimNode::cameraLoop() {
+  std::unique_lock<std::mutex> lock(camera_mutex_);
+  while (true) {
+    camera_cv_.wait(lock, [this] { return camera_busy_ || camera_stop_; });
+    if (!camera_busy_) return;  // stopped with nothing pending
+    const CameraFrame frame = camera_frame_;
+    lock.unlock();
     boost::shared_ptr<sensor_msgs::Image> img = boost::make_shared<sensor_msgs::Image>();
-    img->header.stamp = stamp;
+    img->header.stamp = frame.stamp;
     img->header.frame_id = camera_opts_.frame;
     img->width = static_cast<uint32_t>(renderer_->options().intrinsics.width);
     img->height = static_cast<uint32_t>(renderer_->options().intrinsics.height);
     img->encoding = "rgb8";
     img->is_bigendian = 0;
     img->step = img->width * 3;
-    renderer_->render(cameraPoseInWorld(sim_->pose(), camera_mount_), sim_->yawRate(), &img->data);
-    image_pub_.publish(img);
+    try {
+      renderer_->render(frame.camera, frame.yaw_rate, &img->data);
+      image_pub_.publish(img);
+    } catch (const std::exception& e) {
+      ROS_ERROR_STREAM_THROTTLE(1.0, "mbot_sim: camera frame at " << frame.stamp << " not published: " << e.what());
+    }
+    lock.lock();
+    camera_busy_ = false;
+    camera_cv_.notify_all();
   }
-  camera_info_.header.stamp = stamp;
-  info_pub_.publish(camera_info_);
+}
+
+void SimNode::stopCamera() {
+  if (!camera_thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(camera_mutex_);
+    camera_stop_ = true;
+  }
+  camera_cv_.notify_all();
+  camera_thread_.join();
 }
 
 void SimNode::onCmdVel(const geometry_msgs::TwistConstPtr& msg) {
@@ -201,6 +241,8 @@ void SimNode::run() {
   Clock::time_point report_wall = wall_ref;
   int64_t report_sim_ns = sim_ref_ns;
   SimOutputs out;
+  // The camera renders and publishes on its own thread (stepCamera hands it the frames).
+  if (renderer_ && !camera_thread_.joinable()) camera_thread_ = std::thread(&SimNode::cameraLoop, this);
   publishClock();
   next_clock_ns += clock_period_ns;
   while (ros::ok()) {
@@ -235,6 +277,7 @@ void SimNode::run() {
       report_sim_ns = sim_->timeNs();
     }
   }
+  stopCamera();
 }
 
 }  // namespace mbot_sim

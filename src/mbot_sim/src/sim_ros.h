@@ -7,8 +7,11 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include <sensor_msgs/CameraInfo.h>
 
@@ -22,6 +25,8 @@ namespace mbot_sim {
 class SimNode {
  public:
   SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  /// Joins the camera's render thread (after its frame in progress).
+  ~SimNode();
   /// Reads the parameters (readSimNodeConfig), builds the world and the simulator; false
   /// (after ROS_FATAL) on error.
   bool init();
@@ -35,9 +40,14 @@ class SimNode {
   void publishClock();
   /// Sets up the camera (calibration file, mount, renderer); false (after ROS_FATAL) on error.
   bool initCamera(const CameraNodeOptions& opts, int seed);
-  /// At each camera time: camera_info, and the image rendered at the current pose when
-  /// image_raw has a subscriber, both stamped with the current simulated time.
+  /// At each camera time: camera_info, and when image_raw has a subscriber the frame (stamp,
+  /// camera pose and yaw rate now) handed to the render thread, both stamped with the current
+  /// simulated time. Waits only while the previous frame is still being rendered.
   void stepCamera();
+  /// The render thread: renders and publishes each handed frame, until stopCamera().
+  void cameraLoop();
+  /// Lets the render thread finish its frame and joins it (no-op when not running).
+  void stopCamera();
 
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue queue_;
@@ -56,6 +66,20 @@ class SimNode {
   sensor_msgs::CameraInfo camera_info_;
   ros::Publisher image_pub_, info_pub_;
   int64_t camera_index_ = 0;  ///< the next image is at round(index * 1e9 / camera_rate) ns
+  /// A frame to render: everything the render thread needs from the physics thread. The
+  /// renderer itself only reads the world's grid and the scene, which nothing changes after
+  /// init (the physics thread's lazy distance field is not used by it).
+  struct CameraFrame {
+    ros::Time stamp;
+    Transform3 camera;  ///< camera_optical in the world at the stamp
+    double yaw_rate = 0.0;
+  };
+  std::thread camera_thread_;
+  std::mutex camera_mutex_;
+  std::condition_variable camera_cv_;
+  CameraFrame camera_frame_;   ///< guarded by camera_mutex_
+  bool camera_busy_ = false;   ///< a frame is handed over and not yet published (guarded)
+  bool camera_stop_ = false;   ///< guarded
 };
 
 }  // namespace mbot_sim

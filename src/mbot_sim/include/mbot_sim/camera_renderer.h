@@ -88,8 +88,8 @@ struct CameraRendererOptions {
   double floor_texture = 6.0;   ///< amplitude of the floor's smooth grain [grey levels], 0 = uniform
   double noise_sigma = 2.0;     ///< Gaussian pixel noise [grey levels], 0 = off
   double exposure_jitter = 0.05;  ///< std dev of the per-frame gain around 1, 0 = off
-  /// Exposure time [s] for motion blur, 0 = off (the default: it costs ~1-2 ms a frame, which
-  /// the 20x real-time budget does not leave): a horizontal box blur over the image shift a
+  /// Exposure time [s] for motion blur, 0 = off (the default: it adds ~1 ms to a ~2 ms
+  /// frame): a horizontal box blur over the image shift a
   /// pure yaw rotation at the given yaw rate makes during the exposure (centred on the stamp).
   double exposure_time = 0.0;
   int seed = 1;  ///< noise and exposure generator seed (frame k of a seed is always the same)
@@ -111,7 +111,9 @@ class CameraRenderer {
   /// `rgb` (width * height * 3 bytes, rgb8, row-major, top row first). `yaw_rate` [rad/s] is
   /// the robot's for motion blur. Noise and exposure are drawn from the frame counter's
   /// generator (frame 0, 1, ... of a seed); `labels` (optional) receives the surface of each
-  /// pixel's centre.
+  /// pixel's centre. One call at a time (it uses the renderer's buffers); it only reads
+  /// `world` (the grid, never its distance field) and `scene`, so it may run on another thread
+  /// than the one stepping the simulator.
   void render(const Transform3& camera, double yaw_rate, std::vector<uint8_t>* rgb,
               std::vector<uint8_t>* labels = nullptr);
 
