@@ -69,10 +69,11 @@ Pose2D startPose(const ApproachOptions& o, double ahead, double lateral, double 
 
 }  // namespace
 
+// 36 starts: 0.3 / 0.6 / 1.0 m before the standoff line, lateral +-0.5 / 0.25 / 0 m, yaw +-30 / 0 deg.
 TEST(ApproachController, ConvergesFromLateralAndYawOffsetsWithoutOvershootOrOscillation) {
   const ApproachOptions o;
   int cases = 0;
-  for (double ahead : {0.6, 1.0}) {
+  for (double ahead : {0.3, 0.6, 1.0}) {
     for (double lateral : {0.5, -0.5, 0.25, 0.0}) {
       for (double yaw : {30 * kDeg, -30 * kDeg, 0.0}) {
         SCOPED_TRACE(::testing::Message() << "ahead " << ahead << " lateral " << lateral << " yaw " << yaw / kDeg);
@@ -87,7 +88,9 @@ TEST(ApproachController, ConvergesFromLateralAndYawOffsetsWithoutOvershootOrOsci
         EXPECT_GE(r.min_normal_distance, o.standoff - 0.002);
         // No oscillation: the lateral error changes sign at most once, the heading stays bounded.
         EXPECT_LE(r.lateral_sign_changes, 1);
-        EXPECT_LT(r.max_abs_heading, 75 * kDeg);
+        // From 0.3 m before the line with 0.5 m to the side the goal is 59 deg off the axis: the
+        // robot turns almost sideways there (89 deg), but never away from the tag.
+        EXPECT_LT(r.max_abs_heading, (ahead >= 0.6 ? 75 : 90) * kDeg);
         // Forward only, within the limits.
         EXPECT_GE(r.min_v, 0.0);
         EXPECT_LE(r.max_v, o.max_linear + 1e-12);
@@ -96,7 +99,7 @@ TEST(ApproachController, ConvergesFromLateralAndYawOffsetsWithoutOvershootOrOsci
       }
     }
   }
-  EXPECT_EQ(cases, 24);
+  EXPECT_EQ(cases, 36);
 }
 
 TEST(ApproachController, StartingOnTheLineWithALateralOffsetIsMisaligned) {
