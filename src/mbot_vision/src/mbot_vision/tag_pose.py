@@ -99,14 +99,25 @@ def _skew(v):
 def reprojection_jacobian(R, t, object_points, fx, fy):
     """8x6 Jacobian of the pinhole projections of `object_points` (4x3, tag frame) with respect
     to (t, dtheta), dtheta a rotation about the camera axes applied on the left of R."""
-    J = np.zeros((2 * len(object_points), 6))
-    for i, p in enumerate(object_points):
-        Rp = R @ p
-        X, Y, Z = Rp + t
-        dproj = np.array([[fx / Z, 0.0, -fx * X / (Z * Z)], [0.0, fy / Z, -fy * Y / (Z * Z)]])
-        J[2 * i:2 * i + 2, :3] = dproj
-        J[2 * i:2 * i + 2, 3:] = dproj @ (-_skew(Rp))
+    P = np.asarray(object_points) @ R.T  # R p, one row per point
+    X = P + t
+    iz = 1.0 / X[:, 2]
+    n = len(P)
+    J = np.zeros((2 * n, 6))
+    # d(u)/d(X) = fx (1/Z, 0, -X/Z^2), d(v)/d(X) = fy (0, 1/Z, -Y/Z^2); d(X)/d(dtheta) = -[R p]x.
+    du = np.column_stack((fx * iz, np.zeros(n), -fx * X[:, 0] * iz * iz))
+    dv = np.column_stack((np.zeros(n), fy * iz, -fy * X[:, 1] * iz * iz))
+    J[0::2, :3], J[1::2, :3] = du, dv
+    # row . (-[p]x) = p x row (cross product), for each point's Rp.
+    J[0::2, 3:] = _cross_rows(P, du)
+    J[1::2, 3:] = _cross_rows(P, dv)
     return J
+
+
+def _cross_rows(a, b):
+    """Row-wise cross products of two Nx3 arrays (np.cross is slow on small arrays)."""
+    return np.column_stack((a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]))
 
 
 def project_ideal(R, t, object_points, K):
@@ -131,21 +142,31 @@ def tag_pose(corners, size, camera, corner_sigma=0.5, refine=True):
         raise PoseError("corners are not finite after undistortion")
     obj = tag_object_points(size)
     K = camera.K
-    ok, rvecs, tvecs, _ = cv2.solvePnPGeneric(obj[_IPPE_ORDER].reshape(4, 1, 3), uv[_IPPE_ORDER].reshape(4, 1, 2),
-                                              K, None, flags=cv2.SOLVEPNP_IPPE_SQUARE)
+    ok, rvecs, tvecs, errs = cv2.solvePnPGeneric(obj[_IPPE_ORDER].reshape(4, 1, 3), uv[_IPPE_ORDER].reshape(4, 1, 2),
+                                                 K, None, flags=cv2.SOLVEPNP_IPPE_SQUARE)
 
-    def evaluate(seeds):
+    def evaluate(seeds, known_errors=None):
+        """(RMS reprojection error [px], R, rvec, tvec) of each valid seed; `known_errors`: the
+        solver's own RMS errors of the seeds (solvePnPGeneric computes them), else projected."""
         out = []
-        for rv, tv in seeds:
+        for k, (rv, tv) in enumerate(seeds):
             rv, tv = np.array(rv, dtype=np.float64).reshape(3, 1), np.array(tv, dtype=np.float64).reshape(3, 1)
             if not (np.all(np.isfinite(rv)) and np.all(np.isfinite(tv))) or tv[2, 0] <= 0:
                 continue
             R = rotation_from_rvec(rv)
-            res = project_ideal(R, tv.reshape(3), obj, K) - uv
-            out.append((float(np.sqrt(np.mean(np.sum(res * res, axis=1)))), R, rv, tv))
+            if known_errors is not None and math.isfinite(known_errors[k]):
+                err = known_errors[k]
+            else:
+                res = project_ideal(R, tv.reshape(3), obj, K) - uv
+                err = float(np.sqrt(np.mean(np.sum(res * res, axis=1))))
+            out.append((err, R, rv, tv))
         return out
 
-    candidates = evaluate(zip(rvecs, tvecs)) if ok else []
+    # OpenCV's RMS is over the 8 coordinates; ours over the 4 points: sqrt(2) larger.
+    known = [math.sqrt(2.0) * float(e) for e in np.asarray(errs).reshape(-1)] if ok and errs is not None else None
+    if known is not None and len(known) != len(rvecs):
+        known = None
+    candidates = evaluate(list(zip(rvecs, tvecs)), known) if ok else []
     # OpenCV 4.6's IPPE square is fragile for a tag seen exactly head-on (exact corners of a
     # fronto-parallel tag on the optical axis give a 50 px solution, off the axis 0.06-0.35 px):
     # when IPPE's best candidate is more than SQPNP_WHEN px off, SQPNP's solution joins them.

@@ -43,6 +43,7 @@ sensor_msgs/Image's fields) into the grey uint8 image the detector wants; an ima
 does not match its size or whose encoding is not one of these raises `ImageError`.
 """
 import collections
+import math
 
 import numpy as np
 
@@ -115,20 +116,21 @@ class TagDetectorOptions:
 
 def quad_problem(corners, min_side_px=0.0, min_edge_ratio=0.0):
     """Why a 4x2 corner quad (library order) cannot be a tag seen from the front, or None."""
-    c = np.asarray(corners, dtype=np.float64).reshape(4, 2)
-    if not np.all(np.isfinite(c)):
+    c = [(float(x), float(y)) for x, y in np.asarray(corners, dtype=np.float64).reshape(4, 2)]
+    if not all(math.isfinite(v) for p in c for v in p):
         return "non-finite corner"
-    e = np.roll(c, -1, axis=0) - c
-    sides = np.hypot(e[:, 0], e[:, 1])
+    # Plain floats: four points are cheaper in Python than in numpy (this runs per tag).
+    e = [(c[(i + 1) % 4][0] - c[i][0], c[(i + 1) % 4][1] - c[i][1]) for i in range(4)]
+    sides = [math.hypot(ex, ey) for ex, ey in e]
     # z of e_i x e_{i+1}: the library's order lb, rb, rt, lt turns counter-clockwise on the
     # printed tag, which in an image (y down) is a negative cross product at every corner.
-    cross = e[:, 0] * np.roll(e[:, 1], -1) - e[:, 1] * np.roll(e[:, 0], -1)
-    if not np.all(cross < 0):
+    if not all(e[i][0] * e[(i + 1) % 4][1] - e[i][1] * e[(i + 1) % 4][0] < 0 for i in range(4)):
         return "not a convex quad in the library's winding (mirrored or folded)"
-    if sides.min() < min_side_px:
-        return "shortest side %.1f px < %.1f px" % (sides.min(), min_side_px)
-    if sides.min() < min_edge_ratio * sides.max():
-        return "side ratio %.2f < %.2f" % (sides.min() / sides.max(), min_edge_ratio)
+    shortest, longest = min(sides), max(sides)
+    if shortest < min_side_px:
+        return "shortest side %.1f px < %.1f px" % (shortest, min_side_px)
+    if shortest < min_edge_ratio * longest:
+        return "side ratio %.2f < %.2f" % (shortest / longest, min_edge_ratio)
     return None
 
 
