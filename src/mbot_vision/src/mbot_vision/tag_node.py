@@ -209,6 +209,12 @@ class TagDetectorNode:
 
 
 def main(node_name="tag_detector"):
+    import sys
+
+    # python3-apriltag keeps the GIL during a detect call, so rospy's receive thread gets the
+    # next image only between detections; a shorter switch interval (5 ms by default) hands it
+    # the GIL sooner after each one.
+    sys.setswitchinterval(0.0005)
     rospy.init_node(node_name)
     p = read_private_params(TAG_DETECTOR_PARAMS, node_name)
     if p is None:
