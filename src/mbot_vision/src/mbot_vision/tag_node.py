@@ -211,9 +211,9 @@ class TagDetectorNode:
 def main(node_name="tag_detector"):
     import sys
 
-    # python3-apriltag keeps the GIL during a detect call, so rospy's receive thread gets the
-    # next image only between detections; a shorter switch interval (5 ms by default) hands it
-    # the GIL sooner after each one.
+    # The worker thread and rospy's receive thread share the GIL (the detection itself releases
+    # it: mbot_vision.apriltag_lib); a shorter switch interval than the default 5 ms hands it to
+    # the receive thread sooner, so the next image is in when the worker is ready for it.
     sys.setswitchinterval(0.0005)
     rospy.init_node(node_name)
     p = read_private_params(TAG_DETECTOR_PARAMS, node_name)

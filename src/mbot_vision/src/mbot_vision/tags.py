@@ -1,7 +1,8 @@
 """AprilTag detection on grey images, without ROS.
 
-`TagDetector(TagDetectorOptions(...)).detect(gray)` runs one AprilTag 3 detector
-(python3-apriltag) per family on a grey uint8 image and returns the `TagDetection`s that pass
+`TagDetector(TagDetectorOptions(...)).detect(gray)` runs one AprilTag 3 detector (Debian's
+libapriltag through ctypes, `mbot_vision.apriltag_lib`: python3-apriltag's detections without
+its hold on the GIL) per family on a grey uint8 image and returns the `TagDetection`s that pass
 the filters below, each with the library's corner order (left-bottom, right-bottom, right-top,
 left-top of the tag as printed: counter-clockwise in the image) in pixel coordinates of the
 image as given (the library's decimation is undone by the library itself).
@@ -19,16 +20,15 @@ README "Tuning"):
   the front; a mirrored decode is a false one), and its shortest edge at least
   `min_edge_ratio` times its longest (a sliver is a line, not a tag).
 
-A defect of python3-apriltag 3.3: the `blur` of one detector leaks into every detector of the
-process, and adds up (created with blur 0.8, then 0.4, then 0.8, the last detector finds 36 of
+A defect of AprilTag 3.3 (the C library, so python3-apriltag has it too): the `blur` of one
+detector leaks into every detector of the process, and adds up (created with blur 0.8, then 0.4, then 0.8, the last detector finds 36 of
 the 51 real tags of test_image_multiple_*; a fresh process with 0.8 finds 46, with 0 all 51).
 `TagDetector` therefore allows one library detector with blur > 0 per process and no detector
 after it (TagOptionsError): a blur > 0 works with one family only. The default blur is 0.
 
-A second defect of the binding: when a detection call finds no tag and errno happens to hold
-EAGAIN (left by anything else in the process: in a worker thread of a rospy node it does), it
-raises RuntimeError("Unable to create N threads for detector") instead of returning no tags.
-`detect_raw` clears errno before each call and reads that error as "no tag".
+python3-apriltag's binding adds a defect of its own, gone with ctypes: when a call finds no tag
+and errno happens to hold EAGAIN (in a worker thread of a rospy node it does), it raises
+RuntimeError("Unable to create N threads for detector") instead of returning no tags.
 
 Pixel convention: the corners and centres are in the convention of OpenCV and of ROS camera
 calibration (the centre of the top-left pixel is (0, 0)), the one the camera_info's K is in.
@@ -141,7 +141,7 @@ class TagDetector:
     """One AprilTag 3 detector per family, the filters of the module doc on top."""
 
     def __init__(self, options=None):
-        import apriltag
+        from mbot_vision.apriltag_lib import CApriltagDetector
 
         global _blurred_detector_made
         self.options = options or TagDetectorOptions()
@@ -150,14 +150,16 @@ class TagDetector:
             raise TagOptionsError("; ".join(problems))
         o = self.options
         if _blurred_detector_made:
-            raise TagOptionsError("a detector with blur > 0 exists in this process; python3-apriltag 3.3 "
+            raise TagOptionsError("a detector with blur > 0 exists in this process; AprilTag 3.3 "
                                   "would apply its blur to this one too (run it in its own process)")
         if o.blur > 0 and len(o.families) > 1:
-            raise TagOptionsError("blur > 0 works with one family only (python3-apriltag 3.3 applies the "
+            raise TagOptionsError("blur > 0 works with one family only (AprilTag 3.3 applies the "
                                   "blur of each family's detector to all of them)")
         if o.blur > 0:
             _blurred_detector_made = True
-        self._detectors = [(f, apriltag.apriltag(f, threads=o.threads, maxhamming=o.max_hamming,
+        # The C library through ctypes (mbot_vision.apriltag_lib): the same detections as
+        # python3-apriltag, without holding the GIL for the 20 ms of a detection.
+        self._detectors = [(f, CApriltagDetector(f, threads=o.threads, maxhamming=o.max_hamming,
                                                  decimate=o.decimate, blur=o.blur,
                                                  refine_edges=o.refine_edges))
                            for f in o.families]
@@ -168,14 +170,7 @@ class TagDetector:
         gray = _as_gray_u8(gray)
         out = []
         for f, det in self._detectors:
-            _clear_errno()
-            try:
-                found = det.detect(gray)
-            except RuntimeError as e:
-                if not str(e).startswith("Unable to create"):
-                    raise
-                found = ()  # the binding's spurious error for "no detection" (module doc)
-            out.extend((f, d) for d in found)
+            out.extend((f, d) for d in det.detect(gray))
         return out
 
     def detect(self, gray):
@@ -197,20 +192,6 @@ class TagDetector:
             out.append(TagDetection(int(d["id"]), family, corners, float(d["margin"]), int(d["hamming"]),
                                     np.asarray(d["center"], dtype=np.float64).reshape(2) - LIBRARY_PIXEL_OFFSET))
         return out
-
-
-_libc = None
-
-
-def _clear_errno():
-    """errno = 0 in this thread (a ctypes call with use_errno swaps ctypes' copy in)."""
-    global _libc
-    import ctypes
-
-    if _libc is None:
-        _libc = ctypes.CDLL(None, use_errno=True)
-    ctypes.set_errno(0)
-    _libc.getpid()
 
 
 def _as_gray_u8(image):
