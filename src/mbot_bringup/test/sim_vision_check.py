@@ -23,7 +23,7 @@ import tf2_ros
 import yaml
 from mbot_msgs.msg import AprilTagDetectionArray, ConeArray
 
-from mbot_common.tf_lookup import TfLookup, matrix
+from mbot_common.tf_lookup import TfLookup, matrix, rotation_from_quaternion
 
 
 class SimVisionTest(unittest.TestCase):
@@ -80,8 +80,7 @@ class SimVisionTest(unittest.TestCase):
                 p = d.pose.pose.pose
                 pos = R @ np.array([p.position.x, p.position.y, p.position.z]) + t
                 q = p.orientation
-                x, y, z, w = q.x, q.y, q.z, q.w
-                normal_cam = np.array([2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)])  # tag z axis
+                normal_cam = rotation_from_quaternion(q.x, q.y, q.z, q.w)[:, 2]  # the tag's z axis
                 cov = np.array(d.pose.pose.covariance).reshape(6, 6)
                 sigma_rot = math.sqrt(max(0.0, float(np.linalg.eigvalsh(cov[3:, 3:]).max())))
                 errors[d.id].append((pos, R @ normal_cam, sigma_rot))

@@ -13,6 +13,7 @@ extern "C" {
 #include <stdexcept>
 
 #include "mbot_common/params.h"
+#include "yaml_file.h"
 
 namespace mbot_sim {
 namespace {
@@ -275,15 +276,7 @@ std::vector<double> matrixKey(const YAML::Node& root, const std::string& key, co
 }  // namespace
 
 CameraInfoFile loadCameraInfoYaml(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw CameraError("camera_info file '" + path + "': cannot open the file");
-  } catch (const YAML::Exception& e) {
-    throw CameraError("camera_info file '" + path + "': not valid YAML (" + e.msg + ")");
-  }
-  if (!root.IsMap()) throw CameraError("camera_info file '" + path + "': expected a YAML mapping");
+  const YAML::Node root = loadYamlMapping<CameraError>(path, "camera_info file");
   const std::string ctx = "camera_info file '" + path + "': ";
   CameraInfoFile f;
   auto integer = [&](const std::string& key) {

@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "yaml_file.h"
+
 namespace mbot_sim {
 
 const char* coneColourName(ConeColour c) {
@@ -150,15 +152,7 @@ double positiveKey(const YAML::Node& root, const std::string& key, const std::st
 }  // namespace
 
 Scene loadSceneYaml(const std::string& yaml_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw WorldError("map file '" + yaml_path + "': cannot open the file");
-  } catch (const YAML::Exception& e) {
-    throw WorldError("map file '" + yaml_path + "': not valid YAML (" + e.msg + ")");
-  }
-  if (!root.IsMap()) throw WorldError("map file '" + yaml_path + "': expected a YAML mapping");
+  const YAML::Node root = loadYamlMapping<WorldError>(yaml_path, "map file");
   Scene s;
   s.wall_height = positiveKey(root, "wall_height", yaml_path, s.wall_height);
   s.cone_height = positiveKey(root, "cone_height", yaml_path, s.cone_height);

@@ -12,6 +12,8 @@
 #include <limits>
 #include <sstream>
 
+#include "yaml_file.h"
+
 namespace mbot_sim {
 namespace {
 
@@ -539,15 +541,7 @@ void GridWorld::addWall(double x1, double y1, double x2, double y2, double thick
 }
 
 GridWorld loadMapYaml(const std::string& yaml_path, bool unknown_is_wall) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw WorldError("map file '" + yaml_path + "': cannot open the file");
-  } catch (const YAML::Exception& e) {
-    throw WorldError("map file '" + yaml_path + "': not valid YAML (" + e.msg + ")");
-  }
-  if (!root.IsMap()) throw WorldError("map file '" + yaml_path + "': expected a YAML mapping");
+  const YAML::Node root = loadYamlMapping<WorldError>(yaml_path, "map file");
   const std::string image = yamlValue<std::string>(root, "image", yaml_path);
   const double res = yamlValue<double>(root, "resolution", yaml_path);
   if (!(res > 0.0) || !std::isfinite(res)) {

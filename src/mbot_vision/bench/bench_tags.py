@@ -141,7 +141,6 @@ def negatives(n, rng):
 
 def real_images():
     import cv2
-    import yaml
 
     try:
         import apriltag_dt_truth as truth
@@ -150,11 +149,7 @@ def real_images():
     data = truth.dataset_dir()
     if data is None:
         return None
-    info = yaml.safe_load(open(os.path.join(data, "test_info.yaml")))
-    groups = {"test_image.png": info["sample_test"]}
-    for key in ("rotation_test", "multiple_tags_test"):
-        for f in info[key]["files"]:
-            groups[f] = info[key]
+    groups = truth.image_groups(data)
     pipeline = TagPipeline(options_from_params(DEFAULTS), TagSizes(0.065), DEFAULTS["corner_sigma"])
     expected = found = false = 0
     diffs = []

@@ -51,3 +51,16 @@ def dataset_dir():
         if os.path.isfile(os.path.join(c, "test_info.yaml")):
             return os.path.normpath(c)
     return None
+
+
+def image_groups(data):
+    """{image file: its group of test_info.yaml (K, tag_size, ...)} of the dataset at `data`."""
+    import yaml
+
+    with open(os.path.join(data, "test_info.yaml")) as f:
+        info = yaml.safe_load(f)
+    groups = {"test_image.png": info["sample_test"]}
+    for key in ("rotation_test", "multiple_tags_test"):
+        for name in info[key]["files"]:
+            groups[name] = info[key]
+    return groups

@@ -7,7 +7,6 @@ import sys
 
 import numpy as np
 import pytest
-import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import apriltag_dt_truth as truth  # noqa: E402
@@ -25,11 +24,7 @@ pytestmark = pytest.mark.skipif(DATA is None, reason="apriltag_dt dataset not fo
 def results():
     import cv2
 
-    info = yaml.safe_load(open(os.path.join(DATA, "test_info.yaml")))
-    groups = {"test_image.png": info["sample_test"]}
-    for key in ("rotation_test", "multiple_tags_test"):
-        for f in info[key]["files"]:
-            groups[f] = info[key]
+    groups = truth.image_groups(DATA)
     pipeline = TagPipeline(options_from_params(DEFAULTS), TagSizes(0.065), DEFAULTS["corner_sigma"])
     out = {}
     for f in sorted(truth.EXPECTED):

@@ -178,24 +178,29 @@ def colour_mask(hsv, ranges, kernel):
     return mask
 
 
-def _row_width(blob, row):
-    cols = np.flatnonzero(blob[row])
-    return 0 if cols.size == 0 else int(cols[-1] - cols[0] + 1)
+def row_extents(blob):
+    """(left, right, filled) per row of a blob mask: the first and last set column (0 where a row
+    is empty) and whether the row has any; one vectorised pass the shape checks and the apex
+    fit share."""
+    filled = blob.any(axis=1)
+    left = np.argmax(blob, axis=1)
+    right = blob.shape[1] - 1 - np.argmax(blob[:, ::-1], axis=1)
+    return np.where(filled, left, 0), np.where(filled, right, 0), filled
+
+
+def _middle_rows(h):
+    """The rows 15-75 % of a blob's height, where a cone's sides are straight lines."""
+    return np.arange(int(0.15 * h), int(0.75 * h) + 1)
 
 
 def symmetry(blob):
     """How alike the slopes of the left and right edges of a blob are (rows 15-75 % of its
     height): 1 for a cone seen from anywhere (a level camera keeps its axis vertical), near 0
     when one side is cut straight by an occluding edge."""
-    h = blob.shape[0]
-    rows = np.arange(int(0.15 * h), int(0.75 * h) + 1)
-    lefts, rights, rr = [], [], []
-    for r in rows:
-        cols = np.flatnonzero(blob[r])
-        if cols.size:
-            lefts.append(cols[0])
-            rights.append(cols[-1])
-            rr.append(r)
+    left, right, filled = row_extents(blob)
+    rr = _middle_rows(blob.shape[0])
+    rr = rr[filled[rr]]
+    lefts, rights = left[rr], right[rr]
     if len(rr) < 4:
         return 1.0  # too small to tell; the other checks decide
     sl = -np.polyfit(rr, lefts, 1)[0]  # the left edge moves left going down
@@ -218,8 +223,10 @@ def shape_score(blob, o):
     fill = area / float(h * w)
     if not (o.fill_min <= fill <= o.fill_max):
         return 0.0, "fill %.2f" % fill
-    top = max(_row_width(blob, min(h - 1, int(round(0.25 * h)))), 1)
-    bottom = max(_row_width(blob, min(h - 1, int(round(0.80 * h)))), 1)
+    left, right, filled = row_extents(blob)
+    width = np.where(filled, right - left + 1, 0)
+    top = max(int(width[min(h - 1, int(round(0.25 * h)))]), 1)
+    bottom = max(int(width[min(h - 1, int(round(0.80 * h)))]), 1)
     taper = top / float(bottom)
     if taper > o.taper_max:
         return 0.0, "taper %.2f" % taper
@@ -334,16 +341,13 @@ def apex_of(blob, x, y):
     lost in segmentation (at 1.5 m a 0.15 m cone loses ~10 % of its height, and the range from
     the apparent height as much)."""
     h = blob.shape[0]
-    top_cols = np.flatnonzero(blob[0])
-    fallback = (x + 0.5 * (top_cols[0] + top_cols[-1]), y - 0.5)  # the upper edge of the top row
-    rows = np.arange(int(0.15 * h), int(0.75 * h) + 1)
+    left, right, filled = row_extents(blob)
+    fallback = (x + 0.5 * (left[0] + right[0]), y - 0.5)  # the upper edge of the top row
+    rows = _middle_rows(h)
     if rows.size < 4:
         return fallback
-    widths, centres = [], []
-    for r in rows:
-        cols = np.flatnonzero(blob[r])
-        widths.append(0.0 if cols.size == 0 else cols[-1] - cols[0] + 1.0)
-        centres.append(0.0 if cols.size == 0 else 0.5 * (cols[0] + cols[-1]))
+    widths = np.where(filled[rows], right[rows] - left[rows] + 1.0, 0.0)
+    centres = np.where(filled[rows], 0.5 * (left[rows] + right[rows]), 0.0)
     slope, intercept = np.polyfit(rows, widths, 1)
     if not slope > 0:
         return fallback

@@ -30,6 +30,8 @@ import math
 
 import numpy as np
 
+from mbot_common.tf_lookup import rotation_from_quaternion as _rotation_from_xyzw
+
 CHI2_2DOF_99 = 9.2103  # 99 % quantile of chi-square with 2 degrees of freedom
 # IPPE's best candidate further off than this [px RMS] calls SQPNP in (IPPE's head-on failure
 # is tens of px; corner noise of real tags gives well under 1 px).
@@ -80,10 +82,9 @@ def quaternion_from_rotation(R):
 
 
 def rotation_from_quaternion(q):
-    x, y, z, w = np.asarray(q, dtype=np.float64) / np.linalg.norm(q)
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    """Rotation matrix of a quaternion (x, y, z, w) (mbot_common.tf_lookup's rule: normalised
+    first; None for a zero or non-finite one)."""
+    return _rotation_from_xyzw(*(float(v) for v in q))
 
 
 def rotation_angle(R_a, R_b):
