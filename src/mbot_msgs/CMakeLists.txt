@@ -18,7 +18,10 @@ add_message_files(FILES
   ExplorationStatus.msg
   FollowStatus.msg
   ForkliftState.msg
+  LiftEncoder.msg
   LocalizationStatus.msg
+  Pallet.msg
+  PalletArray.msg
   PlanStatus.msg
   WheelPwm.msg
   WheelState.msg

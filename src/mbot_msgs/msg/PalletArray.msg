@@ -1,0 +1,3 @@
+# Ground truth of every pallet (topic `ground_truth/pallets`, frame `map`).
+Header header
+Pallet[] pallets
