@@ -30,6 +30,7 @@ const char* taskName(Task t) {
     case Task::kPick: return "PICK";
     case Task::kPlace: return "PLACE";
     case Task::kSetHeight: return "SET_HEIGHT";
+    case Task::kApproach: return "APPROACH";
   }
   return "unknown";
 }
@@ -45,6 +46,7 @@ const char* phaseName(Phase p) {
     case Phase::kInsert: return "INSERT";
     case Phase::kLift: return "LIFT";
     case Phase::kDrive: return "DRIVE";
+    case Phase::kPlaceAlign: return "PLACE_ALIGN";
     case Phase::kBackOut: return "BACK_OUT";
     case Phase::kDone: return "DONE";
     case Phase::kFailed: return "FAILED";
@@ -79,7 +81,11 @@ bool PickPlaceOptions::valid(std::string* why) const {
       .above("insert_timeout", insert_timeout, 0.0, "s")
       .above("lift_timeout", lift_timeout, 0.0, "s")
       .above("drive_timeout", drive_timeout, 0.0, "s")
-      .above("back_out_timeout", back_out_timeout, 0.0, "s");
+      .above("back_out_timeout", back_out_timeout, 0.0, "s")
+      .above("pallet_depth", pallet_depth, 0.0, "m")
+      .above("place_run_in", place_run_in, 0.0, "m")
+      .above("place_lateral_tolerance", place_lateral_tolerance, 0.0, "m")
+      .above("place_align_timeout", place_align_timeout, 0.0, "s");
   return c.ok();
 }
 
@@ -92,7 +98,13 @@ PickPlaceOptions checked(const PickPlaceOptions& o) {
 }  // namespace
 
 PickPlaceMachine::PickPlaceMachine(const PickPlaceOptions& opts, const ApproachOptions& approach)
-    : opts_(checked(opts)), approach_(approach) {}
+    : opts_(checked(opts)), approach_(approach), place_approach_(approach) {
+  pallet_in_base_ = Pose2D{approach.standoff - opts_.insertion_depth + 0.5 * opts_.pallet_depth, 0.0, 0.0};
+}
+
+Pose2D PickPlaceMachine::robotPlacePose(const Pose2D& place_pose) const {
+  return mbot_common::compose(place_pose, mbot_common::inverse(pallet_in_base_));
+}
 
 void PickPlaceMachine::reset() {
   task_ = Task::kNone;
@@ -100,6 +112,7 @@ void PickPlaceMachine::reset() {
   reason_.clear();
   started_ = false;
   approach_.reset();
+  place_approach_.reset();
 }
 
 void PickPlaceMachine::startPick(int tag_id) {
@@ -112,6 +125,12 @@ void PickPlaceMachine::startPlace(const Pose2D& place_pose) {
   reset();
   task_ = Task::kPlace;
   place_pose_ = place_pose;
+}
+
+void PickPlaceMachine::startApproach(int tag_id) {
+  reset();
+  task_ = Task::kApproach;
+  tag_id_ = tag_id;
 }
 
 void PickPlaceMachine::startSetHeight(double height) {
@@ -140,12 +159,13 @@ bool PickPlaceMachine::liftAt(const LiftStatus& lift, double height) const {
 bool PickPlaceMachine::feedbackPhase(FeedbackPhase* out) const {
   switch (phase_) {
     case Phase::kSearch: *out = FeedbackPhase::kSearching; return true;
-    case Phase::kApproach:
-    case Phase::kInsert: *out = FeedbackPhase::kApproaching; return true;
+    case Phase::kApproach: *out = FeedbackPhase::kApproaching; return true;
+    case Phase::kInsert: *out = FeedbackPhase::kInserting; return true;
     case Phase::kAlign: *out = FeedbackPhase::kAligning; return true;
     case Phase::kLower: *out = FeedbackPhase::kLowering; return true;
     case Phase::kLift: *out = lift_down_ ? FeedbackPhase::kLowering : FeedbackPhase::kLifting; return true;
-    case Phase::kDrive: *out = FeedbackPhase::kCarrying; return true;
+    case Phase::kDrive:
+    case Phase::kPlaceAlign: *out = FeedbackPhase::kCarrying; return true;
     case Phase::kRetreat:
     case Phase::kBackOut: *out = FeedbackPhase::kBackingOff; return true;
     default: return false;
@@ -186,13 +206,14 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
     retries_ = 0;
     last_seen_ = -1.0;
     switch (task_) {
-      case Task::kPick: enter(Phase::kSearch, t); break;
+      case Task::kPick:
+      case Task::kApproach: enter(Phase::kSearch, t); break;
       case Task::kPlace: enter(Phase::kDrive, t); break;
       case Task::kSetHeight: enter(Phase::kLift, t); break;
       case Task::kNone: break;
     }
   }
-  if (in.tag_seen && task_ == Task::kPick) {
+  if (in.tag_seen && (task_ == Task::kPick || task_ == Task::kApproach)) {
     const double tt = in.tag_time >= 0.0 ? in.tag_time : t;
     approach_.observeTag(tt, in.tag_in_base, in.has_odom_at_tag ? in.odom_at_tag : in.odom);
     last_seen_ = std::max(last_seen_, tt);
@@ -230,6 +251,8 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
       case Phase::kApproach: {
         const ApproachCommand c = approach_.update(t, in.odom);
         out.distance_to_target = c.errors.rho;
+        out.has_errors = true;
+        out.errors = c.errors;
         if (c.status == ApproachStatus::kLost) {
           fail(format("tag %d lost for %.1f s", tag_id_, c.since_seen));
         } else if (c.status == ApproachStatus::kAligned || c.status == ApproachStatus::kMisaligned) {
@@ -248,11 +271,17 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
         const bool fresh = last_seen_ >= phase_start_ + opts_.align_settle_time;
         if (fresh && t - phase_start_ >= opts_.align_settle_time) {
           const ApproachErrors e = approach_.errors(in.odom);
+          out.has_errors = true;
+          out.errors = e;
           const bool lateral_ok = std::abs(e.lateral) <= ao.lateral_tolerance;
           const bool yaw_ok = std::abs(e.yaw) <= ao.yaw_tolerance;
           const bool axis_ok = e.distance <= ao.axis_tolerance + opts_.distance_tolerance;
           if (lateral_ok && yaw_ok && axis_ok) {
-            enter(Phase::kLower, t);
+            if (task_ == Task::kApproach) {
+              phase_ = Phase::kDone;
+            } else {
+              enter(Phase::kLower, t);
+            }
           } else if (retries_ >= opts_.max_retries) {
             fail(format("lateral %.3f m, yaw %.1f deg, %.3f m to the standoff line out of tolerance "
                         "(%.3f m, %.1f deg) after %d retries",
@@ -297,7 +326,14 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
           out.lift_target = h;
           lift_requested_ = h;
           lift_down_ = h < in.lift.height;
-          if (phase_ == Phase::kLift && task_ == Task::kPick) carrying_ = true;
+          if (phase_ == Phase::kLift && task_ == Task::kPick) {
+            carrying_ = true;
+            // The pallet is on the forks from here: its footprint centre in base_link, from the tag
+            // estimate (the last sighting moved by odometry through INSERT).
+            if (approach_.hasTag()) {
+              pallet_in_base_ = mbot_common::compose(approach_.tagInBase(in.odom), Pose2D{-0.5 * opts_.pallet_depth, 0.0, 0.0});
+            }
+          }
           break;  // the lift's status answers from the next cycle on
         }
         if (liftAt(in.lift, lift_requested_)) {
@@ -338,12 +374,14 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
       case Phase::kDrive:
         out.drive = DriveMode::kFollow;
         if (entry) {
+          robot_place_ = robotPlacePose(place_pose_);
           out.follow_request = true;
-          out.follow_goal = place_pose_;
+          out.follow_goal = mbot_common::compose(robot_place_, Pose2D{-opts_.place_run_in, 0.0, 0.0});
           break;  // the follower's status answers from the next cycle on
         }
         if (in.follower == FollowerStatus::kArrived) {
-          enter(Phase::kLower, t);
+          place_approach_.reset();
+          enter(Phase::kPlaceAlign, t);
           out.drive = DriveMode::kStop;
         } else if (in.follower == FollowerStatus::kFailed) {
           fail("the follower failed to reach the place pose");
@@ -354,6 +392,38 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
           out.drive = DriveMode::kStop;
         }
         break;
+      case Phase::kPlaceAlign: {
+        if (in.has_map_pose) {
+          // The robot's place pose as the standoff pose of a virtual tag `standoff` beyond it.
+          const Pose2D virtual_tag =
+              mbot_common::compose(robot_place_, Pose2D{place_approach_.options().standoff, 0.0, M_PI});
+          place_approach_.observeTag(t, mbot_common::between(in.map_pose, virtual_tag), in.odom);
+        }
+        if (!place_approach_.hasTag()) {
+          if (timedOut(t, opts_.place_align_timeout)) fail("no robot pose in the place pose's frame");
+          break;
+        }
+        const ApproachCommand c = place_approach_.update(t, in.odom);
+        out.distance_to_target = c.errors.rho;
+        out.has_errors = true;
+        out.errors = c.errors;
+        if (c.status == ApproachStatus::kAligned ||
+            (c.status == ApproachStatus::kMisaligned && std::abs(c.errors.lateral) <= opts_.place_lateral_tolerance)) {
+          enter(Phase::kLower, t);
+        } else if (c.status == ApproachStatus::kMisaligned) {
+          fail(format("stopped %.3f m across the place pose (tolerance %.3f m)", c.errors.lateral,
+                      opts_.place_lateral_tolerance));
+        } else if (c.status == ApproachStatus::kLost) {
+          fail(format("no robot pose in the place pose's frame for %.1f s", c.since_seen));
+        } else if (timedOut(t, opts_.place_align_timeout)) {
+          fail(format("place pose not reached within %.1f s (%.3f m to go)", opts_.place_align_timeout, c.errors.rho));
+        } else {
+          out.drive = DriveMode::kVelocity;
+          out.v = c.v;
+          out.w = c.w;
+        }
+        break;
+      }
       default: break;
     }
     if (phase_ == before || finished()) break;

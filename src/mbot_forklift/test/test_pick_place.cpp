@@ -69,6 +69,8 @@ struct World {
     in.tag_in_base = rel;
     in.lift = use_fake_lift ? fake_lift : lift.status();
     in.follower = follower;
+    in.has_map_pose = true;  // odom is the map frame here
+    in.map_pose = robot.pose;
     in.cancel = cancel;
     out = m.step(in);
     EXPECT_TRUE(std::isfinite(out.v) && std::isfinite(out.w));
@@ -442,17 +444,24 @@ TEST(PickPlace, PlaceDrivesThroughTheFollowerLowersAndBacksOut) {
   }
   ASSERT_TRUE(w.out.success) << w.out.reason << " phases: " << names(w.phases);
   EXPECT_TRUE(followed);
-  EXPECT_EQ(names(w.phases), "DRIVE LOWER BACK_OUT DONE");
+  EXPECT_EQ(names(w.phases), "DRIVE PLACE_ALIGN LOWER BACK_OUT DONE");
   EXPECT_EQ(w.follow_requests, 1);
-  EXPECT_EQ(w.follow_goal.x, place.x);
-  EXPECT_EQ(w.follow_goal.y, place.y);
-  EXPECT_EQ(w.follow_goal.theta, place.theta);
+  // No pick before: the nominal pallet offset, straight ahead. The path ends place_run_in behind
+  // the robot's place pose; PLACE_ALIGN drives the rest.
+  const Pose2D carried = w.m.carriedPallet();
+  EXPECT_NEAR(carried.x, w.ao.standoff - w.po.insertion_depth + 0.5 * w.po.pallet_depth, 1e-12);
+  EXPECT_EQ(carried.y, 0.0);
+  const Pose2D robot_place = mbot_common::compose(place, mbot_common::inverse(carried));
+  const Pose2D run_in = mbot_common::compose(robot_place, Pose2D{-w.po.place_run_in, 0.0, 0.0});
+  EXPECT_NEAR(w.follow_goal.x, run_in.x, 1e-9);
+  EXPECT_NEAR(w.follow_goal.y, run_in.y, 1e-9);
+  EXPECT_NEAR(w.follow_goal.theta, place.theta, 1e-9);
   EXPECT_NEAR(w.plant.height, w.po.place_height, w.po.lift_tolerance);
   EXPECT_FALSE(w.m.carrying());
-  // Backed out straight along the place heading.
-  const Pose2D rel = mbot_common::between(place, w.robot.pose);
-  EXPECT_NEAR(rel.x, -w.po.back_out_distance, 0.005);
-  EXPECT_NEAR(rel.y, 0.0, 0.005);
+  // Backed out straight along the place heading from the robot's place pose.
+  const Pose2D rel = mbot_common::between(robot_place, w.robot.pose);
+  EXPECT_NEAR(rel.x, -w.po.back_out_distance, 0.01);
+  EXPECT_NEAR(rel.y, 0.0, 0.01);
 }
 
 TEST(PickPlace, PlaceFailsWhenTheFollowerFailsOrTimesOut) {
@@ -512,6 +521,7 @@ TEST(PickPlace, PhasesMapOntoTheActionFeedback) {
   EXPECT_EQ(static_cast<int>(FeedbackPhase::kCarrying), 4);
   EXPECT_EQ(static_cast<int>(FeedbackPhase::kLowering), 5);
   EXPECT_EQ(static_cast<int>(FeedbackPhase::kBackingOff), 6);
+  EXPECT_EQ(static_cast<int>(FeedbackPhase::kInserting), 7);
   World w;
   w.homeLift();
   std::vector<std::pair<Phase, FeedbackPhase>> seen;
@@ -525,7 +535,7 @@ TEST(PickPlace, PhasesMapOntoTheActionFeedback) {
   const std::vector<std::pair<Phase, FeedbackPhase>> expect = {
       {Phase::kSearch, FeedbackPhase::kSearching},   {Phase::kApproach, FeedbackPhase::kApproaching},
       {Phase::kAlign, FeedbackPhase::kAligning},     {Phase::kLower, FeedbackPhase::kLowering},
-      {Phase::kInsert, FeedbackPhase::kApproaching}, {Phase::kLift, FeedbackPhase::kLifting},
+      {Phase::kInsert, FeedbackPhase::kInserting},   {Phase::kLift, FeedbackPhase::kLifting},
       {Phase::kBackOut, FeedbackPhase::kBackingOff}};
   EXPECT_EQ(seen, expect);
 }
@@ -559,4 +569,56 @@ TEST(PickPlace, InvalidOptionsAreRejected) {
   EXPECT_FALSE(o.valid(&why));
   EXPECT_NE(why.find("max_retries"), std::string::npos) << why;
   EXPECT_THROW(PickPlaceMachine{o}, std::invalid_argument);
+}
+
+TEST(PickPlace, ApproachAloneStopsAtTheStandoffPose) {
+  World w;
+  w.homeLift();
+  w.m.startApproach(3);
+  bool had_errors = false;
+  while (w.t < 120.0 && !w.out.finished) {
+    w.cycle();
+    if (w.out.phase == Phase::kApproach) had_errors = had_errors || w.out.has_errors;
+  }
+  ASSERT_TRUE(w.out.success) << w.out.reason << " phases: " << names(w.phases);
+  EXPECT_EQ(names(w.phases), "SEARCH APPROACH ALIGN DONE");
+  EXPECT_TRUE(had_errors);
+  EXPECT_NEAR(w.plant.height, 0.0, 1e-3);  // the lift is left alone
+  const Pose2D standoff = mbot_common::compose(w.tag, Pose2D{w.ao.standoff, 0.0, M_PI});
+  const Pose2D rel = mbot_common::between(standoff, w.robot.pose);
+  EXPECT_NEAR(rel.x, 0.0, w.ao.axis_tolerance + w.po.distance_tolerance);
+  EXPECT_NEAR(rel.y, 0.0, w.ao.lateral_tolerance);
+  EXPECT_NEAR(rel.theta, 0.0, w.ao.yaw_tolerance);
+  EXPECT_FALSE(w.m.carrying());
+}
+
+TEST(PickPlace, PickThenPlacePutsThePalletOnThePlacePose) {
+  World w;
+  w.homeLift();
+  // The pallet's true footprint centre, pallet_depth / 2 behind its tag face.
+  const Pose2D pallet = mbot_common::compose(w.tag, Pose2D{-0.5 * w.po.pallet_depth, 0.0, 0.0});
+  Pose2D pallet_in_base;  // rigid from the lift on
+  w.on_phase = [&](World& x) {
+    if (x.out.phase == Phase::kLift) pallet_in_base = mbot_common::between(x.robot.pose, pallet);
+  };
+  w.m.startPick(3);
+  ASSERT_TRUE(w.runToEnd(120.0));
+  ASSERT_TRUE(w.out.success) << w.out.reason;
+  // The machine's estimate of the carried pallet is the true one (perfect sightings).
+  EXPECT_NEAR(w.m.carriedPallet().x, pallet_in_base.x, 2e-3);
+  EXPECT_NEAR(w.m.carriedPallet().y, pallet_in_base.y, 2e-3);
+  EXPECT_NEAR(mbot_common::angleDiff(w.m.carriedPallet().theta, pallet_in_base.theta), 0.0, 1e-3);
+
+  const Pose2D place{-0.6, 0.9, 2.0};
+  Pose2D released;
+  w.phases.clear();
+  w.on_phase = [&](World& x) {
+    if (x.out.phase == Phase::kBackOut) released = mbot_common::compose(x.robot.pose, pallet_in_base);
+  };
+  w.m.startPlace(place);
+  ASSERT_TRUE(w.runToEnd(200.0));
+  ASSERT_TRUE(w.out.success) << w.out.reason << " phases: " << names(w.phases);
+  EXPECT_EQ(names(w.phases), "DRIVE PLACE_ALIGN LOWER BACK_OUT DONE");
+  EXPECT_LT(mbot_common::distance(released, place), 0.01);
+  EXPECT_NEAR(mbot_common::angleDiff(released.theta, place.theta), 0.0, 0.035);
 }

@@ -94,6 +94,10 @@ bool readPickPlaceOptions(Get&& get, PickPlaceOptions* o, std::string* why) {
   get("lift_timeout", &o->lift_timeout);
   get("drive_timeout", &o->drive_timeout);
   get("back_out_timeout", &o->back_out_timeout);
+  get("pallet_depth", &o->pallet_depth);
+  get("place_run_in", &o->place_run_in);
+  get("place_lateral_tolerance", &o->place_lateral_tolerance);
+  get("place_align_timeout", &o->place_align_timeout);
   return o->valid(why);
 }
 

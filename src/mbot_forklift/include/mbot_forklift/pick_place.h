@@ -6,8 +6,10 @@
 // PICK:       SEARCH -> APPROACH -> ALIGN -> LOWER -> INSERT -> LIFT -> BACK_OUT -> DONE
 //                          ^          |
 //                          +- RETREAT + (misaligned: back off and retry, up to max_retries)
-// PLACE:      DRIVE (planner + follower) -> LOWER -> BACK_OUT -> DONE
+// PLACE:      DRIVE (planner + follower to a run-in pose) -> PLACE_ALIGN (pose control onto the
+//             place pose) -> LOWER -> BACK_OUT -> DONE
 // SET_HEIGHT: LIFT -> DONE
+// APPROACH:   SEARCH -> APPROACH -> ALIGN (-> RETREAT -> APPROACH) -> DONE (the approach alone)
 // Any phase -> FAILED (timeout, tag lost, follower failed, lift fault, with a reason naming the
 // phase and the cause) or CANCELLED (cancel input: stop, hold the lift).
 #pragma once
@@ -21,7 +23,7 @@
 
 namespace mbot_forklift {
 
-enum class Task { kNone, kPick, kPlace, kSetHeight };
+enum class Task { kNone, kPick, kPlace, kSetHeight, kApproach };
 const char* taskName(Task t);
 
 enum class Phase {
@@ -33,7 +35,8 @@ enum class Phase {
   kLower,     ///< lift to insert_height (PICK) or place_height (PLACE)
   kInsert,    ///< straight forward by insertion_depth (on odometry)
   kLift,      ///< lift to carry_height (PICK) or the requested height (SET_HEIGHT)
-  kDrive,     ///< follow the planner's path to the place pose (PLACE)
+  kDrive,     ///< follow the planner's path to the run-in pose before the place pose (PLACE)
+  kPlaceAlign,  ///< pose control from the run-in pose onto the place pose (PLACE)
   kBackOut,   ///< straight back by back_out_distance (on odometry)
   kDone,
   kFailed,
@@ -52,6 +55,7 @@ enum class FeedbackPhase : uint8_t {
   kCarrying = 4,
   kLowering = 5,
   kBackingOff = 6,
+  kInserting = 7,
 };
 
 /// The path follower's state as the node reports it (plain enum; the node maps its
@@ -83,6 +87,10 @@ struct PickPlaceOptions {
   double lift_timeout = 10.0;         ///< [s] LIFT phase timeout, > 0
   double drive_timeout = 120.0;       ///< [s] DRIVE phase timeout, > 0
   double back_out_timeout = 15.0;     ///< [s] BACK_OUT phase timeout, > 0
+  double pallet_depth = 0.12;         ///< [m] pallet footprint depth along its face normal (tag face -> footprint centre = depth / 2), > 0
+  double place_run_in = 0.3;          ///< [m] the path ends this far behind the robot's place pose; PLACE_ALIGN drives the rest, > 0
+  double place_lateral_tolerance = 0.02;  ///< [m] PLACE_ALIGN fails when the robot stops further than this across its place pose, > 0
+  double place_align_timeout = 30.0;  ///< [s] PLACE_ALIGN phase timeout, > 0
   bool valid(std::string* why) const;
 };
 
@@ -96,6 +104,8 @@ struct PickPlaceInputs {
   mbot_common::Pose2D odom_at_tag;
   LiftStatus lift;                     ///< the lift now
   FollowerStatus follower = FollowerStatus::kIdle;  ///< the path follower now (PLACE's DRIVE)
+  bool has_map_pose = false;           ///< map_pose is the robot's pose in the place pose's frame now (PLACE_ALIGN needs it)
+  mbot_common::Pose2D map_pose;
   bool cancel = false;                 ///< stop the task (CANCELLED)
 };
 
@@ -124,6 +134,8 @@ struct PickPlaceOutputs {
   bool success = false;            ///< DONE
   std::string reason;              ///< why FAILED / CANCELLED ("" otherwise)
   double distance_to_target = 0.0; ///< [m] to the standoff pose (APPROACH), left of a straight move; 0 otherwise
+  bool has_errors = false;         ///< APPROACH / ALIGN / PLACE_ALIGN: `errors` are the alignment errors
+  ApproachErrors errors;
   int retries = 0;                 ///< misaligned approaches retried so far
 };
 
@@ -137,9 +149,13 @@ class PickPlaceMachine {
 
   /// New tasks; each replaces the current one (the node preempts) and starts at the next step().
   void startPick(int tag_id);
-  /// `place_pose`: where the follower should bring the robot (any frame; passed through).
+  /// `place_pose`: where the carried pallet's footprint centre should end up, x along its front
+  /// face's normal (the frame of the planner; `map_pose` is in it). The robot's own place pose is
+  /// place_pose o inverse(carriedPallet()).
   void startPlace(const mbot_common::Pose2D& place_pose);
   void startSetHeight(double height);
+  /// The approach alone: SEARCH, APPROACH, ALIGN (with its retries), then DONE at the standoff pose.
+  void startApproach(int tag_id);
   /// Back to IDLE with no task (outputs stop, no lift request).
   void reset();
 
@@ -153,10 +169,14 @@ class PickPlaceMachine {
   /// passes it to LiftController::update() as `loaded`.
   bool carrying() const { return carrying_; }
   int retries() const { return retries_; }
+  /// The carried pallet's footprint centre in base_link: measured at PICK's LIFT (the tag estimate
+  /// moved by odometry, pallet_depth / 2 behind the face); before any pick the nominal one, straight
+  /// ahead at standoff - insertion_depth + pallet_depth / 2.
+  const mbot_common::Pose2D& carriedPallet() const { return pallet_in_base_; }
+  /// The robot's place pose for a pallet place pose (see startPlace).
+  mbot_common::Pose2D robotPlacePose(const mbot_common::Pose2D& place_pose) const;
   /// The action feedback phase for the current phase; false for IDLE / DONE / FAILED /
-  /// CANCELLED (no feedback: the result is sent). INSERT has no constant in Forklift.action
-  /// yet: it is reported as APPROACHING (driving towards the pallet) until the action gets an
-  /// INSERTING constant.
+  /// CANCELLED (no feedback: the result is sent).
   bool feedbackPhase(FeedbackPhase* out) const;
 
  private:
@@ -170,11 +190,14 @@ class PickPlaceMachine {
 
   PickPlaceOptions opts_;
   ApproachController approach_;
+  ApproachController place_approach_;  ///< PLACE_ALIGN: the robot's place pose as a virtual tag
   Task task_ = Task::kNone;
   Phase phase_ = Phase::kIdle;
   std::string reason_;
   int tag_id_ = -1;
   mbot_common::Pose2D place_pose_;
+  mbot_common::Pose2D robot_place_;  ///< robotPlacePose(place_pose_), fixed at DRIVE's entry
+  mbot_common::Pose2D pallet_in_base_;
   double set_height_ = 0.0;
   bool started_ = false;  ///< the task's first step has run
   double phase_start_ = 0.0;
