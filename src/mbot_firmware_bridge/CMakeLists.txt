@@ -11,6 +11,7 @@ find_package(catkin REQUIRED COMPONENTS
   nav_msgs
   roscpp
   sensor_msgs
+  std_msgs
   std_srvs
   tf2
   tf2_ros
@@ -21,7 +22,7 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS geometry_msgs mbot_common mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_ros
+  CATKIN_DEPENDS geometry_msgs mbot_common mbot_msgs nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
@@ -30,6 +31,7 @@ set(OWN_WARNINGS -Wall -Wextra -Werror)
 add_library(${PROJECT_NAME}_core
   src/diff_drive_odometry.cpp
   src/firmware_conversions.cpp
+  src/lift_channel.cpp
   src/serial_port.cpp
   src/serial_protocol.cpp
   src/wheel_calibration.cpp
@@ -41,7 +43,7 @@ target_link_libraries(${PROJECT_NAME}_core mbot_common_core)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
 # ROS glue shared by this package's nodes and the simulator (include/mbot_firmware_bridge/ros/):
-# the wheel_state, imu and odometry messages.
+# the wheel_state, lift_encoder, imu and odometry messages.
 add_library(${PROJECT_NAME}_ros
   src/msg_conversion.cpp
 )
@@ -79,6 +81,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_diff_drive_odometry.cpp
     test/test_firmware_conversions.cpp
+    test/test_lift_channel.cpp
     test/test_serial_protocol.cpp
     test/test_wheel_calibration_fit.cpp
     test/test_wheel_controller.cpp

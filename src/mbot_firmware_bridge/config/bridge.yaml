@@ -9,7 +9,7 @@ timesync_rate: 10.0          # TIMESYNC (feeds the firmware's 1 s watchdog) [Hz]
 stats_period: 10.0           # log the decoder's frame/rejection counters this often [s], default 10, > 0
 # Commands
 control_mode: firmware       # firmware: cmd_vel -> VEL_CMD; host: cmd_vel -> wheel controller -> MOTOR_PWM_CMD [string], default firmware
-cmd_timeout: 0.5             # stop when the last cmd_vel/motor_pwm_cmd is older than this [s], default 0.5, > 0
+cmd_timeout: 0.5             # stop when the last cmd_vel/motor_pwm_cmd is older than this; also the lift duty's watchdog (forklift/lift_pwm) [s], default 0.5, > 0
 max_linear: 0.8              # |cmd_vel.linear.x| clamp [m/s], default 0.8, > 0
 max_angular: 4.0             # |cmd_vel.angular.z| clamp [rad/s], default 4.0, > 0
 ticks_per_rev: 3744          # encoder counts per wheel revolution, host-mode speed measurement [counts], default 3744, > 0
@@ -36,3 +36,7 @@ controller:
   use_yaw_loop: true         # correct the turn rate with the gyro [bool], default true
   use_feedback: true         # false: feedforward only [bool], default true
   max_duty: 1.0              # output clamp [duty], default 1.0, (0, 1]
+# Forklift lift on motor slot 2 / encoder channel 3 (~lift/...; lift commands need control_mode host)
+lift:
+  motor_polarity: 1          # up-positive lift duty (forklift/lift_pwm) -> firmware slot-2 duty sign [+-1], default 1
+  encoder_polarity: 1        # firmware slot-2 counts -> up-positive counts (forklift/lift_encoder) sign [+-1], default 1

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mbot_firmware_bridge/firmware_conversions.h"
+#include "mbot_firmware_bridge/lift_channel.h"
 #include "mbot_firmware_bridge/wheel_calibration.h"
 #include "mbot_firmware_bridge/wheel_controller.h"
 
@@ -79,11 +80,13 @@ bool readBridgeOptions(Get&& get, BridgeOptions* o, std::string* why) {
 }
 
 /// Everything mbot_bridge_node reads: its options, ~calibration/* (the calibration YAML the
-/// launch file loads there) and ~controller/* (the host-mode wheel controller).
+/// launch file loads there), ~controller/* (the host-mode wheel controller) and ~lift/* (the
+/// forklift lift on motor slot 2).
 struct BridgeNodeConfig {
   BridgeOptions bridge;
   RobotCalibration calibration;
   WheelControllerOptions controller;
+  LiftChannelOptions lift;
 };
 
 /// The node's whole table. config/bridge.yaml holds all but ~calibration/*, which comes from a
@@ -91,7 +94,8 @@ struct BridgeNodeConfig {
 template <typename Get>
 bool readBridgeNodeConfig(Get&& get, BridgeNodeConfig* c, std::string* why) {
   return readBridgeOptions(get, &c->bridge, why) && readCalibration(get, &c->calibration, why, "calibration") &&
-         readControllerOptions(get, &c->controller, why, "controller");
+         readControllerOptions(get, &c->controller, why, "controller") &&
+         readLiftChannelOptions(get, &c->lift, why, "lift");
 }
 
 }  // namespace mbot_firmware_bridge

@@ -1,5 +1,6 @@
 #include "bridge_ros.h"
 
+#include <mbot_msgs/LiftEncoder.h>
 #include <mbot_msgs/WheelState.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Imu.h>
@@ -21,13 +22,18 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   const WheelControllerOptions& copts = config.controller;
   host_mode_ = o.control_mode == "host";
   controller_ = std::make_unique<WheelController>(copts, cal_);
+  // In firmware mode any MOTOR_PWM_CMD would switch the stock firmware to PWM mode: the lift is
+  // a host-mode channel.
+  lift_ = std::make_unique<LiftDutyCommand>(config.lift, o.cmd_timeout, host_mode_);
 
   wheel_pub_ = nh_.advertise<mbot_msgs::WheelState>("wheel_state", 50);
   imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 50);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("firmware_odom", 20);
+  lift_pub_ = nh_.advertise<mbot_msgs::LiftEncoder>("forklift/lift_encoder", 50);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &BridgeRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   pwm_sub_ = nh_.subscribe("motor_pwm_cmd", 10, &BridgeRos::onMotorPwm, this,
                            ros::TransportHints().tcpNoDelay());
+  lift_sub_ = nh_.subscribe("forklift/lift_pwm", 10, &BridgeRos::onLiftPwm, this, ros::TransportHints().tcpNoDelay());
   reset_odom_srv_ = nh_.advertiseService("reset_odometry", &BridgeRos::onResetOdometry, this);
   reset_enc_srv_ = nh_.advertiseService("reset_encoders", &BridgeRos::onResetEncoders, this);
 
@@ -40,10 +46,11 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   stats_timer_ = nh_.createWallTimer(ros::WallDuration(o.stats_period), &BridgeRos::onStatsTimer, this);
   ok_ = true;
   ROS_INFO("mbot_bridge: port %s, control mode %s, cmd_timeout %.2f s, limits %.2f m/s %.2f rad/s, "
-           "polarities motor [%d, %d] encoder [%d, %d]",
+           "polarities motor [%d, %d] encoder [%d, %d]; lift (slot 2) motor %d encoder %d%s",
            o.port.c_str(), o.control_mode.c_str(), o.cmd_timeout, o.limits.max_linear,
            o.limits.max_angular, cal_[kLeft].motor_polarity, cal_[kRight].motor_polarity,
-           cal_[kLeft].encoder_polarity, cal_[kRight].encoder_polarity);
+           cal_[kLeft].encoder_polarity, cal_[kRight].encoder_polarity, config.lift.motor_polarity,
+           config.lift.encoder_polarity, host_mode_ ? "" : " (forklift/lift_pwm refused in control mode firmware)");
   tryConnect();
 }
 
@@ -156,6 +163,8 @@ void BridgeRos::handle(const serial::Packet& p) {
 }
 
 void BridgeRos::handleEncoders(const serial::Encoders& e) {
+  const ros::Time stamp = ros::Time::now();
+  const double now = steadyNow();
   const WheelTelemetry t = toWheelTelemetry(e, have_motor_vel_ ? &motor_vel_ : nullptr,
                                             have_motor_pwm_ ? &motor_pwm_ : nullptr, cal_);
   if (host_mode_ && drive_ == Drive::kTwist && !stopped_) {
@@ -164,15 +173,21 @@ void BridgeRos::handleEncoders(const serial::Encoders& e) {
                                             wheelSpeed(t.delta_ticks[1], t.delta_time, opts_.ticks_per_rev)}};
       const auto duty = controller_->update(target_v_, target_w_, measured, gyro_z_, t.delta_time);
       command_velocity_ = controller_->wheelTargets();
-      send(serial::Topic::kMotorPwmCmd, toMotorPwmCommand(duty, cal_, utimeNow()));
+      sendMotorPwm(duty);
     } else {
       ROS_WARN_THROTTLE(5.0, "mbot_bridge: ENCODERS with delta_time_us %d <= 0; control step skipped",
                         e.delta_time_us);
     }
+  } else if (lift_->active(now)) {
+    // The lift is driven without the wheel controller (wheels idle or open-loop): MOTOR_PWM_CMD
+    // still goes out at the control rate, so a new lift duty is applied within one step.
+    const bool open_loop = drive_ == Drive::kPwm && !stopped_;
+    sendMotorPwm(open_loop ? pwm_duty_ : std::array<double, 2>{{0.0, 0.0}});
   }
   WheelTelemetry out = t;
   out.command_velocity = command_velocity_;
-  wheel_pub_.publish(wheelStateToMsg(out, ros::Time::now()));
+  wheel_pub_.publish(wheelStateToMsg(out, stamp));
+  lift_pub_.publish(liftEncoderToMsg(toLiftTelemetry(e, lift_->options(), lift_->duty(now)), stamp));
 }
 
 void BridgeRos::handleImu(const serial::Imu& m) {
@@ -215,16 +230,22 @@ void BridgeRos::publishFirmwareOdom(const serial::Pose2D& p) {
   odom_pub_.publish(o);
 }
 
+void BridgeRos::sendMotorPwm(const std::array<double, 2>& wheel_duty) {
+  send(serial::Topic::kMotorPwmCmd,
+       toMotorPwmCommand(wheel_duty, cal_, lift_->duty(steadyNow()), lift_->options(), utimeNow()));
+}
+
 void BridgeRos::sendStop() {
   target_v_ = target_w_ = 0.0;
   command_velocity_ = {{0.0, 0.0}};
+  pwm_duty_ = {{0.0, 0.0}};
   controller_->reset();
   if (!host_mode_ && drive_ != Drive::kPwm) {
     serial::Twist2D z;
     z.utime = utimeNow();
     send(serial::Topic::kVelCmd, z);
   } else {
-    send(serial::Topic::kMotorPwmCmd, toMotorPwmCommand({{0.0, 0.0}}, cal_, utimeNow()));
+    sendMotorPwm({{0.0, 0.0}});  // a lift still commanded keeps its duty in slot 2
   }
 }
 
@@ -264,17 +285,53 @@ void BridgeRos::onMotorPwm(const mbot_msgs::WheelPwm::ConstPtr& msg) {
   stopped_ = false;
   last_cmd_ = ros::SteadyTime::now();
   command_velocity_ = {{0.0, 0.0}};
-  send(serial::Topic::kMotorPwmCmd, toMotorPwmCommand({{msg->pwm[0], msg->pwm[1]}}, cal_, utimeNow()));
+  pwm_duty_ = {{msg->pwm[0], msg->pwm[1]}};
+  sendMotorPwm(pwm_duty_);
+}
+
+void BridgeRos::onLiftPwm(const std_msgs::Float32::ConstPtr& msg) {
+  switch (lift_->set(msg->data, steadyNow())) {
+    case LiftCommandStatus::kRefused:
+      ROS_ERROR_THROTTLE(5.0, "mbot_bridge: forklift/lift_pwm refused: control_mode is 'firmware', where the lift "
+                              "cannot be driven (slot 2 needs MOTOR_PWM_CMD, and the stock firmware switches to PWM "
+                              "mode on any MOTOR_PWM_CMD, which would stop the wheels' velocity control); nothing "
+                              "sent, forklift/lift_encoder duty stays 0. The lift needs control_mode:=host");
+      break;
+    case LiftCommandStatus::kNonFinite:
+      ROS_WARN_THROTTLE(2.0, "mbot_bridge: forklift/lift_pwm with NaN/Inf (%g) rejected", msg->data);
+      break;
+    case LiftCommandStatus::kClamped:
+      ROS_WARN_THROTTLE(5.0, "mbot_bridge: forklift/lift_pwm %.3f clamped to [-1, 1]", msg->data);
+      break;
+    case LiftCommandStatus::kApplied:
+      break;
+  }
 }
 
 void BridgeRos::onWatchdogTimer(const ros::WallTimerEvent&) {
-  if (drive_ == Drive::kIdle || stopped_) return;
+  const double now = steadyNow();
+  const double lift_age = lift_->age(now);
+  const bool lift_timed_out = lift_->checkTimeout(now);
+  if (lift_timed_out) {
+    ROS_WARN_THROTTLE(5.0, "mbot_bridge: last forklift/lift_pwm is %.2f s old (> ~cmd_timeout %.2f s): lift duty 0",
+                      lift_age, opts_.cmd_timeout);
+  }
+  const bool wheels_running = drive_ != Drive::kIdle && !stopped_;
   const double age = (ros::SteadyTime::now() - last_cmd_).toSec();
-  if (age > opts_.cmd_timeout) {
+  if (wheels_running && age > opts_.cmd_timeout) {
     ROS_WARN_THROTTLE(5.0, "mbot_bridge: last %s is %.2f s old (> ~cmd_timeout %.2f s): stopping",
                       drive_ == Drive::kPwm ? "motor_pwm_cmd" : "cmd_vel", age, opts_.cmd_timeout);
-    sendStop();
+    sendStop();  // slot 2 carries the lift's duty: still commanded, or 0
     stopped_ = true;
+  } else if (lift_timed_out) {
+    // The last MOTOR_PWM_CMD carried the lift's duty: zero slot 2. Open-loop wheels keep their
+    // duties; a running wheel controller sends slot 2 = 0 with its next step; with the wheels
+    // idle this is the single zero command.
+    if (!wheels_running) {
+      sendStop();
+    } else if (drive_ == Drive::kPwm) {
+      sendMotorPwm(pwm_duty_);
+    }
   }
 }
 

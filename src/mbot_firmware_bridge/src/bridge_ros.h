@@ -5,6 +5,7 @@
 #include <mbot_msgs/ResetOdometry.h>
 #include <mbot_msgs/WheelPwm.h>
 #include <ros/ros.h>
+#include <std_msgs/Float32.h>
 #include <std_srvs/Trigger.h>
 
 #include <array>
@@ -13,6 +14,7 @@
 
 #include "bridge_options.h"
 #include "mbot_firmware_bridge/firmware_conversions.h"
+#include "mbot_firmware_bridge/lift_channel.h"
 #include "mbot_firmware_bridge/serial_port.h"
 #include "mbot_firmware_bridge/serial_protocol.h"
 #include "mbot_firmware_bridge/wheel_controller.h"
@@ -29,6 +31,7 @@ class BridgeRos {
 
   void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
   void onMotorPwm(const mbot_msgs::WheelPwm::ConstPtr& msg);
+  void onLiftPwm(const std_msgs::Float32::ConstPtr& msg);
   bool onResetOdometry(mbot_msgs::ResetOdometry::Request& req,
                        mbot_msgs::ResetOdometry::Response& res);
   bool onResetEncoders(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
@@ -47,9 +50,12 @@ class BridgeRos {
   template <typename T>
   bool send(serial::Topic topic, const T& msg);
   void sendStop();
+  /// MOTOR_PWM_CMD with the forward wheel duties and the lift's current duty in slot 2.
+  void sendMotorPwm(const std::array<double, 2>& wheel_duty);
   void tryConnect();
   void disconnect(const std::string& why);
   static int64_t utimeNow();
+  static double steadyNow() { return ros::SteadyTime::now().toSec(); }
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
@@ -77,9 +83,11 @@ class BridgeRos {
   ros::SteadyTime last_cmd_;
   double target_v_ = 0.0, target_w_ = 0.0;
   std::array<double, 2> command_velocity_{{0.0, 0.0}};
+  std::array<double, 2> pwm_duty_{{0.0, 0.0}};  ///< the latest motor_pwm_cmd (forward duty)
+  std::unique_ptr<LiftDutyCommand> lift_;       ///< forklift/lift_pwm (refuses all in firmware mode)
 
-  ros::Publisher wheel_pub_, imu_pub_, odom_pub_;
-  ros::Subscriber cmd_sub_, pwm_sub_;
+  ros::Publisher wheel_pub_, imu_pub_, odom_pub_, lift_pub_;
+  ros::Subscriber cmd_sub_, pwm_sub_, lift_sub_;
   ros::ServiceServer reset_odom_srv_, reset_enc_srv_;
   ros::WallTimer read_timer_, reconnect_timer_, timesync_timer_, watchdog_timer_, stats_timer_;
 };

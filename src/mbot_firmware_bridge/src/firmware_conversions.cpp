@@ -32,7 +32,15 @@ serial::MotorPwm toMotorPwmCommand(const std::array<double, 2>& duty, const Robo
     const double d = std::isfinite(duty[i]) ? std::max(-1.0, std::min(1.0, duty[i])) : 0.0;
     m.pwm[i] = static_cast<float>(cal[i].motor_polarity * d);
   }
-  m.pwm[2] = 0.0f;
+  m.pwm[kLiftSlot] = 0.0f;
+  return m;
+}
+
+serial::MotorPwm toMotorPwmCommand(const std::array<double, 2>& duty, const RobotCalibration& cal,
+                                   double lift_duty, const LiftChannelOptions& lift, int64_t utime) {
+  serial::MotorPwm m = toMotorPwmCommand(duty, cal, utime);
+  const double d = std::isfinite(lift_duty) ? std::max(-1.0, std::min(1.0, lift_duty)) : 0.0;
+  m.pwm[kLiftSlot] = static_cast<float>(lift.motor_polarity * d);
   return m;
 }
 

@@ -18,6 +18,16 @@ mbot_msgs::WheelState wheelStateToMsg(const WheelTelemetry& t, const ros::Time& 
   return w;
 }
 
+mbot_msgs::LiftEncoder liftEncoderToMsg(const LiftTelemetry& t, const ros::Time& stamp) {
+  mbot_msgs::LiftEncoder m;
+  m.header.stamp = stamp;
+  m.ticks = t.ticks;
+  m.delta_ticks = static_cast<int32_t>(t.delta_ticks);
+  m.delta_time = static_cast<float>(t.delta_time);
+  m.duty = static_cast<float>(t.duty);
+  return m;
+}
+
 sensor_msgs::Imu imuToMsg(const ros::Time& stamp, const std::string& frame, const std::array<double, 3>& gyro,
                           const std::array<double, 3>& accel, double gyro_variance, double accel_variance) {
   sensor_msgs::Imu m;

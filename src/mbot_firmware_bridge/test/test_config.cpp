@@ -22,7 +22,8 @@ const std::string kReadme = kDir + "/README.md";
 
 // config/bridge.yaml holds everything of the bridge but ~calibration (a calibration file).
 auto readBridgeYaml = [](auto& get, BridgeNodeConfig* c, std::string* why) {
-  return readBridgeOptions(get, &c->bridge, why) && readControllerOptions(get, &c->controller, why, "controller");
+  return readBridgeOptions(get, &c->bridge, why) && readControllerOptions(get, &c->controller, why, "controller") &&
+         readLiftChannelOptions(get, &c->lift, why, "lift");
 };
 auto readBridgeAll = [](auto& get, BridgeNodeConfig* c, std::string* why) { return readBridgeNodeConfig(get, c, why); };
 auto readOdometryAll = [](auto& get, OdometryNodeConfig* c, std::string* why) {
@@ -106,6 +107,10 @@ TEST(Config, TableErrorsNameTheParameter) {
   auto bad_ctl = mbot_common::YamlParams::fromString("controller: {max_duty: 1.5}");
   EXPECT_FALSE(readControllerOptions(bad_ctl, &c, &why, "controller"));
   EXPECT_EQ(why.rfind("controller/max_duty", 0), 0u) << why;
+  BridgeNodeConfig b;
+  auto bad_lift = mbot_common::YamlParams::fromString("lift: {encoder_polarity: 0}");
+  EXPECT_FALSE(readBridgeNodeConfig(bad_lift, &b, &why));
+  EXPECT_EQ(why.rfind("lift/encoder_polarity must be 1 or -1", 0), 0u) << why;
   OdometryNodeConfig o;
   auto same_frames = mbot_common::YamlParams::fromString("odom_frame: base_link");
   EXPECT_FALSE(readOdometryNodeConfig(same_frames, &o, &why));

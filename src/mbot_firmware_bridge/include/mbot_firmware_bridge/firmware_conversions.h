@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 
+#include "mbot_firmware_bridge/lift_channel.h"
 #include "mbot_firmware_bridge/serial_protocol.h"
 #include "mbot_firmware_bridge/wheel_calibration.h"
 
@@ -29,9 +30,15 @@ WheelTelemetry toWheelTelemetry(const serial::Encoders& enc, const serial::Motor
 /// Wheel speed [rad/s] from a count increment over `dt` seconds (0 when dt <= 0).
 double wheelSpeed(int64_t delta_ticks, double dt, int ticks_per_rev);
 
-/// MOTOR_PWM_CMD payload for forward duties: duty clamped to [-1, 1], times motor_polarity.
+/// MOTOR_PWM_CMD payload for forward duties: duty clamped to [-1, 1], times motor_polarity
+/// (NaN -> 0); slot 2 is 0.
 serial::MotorPwm toMotorPwmCommand(const std::array<double, 2>& forward_duty,
                                    const RobotCalibration& cal, int64_t utime);
+
+/// The same with the forklift lift in slot 2: `lift_duty` (up positive) clamped to [-1, 1]
+/// (NaN -> 0), times the lift's motor_polarity.
+serial::MotorPwm toMotorPwmCommand(const std::array<double, 2>& forward_duty, const RobotCalibration& cal,
+                                   double lift_duty, const LiftChannelOptions& lift, int64_t utime);
 
 struct TwistLimits {
   double max_linear = 0.8;   ///< [m/s]

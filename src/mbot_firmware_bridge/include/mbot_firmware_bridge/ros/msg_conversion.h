@@ -1,9 +1,10 @@
-// Filling the messages of the MBot's low layer: wheel_state, imu and odometry, shared by the
-// bridge's nodes and the simulator (which publishes the same topics). ROS glue (library
+// Filling the messages of the MBot's low layer: wheel_state, lift_encoder, imu and odometry,
+// shared by the bridge's nodes and the simulator (which publishes the same topics). ROS glue (library
 // mbot_firmware_bridge_ros); poses and quaternions through mbot_common's conversions.
 #pragma once
 
 #include <geometry_msgs/Quaternion.h>
+#include <mbot_msgs/LiftEncoder.h>
 #include <mbot_msgs/WheelState.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
@@ -14,11 +15,15 @@
 
 #include "mbot_common/pose2d.h"
 #include "mbot_firmware_bridge/firmware_conversions.h"
+#include "mbot_firmware_bridge/lift_channel.h"
 
 namespace mbot_firmware_bridge {
 
 /// A WheelState of `t` (forward convention, [left, right]) stamped `stamp`.
 mbot_msgs::WheelState wheelStateToMsg(const WheelTelemetry& t, const ros::Time& stamp);
+
+/// A LiftEncoder of `t` (up positive) stamped `stamp`.
+mbot_msgs::LiftEncoder liftEncoderToMsg(const LiftTelemetry& t, const ros::Time& stamp);
 
 /// An Imu message with angular velocity `gyro` [rad/s] and linear acceleration `accel`
 /// [m/s^2] (x, y, z), diagonal covariances `gyro_variance` and `accel_variance` on each
