@@ -4,18 +4,30 @@ project(mbot_forklift)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS mbot_common)
+find_package(catkin REQUIRED COMPONENTS
+  actionlib
+  geometry_msgs
+  mbot_common
+  mbot_msgs
+  nav_msgs
+  roscpp
+  std_msgs
+  tf2
+  tf2_geometry_msgs
+  tf2_ros
+  visualization_msgs
+)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS mbot_common
+  CATKIN_DEPENDS actionlib geometry_msgs mbot_common mbot_msgs nav_msgs roscpp std_msgs tf2 tf2_geometry_msgs tf2_ros
+                 visualization_msgs
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
 
 # Core library: no ROS. Built with its own include directory and mbot_common_core's only.
-# (The node, its ROS glue and its rostests come later.)
 add_library(${PROJECT_NAME}_core
   src/approach_controller.cpp
   src/lift_controller.cpp
@@ -27,7 +39,13 @@ target_link_libraries(${PROJECT_NAME}_core mbot_common_core)
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
-install(TARGETS ${PROJECT_NAME}_core
+add_executable(forklift_node src/forklift_node.cpp src/forklift_ros.cpp)
+target_include_directories(forklift_node PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(forklift_node ${PROJECT_NAME}_core mbot_common_ros ${catkin_LIBRARIES})
+add_dependencies(forklift_node ${catkin_EXPORTED_TARGETS})
+target_compile_options(forklift_node PRIVATE ${OWN_WARNINGS})
+
+install(TARGETS forklift_node ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -35,12 +53,16 @@ install(TARGETS ${PROJECT_NAME}_core
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
+install(DIRECTORY config launch
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
 
 if(CATKIN_ENABLE_TESTING)
   # Core tests: no roscore. (mbot_common's headers come through the core's link to
   # mbot_common_core; catkin's include directories only as SYSTEM, for catkin_lint.)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_approach_controller.cpp
+    test/test_config.cpp
     test/test_lift_controller.cpp
     test/test_params.cpp
     test/test_pick_place.cpp

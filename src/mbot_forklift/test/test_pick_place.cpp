@@ -319,7 +319,7 @@ TEST(PickPlace, StraightMovesTimeOut) {
   };
   const PickPlaceOptions d;
   for (const Case& c : {Case{Phase::kRetreat, "RETREAT: 0.150 m back not driven within 10.0 s", d.retreat_timeout},
-                        Case{Phase::kInsert, "INSERT: 0.200 m forward not driven within 15.0 s", d.insert_timeout},
+                        Case{Phase::kInsert, "INSERT: 0.140 m forward not driven within 15.0 s", d.insert_timeout},
                         Case{Phase::kBackOut, "BACK_OUT: 0.250 m back not driven within 15.0 s", d.back_out_timeout}}) {
     SCOPED_TRACE(phaseName(c.phase));
     World w;

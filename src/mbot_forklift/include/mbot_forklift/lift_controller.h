@@ -112,6 +112,9 @@ class LiftController {
   double referenceVelocity() const { return profile_.velocity(); }
   const std::string& faultReason() const { return reason_; }
   double lastDuty() const { return duty_; }
+  /// A fault found outside the controller (no encoder data, the duty not applied by the link):
+  /// duty 0 from the next update(), kFault with `reason`; only home() leaves it.
+  void reportFault(const std::string& reason) { fault(reason); }
 
  private:
   double fault(const std::string& reason);

@@ -67,7 +67,7 @@ struct PickPlaceOptions {
   double carry_height = 0.04;         ///< [m] fork height while carrying (PICK's LIFT), >= insert_height
   double place_height = 0.0;          ///< [m] fork height that sets the pallet down (PLACE's LOWER), >= 0
   double lift_tolerance = 0.002;      ///< [m] the lift is there when at rest within this of the requested height, > 0
-  double insertion_depth = 0.2;       ///< [m] INSERT drives this far forward from the standoff pose, > 0
+  double insertion_depth = 0.14;      ///< [m] INSERT drives this far forward from the standoff pose (standoff 0.25 - body radius 0.10 - 0.01 m gap: the fork tip 0.05 m into the pocket), > 0
   double back_out_distance = 0.25;    ///< [m] BACK_OUT drives this far backward, > 0
   double retry_back_off = 0.15;       ///< [m] RETREAT drives this far backward before a retry, > 0
   int max_retries = 3;                ///< retries of a misaligned approach, >= 0
