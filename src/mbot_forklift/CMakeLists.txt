@@ -12,6 +12,7 @@ find_package(catkin REQUIRED COMPONENTS
   nav_msgs
   roscpp
   std_msgs
+  std_srvs
   tf2
   tf2_geometry_msgs
   tf2_ros
@@ -21,7 +22,7 @@ find_package(catkin REQUIRED COMPONENTS
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS actionlib geometry_msgs mbot_common mbot_msgs nav_msgs roscpp std_msgs tf2 tf2_geometry_msgs tf2_ros
+  CATKIN_DEPENDS actionlib geometry_msgs mbot_common mbot_msgs nav_msgs roscpp std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros
                  visualization_msgs
 )
 
@@ -72,4 +73,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core mbot_common_core gtest_main)
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE PACKAGE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
+
+  # The node on a scripted lift link (no simulator). The pick / place runs in the simulator are
+  # mbot_bringup's rostests (forklift_*.test): they need its sim.launch.
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  catkin_install_python(PROGRAMS test/forklift_link_check.py test/lift_plant.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_rostest(test/forklift_link.test)
+  add_rostest(test/forklift_link_refused.test)
+  roslaunch_add_file_check(launch)
 endif()

@@ -86,7 +86,7 @@ rate: 50.0  # control cycles of the pick / place machine, (0, 1000] [Hz]
 state_rate: 10.0  # forklift_state, the feedback and the markers, (0, 100] [Hz]
 home_on_start: true  # home the lift when its first encoder message arrives
 encoder_timeout: 0.5  # no forklift/lift_encoder for this long once homed: lift fault (> 0) [s]
-duty_check_time: 0.5  # the link reports duty 0 while the commanded |duty| is at least 0.1 for this long: lift fault "not applied" ... [s]
+duty_check_time: 0.2  # the link reports duty 0 while the commanded |duty| >= 0.1 this long: lift fault; < lift/homing_stall_time [s]
 odom_timeout: 0.5  # no odom for this long during a task: the robot is stopped until it is back (the phase timeouts keep ... [s]
 tf_timeout: 0.1  # wait this long for tf at an image's stamp (camera -> base) or a place pose's frame, [0, 5] [s]
 plan_tolerance: 0.0  # plan_path tolerance for the run-in pose (0: exactly there) (>= 0) [m]

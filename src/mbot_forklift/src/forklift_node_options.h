@@ -19,7 +19,7 @@ struct ForkliftNodeOptions {
   double state_rate = 10.0;              ///< [Hz] forklift_state, action feedback and markers, (0, 100]
   bool home_on_start = true;             ///< home the lift when its first encoder message arrives
   double encoder_timeout = 0.5;          ///< [s] no forklift/lift_encoder for this long while the lift is driven: lift fault, > 0
-  double duty_check_time = 0.5;          ///< [s] the link reports duty 0 while |commanded| >= 0.1 for this long: lift fault ("not applied"), > 0
+  double duty_check_time = 0.2;          ///< [s] the link reports duty 0 while |commanded| >= 0.1 for this long: lift fault ("not applied"), (0, lift/homing_stall_time)
   double odom_timeout = 0.5;             ///< [s] no odom for this long during a task: the robot is stopped and the task waits, > 0
   double tf_timeout = 0.1;               ///< [s] wait this long for tf at an image's stamp (camera -> base_link), [0, 5]
   double plan_tolerance = 0.0;           ///< [m] plan_path tolerance for PLACE's run-in pose (0: exactly there), >= 0
@@ -35,6 +35,12 @@ struct ForkliftNodeOptions {
         .rangeOpenLow("state_rate", state_rate, 0.0, 100.0, "Hz")
         .above("encoder_timeout", encoder_timeout, 0.0, "s")
         .above("duty_check_time", duty_check_time, 0.0, "s")
+        // Homing takes a standstill this long for the bottom stop: a duty the link does not apply
+        // must be caught first.
+        .require(duty_check_time < core.lift.homing_stall_time,
+                 "duty_check_time (" + mbot_common::ParamRecorder::number(duty_check_time) +
+                     " s) must be below lift/homing_stall_time (" +
+                     mbot_common::ParamRecorder::number(core.lift.homing_stall_time) + " s)")
         .above("odom_timeout", odom_timeout, 0.0, "s")
         .range("tf_timeout", tf_timeout, 0.0, 5.0, "s")
         .atLeast("plan_tolerance", plan_tolerance, 0.0, "m")

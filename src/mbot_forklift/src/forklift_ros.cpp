@@ -60,6 +60,7 @@ ForkliftRos::ForkliftRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   tag_sub_ = nh_.subscribe("tag_detections", 5, &ForkliftRos::tagCallback, this);
   follow_sub_ = nh_.subscribe("follow_status", 10, &ForkliftRos::followCallback, this);
   plan_client_ = nh_.serviceClient<mbot_msgs::PlanPath>("plan_path");
+  home_srv_ = nh_.advertiseService("forklift/home", &ForkliftRos::homeService, this);
   server_ = std::make_unique<Server>(nh_, "forklift", false);
   server_->registerGoalCallback([this]() { goalCallback(); });
   server_->registerPreemptCallback([this]() { preemptCallback(); });
@@ -154,6 +155,26 @@ void ForkliftRos::preemptCallback() {
   if (follow_ != Follow::kIdle) stopFollowing();
 }
 
+bool ForkliftRos::homeService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  if (active_) {
+    res.success = false;
+    res.message = std::string("a ") + taskName(machine_->task()) + " task is running: cancel it first";
+    return true;
+  }
+  if (!have_encoder_) {
+    res.success = false;
+    res.message = "no forklift/lift_encoder yet: the lift link is not running";
+    return true;
+  }
+  const std::string was = lift_->state() == LiftState::kFault ? " (clears the fault: " + lift_->faultReason() + ")" : "";
+  lift_->home();
+  mismatch_since_ = -1.0;
+  ROS_INFO("%s: homing the lift on request%s", kNode, was.c_str());
+  res.success = true;
+  res.message = "homing" + was;
+  return true;
+}
+
 void ForkliftRos::finish(const PickPlaceOutputs& out) {
   mbot_msgs::ForkliftResult r;
   r.success = out.success;
@@ -217,8 +238,8 @@ void ForkliftRos::encoderCallback(const mbot_msgs::LiftEncoder::ConstPtr& msg) {
   if (std::abs(commanded_duty_) >= kDutyCheckMin && std::abs(msg->duty) < 0.5 * kDutyCheckMin) {
     if (mismatch_since_ < 0.0) mismatch_since_ = t;
     if (t - mismatch_since_ >= opts_.duty_check_time && lift_->state() != LiftState::kFault) {
-      lift_->reportFault("lift duty not applied: commanded " + std::to_string(commanded_duty_) +
-                         " for " + std::to_string(opts_.duty_check_time) +
+      lift_->reportFault("lift duty not applied: commanded " + mbot_common::ParamRecorder::number(commanded_duty_) +
+                         " for " + mbot_common::ParamRecorder::number(opts_.duty_check_time) +
                          " s, the link reports 0 (mbot_bridge_node in control_mode firmware refuses lift commands: "
                          "use control_mode:=host)");
       ROS_ERROR("%s: lift fault: %s", kNode, lift_->faultReason().c_str());
@@ -345,7 +366,7 @@ FollowerStatus ForkliftRos::followerStatus(double now) {
     } else if (s == FollowStatus::STALE_POSE) {
       if (stale_since_ < 0.0) stale_since_ = now;
       if (now - stale_since_ > opts_.stale_timeout) {
-        plan_error_ = "the follower had no robot pose for " + std::to_string(opts_.stale_timeout) + " s";
+        plan_error_ = "the follower had no robot pose for " + mbot_common::ParamRecorder::number(opts_.stale_timeout) + " s";
         follow_ = Follow::kFailed;
       }
     } else if (s == FollowStatus::IDLE && follow_ == Follow::kFollowing) {
@@ -359,7 +380,7 @@ FollowerStatus ForkliftRos::followerStatus(double now) {
     if (have_follow_status_ && follow_status_.state == FollowStatus::ARRIVED) {
       follow_ = Follow::kArrived;
     } else {
-      plan_error_ = "the follower did not start within " + std::to_string(opts_.follow_start_timeout) +
+      plan_error_ = "the follower did not start within " + mbot_common::ParamRecorder::number(opts_.follow_start_timeout) +
                     " s (is motion_controller_node running?)";
       follow_ = Follow::kFailed;
     }
@@ -388,7 +409,7 @@ void ForkliftRos::tick(const ros::TimerEvent&) {
   // The lift link: without encoder data the loop cannot run; stop driving the lift.
   if (have_encoder_ && now - encoder_wall_ > opts_.encoder_timeout && lift_->state() != LiftState::kFault &&
       lift_->state() != LiftState::kUnhomed) {
-    lift_->reportFault("no forklift/lift_encoder for " + std::to_string(opts_.encoder_timeout) + " s");
+    lift_->reportFault("no forklift/lift_encoder for " + mbot_common::ParamRecorder::number(opts_.encoder_timeout) + " s");
     ROS_ERROR("%s: lift fault: %s", kNode, lift_->faultReason().c_str());
     publishLiftDuty(0.0);
   }

@@ -10,6 +10,7 @@
 #include <mbot_msgs/ForkliftAction.h>
 #include <mbot_msgs/LiftEncoder.h>
 #include <nav_msgs/Odometry.h>
+#include <std_srvs/Trigger.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -39,6 +40,7 @@ class ForkliftRos {
   void encoderCallback(const mbot_msgs::LiftEncoder::ConstPtr& msg);
   void tagCallback(const mbot_msgs::AprilTagDetectionArray::ConstPtr& msg);
   void followCallback(const mbot_msgs::FollowStatus::ConstPtr& msg);
+  bool homeService(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void tick(const ros::TimerEvent&);
   void stateTick(const ros::TimerEvent&);
 
@@ -66,6 +68,7 @@ class ForkliftRos {
   ros::Publisher cmd_pub_, lift_pub_, state_pub_, marker_pub_, plan_pub_;
   ros::Subscriber odom_sub_, encoder_sub_, tag_sub_, follow_sub_;
   ros::ServiceClient plan_client_;
+  ros::ServiceServer home_srv_;
   ros::Timer timer_, state_timer_;
 
   // Odometry.
