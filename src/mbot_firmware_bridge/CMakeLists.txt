@@ -107,6 +107,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/odometry.test)
   add_rostest(test/bridge.test)
   add_rostest(test/bridge_host.test)
+  add_rostest(test/bridge_lift.test)
+  add_rostest(test/bridge_lift_refused.test)
   # Runs calibrate_wheels against mbot_sim (which depends on this package, so it cannot be a
   # declared dependency); registered only when mbot_sim is part of the build.
   if(NOT CATKIN_WHITELIST_PACKAGES OR "mbot_sim" IN_LIST CATKIN_WHITELIST_PACKAGES)

@@ -14,6 +14,8 @@ CASES = [
     ('mbot_bridge_node', ['_cmd_timeout:=0'], 'cmd_timeout'),
     ('mbot_bridge_node', ['_calibration/slope_pos:=[-1.0, 0.06]'], 'slope_pos'),
     ('mbot_bridge_node', ['_calibration/motor_polarity:=[1]'], 'motor_polarity'),
+    ('mbot_bridge_node', ['_lift/motor_polarity:=0'], 'lift/motor_polarity'),
+    ('mbot_bridge_node', ['_lift/encoder_polarity:=2'], 'lift/encoder_polarity'),
     ('calibrate_wheels', ['_runs:=0'], 'runs'),
     ('calibrate_wheels', ['_max_duty:=1.5'], 'max_duty'),
 ]

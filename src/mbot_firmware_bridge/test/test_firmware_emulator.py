@@ -1,5 +1,6 @@
 """Unit tests of the Python firmware emulator (no roscore): frame layout against the
-specification, the parser's resynchronisation, the emulated kinematics and the watchdog."""
+specification, the parser's resynchronisation, the emulated kinematics and the watchdog, the
+slot-2 lift model (speed, dead band, stops, wiring, modes)."""
 import math
 import os
 import struct
@@ -74,3 +75,66 @@ def test_emulator_kinematics_and_watchdog():
     finally:
         emu.stop()
     assert not os.path.lexists(link)
+
+
+def _stepped(emu, seconds, dt=0.01):
+    """Runs the emulator's loop body without the pty; returns the ENCODERS frames' fields."""
+    out = []
+    for _ in range(int(round(seconds / dt))):
+        emu.last_timesync = time.monotonic()  # the link is alive
+        parser = FrameParser()
+        out += [f for t, f in parser.feed(emu._step(time.monotonic(), dt)) if t == 221]
+    return out
+
+
+def _pwm_cmd(emu, slot2, left=0.0, right=0.0):
+    emu._handle(time.monotonic(), 230, (0, left, right, slot2))
+
+
+def test_lift_moves_with_slot2_duty_and_stops_at_both_ends():
+    emu = FirmwareEmulator('/nonexistent', rate=100.0)
+    _pwm_cmd(emu, 0.5, left=0.2)
+    assert emu.lift_duty == 0.5 and emu.lift_duty_received[-1][1] == 0.5
+    assert emu.pwm == [0.2, 0.0]  # the wheels' slots are unchanged by the lift
+    enc = _stepped(emu, 1.0)
+    # Steady speed (0.5 - 0.03) * 10000 counts/s after a 0.05 s lag: ~4700 - 235 counts in 1 s.
+    ticks = enc[-1][3]
+    assert 4300 < ticks < 4600, ticks
+    assert sum(f[6] for f in enc) == ticks  # delta_ticks[2] adds up to ticks[2]
+    assert all(f[6] >= 0 for f in enc)
+    assert math.isclose(emu.lift_speed, 4700.0, rel_tol=1e-3)
+    # Up to the top stop, and no further.
+    _pwm_cmd(emu, 1.0)
+    enc = _stepped(emu, 1.0)
+    assert emu.lift_height == emu.lift_top == 10000.0
+    assert enc[-1][3] == 10000 and enc[-1][6] == 0
+    # Down to the bottom stop at 0 counts.
+    _pwm_cmd(emu, -1.0)
+    enc = _stepped(emu, 1.5)
+    assert emu.lift_height == 0.0 and enc[-1][3] == 0 and enc[-1][6] == 0
+    assert min(f[3] for f in enc) == 0
+
+
+def test_lift_dead_band_wiring_and_modes():
+    emu = FirmwareEmulator('/nonexistent', rate=100.0)
+    _pwm_cmd(emu, 0.03)  # inside the dead band: no motion
+    assert _stepped(emu, 0.5)[-1][3] == 0
+    # Reversed motor and encoder wiring: a negative slot-2 duty lifts, the counts go negative.
+    emu.lift_motor_sign = -1
+    emu.lift_encoder_sign = -1
+    _pwm_cmd(emu, -0.4)
+    enc = _stepped(emu, 0.5)
+    assert emu.lift_height > 1000 and enc[-1][3] < -1000
+    assert enc[-1][3] == math.floor(-emu.lift_height)
+    # A VEL_CMD switches to velocity mode, where slot 2 is not driven.
+    emu._handle(time.monotonic(), 214, (0, 0.0, 0.0, 0.0))
+    _stepped(emu, 0.5)
+    assert emu.lift_duty == 0.0 and abs(emu.lift_speed) < 1.0
+    # The firmware's watchdog stops the lift too.
+    _pwm_cmd(emu, -0.4)
+    emu.last_timesync = None
+    emu._step(time.monotonic(), 0.01)
+    assert emu.lift_duty == 0.0
+    # ENCODERS_RESET sets channel 3 as well.
+    emu._handle(time.monotonic(), 222, (0, 0, 0, 7, 0, 0, 0, 0))
+    assert emu.lift_ticks == 7.0

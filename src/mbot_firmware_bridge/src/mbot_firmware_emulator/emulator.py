@@ -80,7 +80,13 @@ class FrameParser:
 class FirmwareEmulator:
     """The firmware side of the link. Wheel quantities are per motor slot (0 left, 1 right) in
     the firmware's own signs: the right motor is mirrored, so driving forward turns slot 1
-    backwards (negative speed, negative counts, negative duty)."""
+    backwards (negative speed, negative counts, negative duty).
+
+    Slot 2 is a forklift lift (a DC gear motor on a lead screw, its encoder on channel 3),
+    driven in PWM mode only: a first-order motor whose steady speed is proportional to the duty
+    beyond a dead band, integrated into the height in counts, stopped hard at 0 (bottom) and at
+    `lift_top` counts. `lift_motor_sign` / `lift_encoder_sign` (+-1) model its wiring: the duty
+    that drives it up, the count direction when it goes up."""
 
     def __init__(self, link, rate=100.0, ticks_per_rev=3744, wheel_radius=0.04185,
                  base_radius=0.07786, watchdog=1.0, seed=1):
@@ -107,6 +113,19 @@ class FirmwareEmulator:
         self.intercept = [0.05, 0.05]
         self.twist_cmd = (0.0, 0.0)
         self.ticks = [0.0, 0.0]
+        # The lift (slot 2); the defaults are the forklift interface's: lead screw 1e-5 m/count,
+        # 0.1 m/s at duty 1, time constant 0.05 s, dead band 0.03, travel 0.10 m.
+        self.lift_duty = 0.0           # applied slot-2 duty (firmware sign)
+        self.lift_duty_received = []   # (monotonic time, slot-2 duty) of every MOTOR_PWM_CMD
+        self.lift_speed_per_duty = 10000.0  # [counts/s] at duty 1, beyond the dead band
+        self.lift_dead_band = 0.03     # [duty]
+        self.lift_tau = 0.05           # [s]
+        self.lift_top = 10000.0        # [counts] top stop (the bottom stop is 0)
+        self.lift_motor_sign = 1       # firmware duty sign that drives the lift up
+        self.lift_encoder_sign = 1     # firmware count direction when the lift goes up
+        self.lift_height = 0.0         # [counts above the bottom stop]
+        self.lift_speed = 0.0          # [counts/s], up positive
+        self.lift_ticks = 0.0          # encoder channel 3 (firmware sign)
         self.pose = [0.0, 0.0, 0.0]
         self.utime = 0
         self.last_timesync = None
@@ -173,6 +192,8 @@ class FirmwareEmulator:
         elif name == 'MOTOR_PWM_CMD':
             self.mode = 'pwm'
             self.pwm = [max(-1.0, min(1.0, fields[1])), max(-1.0, min(1.0, fields[2]))]
+            self.lift_duty = max(-1.0, min(1.0, fields[3]))
+            self.lift_duty_received.append((now, fields[3]))
         elif name == 'VEL_CMD':
             self.mode = 'vel'
             self.twist_cmd = (fields[1], fields[3])
@@ -180,17 +201,43 @@ class FirmwareEmulator:
             self.pose = [fields[1], fields[2], fields[3]]
         elif name == 'ENCODERS_RESET':
             self.ticks = [float(fields[1]), float(fields[2])]
+            self.lift_ticks = float(fields[3])
 
     def _speed_for_duty(self, i, duty):
         if abs(duty) <= self.intercept[i]:
             return 0.0
         return math.copysign((abs(duty) - self.intercept[i]) / self.slope[i], duty)
 
+    def _step_lift(self, dt):
+        """One step of the lift; returns the change of encoder channel 3 (firmware sign)."""
+        d = self.lift_motor_sign * self.lift_duty  # up positive
+        if abs(d) <= self.lift_dead_band:
+            target = 0.0
+        else:
+            target = (d - math.copysign(self.lift_dead_band, d)) * self.lift_speed_per_duty
+        a = 1.0 if self.lift_tau <= 0 else 1.0 - math.exp(-dt / self.lift_tau)
+        self.lift_speed += a * (target - self.lift_speed)
+        before = self.lift_height
+        self.lift_height += self.lift_speed * dt
+        if self.lift_height <= 0.0:
+            self.lift_height = 0.0
+            self.lift_speed = max(0.0, self.lift_speed)
+        if self.lift_height >= self.lift_top:
+            self.lift_height = self.lift_top
+            self.lift_speed = min(0.0, self.lift_speed)
+        before_ticks = int(math.floor(self.lift_ticks))
+        self.lift_ticks += self.lift_encoder_sign * (self.lift_height - before)
+        return int(math.floor(self.lift_ticks)) - before_ticks
+
     def _step(self, now, dt):
         alive = self._alive(now)
         if not alive:
             self.pwm = [0.0, 0.0]
             self.twist_cmd = (0.0, 0.0)
+            self.lift_duty = 0.0
+        if self.mode != 'pwm':
+            self.lift_duty = 0.0  # the velocity modes control the wheels only
+        lift_delta = self._step_lift(dt)
         if self.mode == 'vel':
             vx, wz = self.twist_cmd
             target = [(vx - self.b * wz) / self.r, (-vx - self.b * wz) / self.r]
@@ -219,11 +266,12 @@ class FirmwareEmulator:
         qx, qy, qz, qw = quaternion_from_yaw(th)
         quat = (qw, qx, qy, qz)  # the firmware's order: w, x, y, z
         frames = [
-            ('ENCODERS', (self.utime, after[0], after[1], 0, delta[0], delta[1], 0, int(dt * 1e6))),
+            ('ENCODERS', (self.utime, after[0], after[1], int(math.floor(self.lift_ticks)), delta[0], delta[1],
+                          lift_delta, int(dt * 1e6))),
             ('IMU', (self.utime, 0.001, -0.002, wz, 0.05, -0.03, 9.81, 20.0, 5.0, -40.0,
                      0.0, 0.0, th) + quat + (30.0,)),
             ('MOTOR_VEL', (self.utime, wl, wr, 0.0)),
-            ('MOTOR_PWM', (self.utime, self.pwm[0], self.pwm[1], 0.0)),
+            ('MOTOR_PWM', (self.utime, self.pwm[0], self.pwm[1], self.lift_duty)),
             ('ODOMETRY', (self.utime, self.pose[0], self.pose[1], self.pose[2])),
             ('VEL', (self.utime, vx, 0.0, wz)),
             ('ANALOG_IN', (self.utime, 100, 200, 300, 400, 0.1, 0.2, 0.3, 11.1)),
