@@ -37,8 +37,10 @@ add_library(${PROJECT_NAME}_core
   src/diff_drive.cpp
   src/imu_model.cpp
   src/lidar_model.cpp
+  src/lift_model.cpp
   src/maze_generator.cpp
   src/motor_model.cpp
+  src/pallet.cpp
   src/scene.cpp
   src/simulator.cpp
   src/world.cpp
@@ -89,6 +91,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_models.cpp
     test/test_simulator.cpp
     test/test_config.cpp
+    test/test_forklift.cpp
   )
   # test_config.cpp: the node's parameter table (src/sim_node_options.h, no ROS) against
   # config/sim.yaml and the README.

@@ -1,7 +1,8 @@
 // Benchmark (not a test): simulated seconds per wall second of the simulator core on one
 // thread, driving a fixed command pattern, in the built-in maze, a generated 8 x 8 maze
-// (maze_gen) and a BotLab-sized map file (800 x 800 cells at 0.025 m, unknown cells as walls);
-// then the camera: render time per frame and the simulator with the camera on. Prints tables.
+// (maze_gen), a BotLab-sized map file (800 x 800 cells at 0.025 m, unknown cells as walls) and
+// the empty arena with two pallets (one of them carried); then the camera: render time per
+// frame and the simulator with the camera on. Prints tables.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,22 @@ struct Config {
   double lidar_rate;
   double resolution;  // of a built-in world; a map file has its own
   std::string label;
+  int pallets = 0;     // 0, or 2: one with its pocket on the forks (carry: lifted), one aside
+  bool carry = false;
 };
+
+// Two pallets in the empty arena: one whose pocket the forks are in when the robot starts at
+// (0.14, 0) facing +x, one 1.2 m away.
+std::vector<mbot_sim::PalletSpec> benchPallets() {
+  mbot_sim::PalletSpec a, b;
+  a.tag_id = 0;
+  a.x = 0.31;
+  a.yaw = M_PI;
+  b.tag_id = 1;
+  b.x = -0.8;
+  b.y = 0.8;
+  return {a, b};
+}
 
 // An 8 x 8 maze of 0.6 m cells with a few loops (the explorer's benchmark mazes).
 mbot_sim::MazeOptions benchMaze() {
@@ -66,8 +82,10 @@ double runOnce(const Config& c, double sim_seconds, size_t* scans_out, double* s
   o.lidar.beams = c.beams;
   o.lidar.rate = c.lidar_rate;
   o.seed = 7;
+  if (c.pallets > 0) o.start.x = 0.14;
   const auto t_setup = std::chrono::steady_clock::now();
-  mbot_sim::Simulator sim(o, mbot_sim::makeWorld(c.world, c.resolution, benchMaze(), true));
+  mbot_sim::Simulator sim(o, mbot_sim::makeWorld(c.world, c.resolution, benchMaze(), true),
+                          c.pallets > 0 ? benchPallets() : std::vector<mbot_sim::PalletSpec>{});
   mbot_sim::SimOutputs out;
   size_t scans = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -78,6 +96,8 @@ double runOnce(const Config& c, double sim_seconds, size_t* scans_out, double* s
     // A slow spin with a little forward motion keeps the robot in its maze cell.
     const double t = sim.time();
     sim.commandVelocity(0.05 * std::sin(t), 1.0);
+    // Carrying: up until the pallet is lifted, then the duty that holds it (its weight).
+    if (c.carry) sim.commandLift(sim.palletStates()[0].lift < 0.01 ? 0.5 : 0.15);
     out.clear();
     sim.advanceTo(sim.timeNs() + step, &out);
     scans += out.scans.size();
@@ -175,6 +195,8 @@ int main(int argc, char** argv) {
       {"maze_gen", 720, 8.0, 0.01, "maze_gen 8x8"},
       {botlab, 360, 8.0, 0.025, "botlab 800x800"},
       {botlab, 720, 8.0, 0.025, "botlab 800x800"},
+      {"empty", 360, 8.0, 0.01, "empty 2 pallets", 2, false},
+      {"empty", 360, 8.0, 0.01, "empty 2, carry", 2, true},
   };
   std::printf("mbot_sim core benchmark: %.0f simulated s per configuration, one thread\n", sim_seconds);
   std::printf("physics 1000 Hz, firmware 220 Hz, IMU 200 Hz, ground truth 50 Hz (target >= 20x)\n\n");

@@ -20,6 +20,7 @@ base_frame: base_link      # child frame of ground_truth/odom
 laser_frame: laser         # frame of scan
 imu_frame: imu_link        # frame of imu
 publish_world_map: true    # publish the world on ground_truth/map (latched nav_msgs/OccupancyGrid)
+scene_file: ""             # extra scene YAML (tags, cones, wall_patches, floor_marks, pallets keys) added to the world's; "" = none
 
 # --- the simulated camera (camera/image_raw rgb8 in camera_optical, camera/camera_info); the
 #     mount comes from ~robot_description's camera joints when that is set, else camera_x..pitch ---
@@ -98,8 +99,31 @@ slip:
   max: 0.8                   # upper bound [fraction]
 
 collision:
-  enabled: true              # the robot stops at walls (ground_truth/collision, warning)
+  enabled: true              # the robot stops at walls and pallets (ground_truth/collision, warning)
   robot_radius: 0.1          # collision radius [m]
+
+# --- the forklift's lift: a DC motor on the firmware's motor slot 2 (forklift/lift_pwm in,
+#     forklift/lift_encoder out) driving the forks through a lead screw ---
+lift:
+  speed_per_duty: 0.1        # steady-state fork speed per duty beyond the dead band [m/s]
+  time_constant: 0.05        # first-order lag of the fork speed [s]
+  dead_band: 0.03            # no motion while |duty - load| is within it (static friction) [duty]
+  speed_noise: 0.0005        # std dev of the fork speed noise while driven [m/s]
+  meters_per_tick: 1.0e-5    # fork travel per encoder count [m]
+  max_travel: 0.1            # the top hard stop above the bottom one (0) [m]
+  jam_height: -1.0           # a hard stop mid-travel the forks cannot pass [m]; < 0 = none
+  wiring: 1                  # 1, or -1 = the motor's wires swapped (duty up drives the forks down)
+  start_height: 0.0          # fork height at start; the encoder counts 0 there [m]
+  encoder_rate: 100.0        # forklift/lift_encoder messages per simulated second [Hz]
+
+# --- the fork plate on the lift (base_link; the URDF's fork_link at x = 0.10) ---
+forks:
+  x: 0.1                     # back edge of the plate [m]
+  length: 0.06               # along base_link x [m]
+  width: 0.08                # across [m]
+  thickness: 0.004           # [m]
+  base_height: 0.005         # underside above the floor at lift height 0 [m]
+  engage_depth: 0.03         # the forks are in a pallet (lifting lifts it) with the tip this far into its pocket [m]
 
 # --- IMU (imu_link, aligned with base_link) ---
 imu:

@@ -34,17 +34,27 @@ double LidarOptions::timeIncrement() const { return 1.0 / (rate * beams); }
 LidarModel::LidarModel(const LidarOptions& opts, unsigned noise_seed, unsigned dropout_seed)
     : opts_(opts), noise_rng_(noise_seed), dropout_rng_(dropout_seed) {}
 
-double LidarModel::trueRange(const GridWorld& world, const Pose2D& robot, int k) const {
+double LidarModel::trueRange(const GridWorld& world, const Pose2D& robot, int k,
+                             const std::vector<OrientedRect>* obstacles) const {
   const Pose2D laser = mbot_common::compose(robot, opts_.mount);
-  return world.castRay(laser.x, laser.y, laser.theta + beamAngle(k), opts_.range_max);
+  const double angle = laser.theta + beamAngle(k);
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  double r = world.castRayDir(laser.x, laser.y, dx, dy, opts_.range_max);
+  if (obstacles != nullptr && !obstacles->empty()) {
+    for (const OrientedRect& o : *obstacles) {
+      const double d = rayRectDistance(o, laser.x, laser.y, dx, dy);
+      if (d < r && d <= opts_.range_max) r = d;
+    }
+  }
+  return r;
 }
 
-float LidarModel::measure(const GridWorld& world, const Pose2D& robot, int k) {
+float LidarModel::measure(const GridWorld& world, const Pose2D& robot, int k, const std::vector<OrientedRect>* obstacles) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   // Both draws happen for every beam so each stream stays aligned with the beam index.
   const double u = uniform_(dropout_rng_);
   const double n = normal_(noise_rng_);
-  const double r = trueRange(world, robot, k);
+  const double r = trueRange(world, robot, k, obstacles);
   if (u < opts_.dropout_probability || !std::isfinite(r)) return kInf;
   const double m = r + opts_.range_noise * n;
   if (m > opts_.range_max) return kInf;

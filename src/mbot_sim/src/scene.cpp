@@ -54,8 +54,9 @@ namespace {
 // Reads the fields of one list entry; every error names the file, the key and the index.
 class EntryReader {
  public:
-  EntryReader(const YAML::Node& node, const std::string& file, const std::string& key, size_t index)
-      : node_(node), ctx_("map file '" + file + "': key '" + key + "' entry " + std::to_string(index) + ": ") {
+  EntryReader(const YAML::Node& node, const std::string& what, const std::string& file, const std::string& key,
+              size_t index)
+      : node_(node), ctx_(what + " '" + file + "': key '" + key + "' entry " + std::to_string(index) + ": ") {
     if (!node_.IsMap()) fail("expected a mapping");
   }
   [[noreturn]] void fail(const std::string& what) const { throw WorldError(ctx_ + what); }
@@ -128,38 +129,39 @@ class EntryReader {
   std::set<std::string> used_;
 };
 
-YAML::Node listKey(const YAML::Node& root, const std::string& key, const std::string& file) {
+YAML::Node listKey(const YAML::Node& root, const std::string& key, const std::string& what, const std::string& file) {
   const YAML::Node n = root[key];
   if (n && !n.IsSequence() && !n.IsNull()) {
-    throw WorldError("map file '" + file + "': key '" + key + "' must be a list");
+    throw WorldError(what + " '" + file + "': key '" + key + "' must be a list");
   }
   return n;
 }
 
-double positiveKey(const YAML::Node& root, const std::string& key, const std::string& file, double def) {
+double positiveKey(const YAML::Node& root, const std::string& key, const std::string& what, const std::string& file,
+                   double def) {
   const YAML::Node n = root[key];
   if (!n) return def;
   double d;
   try {
     d = n.as<double>();
   } catch (const YAML::Exception&) {
-    throw WorldError("map file '" + file + "': key '" + key + "' must be a number");
+    throw WorldError(what + " '" + file + "': key '" + key + "' must be a number");
   }
-  if (!(d > 0.0) || !std::isfinite(d)) throw WorldError("map file '" + file + "': key '" + key + "' must be > 0");
+  if (!(d > 0.0) || !std::isfinite(d)) throw WorldError(what + " '" + file + "': key '" + key + "' must be > 0");
   return d;
 }
 
 }  // namespace
 
-Scene loadSceneYaml(const std::string& yaml_path) {
-  const YAML::Node root = loadYamlMapping<WorldError>(yaml_path, "map file");
+Scene loadSceneYaml(const std::string& yaml_path, const std::string& what) {
+  const YAML::Node root = loadYamlMapping<WorldError>(yaml_path, what);
   Scene s;
-  s.wall_height = positiveKey(root, "wall_height", yaml_path, s.wall_height);
-  s.cone_height = positiveKey(root, "cone_height", yaml_path, s.cone_height);
-  s.cone_radius = positiveKey(root, "cone_radius", yaml_path, s.cone_radius);
-  const YAML::Node tags = listKey(root, "tags", yaml_path);
+  s.wall_height = positiveKey(root, "wall_height", what, yaml_path, s.wall_height);
+  s.cone_height = positiveKey(root, "cone_height", what, yaml_path, s.cone_height);
+  s.cone_radius = positiveKey(root, "cone_radius", what, yaml_path, s.cone_radius);
+  const YAML::Node tags = listKey(root, "tags", what, yaml_path);
   for (size_t i = 0; tags && i < tags.size(); ++i) {
-    EntryReader e(tags[i], yaml_path, "tags", i);
+    EntryReader e(tags[i], what, yaml_path, "tags", i);
     SceneTag t;
     t.id = e.integer("id");
     if (t.id < 0 || t.id >= kTag36h11Codes) e.fail("field 'id' must be a tag36h11 id, 0..586");
@@ -171,9 +173,9 @@ Scene loadSceneYaml(const std::string& yaml_path) {
     e.done();
     s.tags.push_back(t);
   }
-  const YAML::Node cones = listKey(root, "cones", yaml_path);
+  const YAML::Node cones = listKey(root, "cones", what, yaml_path);
   for (size_t i = 0; cones && i < cones.size(); ++i) {
-    EntryReader e(cones[i], yaml_path, "cones", i);
+    EntryReader e(cones[i], what, yaml_path, "cones", i);
     SceneCone c;
     const std::string name = e.text("colour");
     if (!parseConeColour(name, &c.colour)) {
@@ -186,9 +188,9 @@ Scene loadSceneYaml(const std::string& yaml_path) {
     e.done();
     s.cones.push_back(c);
   }
-  const YAML::Node patches = listKey(root, "wall_patches", yaml_path);
+  const YAML::Node patches = listKey(root, "wall_patches", what, yaml_path);
   for (size_t i = 0; patches && i < patches.size(); ++i) {
-    EntryReader e(patches[i], yaml_path, "wall_patches", i);
+    EntryReader e(patches[i], what, yaml_path, "wall_patches", i);
     WallPatch p;
     p.x = e.number("x", true, 0.0);
     p.y = e.number("y", true, 0.0);
@@ -200,9 +202,9 @@ Scene loadSceneYaml(const std::string& yaml_path) {
     e.done();
     s.wall_patches.push_back(p);
   }
-  const YAML::Node marks = listKey(root, "floor_marks", yaml_path);
+  const YAML::Node marks = listKey(root, "floor_marks", what, yaml_path);
   for (size_t i = 0; marks && i < marks.size(); ++i) {
-    EntryReader e(marks[i], yaml_path, "floor_marks", i);
+    EntryReader e(marks[i], what, yaml_path, "floor_marks", i);
     FloorMark m;
     m.x = e.number("x", true, 0.0);
     m.y = e.number("y", true, 0.0);
@@ -213,7 +215,36 @@ Scene loadSceneYaml(const std::string& yaml_path) {
     e.done();
     s.floor_marks.push_back(m);
   }
+  const YAML::Node pallets = listKey(root, "pallets", what, yaml_path);
+  for (size_t i = 0; pallets && i < pallets.size(); ++i) {
+    EntryReader e(pallets[i], what, yaml_path, "pallets", i);
+    PalletSpec p;
+    p.tag_id = e.integer("tag_id");
+    if (p.tag_id < -1 || p.tag_id >= kTag36h11Codes) e.fail("field 'tag_id' must be a tag36h11 id, 0..586, or -1 (no tag)");
+    p.x = e.number("x", true, 0.0);
+    p.y = e.number("y", true, 0.0);
+    p.yaw = e.number("yaw", true, 0.0);
+    p.width = e.positive("width", false, p.width);
+    p.depth = e.positive("depth", false, p.depth);
+    p.height = e.positive("height", false, p.height);
+    p.pocket_width = e.positive("pocket_width", false, p.pocket_width);
+    p.pocket_height = e.positive("pocket_height", false, p.pocket_height);
+    p.tag_size = e.positive("tag_size", false, p.tag_size);
+    p.load_duty = e.number("load_duty", false, p.load_duty);
+    e.done();
+    std::string why;
+    if (!p.valid(&why)) e.fail(why);
+    s.pallets.push_back(p);
+  }
   return s;
+}
+
+void addSceneObjects(const Scene& extra, Scene* scene) {
+  scene->tags.insert(scene->tags.end(), extra.tags.begin(), extra.tags.end());
+  scene->cones.insert(scene->cones.end(), extra.cones.begin(), extra.cones.end());
+  scene->wall_patches.insert(scene->wall_patches.end(), extra.wall_patches.begin(), extra.wall_patches.end());
+  scene->floor_marks.insert(scene->floor_marks.end(), extra.floor_marks.begin(), extra.floor_marks.end());
+  scene->pallets.insert(scene->pallets.end(), extra.pallets.begin(), extra.pallets.end());
 }
 
 SceneTag tagOnWall(const GridWorld& world, int id, double size, double z, double x, double y, double angle,

@@ -25,6 +25,9 @@ struct SimNodeOptions {
   std::string laser_frame = "laser";
   std::string imu_frame = "imu_link";
   bool publish_world_map = true;  ///< latched `ground_truth/map` (the world as an OccupancyGrid)
+  /// A scene YAML (a world file's scene keys: tags, cones, wall_patches, floor_marks, pallets)
+  /// whose objects are added to the world's scene; "" = none.
+  std::string scene_file;
 
   bool valid(std::string* why) const {
     mbot_common::ParamCheck c(why);
@@ -48,6 +51,7 @@ bool readSimNodeOptions(Get&& get, SimNodeOptions* o, std::string* why) {
   get("laser_frame", &o->laser_frame);
   get("imu_frame", &o->imu_frame);
   get("publish_world_map", &o->publish_world_map);
+  get("scene_file", &o->scene_file);
   return o->valid(why);
 }
 

@@ -419,8 +419,11 @@ size_t GridWorld::occupiedCount() const {
 }
 
 double GridWorld::castRay(double x, double y, double angle, double max_range) const {
+  return castRayDir(x, y, std::cos(angle), std::sin(angle), max_range);
+}
+
+double GridWorld::castRayDir(double x, double y, double dx, double dy, double max_range) const {
   if (geo_.width == 0) return kInf;
-  const double dx = std::cos(angle), dy = std::sin(angle);
   // Ray in grid units: p(t) = g + d t, t in cells (the direction is a unit vector).
   double gx = (x - geo_.origin_x) / geo_.resolution;
   double gy = (y - geo_.origin_y) / geo_.resolution;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mbot_common/pose2d.h"
+#include "mbot_sim/pallet.h"
 #include "mbot_sim/world.h"
 
 namespace mbot_sim {
@@ -45,11 +46,14 @@ class LidarModel {
   LidarModel(const LidarOptions& opts, unsigned noise_seed, unsigned dropout_seed);
   const LidarOptions& options() const { return opts_; }
   double beamAngle(int k) const { return -M_PI + k * opts_.angleIncrement(); }
-  /// Noise-free range of beam `k` from the robot pose (laser origin to the wall) [m], +Inf
+  /// Noise-free range of beam `k` from the robot pose (laser origin to the wall, or to the
+  /// nearest of `obstacles`: rectangles standing in the lidar's plane, e.g. pallets) [m], +Inf
   /// beyond range_max.
-  double trueRange(const GridWorld& world, const mbot_common::Pose2D& robot, int k) const;
+  double trueRange(const GridWorld& world, const mbot_common::Pose2D& robot, int k,
+                   const std::vector<OrientedRect>* obstacles = nullptr) const;
   /// Measured range of beam `k`: true range + noise, dropouts and limits applied.
-  float measure(const GridWorld& world, const mbot_common::Pose2D& robot, int k);
+  float measure(const GridWorld& world, const mbot_common::Pose2D& robot, int k,
+                const std::vector<OrientedRect>* obstacles = nullptr);
   /// An empty scan with the fixed fields set.
   LidarScan makeScan(double stamp) const;
 

@@ -1,7 +1,7 @@
-// What the simulated camera sees besides the grid: the wall height, AprilTags, coloured cones
-// and distractors (coloured wall patches and floor marks). Read from the optional keys of a
-// world's map YAML or built into a built-in world, so ground truth is known. Core library: no
-// ROS headers.
+// What the simulated camera sees besides the grid: the wall height, AprilTags, coloured cones,
+// distractors (coloured wall patches and floor marks) and pallets (which the lidar and the
+// physics see too). Read from the optional keys of a world's map YAML (or of an extra scene
+// file) or built into a built-in world, so ground truth is known. Core library: no ROS headers.
 #pragma once
 
 #include <array>
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mbot_sim/pallet.h"
 #include "mbot_sim/world.h"
 
 namespace mbot_sim {
@@ -72,6 +73,7 @@ struct Scene {
   std::vector<SceneCone> cones;
   std::vector<WallPatch> wall_patches;
   std::vector<FloorMark> floor_marks;
+  std::vector<PalletSpec> pallets;  ///< at their resting poses (the simulator moves them)
 };
 
 /// Number of codes of tag36h11 (valid ids 0..586).
@@ -80,11 +82,17 @@ constexpr int kTag36h11Codes = 587;
 /// The optional scene keys of a map YAML: `wall_height`, `cone_height`, `cone_radius`,
 /// `tags: [{id, size, x, y, z, yaw}]`, `cones: [{colour, x, y, [height], [radius]}]`,
 /// `wall_patches: [{x, y, z, yaw, width, height, colour: [r, g, b]}]`,
-/// `floor_marks: [{x, y, width, length, yaw, colour: [r, g, b]}]`. Absent keys: defaults and
-/// no objects. Throws WorldError naming the file, the key and the index of a malformed entry
-/// (missing or mistyped field, unknown field, a colour name not in the list, an id outside
-/// 0..586, a non-positive size).
-Scene loadSceneYaml(const std::string& yaml_path);
+/// `floor_marks: [{x, y, width, length, yaw, colour: [r, g, b]}]`,
+/// `pallets: [{tag_id, x, y, yaw, [width], [depth], [height], [pocket_width], [pocket_height],
+/// [tag_size], [load_duty]}]` (PalletSpec's defaults). Absent keys: defaults and no objects.
+/// Throws WorldError naming the file (as "<what> '<path>'"), the key and the index of a
+/// malformed entry (missing or mistyped field, unknown field, a colour name not in the list, an
+/// id outside 0..586, a non-positive size, a pallet whose pocket or tag does not fit).
+Scene loadSceneYaml(const std::string& yaml_path, const std::string& what = "map file");
+
+/// Appends the objects of `extra` (tags, cones, wall patches, floor marks, pallets) to `scene`;
+/// `scene`'s wall and default cone sizes stay.
+void addSceneObjects(const Scene& extra, Scene* scene);
 
 /// The scene of a built-in world on its grid `world`. `maze`: four tags (ids 0-3, 0.08 m,
 /// centre 0.10 m high) 1.5 mm in front of wall faces the robot sees while exploring, placed by

@@ -26,7 +26,8 @@ void readSignPair(Get&& get, const std::string& name, std::array<int, 2>* v) {
 /// calibration file), which must be set before: this table ends with SimulatorOptions::valid.
 /// Where a name differs from the field it is the established parameter name (start_yaw ->
 /// start.theta, motor_truth/* -> truth.motor[left, right], kinematics_truth/* -> truth, lidar/x,
-/// y, yaw -> lidar.mount, collision/enabled -> truth.collision).
+/// y, yaw -> lidar.mount, collision/enabled -> truth.collision, lift/encoder_rate ->
+/// lift_encoder_rate).
 template <typename Get>
 bool readSimulatorOptions(Get&& get, SimulatorOptions* o, std::string* why) {
   using mbot_firmware_bridge::readPerWheel;
@@ -69,6 +70,26 @@ bool readSimulatorOptions(Get&& get, SimulatorOptions* o, std::string* why) {
   get("slip/max", &t.slip.max);
   get("collision/enabled", &t.collision);
   get("collision/robot_radius", &t.robot_radius);
+
+  // The forklift: the lift on motor slot 2 and the fork plate.
+  LiftModelOptions& lift = o->lift;
+  get("lift/speed_per_duty", &lift.speed_per_duty);
+  get("lift/time_constant", &lift.time_constant);
+  get("lift/dead_band", &lift.dead_band);
+  get("lift/speed_noise", &lift.speed_noise);
+  get("lift/meters_per_tick", &lift.meters_per_tick);
+  get("lift/max_travel", &lift.max_travel);
+  get("lift/jam_height", &lift.jam_height);
+  get("lift/wiring", &lift.wiring);
+  get("lift/start_height", &lift.start_height);
+  get("lift/encoder_rate", &o->lift_encoder_rate);
+  ForkOptions& forks = o->forks;
+  get("forks/x", &forks.x);
+  get("forks/length", &forks.length);
+  get("forks/width", &forks.width);
+  get("forks/thickness", &forks.thickness);
+  get("forks/base_height", &forks.base_height);
+  get("forks/engage_depth", &forks.engage_depth);
 
   // Sensors.
   ImuOptions& imu = o->imu;

@@ -52,6 +52,8 @@ class GridWorld {
   /// boundary, by exact grid traversal (Amanatides & Woo). 0 when (x, y) is in an occupied cell;
   /// +Inf when nothing is hit within `max_range` [m].
   double castRay(double x, double y, double angle, double max_range) const;
+  /// castRay along the unit direction (dx, dy) = (cos angle, sin angle), for a caller that has it.
+  double castRayDir(double x, double y, double dx, double dy, double max_range) const;
 
   /// Distance [m] from the centre of the cell containing (x, y) to the nearest occupied cell
   /// centre (exact Euclidean distance transform, computed on first use after an edit). +Inf
