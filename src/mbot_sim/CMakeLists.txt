@@ -15,6 +15,7 @@ find_package(catkin REQUIRED COMPONENTS
   roslib
   sensor_msgs
   std_msgs
+  visualization_msgs
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
@@ -25,7 +26,7 @@ pkg_check_modules(APRILTAG REQUIRED apriltag)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_common mbot_firmware_bridge mbot_msgs nav_msgs roscpp rosgraph_msgs roslib sensor_msgs std_msgs
+  CATKIN_DEPENDS geometry_msgs mbot_common mbot_firmware_bridge mbot_msgs nav_msgs roscpp rosgraph_msgs roslib sensor_msgs std_msgs visualization_msgs
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
@@ -104,8 +105,10 @@ if(CATKIN_ENABLE_TESTING)
     PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_install_python(PROGRAMS test/camera_check.py test/config_check.py test/maze_world_check.py test/sim_drive_tester.py
+    test/sim_forklift_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/sim_camera.test)
+  add_rostest(test/sim_forklift.test)
   add_rostest(test/sim_drive.test)
   add_rostest(test/sim_configs.test)
   add_rostest(test/sim_maze.test)

@@ -17,6 +17,7 @@
   <depend>roslib</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>visualization_msgs</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>

@@ -21,7 +21,9 @@
          maze_boxed_start     maze_gen: true = the start cell walled on all four sides
        Start pose (empty = sim.yaml's, the world origin facing +x):
          start_x, start_y     [m] in map
-         start_yaw            [rad] -->
+         start_yaw            [rad]
+       Objects added to the world's scene (tags, cones, wall_patches, floor_marks, pallets):
+         scene_file           path of a scene YAML (empty: none) -->
   <arg name="world" default="maze" doc="empty | convex | maze | maze_gen | corridor_loop | large_floor | path of a map_server YAML"/>
   <arg name="seed" default="1"/>
   <arg name="speedup" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>
@@ -44,6 +46,7 @@
   <arg name="start_x" default="" doc="start x in map [m] (empty: sim.yaml)"/>
   <arg name="start_y" default="" doc="start y in map [m] (empty: sim.yaml)"/>
   <arg name="start_yaw" default="" doc="start heading [rad] (empty: sim.yaml)"/>
+  <arg name="scene_file" default="" doc="extra scene YAML (pallets, tags, ...) added to the world's (empty: none)"/>
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="mbot_sim" type="mbot_sim_node" name="mbot_sim" output="$(arg output)" required="true">
@@ -67,5 +70,6 @@
     <param if="$(eval start_x != '')" name="start_x" type="double" value="$(arg start_x)"/>
     <param if="$(eval start_y != '')" name="start_y" type="double" value="$(arg start_y)"/>
     <param if="$(eval start_yaw != '')" name="start_yaw" type="double" value="$(arg start_yaw)"/>
+    <param if="$(eval scene_file != '')" name="scene_file" type="str" value="$(arg scene_file)"/>
   </node>
 </launch>

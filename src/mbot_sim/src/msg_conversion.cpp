@@ -62,6 +62,70 @@ nav_msgs::OccupancyGrid toMsg(const GridWorld& world, const std::string& frame, 
   return mbot_common::gridToRos(g, data, frame, stamp);
 }
 
+mbot_msgs::LiftEncoder toMsg(const LiftEncoderSample& s) {
+  mbot_msgs::LiftEncoder m;
+  m.header.stamp = toRosTime(s.stamp);
+  m.ticks = s.ticks;
+  m.delta_ticks = s.delta_ticks;
+  m.delta_time = static_cast<float>(s.delta_time);
+  m.duty = static_cast<float>(s.duty);
+  return m;
+}
+
+mbot_msgs::PalletArray toMsg(const PalletSample& s, const std::vector<PalletSpec>& specs, const std::string& frame) {
+  mbot_msgs::PalletArray m;
+  m.header.stamp = toRosTime(s.stamp);
+  m.header.frame_id = frame;
+  m.pallets.resize(s.pallets.size());
+  for (size_t i = 0; i < s.pallets.size(); ++i) {
+    mbot_msgs::Pallet& p = m.pallets[i];
+    p.id = static_cast<int32_t>(i);
+    p.tag_id = i < specs.size() ? specs[i].tag_id : -1;
+    p.pose = mbot_common::poseToRos(s.pallets[i].pose);
+    p.pose.position.z = s.pallets[i].lift;
+    p.lift = static_cast<float>(s.pallets[i].lift);
+    p.carried = s.pallets[i].carried;
+  }
+  return m;
+}
+
+visualization_msgs::MarkerArray palletMarkers(const std::vector<PalletState>& states,
+                                              const std::vector<PalletSpec>& specs, const std::string& frame,
+                                              const ros::Time& stamp) {
+  visualization_msgs::MarkerArray a;
+  for (size_t i = 0; i < states.size() && i < specs.size(); ++i) {
+    const PalletSpec& p = specs[i];
+    visualization_msgs::Marker box;
+    box.header.frame_id = frame;
+    box.header.stamp = stamp;
+    box.ns = "pallets";
+    box.id = static_cast<int>(i);
+    box.type = visualization_msgs::Marker::CUBE;
+    box.action = visualization_msgs::Marker::ADD;
+    box.pose = mbot_common::poseToRos(states[i].pose);
+    box.pose.position.z = states[i].lift + 0.5 * p.height;
+    box.scale.x = p.depth;
+    box.scale.y = p.width;
+    box.scale.z = p.height;
+    box.color.r = 0.69f;
+    box.color.g = 0.50f;
+    box.color.b = 0.28f;
+    box.color.a = 1.0f;
+    visualization_msgs::Marker text = box;
+    text.ns = "pallets_text";
+    text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    text.pose.position.z = states[i].lift + p.height + 0.06;
+    text.scale.x = text.scale.y = 0.0;
+    text.scale.z = 0.06;
+    text.color.r = text.color.g = text.color.b = 1.0f;
+    text.text = "pallet " + std::to_string(i) + (p.tag_id >= 0 ? " tag " + std::to_string(p.tag_id) : std::string()) +
+                (states[i].carried ? " (carried)" : "");
+    a.markers.push_back(box);
+    a.markers.push_back(text);
+  }
+  return a;
+}
+
 sensor_msgs::CameraInfo toMsg(const CameraInfoFile& info, const std::string& frame) {
   sensor_msgs::CameraInfo m;
   m.header.frame_id = frame;

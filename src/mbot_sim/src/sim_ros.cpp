@@ -33,17 +33,38 @@ bool SimNode::init() {
   }
   node_opts_ = config.node;
   const SimulatorOptions& opts = config.sim;
+  GridWorld world;
   try {
-    GridWorld world = makeWorld(node_opts_.world, node_opts_.resolution, config.maze, node_opts_.unknown_is_wall);
+    world = makeWorld(node_opts_.world, node_opts_.resolution, config.maze, node_opts_.unknown_is_wall);
     ROS_INFO_STREAM("mbot_sim: world '" << world.name() << "' " << world.width() << " x "
                     << world.height() << " cells at " << world.resolution() << " m, "
                     << world.occupiedCount() << " occupied");
-    sim_ = std::make_unique<Simulator>(opts, std::move(world));
-    scene_ = makeScene(node_opts_.world, sim_->world());
+    scene_ = makeScene(node_opts_.world, world);
   } catch (const std::exception& e) {
     ROS_FATAL_STREAM("mbot_sim: parameter '~world' ('" << node_opts_.world << "'): " << e.what());
     ros::shutdown();
     return false;
+  }
+  if (!node_opts_.scene_file.empty()) {
+    try {
+      addSceneObjects(loadSceneYaml(node_opts_.scene_file, "scene file"), &scene_);
+    } catch (const std::exception& e) {
+      ROS_FATAL_STREAM("mbot_sim: parameter '~scene_file': " << e.what());
+      ros::shutdown();
+      return false;
+    }
+  }
+  try {
+    sim_ = std::make_unique<Simulator>(opts, std::move(world), scene_.pallets);
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("mbot_sim: cannot start in world '" << node_opts_.world << "'"
+                     << (node_opts_.scene_file.empty() ? "" : " with scene file '" + node_opts_.scene_file + "'")
+                     << ": " << e.what());
+    ros::shutdown();
+    return false;
+  }
+  if (!scene_.pallets.empty()) {
+    ROS_INFO_STREAM("mbot_sim: " << scene_.pallets.size() << " pallets (ground_truth/pallets)");
   }
   if (config.camera.enabled && !initCamera(config.camera, opts.seed)) {
     ros::shutdown();
@@ -58,6 +79,13 @@ bool SimNode::init() {
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimNode::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   pwm_sub_ = nh_.subscribe("motor_pwm_cmd", 10, &SimNode::onPwm, this, ros::TransportHints().tcpNoDelay());
+  lift_sub_ = nh_.subscribe("forklift/lift_pwm", 10, &SimNode::onLiftPwm, this, ros::TransportHints().tcpNoDelay());
+  lift_pub_ = nh_.advertise<mbot_msgs::LiftEncoder>("forklift/lift_encoder", 100);
+  lift_height_pub_ = nh_.advertise<std_msgs::Float32>("ground_truth/lift_height", 20);
+  pallets_pub_ = nh_.advertise<mbot_msgs::PalletArray>("ground_truth/pallets", 20);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("ground_truth/pallet_markers", 1, true);
+  markers_shown_ = sim_->palletStates();
+  markers_pub_.publish(palletMarkers(markers_shown_, sim_->pallets(), node_opts_.map_frame, toRosTime(0.0)));
   std_msgs::Bool b;
   b.data = false;
   collision_pub_.publish(b);
@@ -129,6 +157,7 @@ void SimNode::stepCamera() {
     frame.stamp = stamp;
     frame.camera = cameraPoseInWorld(sim_->pose(), camera_mount_);
     frame.yaw_rate = sim_->yawRate();
+    frame.pallets = sim_->palletStates();
     std::unique_lock<std::mutex> lock(camera_mutex_);
     camera_cv_.wait(lock, [this] { return !camera_busy_; });
     camera_frame_ = frame;
@@ -198,6 +227,32 @@ void SimNode::onPwm(const mbot_msgs::WheelPwmConstPtr& msg) {
   }
 }
 
+void SimNode::onLiftPwm(const std_msgs::Float32ConstPtr& msg) {
+  const CommandResult r = sim_->commandLift(msg->data);
+  if (r == CommandResult::kRejected) {
+    ROS_WARN_STREAM_THROTTLE(1.0, "mbot_sim: ignoring forklift/lift_pwm with a non-finite duty (" << msg->data << ")");
+  } else if (r == CommandResult::kClamped) {
+    ROS_WARN_STREAM_THROTTLE(1.0, "mbot_sim: forklift/lift_pwm duty " << msg->data << " clamped to [-1, 1]");
+  }
+}
+
+std::string SimNode::describeContact(const Contact& c) const {
+  auto pallet = [this](int i) {
+    std::string s = "pallet " + std::to_string(i);
+    if (i >= 0 && i < static_cast<int>(sim_->pallets().size()) && sim_->pallets()[i].tag_id >= 0) {
+      s += " (tag " + std::to_string(sim_->pallets()[i].tag_id) + ")";
+    }
+    return s;
+  };
+  switch (c.kind) {
+    case ContactKind::kBody: return "the robot hit " + pallet(c.pallet);
+    case ContactKind::kForks: return "the forks hit " + pallet(c.pallet);
+    case ContactKind::kCarriedWall: return "the carried " + pallet(c.pallet) + " hit a wall";
+    case ContactKind::kCarriedPallet: return "the carried " + pallet(c.pallet) + " hit " + pallet(c.other);
+    default: return "the robot hit a wall";
+  }
+}
+
 void SimNode::publishClock() {
   rosgraph_msgs::Clock c;
   c.clock = toRosTime(sim_->time());
@@ -223,9 +278,28 @@ void SimNode::publish(const SimOutputs& out) {
       b.data = s.collided;
       collision_pub_.publish(b);
       if (s.collided) {
-        ROS_WARN_STREAM_THROTTLE(1.0, "mbot_sim: the robot hit a wall at (" << s.pose.x << ", "
+        ROS_WARN_STREAM_THROTTLE(1.0, "mbot_sim: " << describeContact(s.contact) << " at (" << s.pose.x << ", "
                                           << s.pose.y << ")");
       }
+    }
+    std_msgs::Float32 h;
+    h.data = static_cast<float>(s.lift_height);
+    lift_height_pub_.publish(h);
+  }
+  for (const auto& s : out.lift_encoder) lift_pub_.publish(toMsg(s));
+  for (const auto& s : out.pallets) {
+    pallets_pub_.publish(toMsg(s, sim_->pallets(), node_opts_.map_frame));
+    // The latched markers follow the pallets: refreshed when one moved or changed state.
+    bool moved = false;
+    for (size_t i = 0; i < s.pallets.size() && !moved; ++i) {
+      const PalletState& a = s.pallets[i];
+      const PalletState& b = markers_shown_[i];
+      moved = a.carried != b.carried || a.lift != b.lift || a.pose.x != b.pose.x || a.pose.y != b.pose.y ||
+              a.pose.theta != b.pose.theta;
+    }
+    if (moved) {
+      markers_shown_ = s.pallets;
+      markers_pub_.publish(palletMarkers(markers_shown_, sim_->pallets(), node_opts_.map_frame, toRosTime(s.stamp)));
     }
   }
 }

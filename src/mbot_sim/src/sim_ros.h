@@ -6,12 +6,14 @@
 #include <mbot_msgs/WheelPwm.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
+#include <std_msgs/Float32.h>
 
 #include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <sensor_msgs/CameraInfo.h>
 
@@ -36,7 +38,10 @@ class SimNode {
  private:
   void onCmdVel(const geometry_msgs::TwistConstPtr& msg);
   void onPwm(const mbot_msgs::WheelPwmConstPtr& msg);
+  void onLiftPwm(const std_msgs::Float32ConstPtr& msg);
   void publish(const SimOutputs& out);
+  /// "the robot hit a wall" / "the forks hit pallet 0 (tag 3)" ... for the collision warning.
+  std::string describeContact(const Contact& c) const;
   void publishClock();
   /// Sets up the camera (calibration file, mount, renderer); false (after ROS_FATAL) on error.
   bool initCamera(const CameraNodeOptions& opts, int seed);
@@ -58,6 +63,11 @@ class SimNode {
   ros::Subscriber cmd_sub_, pwm_sub_;
   bool was_collided_ = false;
 
+  // The forklift: the lift's slot and the pallets' ground truth.
+  ros::Publisher lift_pub_, lift_height_pub_, pallets_pub_, markers_pub_;
+  ros::Subscriber lift_sub_;
+  std::vector<PalletState> markers_shown_;  ///< what ground_truth/pallet_markers shows
+
   // Camera.
   CameraNodeOptions camera_opts_;
   Scene scene_;
@@ -73,6 +83,7 @@ class SimNode {
     ros::Time stamp;
     Transform3 camera;  ///< camera_optical in the world at the stamp
     double yaw_rate = 0.0;
+    std::vector<PalletState> pallets;  ///< where the pallets are at the stamp
   };
   std::thread camera_thread_;
   std::mutex camera_mutex_;

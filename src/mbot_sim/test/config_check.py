@@ -118,6 +118,13 @@ class ConfigTest(unittest.TestCase):
         code, out = self.run_bad("_world:=maze_gen", "_maze_cells:=2", "_maze_closed_rooms:=1", "_maze_rooms:=1")
         self.assertNotEqual(code, 0)
         self.assertIn("maze_rooms", out)
+        code, out = self.run_bad("_world:=empty", "_scene_file:=/nonexistent/scene.yaml")
+        self.assertNotEqual(code, 0)
+        self.assertIn("~scene_file", out)
+        self.assertIn("/nonexistent/scene.yaml", out)
+        code, out = self.run_bad("_world:=empty", "_lift/wiring:=2")
+        self.assertNotEqual(code, 0)
+        self.assertIn("~lift/wiring", out)
 
 
 if __name__ == "__main__":
