@@ -140,10 +140,12 @@ double runWithCamera(double sim_seconds, double camera_rate, std::vector<double>
 // Render time per frame [ms] over a fixed set of maze views (every cell centre, 8 headings).
 // effects 0: none; 1: the defaults (noise, exposure); 2: also motion blur (8 ms at 1 rad/s);
 // 3: the defaults at the start pose only (camera_rtf.sh's view: wall and tag 0, 22 % of the
-// image, no floor), 400 times.
+// image, no floor), 400 times; 4: the defaults, the empty arena with a pallet at the standoff
+// (its face and tag fill most of the image) and one 1.2 m away, 400 times.
 std::vector<double> renderTimes(int effects) {
-  const mbot_sim::GridWorld world = mbot_sim::makeWorld("maze", 0.01);
-  const mbot_sim::Scene scene = mbot_sim::makeScene("maze", world);
+  const mbot_sim::GridWorld world = mbot_sim::makeWorld(effects == 4 ? "empty" : "maze", 0.01);
+  mbot_sim::Scene scene = mbot_sim::makeScene(effects == 4 ? "empty" : "maze", world);
+  if (effects == 4) scene.pallets = benchPallets();
   mbot_sim::CameraRendererOptions co;
   if (effects == 0) co.noise_sigma = co.exposure_jitter = 0.0;
   if (effects == 2) co.exposure_time = 0.008;
@@ -151,7 +153,7 @@ std::vector<double> renderTimes(int effects) {
   const mbot_sim::Transform3 mount = mbot_sim::CameraMount().baseToOptical();
   std::vector<uint8_t> rgb;
   std::vector<double> ms;
-  if (effects == 3) {
+  if (effects >= 3) {
     for (int k = 0; k < 400; ++k) {
       const auto f0 = std::chrono::steady_clock::now();
       renderer.render(mbot_sim::cameraPoseInWorld(mbot_common::Pose2D{0.0, 0.0, 0.0}, mount), 0.0, &rgb);
@@ -217,8 +219,9 @@ int main(int argc, char** argv) {
   std::printf("| camera render                                  | frames | median ms | p95 ms |\n");
   std::printf("|------------------------------------------------|--------|-----------|--------|\n");
   const char* labels[] = {"200 maze views x2, no effects", "200 maze views x2, defaults (noise, exposure)",
-                          "200 maze views x2, defaults + 8 ms blur", "start view (tag 0 close), defaults"};
-  for (int effects : {0, 1, 2, 3}) {
+                          "200 maze views x2, defaults + 8 ms blur", "start view (tag 0 close), defaults",
+                          "empty, pallet at the standoff + 1, defaults"};
+  for (int effects : {0, 1, 2, 3, 4}) {
     const auto ms = renderTimes(effects);
     std::printf("| %-46s | %6zu | %9.2f | %6.2f |\n", labels[effects], ms.size(), percentile(ms, 0.5),
                 percentile(ms, 0.95));

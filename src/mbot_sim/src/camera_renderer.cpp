@@ -357,6 +357,8 @@ bool CameraRendererOptions::valid(std::string* why) const {
 // ---------------------------------------------------------------------------------------------
 struct CameraRenderer::Impl {
   std::vector<Quad> quads;
+  std::vector<Quad> pallet_tags;   // per scene pallet: its tag's quad (pattern; placed per frame)
+  std::vector<Quad> pallet_quads;  // this frame's pallet quads
   std::vector<Cone> cones;
   std::vector<Mark> marks;
   std::vector<float> floor_grain;  // 256 x 256 texels of 1 cm, periodic
@@ -379,6 +381,91 @@ struct CameraRenderer::Impl {
 };
 
 namespace {
+
+// A tag's quad: the white border's square (10 cells), the pattern from libapriltag.
+Quad tagQuad(const SceneTag& t) {
+  Quad q;
+  q.c = {t.x, t.y, t.z};
+  q.n = {std::cos(t.yaw), std::sin(t.yaw), 0.0};
+  q.right = {-std::sin(t.yaw), std::cos(t.yaw), 0.0};
+  q.up = {0.0, 0.0, 1.0};
+  q.width = q.height = t.size * 10.0 / 8.0;
+  q.cells = 10;
+  const auto pattern = tag36h11Pattern(t.id);
+  q.pattern = pattern;
+  for (int r = 0; r <= 10; ++r) {
+    for (int c = 0; c <= 10; ++c) {
+      q.sat[r * 11 + c] = (r == 0 || c == 0) ? 0.0
+                                             : pattern[(r - 1) * 10 + (c - 1)] + q.sat[(r - 1) * 11 + c] +
+                                                   q.sat[r * 11 + c - 1] - q.sat[(r - 1) * 11 + c - 1];
+    }
+  }
+  q.white = {235, 235, 232};
+  q.black = {22, 22, 24};
+  q.label = PixelLabel::kTag;
+  return q;
+}
+
+// A uniformly coloured rectangle: centre c, normal n (toward the viewer), `up` in its plane,
+// its right = up x n; `width` along right, `height` along up.
+Quad plainQuad(V3 c, V3 n, V3 up, double width, double height, Rgb colour, PixelLabel label) {
+  Quad q;
+  q.c = c;
+  q.n = n;
+  q.up = up;
+  q.right = {up.y * n.z - up.z * n.y, up.z * n.x - up.x * n.z, up.x * n.y - up.y * n.x};
+  q.width = width;
+  q.height = height;
+  q.cells = 1;
+  q.sat[0] = q.sat[1] = q.sat[2] = 0.0;
+  q.sat[3] = 1.0;  // the 2 x 2 table of one white cell
+  q.pattern[0] = 1;
+  q.white = q.black = colour;
+  q.label = label;
+  return q;
+}
+
+// The quads of every pallet at its state (`states` null or short: the resting pose): the four
+// side faces, the top (the bottom when lifted), the pocket's openings 0.5 mm in front of the
+// front and back faces, the tag 1.5 mm in front of the front face (faces first: what is in
+// front of a face is blended with it at its edges).
+void buildPalletQuads(const std::vector<PalletSpec>& specs, const std::vector<PalletState>* states,
+                      const std::vector<Quad>& tags, const CameraRendererOptions& opts, std::vector<Quad>* out) {
+  out->clear();
+  for (size_t i = 0; i < specs.size(); ++i) {
+    const PalletSpec& p = specs[i];
+    PalletState st;
+    st.pose = p.restingPose();
+    if (states != nullptr && i < states->size()) st = (*states)[i];
+    const double c = std::cos(st.pose.theta), s = std::sin(st.pose.theta);
+    const V3 centre{st.pose.x, st.pose.y, st.lift + 0.5 * p.height};
+    const V3 ax{c, s, 0.0}, ay{-s, c, 0.0}, z{0.0, 0.0, 1.0};
+    const double hd = 0.5 * p.depth, hw = 0.5 * p.width;
+    const Rgb wood = opts.pallet_colour;
+    // Front (+x, the tag's), back, +y side, -y side.
+    out->push_back(plainQuad(centre + hd * ax, ax, z, p.width, p.height, wood, PixelLabel::kPallet));
+    out->push_back(plainQuad(centre - hd * ax, -1.0 * ax, z, p.width, p.height, wood, PixelLabel::kPallet));
+    out->push_back(plainQuad(centre + hw * ay, ay, z, p.depth, p.height, wood, PixelLabel::kPallet));
+    out->push_back(plainQuad(centre - hw * ay, -1.0 * ay, z, p.depth, p.height, wood, PixelLabel::kPallet));
+    out->push_back(plainQuad(centre + (0.5 * p.height) * z, z, ax, p.width, p.depth, wood, PixelLabel::kPallet));
+    if (st.lift > 0.0) {
+      out->push_back(plainQuad(centre - (0.5 * p.height) * z, -1.0 * z, ax, p.width, p.depth, wood, PixelLabel::kPallet));
+    }
+    const V3 pocket{st.pose.x, st.pose.y, st.lift + 0.5 * p.pocket_height};
+    for (double side : {1.0, -1.0}) {
+      out->push_back(plainQuad(pocket + (side * (hd + 0.0005)) * ax, side * ax, z, p.pocket_width, p.pocket_height,
+                               opts.pocket_colour, PixelLabel::kPallet));
+    }
+    if (p.tag_id >= 0) {
+      Quad t = tags[i];
+      t.c = V3{st.pose.x, st.pose.y, st.lift + p.tagCentreZ()} + (hd + 0.0015) * ax;
+      t.n = ax;
+      t.right = ay;
+      t.up = z;
+      out->push_back(t);
+    }
+  }
+}
 
 // Sum of the summed-area table's pattern over [0, s] x [0, r] (cells units), bilinear inside
 // a cell, which is exact for a piecewise-constant pattern.
@@ -443,43 +530,22 @@ CameraRenderer::CameraRenderer(const CameraRendererOptions& opts, const GridWorl
   if (!(scene_.wall_height > 0.0)) throw std::invalid_argument("camera: wall_height must be > 0");
   Impl& m = *impl_;
   // Tags: the quad is the white border's square (10 cells), the pattern from libapriltag.
-  for (const SceneTag& t : scene_.tags) {
-    Quad q;
-    q.c = {t.x, t.y, t.z};
-    q.n = {std::cos(t.yaw), std::sin(t.yaw), 0.0};
-    q.right = {-std::sin(t.yaw), std::cos(t.yaw), 0.0};
-    q.up = {0.0, 0.0, 1.0};
-    q.width = q.height = t.size * 10.0 / 8.0;
-    q.cells = 10;
-    const auto pattern = tag36h11Pattern(t.id);
-    q.pattern = pattern;
-    for (int r = 0; r <= 10; ++r) {
-      for (int c = 0; c <= 10; ++c) {
-        q.sat[r * 11 + c] = (r == 0 || c == 0) ? 0.0
-                                               : pattern[(r - 1) * 10 + (c - 1)] + q.sat[(r - 1) * 11 + c] +
-                                                     q.sat[r * 11 + c - 1] - q.sat[(r - 1) * 11 + c - 1];
-      }
-    }
-    q.white = {235, 235, 232};
-    q.black = {22, 22, 24};
-    q.label = PixelLabel::kTag;
+  for (const SceneTag& t : scene_.tags) m.quads.push_back(tagQuad(t));
+  for (const WallPatch& p : scene_.wall_patches) {
+    Quad q = plainQuad({p.x, p.y, p.z}, {std::cos(p.yaw), std::sin(p.yaw), 0.0}, {0.0, 0.0, 1.0}, p.width, p.height,
+                       p.colour, PixelLabel::kWallPatch);
     m.quads.push_back(q);
   }
-  for (const WallPatch& p : scene_.wall_patches) {
+  // Pallets: their tags' patterns now, the quads at each frame's poses.
+  for (const PalletSpec& p : scene_.pallets) {
     Quad q;
-    q.c = {p.x, p.y, p.z};
-    q.n = {std::cos(p.yaw), std::sin(p.yaw), 0.0};
-    q.right = {-std::sin(p.yaw), std::cos(p.yaw), 0.0};
-    q.up = {0.0, 0.0, 1.0};
-    q.width = p.width;
-    q.height = p.height;
-    q.cells = 1;
-    q.sat[0] = q.sat[1] = q.sat[2] = 0.0;
-    q.sat[3] = 1.0;  // the 2 x 2 table of one white cell
-    q.pattern[0] = 1;
-    q.white = q.black = p.colour;
-    q.label = PixelLabel::kWallPatch;
-    m.quads.push_back(q);
+    if (p.tag_id >= 0) {
+      SceneTag t;
+      t.id = p.tag_id;
+      t.size = p.tag_size;
+      q = tagQuad(t);
+    }
+    m.pallet_tags.push_back(q);
   }
   for (const SceneCone& c : scene_.cones) {
     m.cones.push_back({{c.x, c.y, c.height}, c.height, c.radius, (c.radius / c.height) * (c.radius / c.height),
@@ -521,7 +587,7 @@ CameraRenderer::CameraRenderer(const CameraRendererOptions& opts, const GridWorl
 CameraRenderer::~CameraRenderer() = default;
 
 void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vector<uint8_t>* rgb_out,
-                            std::vector<uint8_t>* labels_out) {
+                            std::vector<uint8_t>* labels_out, const std::vector<PalletState>* pallets) {
   Impl& m = *impl_;
   const CameraIntrinsics& in = opts_.intrinsics;
   const int W = in.width, H = in.height;
@@ -756,17 +822,17 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
 
   // --- planar quads (tags, wall patches): per pixel, the exact box filter of the pattern over
   // the pixel's footprint (summed-area table), blended with what is behind at the edges ---
-  for (const Quad& q : m.quads) {
+  auto drawQuad = [&](const Quad& q) {
     const V3 oc = q.c - o;
     const double num = dot(oc, q.n);  // < 0 when the camera is in front of the face
-    if (num >= 0.0) continue;
+    if (num >= 0.0) return;
     const double hw = 0.5 * q.width, hh = 0.5 * q.height;
     std::vector<V3> corners;
     for (double sx : {-1.0, 1.0}) {
       for (double sy : {-1.0, 1.0}) corners.push_back(q.c + (sx * hw) * q.right + (sy * hh) * q.up);
     }
     int u0, u1, v0, v1;
-    if (!bbox(corners, &u0, &u1, &v0, &v1)) continue;
+    if (!bbox(corners, &u0, &u1, &v0, &v1)) return;
     // With d(u, v) = a X + b Y + Z: d.n, d.right, d.up are linear in (a, b).
     const double nX = dot(X, q.n), nY = dot(Y, q.n), nZ = dot(Z, q.n);
     const double rX = dot(X, q.right), rY = dot(Y, q.right), rZ = dot(Z, q.right);
@@ -846,6 +912,14 @@ void CameraRenderer::render(const Transform3& camera, double yaw_rate, std::vect
         }
       }
     }
+  };
+  for (const Quad& q : m.quads) drawQuad(q);
+
+  // --- pallets: boxes of quads at their current pose and lift (faces, pocket openings, the
+  // tag), drawn like the wall patches and tags ---
+  if (!scene_.pallets.empty()) {
+    buildPalletQuads(scene_.pallets, pallets, m.pallet_tags, opts_, &m.pallet_quads);
+    for (const Quad& q : m.pallet_quads) drawQuad(q);
   }
 
   // --- cones: analytic ray/cone intersection, 2 x 2 samples per pixel ---

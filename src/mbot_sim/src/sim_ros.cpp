@@ -184,7 +184,7 @@ void SimNode::cameraLoop() {
     img->is_bigendian = 0;
     img->step = img->width * 3;
     try {
-      renderer_->render(frame.camera, frame.yaw_rate, &img->data);
+      renderer_->render(frame.camera, frame.yaw_rate, &img->data, nullptr, &frame.pallets);
       image_pub_.publish(img);
     } catch (const std::exception& e) {
       ROS_ERROR_STREAM_THROTTLE(1.0, "mbot_sim: camera frame at " << frame.stamp << " not published: " << e.what());

@@ -2,8 +2,8 @@
 """rostest: the simulator's forklift topics. forklift/lift_encoder at lift/encoder_rate with the
 applied duty, forklift/lift_pwm moving the lift (clamped, NaN ignored, the watchdog stopping it),
 ground_truth/lift_height, ground_truth/pallets (the scene file's pallets, frame map), the latched
-ground_truth/pallet_markers, the lidar seeing the pallet, and a pick: drive into the pocket and lift,
-the pallet is carried and the markers follow."""
+ground_truth/pallet_markers, the lidar and the camera seeing the pallet (its tag at the standoff),
+and a pick: drive into the pocket and lift, the pallet is carried and the markers follow."""
 import math
 import time
 import unittest
@@ -15,7 +15,7 @@ from mbot_common import yaw_from_quaternion
 from mbot_msgs.msg import LiftEncoder, PalletArray
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import LaserScan
+from sensor_msgs.msg import Image, LaserScan
 from std_msgs.msg import Float32
 from visualization_msgs.msg import MarkerArray
 
@@ -29,6 +29,8 @@ class SimForkliftTest(unittest.TestCase):
         self.truth = []
         self.scans = []
         self.clock = []
+        self.images = []
+        rospy.Subscriber("camera/image_raw", Image, self.images.append, queue_size=2)
         rospy.Subscriber("forklift/lift_encoder", LiftEncoder, self.lift.append)
         rospy.Subscriber("ground_truth/lift_height", Float32, lambda m: self.height.append(m.data))
         rospy.Subscriber("ground_truth/pallets", PalletArray, self.pallets.append)
@@ -39,7 +41,7 @@ class SimForkliftTest(unittest.TestCase):
         self.lift_pub = rospy.Publisher("forklift/lift_pwm", Float32, queue_size=10)
         self.cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=10)
         start = time.time()
-        while (not self.lift or not self.pallets or not self.markers or not self.scans or
+        while (not self.lift or not self.pallets or not self.markers or not self.scans or not self.images or
                self.lift_pub.get_num_connections() == 0 or self.cmd_pub.get_num_connections() == 0) and \
                 time.time() - start < 30.0:
             time.sleep(0.05)
@@ -86,6 +88,15 @@ class SimForkliftTest(unittest.TestCase):
         ahead = [r for r in s.ranges[178:183] if math.isfinite(r)]
         self.assertTrue(ahead, "no return ahead")
         self.assertAlmostEqual(min(ahead), 0.25, delta=0.04)
+        # --- the camera at the standoff: the pallet's tag fills the middle, wood beside it ---
+        img = self.images[-1]
+        self.assertEqual((img.width, img.height, img.encoding), (640, 480, "rgb8"))
+        row = 300 * img.step  # the tag's lower half (its centre projects to row 313)
+        middle = [img.data[row + 3 * u] for u in range(240, 400)]
+        self.assertLess(min(middle), 40, "no black tag pixels")
+        self.assertGreater(max(middle), 150, "no white tag pixels")
+        r, g, b = img.data[row + 3 * 60], img.data[row + 3 * 60 + 1], img.data[row + 3 * 60 + 2]
+        self.assertTrue(r > g + 20 and g > b + 20, "no wood beside the tag: %s" % ((r, g, b),))
         # --- the lift encoder: 100 Hz of simulated time, duty 0 without a command ---
         e = self.lift[-20:]
         dt = [(b.header.stamp - a.header.stamp).to_sec() for a, b in zip(e, e[1:])]

@@ -6,11 +6,13 @@
 
 extern "C" {
 #include <apriltag/apriltag.h>
+#include <apriltag/apriltag_pose.h>
 #include <apriltag/tag36h11.h>
 }
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -85,6 +87,64 @@ std::vector<Detection> detectTags(const std::vector<uint8_t>& rgb, int w, int h)
   apriltag_detector_destroy(td);
   tag36h11_destroy(tf);
   return out;
+}
+
+// A detection with libapriltag's pose estimate (estimate_tag_pose) of a tag of `size`: the
+// tag's centre in the optical frame and its frame's z axis.
+struct PoseDetection {
+  int id;
+  std::array<std::array<double, 2>, 4> p;
+  std::array<double, 3> t;
+  std::array<double, 3> z_axis;
+};
+
+std::vector<PoseDetection> detectTagPoses(const std::vector<uint8_t>& rgb, const CameraIntrinsics& in, double size) {
+  const int w = in.width, h = in.height;
+  std::vector<uint8_t> grey(static_cast<size_t>(w) * h);
+  for (size_t i = 0; i < grey.size(); ++i) {
+    grey[i] = static_cast<uint8_t>(std::lround(0.299 * rgb[3 * i] + 0.587 * rgb[3 * i + 1] + 0.114 * rgb[3 * i + 2]));
+  }
+  apriltag_family_t* tf = tag36h11_create();
+  apriltag_detector_t* td = apriltag_detector_create();
+  apriltag_detector_add_family(td, tf);
+  td->quad_decimate = 1.0;
+  td->quad_sigma = 0.0;
+  td->refine_edges = 1;
+  td->nthreads = 1;
+  image_u8_t im{w, h, w, grey.data()};
+  zarray_t* dets = apriltag_detector_detect(td, &im);
+  std::vector<PoseDetection> out;
+  for (int i = 0; i < zarray_size(dets); ++i) {
+    apriltag_detection_t* det;
+    zarray_get(dets, i, &det);
+    PoseDetection d;
+    d.id = det->id;
+    for (int k = 0; k < 4; ++k) d.p[k] = {{det->p[k][0] - 0.5, det->p[k][1] - 0.5}};  // see detectTags
+    // AprilTag's pixel centres are at +0.5: so is its principal point.
+    apriltag_detection_info_t info{det, size, in.fx, in.fy, in.cx + 0.5, in.cy + 0.5};
+    apriltag_pose_t pose;
+    estimate_tag_pose(&info, &pose);
+    for (int k = 0; k < 3; ++k) {
+      d.t[k] = MATD_EL(pose.t, k, 0);
+      d.z_axis[k] = MATD_EL(pose.R, k, 2);
+    }
+    // matd_destroy is not exported by Debian's libapriltag; in AprilTag 3.3 it is free() of the
+    // one calloc'd block matd_create returns.
+    std::free(pose.R);
+    std::free(pose.t);
+    out.push_back(d);
+  }
+  apriltag_detections_destroy(dets);
+  apriltag_detector_destroy(td);
+  tag36h11_destroy(tf);
+  return out;
+}
+
+// World point p in the optical frame `cam`.
+std::array<double, 3> toCamera(const Transform3& cam, double px, double py, double pz) {
+  const auto& R = cam.rotation;
+  const double dx = px - cam.translation[0], dy = py - cam.translation[1], dz = pz - cam.translation[2];
+  return {{R[0] * dx + R[3] * dy + R[6] * dz, R[1] * dx + R[4] * dy + R[7] * dz, R[2] * dx + R[5] * dy + R[8] * dz}};
 }
 
 // Hue [deg] and saturation of an sRGB colour.
@@ -552,6 +612,139 @@ TEST(CameraEffects, MotionBlurWidthFollowsTheYawRate) {
   EXPECT_LE(edgeWidth(0.0), 1.0);
   const double w = edgeWidth(2.0);  // 2 rad/s * 8 ms * 500 px = 8 px box: 80 % of it is 6.4 px
   EXPECT_NEAR(w, 0.8 * 8.0, 1.0);
+}
+
+// (7) A pallet's tag (on its front face, 1.5 mm in front, centred across, at (pocket_height +
+// height) / 2) is detected from 0.8-1.5 m and at the standoff (the robot 0.25 m from the face),
+// head-on, offset and with the pallet turned, with the right id, all four corners within 0.5 px
+// of the projected true corners and libapriltag's pose estimate at the true tag centre (2 % of
+// the range + 2 mm) facing the true normal (2 deg where that is well conditioned, 15 deg
+// head-on from afar); a lifted pallet's tag is higher by the lift.
+TEST(CameraPallets, TagDetectedFromAfarAndAtTheStandoffWithItsPose) {
+  struct Case {
+    double range;      // robot base to the front face along the face's normal [m]
+    double offset;     // robot across the face [m]
+    double turn;       // the pallet turned from facing the robot [rad]
+    double lift;       // [m]
+  };
+  const std::vector<Case> cases = {{0.25, 0.0, 0.0, 0.0},  {0.8, 0.0, 0.0, 0.0},   {1.0, 0.1, 0.0, 0.0},
+                                   {1.25, -0.1, 0.3, 0.0}, {1.5, 0.0, 0.0, 0.0},   {1.0, 0.0, -0.35, 0.0},
+                                   {0.8, 0.0, 0.0, 0.04},  {0.25, 0.0, 0.0, 0.03}};
+  for (const Case& c : cases) {
+    GridWorld g = emptyGrid();
+    Scene scene;
+    PalletSpec p;
+    p.tag_id = 17;
+    p.yaw = M_PI + c.turn;  // the front face toward the robot (at x < 0), turned
+    p.x = 1.0 + 0.5 * p.depth * std::cos(c.turn);
+    p.y = -0.5 * p.depth * std::sin(c.turn);
+    scene.pallets.push_back(p);
+    CameraRendererOptions opts;  // default noise and exposure
+    CameraRenderer r(opts, g, scene);
+    // The robot on the face's normal through its centre (range along it), offset across, facing the face.
+    const double nx = std::cos(p.yaw), ny = std::sin(p.yaw);  // the face's outward normal
+    const double fx = p.x + 0.5 * p.depth * nx, fy = p.y + 0.5 * p.depth * ny;  // the face's centre
+    const double rx = fx + c.range * nx - c.offset * ny, ry = fy + c.range * ny + c.offset * nx;
+    const mbot_common::Pose2D robot{rx, ry, std::atan2(fy - ry, fx - rx)};
+    const Transform3 cam = cameraPoseInWorld(robot, kMount);
+    std::vector<PalletState> states(1);
+    states[0].pose = p.restingPose();
+    states[0].lift = c.lift;
+    std::vector<uint8_t> rgb;
+    r.render(cam, 0.0, &rgb, nullptr, &states);
+    const std::string what = "range " + std::to_string(c.range) + " offset " + std::to_string(c.offset) + " turn " +
+                             std::to_string(c.turn) + " lift " + std::to_string(c.lift);
+    const auto dets = detectTagPoses(rgb, opts.intrinsics, p.tag_size);
+    ASSERT_EQ(dets.size(), 1u) << what;
+    EXPECT_EQ(dets[0].id, 17) << what;
+    // The true tag: centre, right axis (-sin yaw, cos yaw), up.
+    const double tx = fx + 0.0015 * nx, ty = fy + 0.0015 * ny, tz = c.lift + 0.5 * (p.pocket_height + p.height);
+    const double hs = 0.5 * p.tag_size, ax = -ny, ay = nx;
+    std::vector<std::array<double, 2>> truth;
+    for (double sx : {-1.0, 1.0}) {
+      for (double sz : {-1.0, 1.0}) {
+        double u, v;
+        ASSERT_TRUE(project(cam, opts.intrinsics, tx + sx * hs * ax, ty + sx * hs * ay, tz + sz * hs, &u, &v));
+        truth.push_back({{u, v}});
+      }
+    }
+    for (const auto& q : dets[0].p) {
+      double best = 1e9;
+      for (const auto& t : truth) best = std::min(best, std::hypot(q[0] - t[0], q[1] - t[1]));
+      EXPECT_LT(best, 0.5) << what << " corner (" << q[0] << ", " << q[1] << ")";
+    }
+    const auto centre = toCamera(cam, tx, ty, tz);
+    const double dist = std::sqrt(centre[0] * centre[0] + centre[1] * centre[1] + centre[2] * centre[2]);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(dets[0].t[k], centre[k], 0.02 * dist + 0.002) << what << " axis " << k;
+    const auto n0 = toCamera(cam, 0.0, 0.0, 0.0), n1 = toCamera(cam, nx, ny, 0.0);
+    const double cosang = std::abs((n1[0] - n0[0]) * dets[0].z_axis[0] + (n1[1] - n0[1]) * dets[0].z_axis[1] +
+                                   (n1[2] - n0[2]) * dets[0].z_axis[2]);
+    // A small tag seen head-on is poorly conditioned in its tilt (planar PnP: a tenth of a pixel
+    // on the corners tilts a 25-45 px tag by degrees, 4-11 deg here at 0.8-1.5 m); at the standoff
+    // and with the face turned away it is well conditioned (under 0.3 deg here).
+    const bool conditioned = c.range < 0.3 || std::abs(c.turn) > 0.3;
+    EXPECT_GT(cosang, std::cos((conditioned ? 2.0 : 15.0) * M_PI / 180.0)) << what;
+  }
+}
+
+// The pallet's box: wood faces shaded by their normal, the pocket opening dark, labelled
+// kPallet; without states the pallet stands at its resting pose; hidden behind a wall.
+TEST(CameraPallets, BoxFacesPocketAndOcclusion) {
+  GridWorld g = emptyGrid();
+  Scene scene;
+  PalletSpec p;
+  p.tag_id = 3;
+  p.x = 1.06;
+  p.yaw = M_PI;  // front face at x = 1.0 facing the robot at the origin
+  scene.pallets.push_back(p);
+  CameraRendererOptions opts = cleanOptions();
+  std::vector<uint8_t> rgb, labels;
+  const Transform3 cam = cameraPoseInWorld({0.5, 0.0, 0.0}, kMount);  // 0.5 m from the face
+  {
+    CameraRenderer r(opts, g, scene);
+    r.render(cam, 0.0, &rgb, &labels);  // resting pose
+    double u, v;
+    // The pocket opening (centre of the front face at z = pocket_height / 2).
+    ASSERT_TRUE(project(cam, opts.intrinsics, 1.0 - 0.0005, 0.0, 0.015, &u, &v));
+    size_t i = std::lround(v) * 640 + std::lround(u);
+    EXPECT_EQ(labels[i], static_cast<uint8_t>(PixelLabel::kPallet));
+    EXPECT_LT(rgb[3 * i], 50);
+    // Wood beside the tag (0.08 m across, 0.1 m up): reddish brown.
+    ASSERT_TRUE(project(cam, opts.intrinsics, 1.0, 0.08, 0.1, &u, &v));
+    i = std::lround(v) * 640 + std::lround(u);
+    EXPECT_EQ(labels[i], static_cast<uint8_t>(PixelLabel::kPallet));
+    EXPECT_GT(rgb[3 * i], rgb[3 * i + 1] + 20);
+    EXPECT_GT(rgb[3 * i + 1], rgb[3 * i + 2] + 20);
+    ASSERT_TRUE(project(cam, opts.intrinsics, 1.0, 0.0, 0.075, &u, &v));
+    EXPECT_EQ(labels[std::lround(v) * 640 + std::lround(u)], static_cast<uint8_t>(PixelLabel::kTag));
+    // Nothing of it above its top (0.12 m) at its face.
+    ASSERT_TRUE(project(cam, opts.intrinsics, 1.0, 0.08, 0.125, &u, &v));
+    EXPECT_NE(labels[std::lround(v) * 640 + std::lround(u)], static_cast<uint8_t>(PixelLabel::kPallet));
+    // Turned 45 deg about its centre: two vertical faces, shaded differently.
+    std::vector<PalletState> turned(1);
+    turned[0].pose = {1.06, 0.0, M_PI + M_PI / 4};
+    std::vector<uint8_t> rgb2, labels2;
+    r.render(cam, 0.0, &rgb2, &labels2, &turned);
+    // The front face beside the tag and the side face turned toward the camera (normal -y axis).
+    const double c45 = std::cos(M_PI + M_PI / 4), s45 = std::sin(M_PI + M_PI / 4);
+    std::vector<int> reds;
+    for (const auto& q : {std::array<double, 2>{{0.06 * c45 - 0.08 * s45, 0.06 * s45 + 0.08 * c45}},
+                          std::array<double, 2>{{0.10 * s45, -0.10 * c45}}}) {
+      ASSERT_TRUE(project(cam, opts.intrinsics, 1.06 + q[0], q[1], 0.11, &u, &v));
+      const size_t k = std::lround(v) * 640 + std::lround(u);
+      EXPECT_EQ(labels2[k], static_cast<uint8_t>(PixelLabel::kPallet)) << q[0] << " " << q[1];
+      reds.push_back(rgb2[3 * k]);
+    }
+    EXPECT_GT(std::abs(reds[0] - reds[1]), 3);
+  }
+  // Behind a wall: not drawn.
+  for (int cy = 0; cy < g.height(); ++cy) {
+    for (int cx = 480; cx < 490; ++cx) g.setOccupied(cx, cy, true);  // x in [0.8, 0.9)
+  }
+  CameraRenderer r(opts, g, scene);
+  r.render(cam, 0.0, &rgb, &labels);
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), static_cast<uint8_t>(PixelLabel::kPallet)), 0);
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), static_cast<uint8_t>(PixelLabel::kTag)), 0);
 }
 
 // (5) The scene keys of a world YAML, and malformed entries naming the key and the index.

@@ -1,5 +1,5 @@
 // render_camera --world W --pose "x y theta" --out IMG.ppm [--camera-info F] [--seed N] [--no-noise]
-//               [--resolution R] [--urdf F]
+//               [--resolution R] [--urdf F] [--scene F]
 // Renders the simulated camera's image (the simulator's renderer, world and scene) for the
 // robot at pose (x, y, theta) [m, m, rad] in world W (a built-in name or a map YAML, as the
 // simulator's ~world) and writes it as a binary PPM (P6). No roscore. Exit 2 on a bad command
@@ -19,12 +19,13 @@ namespace {
 
 const char* kUsage =
     "usage: render_camera --world W --pose \"x y theta\" --out IMG.ppm [--camera-info F] [--seed N] [--no-noise]\n"
-    "                     [--resolution R] [--urdf F]\n"
+    "                     [--resolution R] [--urdf F] [--scene F]\n"
     "  W: a built-in world (empty, convex, maze, maze_gen, corridor_loop, large_floor) or a map YAML\n"
     "  --camera-info: ROS camera_calibration YAML (default: 640x480, fx = fy = 500, the shipped config)\n"
     "  --seed: noise and exposure seed (default 1); --no-noise: no pixel noise, no exposure change\n"
     "  --resolution: built-in world grid [m] (default 0.01); --urdf: camera mount from this URDF\n"
-    "    (default: camera_link at (0.08, 0, 0.10) on base_link, as mbot_bringup's URDF)\n";
+    "    (default: camera_link at (0.08, 0, 0.10) on base_link, as mbot_bringup's URDF)\n"
+    "  --scene: a scene YAML whose objects (tags, cones, pallets, ...) are added, as the simulator's ~scene_file\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     out_path = a.take("--out");
     const std::string info_path = a.take("--camera-info");
     const std::string urdf_path = a.take("--urdf");
+    const std::string scene_path = a.take("--scene");
     opts.seed = a.integer("--seed", 1);
     const double resolution = a.number("--resolution", 0.01);
     if (a.flag("--no-noise")) {
@@ -75,6 +77,7 @@ int main(int argc, char** argv) {
     pose = {p[0], p[1], p[2]};
     world = makeWorld(world_spec, resolution);
     scene = makeScene(world_spec, world);
+    if (!scene_path.empty()) addSceneObjects(loadSceneYaml(scene_path, "scene file"), &scene);
     int cx, cy;
     if (!world.worldToCell(pose.x, pose.y, &cx, &cy)) {
       throw UsageError("--pose (" + pose_text + ") is outside the world");

@@ -1,7 +1,7 @@
 // The simulated camera: renders what a pinhole camera on the robot sees of the world (floor,
 // walls extruded from the grid, AprilTags with their true tag36h11 patterns, coloured cones,
-// wall patches and floor marks) into an rgb8 image, with optional pixel noise, exposure changes
-// and motion blur. Also: the camera's calibration file (ROS camera_calibration YAML) and its
+// wall patches, floor marks and pallets with their tags, where they are now) into an rgb8
+// image, with optional pixel noise, exposure changes and motion blur. Also: the camera's calibration file (ROS camera_calibration YAML) and its
 // mount on the robot (from the URDF or from four numbers). Core library: no ROS headers.
 #pragma once
 
@@ -85,6 +85,8 @@ struct CameraRendererOptions {
   Rgb floor_colour{150, 138, 120};      ///< a light wooden floor
   Rgb wall_colour{215, 212, 205};       ///< white-ish wall faces
   Rgb background_colour{95, 100, 110};  ///< everything above the walls
+  Rgb pallet_colour{176, 128, 72};      ///< a pallet's wood
+  Rgb pocket_colour{38, 30, 24};        ///< a pallet's fork pocket opening (dark)
   double floor_texture = 6.0;   ///< amplitude of the floor's smooth grain [grey levels], 0 = uniform
   double noise_sigma = 2.0;     ///< Gaussian pixel noise [grey levels], 0 = off
   double exposure_jitter = 0.05;  ///< std dev of the per-frame gain around 1, 0 = off
@@ -98,7 +100,7 @@ struct CameraRendererOptions {
 };
 
 /// Per-pixel surface labels (ground truth for tests and tools).
-enum class PixelLabel : uint8_t { kBackground = 0, kFloor, kWall, kTag, kWallPatch, kFloorMark, kCone };
+enum class PixelLabel : uint8_t { kBackground = 0, kFloor, kWall, kTag, kWallPatch, kFloorMark, kCone, kPallet };
 
 class CameraRenderer {
  public:
@@ -111,11 +113,15 @@ class CameraRenderer {
   /// `rgb` (width * height * 3 bytes, rgb8, row-major, top row first). `yaw_rate` [rad/s] is
   /// the robot's for motion blur. Noise and exposure are drawn from the frame counter's
   /// generator (frame 0, 1, ... of a seed); `labels` (optional) receives the surface of each
-  /// pixel's centre. One call at a time (it uses the renderer's buffers); it only reads
-  /// `world` (the grid, never its distance field) and `scene`, so it may run on another thread
-  /// than the one stepping the simulator.
+  /// pixel's centre. `pallets`: where the scene's pallets are now (one per scene pallet, e.g.
+  /// Simulator::palletStates(); nullptr: all at their resting poses): each is drawn as a box
+  /// (four faces and the top, the bottom when lifted, shaded like the walls) with its pocket's
+  /// openings dark on the front and back faces and its tag 1.5 mm in front of the front face.
+  /// One call at a time (it uses the renderer's buffers); it only reads `world` (the grid,
+  /// never its distance field), `scene` and `pallets`, so it may run on another thread than the
+  /// one stepping the simulator.
   void render(const Transform3& camera, double yaw_rate, std::vector<uint8_t>* rgb,
-              std::vector<uint8_t>* labels = nullptr);
+              std::vector<uint8_t>* labels = nullptr, const std::vector<PalletState>* pallets = nullptr);
 
   const CameraRendererOptions& options() const { return opts_; }
   uint64_t framesRendered() const { return frame_; }
