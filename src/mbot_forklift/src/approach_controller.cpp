@@ -51,7 +51,6 @@ void ApproachController::reset() {
   have_tag_ = false;
   have_t_ = false;
   v_prev_ = w_prev_ = 0.0;
-  turning_at_line_ = false;
 }
 
 void ApproachController::observeTag(double t, const Pose2D& tag_in_base, const Pose2D& odom_at_image) {
@@ -106,18 +105,15 @@ ApproachCommand ApproachController::update(double t, const Pose2D& odom) {
     // At the standoff line: no more forward motion. The yaw can still be fixed in place, the
     // lateral offset cannot.
     if (std::abs(e.lateral) > opts_.lateral_tolerance) {
-      turning_at_line_ = false;
       return stopped(ApproachStatus::kMisaligned, e, since);
     }
-    const double tol = turning_at_line_ ? 0.5 * opts_.yaw_tolerance : opts_.yaw_tolerance;
-    if (std::abs(e.yaw) <= tol) {
-      turning_at_line_ = false;
+    // Turn to within half the tolerance: the check that follows (ALIGN, on a new sighting at
+    // rest) sees the estimate's noise on top, and the forks need the true yaw within tolerance.
+    if (std::abs(e.yaw) <= 0.5 * opts_.yaw_tolerance) {
       return stopped(ApproachStatus::kAligned, e, since);
     }
-    turning_at_line_ = true;
     w = -opts_.yaw_gain * e.yaw;
   } else {
-    turning_at_line_ = false;
     // Polar coordinates of the goal seen from the robot (goal frame: the robot at (x, y, th)).
     const double x = -e.distance, y = e.lateral, th = e.yaw;
     const double alpha = mbot_common::wrapAngle(std::atan2(-y, -x) - th);

@@ -37,7 +37,7 @@ struct ApproachOptions {
 };
 
 /// kNoTag: never seen since reset(). kApproaching: driving (or turning in place at the line).
-/// kAligned: at the standoff within the lateral and yaw tolerances, stopped. kMisaligned: at the
+/// kAligned: at the standoff within the lateral tolerance and half the yaw tolerance, stopped. kMisaligned: at the
 /// standoff line with the lateral offset out of tolerance, stopped (back off and retry).
 /// kLost: not seen for longer than tag_timeout, stopped.
 enum class ApproachStatus { kNoTag, kApproaching, kAligned, kMisaligned, kLost };
@@ -94,7 +94,6 @@ class ApproachController {
   bool have_t_ = false;
   double t_prev_ = 0.0;
   double v_prev_ = 0.0, w_prev_ = 0.0;
-  bool turning_at_line_ = false;
 };
 
 }  // namespace mbot_forklift
