@@ -24,6 +24,7 @@ if(CATKIN_ENABLE_TESTING)
   # files start, and the rostests that need the whole simulator (sim.launch) live here.
   roslaunch_add_file_check(launch)
   catkin_install_python(PROGRAMS
+    test/forklift_check.py
     test/ground_truth_localization_check.py
     test/square_result_check.py
     test/explore_sim_check.py
@@ -46,4 +47,10 @@ if(CATKIN_ENABLE_TESTING)
   # mbot_vision's detectors on the simulated camera.
   add_rostest(test/sim_vision.test)
   add_rostest(test/sim_vision_empty.test)
+  # mbot_forklift's forklift_node on the simulator's lift and pallets.
+  add_rostest(test/forklift_pick_place.test)
+  add_rostest(test/forklift_approach.test)
+  add_rostest(test/forklift_cancel.test)
+  add_rostest(test/forklift_tag_lost.test)
+  add_rostest(test/forklift_jammed_lift.test)
 endif()

@@ -17,6 +17,7 @@
   <exec_depend>mbot_mapping</exec_depend>
   <exec_depend>mbot_planner</exec_depend>
   <exec_depend>mbot_explore</exec_depend>
+  <exec_depend>mbot_forklift</exec_depend>
   <exec_depend>mbot_vision</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -20,6 +20,12 @@
   <!-- vision: true starts tag_detector_node and cone_detector_node (mbot_vision) on the
        simulated camera; tag_sizes: their per-id tag sizes. -->
   <arg name="vision" default="false"/>
+  <arg name="cones" default="true"/>           <!-- with vision: also cone_detector_node -->
+  <!-- forklift: true starts forklift_node (mbot_forklift's forklift.launch) on the simulator's lift;
+       PLACE also needs planner_node and motion_controller_node. scene_file: an extra scene YAML
+       (tags, cones, pallets, ...) added to the world's (mbot_sim's ~scene_file). -->
+  <arg name="forklift" default="false"/>
+  <arg name="scene_file" default=""/>
   <arg name="tag_sizes" default="$(find mbot_vision)/config/tag_sizes.yaml"/>
   <arg name="resolution" default=""/>
   <arg name="unknown_is_wall" default=""/>
@@ -59,6 +65,7 @@
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <arg name="scene_file" value="$(arg scene_file)"/>
   </include>
   <include file="$(find mbot_bringup)/launch/description.launch"/>
   <!-- odom and tf at 50 Hz (sim time): the virtual firmware steps at 220 Hz, which at a 5x
@@ -81,8 +88,9 @@
     <include file="$(find mbot_vision)/launch/tag_detector.launch">
       <arg name="tag_sizes" value="$(arg tag_sizes)"/>
     </include>
-    <include file="$(find mbot_vision)/launch/cone_detector.launch"/>
+    <include if="$(arg cones)" file="$(find mbot_vision)/launch/cone_detector.launch"/>
   </group>
+  <include if="$(arg forklift)" file="$(find mbot_forklift)/launch/forklift.launch"/>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>

@@ -215,6 +215,7 @@ void ForkliftRos::odomCallback(const nav_msgs::Odometry::ConstPtr& msg) {
 }
 
 void ForkliftRos::encoderCallback(const mbot_msgs::LiftEncoder::ConstPtr& msg) {
+  if (ros::Time::now().isZero()) return;  // simulated time has not started: no clock to run the loop on
   const double t = msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec();
   if (have_encoder_ && t <= encoder_time_) {
     if (t < encoder_time_ - 1.0) {  // a restarted clock: start the lift over
