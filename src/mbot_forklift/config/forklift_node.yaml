@@ -47,6 +47,10 @@ axis_tolerance: 0.005  # at the standoff line when closer than this along the ax
 lateral_tolerance: 0.01  # aligned when the lateral offset is within this (ALIGN: 1 cm) (> 0) [m]
 yaw_tolerance: 0.0349  # aligned when the yaw error is within this (ALIGN: 2°), (0, π) [rad]
 tag_timeout: 2.0  # stop (lost) when the tag was not seen for longer than this (> 0) [s]
+max_tag_bearing: 0.5  # keep the tag's outer edge within this bearing from the camera (the turn rate is limited towards it); 0 = off [rad]
+tag_half_width: 0.05  # half the width of what must stay in view (the tag with its white border) [m]
+camera_x: 0.08  # the camera's x in base_link (URDF camera_joint), where the bearing is measured from [m]
+view_gain: 3.0  # turn rate per rad of bearing beyond max_tag_bearing [1/s]
 
 # --- the pick / place machine (PickPlaceMachine) ---
 insert_height: 0.0  # fork height for sliding under the pallet (PICK's LOWER) (≥ 0) [m]
@@ -87,6 +91,7 @@ state_rate: 10.0  # forklift_state, the feedback and the markers, (0, 100] [Hz]
 home_on_start: true  # home the lift when its first encoder message arrives
 encoder_timeout: 0.5  # no forklift/lift_encoder for this long once homed: lift fault (> 0) [s]
 duty_check_time: 0.2  # the link reports duty 0 while the commanded |duty| >= 0.1 this long: lift fault; < lift/homing_stall_time [s]
+camera_timeout: 1.0  # SEARCH turns only while a tag_detections message (any) is at most this old [s]
 odom_timeout: 0.5  # no odom for this long during a task: the robot is stopped until it is back (the phase timeouts keep ... [s]
 tf_timeout: 0.1  # wait this long for tf at an image's stamp (camera -> base) or a place pose's frame, [0, 5] [s]
 plan_tolerance: 0.0  # plan_path tolerance for the run-in pose (0: exactly there) (>= 0) [m]

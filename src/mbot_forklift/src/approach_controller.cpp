@@ -38,7 +38,12 @@ bool ApproachOptions::valid(std::string* why) const {
       .above("lateral_tolerance", lateral_tolerance, 0.0, "m")
       .rangeOpenLow("yaw_tolerance", yaw_tolerance, 0.0, M_PI, "rad")
       .require(yaw_tolerance < M_PI, "yaw_tolerance must be < pi rad")
-      .above("tag_timeout", tag_timeout, 0.0, "s");
+      .above("tag_timeout", tag_timeout, 0.0, "s")
+      .range("max_tag_bearing", max_tag_bearing, 0.0, 0.5 * M_PI, "rad")
+      .require(max_tag_bearing < 0.5 * M_PI, "max_tag_bearing must be < pi/2 rad")
+      .atLeast("tag_half_width", tag_half_width, 0.0, "m")
+      .finite("camera_x", camera_x, "m")
+      .atLeast("view_gain", view_gain, 0.0, "1/s");
   return c.ok();
 }
 
@@ -91,6 +96,23 @@ ApproachCommand ApproachController::stopped(ApproachStatus s, const ApproachErro
   return c;
 }
 
+double ApproachController::keepInView(const Pose2D& odom, double v, double w) const {
+  if (opts_.max_tag_bearing <= 0.0) return w;
+  const Pose2D tag = tagInBase(odom);
+  const double bx = tag.x - opts_.camera_x, by = tag.y;
+  const double r = std::hypot(bx, by);
+  if (bx <= 0.0 || r < 1e-3) return w;
+  const double b = std::atan2(by, bx);
+  // The tag's outer edge: close up the tag is wide and its edge leaves the image first.
+  const double excess = std::abs(b) + std::atan2(opts_.tag_half_width, r) - opts_.max_tag_bearing;
+  if (excess <= 0.0) return w;
+  // The bearing changes at db/dt = -w + v sin(b) / r: turning towards the tag at least this fast
+  // stops it from drifting further out and brings it back.
+  const double s = b > 0.0 ? 1.0 : -1.0;
+  const double w_min = v * std::abs(std::sin(b)) / r + opts_.view_gain * excess;
+  return s * w < w_min ? s * w_min : w;
+}
+
 ApproachCommand ApproachController::update(double t, const Pose2D& odom) {
   if (!have_tag_) return stopped(ApproachStatus::kNoTag, ApproachErrors(), 0.0);
   const double since = std::max(0.0, t - seen_t_);
@@ -125,6 +147,7 @@ ApproachCommand ApproachController::update(double t, const Pose2D& odom) {
       if (dt > 0.0) v = std::min(v, d / dt);  // never past the line within one cycle
     }
     w = opts_.k_alpha * alpha + opts_.k_beta * beta;
+    w = keepInView(odom, v, w);
   }
   w = std::max(-opts_.max_angular, std::min(opts_.max_angular, w));
   if (dt > 0.0) {

@@ -20,6 +20,7 @@ struct ForkliftNodeOptions {
   bool home_on_start = true;             ///< home the lift when its first encoder message arrives
   double encoder_timeout = 0.5;          ///< [s] no forklift/lift_encoder for this long while the lift is driven: lift fault, > 0
   double duty_check_time = 0.2;          ///< [s] the link reports duty 0 while |commanded| >= 0.1 for this long: lift fault ("not applied"), (0, lift/homing_stall_time)
+  double camera_timeout = 1.0;           ///< [s] SEARCH turns only while a tag_detections message is at most this old, > 0
   double odom_timeout = 0.5;             ///< [s] no odom for this long during a task: the robot is stopped and the task waits, > 0
   double tf_timeout = 0.1;               ///< [s] wait this long for tf at an image's stamp (camera -> base_link), [0, 5]
   double plan_tolerance = 0.0;           ///< [m] plan_path tolerance for PLACE's run-in pose (0: exactly there), >= 0
@@ -41,6 +42,7 @@ struct ForkliftNodeOptions {
                  "duty_check_time (" + mbot_common::ParamRecorder::number(duty_check_time) +
                      " s) must be below lift/homing_stall_time (" +
                      mbot_common::ParamRecorder::number(core.lift.homing_stall_time) + " s)")
+        .above("camera_timeout", camera_timeout, 0.0, "s")
         .above("odom_timeout", odom_timeout, 0.0, "s")
         .range("tf_timeout", tf_timeout, 0.0, 5.0, "s")
         .atLeast("plan_tolerance", plan_tolerance, 0.0, "m")
@@ -61,6 +63,7 @@ bool readForkliftNodeOptions(Get&& get, ForkliftNodeOptions* o, std::string* why
   get("home_on_start", &o->home_on_start);
   get("encoder_timeout", &o->encoder_timeout);
   get("duty_check_time", &o->duty_check_time);
+  get("camera_timeout", &o->camera_timeout);
   get("odom_timeout", &o->odom_timeout);
   get("tf_timeout", &o->tf_timeout);
   get("plan_tolerance", &o->plan_tolerance);

@@ -259,6 +259,7 @@ void ForkliftRos::encoderCallback(const mbot_msgs::LiftEncoder::ConstPtr& msg) {
 }
 
 void ForkliftRos::tagCallback(const mbot_msgs::AprilTagDetectionArray::ConstPtr& msg) {
+  detections_time_ = ros::Time::now().toSec();
   if (!active_ || tag_id_ < 0) return;
   for (const auto& d : msg->detections) {
     if (d.id != tag_id_) continue;
@@ -421,6 +422,11 @@ void ForkliftRos::tick(const ros::TimerEvent&) {
   in.odom = odom_;
   in.lift = lift_->status();
   in.cancel = cancel_;
+  in.camera_ok = detections_time_ >= 0.0 && now - detections_time_ <= opts_.camera_timeout;
+  if (!in.camera_ok && machine_->phase() == Phase::kSearch) {
+    ROS_WARN_THROTTLE(2.0, "%s: SEARCH waits: no tag_detections for %.1f s (is tag_detector_node running?)", kNode,
+                      detections_time_ < 0.0 ? 0.0 : now - detections_time_);
+  }
   if (sighting_) {
     in.tag_seen = true;
     in.tag_in_base = sighting_in_base_;

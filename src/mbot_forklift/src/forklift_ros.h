@@ -91,6 +91,7 @@ class ForkliftRos {
   mbot_common::Pose2D sighting_in_base_, sighting_odom_;
   double sighting_time_ = 0.0;
   double last_sighting_wall_ = -1.0;
+  double detections_time_ = -1.0;   ///< [s] ros time of the newest tag_detections message (any)
   mbot_common::Pose2D place_pose_;   ///< PLACE's pallet pose in map_frame
   bool have_place_pose_ = false;
   std::string plan_error_;           ///< why PLACE's plan failed (appended to the result's reason)

@@ -241,7 +241,10 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
         if (approach_.hasTag()) {
           enter(Phase::kApproach, t);
         } else if (timedOut(t, opts_.search_timeout)) {
-          fail(format("tag %d not seen within %.1f s", tag_id_, opts_.search_timeout));
+          fail(format("tag %d not seen within %.1f s%s", tag_id_, opts_.search_timeout,
+                      in.camera_ok ? "" : " (no tag detections arriving)"));
+        } else if (!in.camera_ok) {
+          out.drive = DriveMode::kStop;  // turning blind would turn past the tag
         } else {
           out.drive = DriveMode::kVelocity;
           out.v = 0.0;

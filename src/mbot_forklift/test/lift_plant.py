@@ -7,11 +7,12 @@ Faults on demand through private parameters read every cycle:
   ~jam_height (m, < 0 none): the lift cannot rise above it;
   ~refuse (bool): the link applies no duty and reports 0 (a bridge in firmware mode);
   ~silent (bool): no forklift/lift_encoder messages.
+  ~camera (bool, default true): publish empty tag_detections at 10 Hz (a camera that sees no tag).
 The true height is published on `lift_plant/height` (std_msgs/Float32)."""
 import math
 
 import rospy
-from mbot_msgs.msg import LiftEncoder
+from mbot_msgs.msg import AprilTagDetectionArray, LiftEncoder
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Float32
 
@@ -33,6 +34,8 @@ class Plant:
         self.enc_pub = rospy.Publisher("forklift/lift_encoder", LiftEncoder, queue_size=10)
         self.odom_pub = rospy.Publisher("odom", Odometry, queue_size=10)
         self.height_pub = rospy.Publisher("lift_plant/height", Float32, queue_size=10)
+        self.tags_pub = rospy.Publisher("tag_detections", AprilTagDetectionArray, queue_size=10)
+        self.cycle = 0
         rospy.Subscriber("forklift/lift_pwm", Float32, self.on_pwm)
 
     def ticks(self):
@@ -85,6 +88,12 @@ class Plant:
             o.pose.pose.orientation.w = 1.0
             self.odom_pub.publish(o)
             self.height_pub.publish(Float32(self.height))
+            self.cycle += 1
+            if self.cycle % 10 == 0 and rospy.get_param("~camera", True):
+                tags = AprilTagDetectionArray()
+                tags.header.stamp = stamp
+                tags.header.frame_id = "camera_optical"
+                self.tags_pub.publish(tags)
             try:
                 rate.sleep()
             except rospy.ROSInterruptException:

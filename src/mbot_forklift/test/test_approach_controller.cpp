@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "mbot_forklift/approach_controller.h"
@@ -70,8 +71,11 @@ Pose2D startPose(const ApproachOptions& o, double ahead, double lateral, double 
 }  // namespace
 
 // 36 starts: 0.3 / 0.6 / 1.0 m before the standoff line, lateral +-0.5 / 0.25 / 0 m, yaw +-30 / 0 deg.
+// The law itself: perfect sightings all around, so without the view constraint (some of these
+// starts swing the tag out of any real camera's view: KeepsTheTagInTheCamerasViewFromObliqueStarts).
 TEST(ApproachController, ConvergesFromLateralAndYawOffsetsWithoutOvershootOrOscillation) {
-  const ApproachOptions o;
+  ApproachOptions o;
+  o.max_tag_bearing = 0.0;
   int cases = 0;
   for (double ahead : {0.3, 0.6, 1.0}) {
     for (double lateral : {0.5, -0.5, 0.25, 0.0}) {
@@ -241,4 +245,62 @@ TEST(ApproachController, InvalidGainsAreRejected) {
   EXPECT_FALSE(o.valid(&why));
   EXPECT_NE(why.find("k_beta"), std::string::npos) << why;
   EXPECT_THROW(ApproachController{o}, std::invalid_argument);
+}
+
+// Starts like the pick benchmark's: the tag face 0.8-1.5 m ahead, +-30 deg of bearing, its face
+// turned +-30 deg; a camera with the simulator's view (+-0.57 rad, 0.08 m ahead of base_link).
+// The view constraint keeps the tag in sight all the way (never lost, its outer edge's bearing
+// from the camera never further out than at the start or max_tag_bearing, + 0.02 rad); without it
+// some of these starts lose the tag.
+TEST(ApproachController, KeepsTheTagInTheCamerasViewFromObliqueStarts) {
+  const double kHalfFov = 0.57, kCameraX = 0.08;
+  auto run = [&](const ApproachOptions& o, double dist, double bearing, double yaw_off, double* max_bearing,
+                 double* start_edge) {
+    // SEARCH turns in place until the tag is in view: start with it at most 0.45 rad off.
+    const Pose2D start{0.0, 0.0, bearing - std::max(-0.45, std::min(0.45, bearing))};
+    const double face_yaw = bearing + M_PI + yaw_off;
+    const Pose2D tag{dist * std::cos(bearing), dist * std::sin(bearing), face_yaw};
+    ApproachController c(o);
+    Unicycle robot;
+    robot.pose = start;
+    *max_bearing = 0.0;
+    ApproachStatus status = ApproachStatus::kNoTag;
+    for (double t = 0.0; t < 60.0; t += kDt) {
+      const Pose2D rel = mbot_common::between(robot.pose, tag);
+      const double b = std::atan2(rel.y, rel.x - kCameraX);
+      // The tag's outer edge (a 0.07 m tag with its border: 0.0875 m wide) must be in the image.
+      const double edge = std::abs(b) + std::atan2(0.044, std::hypot(rel.y, rel.x - kCameraX));
+      const Pose2D cam_in_tag = mbot_common::between(tag, robot.pose);
+      const bool seen = rel.x - kCameraX > 0.1 && edge < kHalfFov && cam_in_tag.x > 0.0;
+      if (t == 0.0) *start_edge = edge;
+      if (t > 0.0 && c.hasTag()) *max_bearing = std::max(*max_bearing, edge);
+      if (seen) c.observeTag(t, rel, robot.pose);
+      const ApproachCommand cmd = c.update(t, robot.pose);
+      status = cmd.status;
+      if (status != ApproachStatus::kApproaching && status != ApproachStatus::kNoTag) break;
+      robot.step(cmd.v, cmd.w, kDt);
+    }
+    return status;
+  };
+  ApproachOptions with;
+  ApproachOptions without;
+  without.max_tag_bearing = 0.0;
+  int lost_without = 0, n = 0;
+  for (double dist : {0.8, 1.15, 1.5}) {
+    for (double bearing : {-30.0, 0.0, 30.0}) {
+      for (double yaw_off : {-30.0, 0.0, 30.0}) {
+        SCOPED_TRACE(::testing::Message() << "face " << dist << " m, bearing " << bearing << " deg, yaw " << yaw_off << " deg");
+        double max_b = 0.0, edge0 = 0.0;
+        const ApproachStatus s = run(with, dist, bearing * kDeg, yaw_off * kDeg, &max_b, &edge0);
+        EXPECT_TRUE(s == ApproachStatus::kAligned || s == ApproachStatus::kMisaligned) << approachStatusName(s);
+        // Never further out than where SEARCH left it or the limit.
+        EXPECT_LT(max_b, std::max(edge0, with.max_tag_bearing) + 0.02);
+        double unused = 0.0;
+        if (run(without, dist, bearing * kDeg, yaw_off * kDeg, &unused, &edge0) == ApproachStatus::kLost) ++lost_without;
+        ++n;
+      }
+    }
+  }
+  EXPECT_GT(lost_without, 0) << "no start needs the view constraint: the test shows nothing";
+  std::printf("view constraint: %d of %d starts lose the tag without it\n", lost_without, n);
 }

@@ -34,7 +34,7 @@ TEST(Config, NodeTableHasTheCoreAndTheNodeParameters) {
   mbot_common::ParamRecorder r;
   std::string why;
   ASSERT_TRUE(readForkliftNodeOptions(r, &o, &why)) << why;
-  EXPECT_EQ(r.names().size(), 28u + 14u + 28u + 13u);
+  EXPECT_EQ(r.names().size(), 28u + 18u + 28u + 14u);
 }
 
 TEST(Config, InvalidNodeValuesNameTheParameter) {

@@ -22,7 +22,7 @@ TEST(Params, TablesNameEveryParameterOnceWithValidDefaults) {
   mbot_common::ParamRecorder r;
   std::string why;
   ASSERT_TRUE(readForkliftOptions(r, &o, &why)) << why;
-  EXPECT_EQ(r.names().size(), 28u + 14u + 28u);
+  EXPECT_EQ(r.names().size(), 28u + 18u + 28u);
   EXPECT_EQ(std::set<std::string>(r.names().begin(), r.names().end()).size(), r.names().size());
   EXPECT_EQ(r.values().at("standoff"), "0.25");
   EXPECT_EQ(r.values().at("tag_timeout"), "2");

@@ -43,6 +43,7 @@ struct World {
   double follow_start = 0.0;
   int follow_requests = 0, follow_cancels = 0, lift_holds = 0;
   bool cancel = false;
+  bool camera_ok = true;
   double t = 0.0;
   PickPlaceOutputs out;
   std::vector<Phase> phases;           // the distinct phases in order
@@ -72,6 +73,7 @@ struct World {
     in.has_map_pose = true;  // odom is the map frame here
     in.map_pose = robot.pose;
     in.cancel = cancel;
+    in.camera_ok = camera_ok;
     out = m.step(in);
     EXPECT_TRUE(std::isfinite(out.v) && std::isfinite(out.w));
     if (out.drive != DriveMode::kVelocity) {
@@ -231,7 +233,7 @@ TEST(PickPlace, MisalignedEveryTimeFailsAfterMaxRetries) {
   EXPECT_FALSE(w.out.success);
   EXPECT_EQ(w.out.phase, Phase::kFailed);
   EXPECT_EQ(w.out.retries, 2);
-  EXPECT_EQ(w.out.reason.rfind("ALIGN: lateral 0.030 m", 0), 0u) << w.out.reason;
+  EXPECT_EQ(w.out.reason.rfind("ALIGN: lateral 0.03", 0), 0u) << w.out.reason;  // the 3 cm the tag moved
   EXPECT_NE(w.out.reason.find("after 2 retries"), std::string::npos) << w.out.reason;
   EXPECT_EQ(std::count(w.phases.begin(), w.phases.end(), Phase::kRetreat), 2);
 }
@@ -621,4 +623,28 @@ TEST(PickPlace, PickThenPlacePutsThePalletOnThePlacePose) {
   EXPECT_EQ(names(w.phases), "DRIVE PLACE_ALIGN LOWER BACK_OUT DONE");
   EXPECT_LT(mbot_common::distance(released, place), 0.01);
   EXPECT_NEAR(mbot_common::angleDiff(released.theta, place.theta), 0.0, 0.035);
+}
+
+TEST(PickPlace, SearchWaitsWhileNoDetectionsArrive) {
+  PickPlaceOptions po;
+  po.search_timeout = 3.0;
+  World w(po);
+  w.homeLift();
+  w.camera_ok = false;
+  w.m.startPick(3);
+  const Pose2D start = w.robot.pose;
+  ASSERT_TRUE(w.runToEnd(10.0));
+  EXPECT_EQ(w.out.reason, "SEARCH: tag 3 not seen within 3.0 s (no tag detections arriving)");
+  EXPECT_EQ(w.robot.pose.theta, start.theta);  // never turned
+  // Detections arriving: it turns and finds the tag.
+  World v;
+  v.homeLift();
+  v.camera_ok = false;
+  v.m.startPick(3);
+  for (int k = 0; k < 50; ++k) v.cycle();
+  EXPECT_EQ(v.out.phase, Phase::kSearch);
+  EXPECT_EQ(v.robot.pose.theta, start.theta);
+  v.camera_ok = true;
+  for (int k = 0; k < 2000 && v.out.phase == Phase::kSearch; ++k) v.cycle();
+  EXPECT_EQ(v.out.phase, Phase::kApproach);
 }

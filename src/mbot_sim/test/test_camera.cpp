@@ -57,8 +57,10 @@ struct Detection {
   std::array<std::array<double, 2>, 4> p;
 };
 
-// The real AprilTag 3 detector (tag36h11, full resolution) on the grey version of an rgb8 image.
-std::vector<Detection> detectTags(const std::vector<uint8_t>& rgb, int w, int h) {
+// Runs the real AprilTag 3 detector (tag36h11, full resolution) on the grey version of an rgb8
+// image and calls fn(detection) for each tag found.
+template <typename Fn>
+void forEachDetection(const std::vector<uint8_t>& rgb, int w, int h, Fn&& fn) {
   std::vector<uint8_t> grey(static_cast<size_t>(w) * h);
   for (size_t i = 0; i < grey.size(); ++i) {
     grey[i] = static_cast<uint8_t>(std::lround(0.299 * rgb[3 * i] + 0.587 * rgb[3 * i + 1] + 0.114 * rgb[3 * i + 2]));
@@ -72,20 +74,28 @@ std::vector<Detection> detectTags(const std::vector<uint8_t>& rgb, int w, int h)
   td->nthreads = 1;
   image_u8_t im{w, h, w, grey.data()};
   zarray_t* dets = apriltag_detector_detect(td, &im);
-  std::vector<Detection> out;
   for (int i = 0; i < zarray_size(dets); ++i) {
     apriltag_detection_t* det;
     zarray_get(dets, i, &det);
-    Detection d;
-    d.id = det->id;
-    // AprilTag puts pixel centres at (i + 0.5, j + 0.5) (AprilRobotics/apriltag#121); the
-    // pinhole model here, like OpenCV and camera_info, at integers: shift by half a pixel.
-    for (int k = 0; k < 4; ++k) d.p[k] = {{det->p[k][0] - 0.5, det->p[k][1] - 0.5}};
-    out.push_back(d);
+    fn(det);
   }
   apriltag_detections_destroy(dets);
   apriltag_detector_destroy(td);
   tag36h11_destroy(tf);
+}
+
+// The corners of a detection in the pinhole model's pixel convention. AprilTag puts pixel
+// centres at (i + 0.5, j + 0.5) (AprilRobotics/apriltag#121); the pinhole model here, like
+// OpenCV and camera_info, at integers: shift by half a pixel.
+std::array<std::array<double, 2>, 4> corners(const apriltag_detection_t* det) {
+  std::array<std::array<double, 2>, 4> p;
+  for (int k = 0; k < 4; ++k) p[k] = {{det->p[k][0] - 0.5, det->p[k][1] - 0.5}};
+  return p;
+}
+
+std::vector<Detection> detectTags(const std::vector<uint8_t>& rgb, int w, int h) {
+  std::vector<Detection> out;
+  forEachDetection(rgb, w, h, [&](apriltag_detection_t* det) { out.push_back(Detection{det->id, corners(det)}); });
   return out;
 }
 
@@ -99,27 +109,11 @@ struct PoseDetection {
 };
 
 std::vector<PoseDetection> detectTagPoses(const std::vector<uint8_t>& rgb, const CameraIntrinsics& in, double size) {
-  const int w = in.width, h = in.height;
-  std::vector<uint8_t> grey(static_cast<size_t>(w) * h);
-  for (size_t i = 0; i < grey.size(); ++i) {
-    grey[i] = static_cast<uint8_t>(std::lround(0.299 * rgb[3 * i] + 0.587 * rgb[3 * i + 1] + 0.114 * rgb[3 * i + 2]));
-  }
-  apriltag_family_t* tf = tag36h11_create();
-  apriltag_detector_t* td = apriltag_detector_create();
-  apriltag_detector_add_family(td, tf);
-  td->quad_decimate = 1.0;
-  td->quad_sigma = 0.0;
-  td->refine_edges = 1;
-  td->nthreads = 1;
-  image_u8_t im{w, h, w, grey.data()};
-  zarray_t* dets = apriltag_detector_detect(td, &im);
   std::vector<PoseDetection> out;
-  for (int i = 0; i < zarray_size(dets); ++i) {
-    apriltag_detection_t* det;
-    zarray_get(dets, i, &det);
+  forEachDetection(rgb, in.width, in.height, [&](apriltag_detection_t* det) {
     PoseDetection d;
     d.id = det->id;
-    for (int k = 0; k < 4; ++k) d.p[k] = {{det->p[k][0] - 0.5, det->p[k][1] - 0.5}};  // see detectTags
+    d.p = corners(det);
     // AprilTag's pixel centres are at +0.5: so is its principal point.
     apriltag_detection_info_t info{det, size, in.fx, in.fy, in.cx + 0.5, in.cy + 0.5};
     apriltag_pose_t pose;
@@ -133,10 +127,7 @@ std::vector<PoseDetection> detectTagPoses(const std::vector<uint8_t>& rgb, const
     std::free(pose.R);
     std::free(pose.t);
     out.push_back(d);
-  }
-  apriltag_detections_destroy(dets);
-  apriltag_detector_destroy(td);
-  tag36h11_destroy(tf);
+  });
   return out;
 }
 

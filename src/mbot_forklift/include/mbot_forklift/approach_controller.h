@@ -33,6 +33,10 @@ struct ApproachOptions {
   double lateral_tolerance = 0.01;   ///< [m] aligned when the lateral offset is within this, > 0
   double yaw_tolerance = 0.0349;     ///< [rad] aligned when the yaw error is within this (2 deg), (0, pi)
   double tag_timeout = 2.0;          ///< [s] lost (stop) when the tag was not seen for longer than this, > 0
+  double max_tag_bearing = 0.5;     ///< [rad] keep the tag's outer edge within this bearing from the camera (its half view, minus a margin): the turn rate is limited so that it does not leave, [0, pi/2) (0: off)
+  double tag_half_width = 0.05;     ///< [m] half the width of what must stay in view (the tag with its white border), >= 0
+  double camera_x = 0.08;           ///< [m] the camera's x in base_link (URDF camera_joint), where the bearing is measured from
+  double view_gain = 3.0;           ///< [1/s] turn rate per rad of bearing beyond max_tag_bearing, >= 0
   bool valid(std::string* why) const;
 };
 
@@ -86,6 +90,8 @@ class ApproachController {
 
  private:
   ApproachCommand stopped(ApproachStatus s, const ApproachErrors& e, double since);
+  /// The turn rate `w` limited so that the tag does not leave the camera's view (max_tag_bearing).
+  double keepInView(const mbot_common::Pose2D& odom, double v, double w) const;
 
   ApproachOptions opts_;
   bool have_tag_ = false;

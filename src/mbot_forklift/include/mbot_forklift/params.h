@@ -65,6 +65,10 @@ bool readApproachOptions(Get&& get, ApproachOptions* o, std::string* why) {
   get("lateral_tolerance", &o->lateral_tolerance);
   get("yaw_tolerance", &o->yaw_tolerance);
   get("tag_timeout", &o->tag_timeout);
+  get("max_tag_bearing", &o->max_tag_bearing);
+  get("tag_half_width", &o->tag_half_width);
+  get("camera_x", &o->camera_x);
+  get("view_gain", &o->view_gain);
   return o->valid(why);
 }
 

@@ -106,6 +106,7 @@ struct PickPlaceInputs {
   FollowerStatus follower = FollowerStatus::kIdle;  ///< the path follower now (PLACE's DRIVE)
   bool has_map_pose = false;           ///< map_pose is the robot's pose in the place pose's frame now (PLACE_ALIGN needs it)
   mbot_common::Pose2D map_pose;
+  bool camera_ok = true;               ///< tag detections are arriving (SEARCH only turns while they are)
   bool cancel = false;                 ///< stop the task (CANCELLED)
 };
 
