@@ -79,7 +79,7 @@ drive_timeout: 120.0  # DRIVE timeout (> 0) [s]
 back_out_timeout: 15.0  # BACK_OUT timeout (> 0) [s]
 pallet_depth: 0.12  # pallet footprint depth along its face normal: the footprint centre is half of it behind the tag face (> 0) [m]
 place_run_in: 0.3  # PLACE's path ends this far behind the robot's place pose; PLACE_ALIGN drives the rest (> 0) [m]
-place_lateral_tolerance: 0.02  # PLACE_ALIGN fails when the robot stops further than this across its place pose (> 0) [m]
+place_lateral_tolerance: 0.02  # PLACE_ALIGN backs off and retries (max_retries) when the robot stops further than this across its place pose [m]
 place_align_timeout: 30.0  # PLACE_ALIGN timeout (> 0) [s]
 
 # --- the node ---

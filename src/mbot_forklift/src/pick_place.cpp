@@ -97,8 +97,17 @@ PickPlaceOptions checked(const PickPlaceOptions& o) {
 }
 }  // namespace
 
+namespace {
+// PLACE_ALIGN's controller: the approach's, with the place's lateral tolerance (at the line,
+// aligned needs the yaw too; misaligned is only the lateral offset).
+ApproachOptions placeApproachOptions(ApproachOptions a, const PickPlaceOptions& o) {
+  a.lateral_tolerance = o.place_lateral_tolerance;
+  return a;
+}
+}  // namespace
+
 PickPlaceMachine::PickPlaceMachine(const PickPlaceOptions& opts, const ApproachOptions& approach)
-    : opts_(checked(opts)), approach_(approach), place_approach_(approach) {
+    : opts_(checked(opts)), approach_(approach), place_approach_(placeApproachOptions(approach, opts_)) {
   pallet_in_base_ = Pose2D{approach.standoff - opts_.insertion_depth + 0.5 * opts_.pallet_depth, 0.0, 0.0};
 }
 
@@ -310,7 +319,7 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
       }
       case Phase::kRetreat:
         if (straightStep(t, in.odom, -1.0, opts_.retry_back_off, &out)) {
-          enter(Phase::kApproach, t);
+          enter(task_ == Task::kPlace ? Phase::kPlaceAlign : Phase::kApproach, t);
         } else if (timedOut(t, opts_.retreat_timeout)) {
           fail(format("%.3f m back not driven within %.1f s", opts_.retry_back_off, opts_.retreat_timeout));
         }
@@ -410,12 +419,16 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
         out.distance_to_target = c.errors.rho;
         out.has_errors = true;
         out.errors = c.errors;
-        if (c.status == ApproachStatus::kAligned ||
-            (c.status == ApproachStatus::kMisaligned && std::abs(c.errors.lateral) <= opts_.place_lateral_tolerance)) {
+        if (c.status == ApproachStatus::kAligned) {
           enter(Phase::kLower, t);
+        } else if (c.status == ApproachStatus::kMisaligned && retries_ < opts_.max_retries) {
+          // Back off along the heading and drive onto the place pose again.
+          ++retries_;
+          move_start_ = in.odom;
+          enter(Phase::kRetreat, t);
         } else if (c.status == ApproachStatus::kMisaligned) {
-          fail(format("stopped %.3f m across the place pose (tolerance %.3f m)", c.errors.lateral,
-                      opts_.place_lateral_tolerance));
+          fail(format("stopped %.3f m across the place pose (tolerance %.3f m) after %d retries", c.errors.lateral,
+                      opts_.place_lateral_tolerance, retries_));
         } else if (c.status == ApproachStatus::kLost) {
           fail(format("no robot pose in the place pose's frame for %.1f s", c.since_seen));
         } else if (timedOut(t, opts_.place_align_timeout)) {

@@ -648,3 +648,25 @@ TEST(PickPlace, SearchWaitsWhileNoDetectionsArrive) {
   for (int k = 0; k < 2000 && v.out.phase == Phase::kSearch; ++k) v.cycle();
   EXPECT_EQ(v.out.phase, Phase::kApproach);
 }
+
+TEST(PickPlace, PlaceAlignMisalignedBacksOffAndRetries) {
+  World w;
+  w.homeLift();
+  const Pose2D place{0.8, -0.5, 0.3};
+  const Pose2D robot_place = w.m.robotPlacePose(place);
+  int shifted = 0;
+  w.on_phase = [&](World& x) {
+    // The follower "arrives" 3 cm to the side and just before the place line: at the line, out of
+    // the lateral tolerance, PLACE_ALIGN has to back off and try again.
+    if (x.out.phase == Phase::kPlaceAlign && shifted++ == 0) {
+      x.robot.pose = mbot_common::compose(robot_place, Pose2D{-0.006, 0.03, 0.0});
+    }
+  };
+  w.m.startPlace(place);
+  ASSERT_TRUE(w.runToEnd(200.0));
+  ASSERT_TRUE(w.out.success) << w.out.reason << " phases: " << names(w.phases);
+  EXPECT_EQ(names(w.phases), "DRIVE PLACE_ALIGN RETREAT PLACE_ALIGN LOWER BACK_OUT DONE");
+  EXPECT_EQ(w.out.retries, 1);
+  const Pose2D rel = mbot_common::between(robot_place, w.robot.pose);
+  EXPECT_NEAR(rel.y, 0.0, w.po.place_lateral_tolerance);
+}

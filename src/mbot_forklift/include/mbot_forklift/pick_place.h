@@ -7,7 +7,7 @@
 //                          ^          |
 //                          +- RETREAT + (misaligned: back off and retry, up to max_retries)
 // PLACE:      DRIVE (planner + follower to a run-in pose) -> PLACE_ALIGN (pose control onto the
-//             place pose) -> LOWER -> BACK_OUT -> DONE
+//             place pose; misaligned: RETREAT and again) -> LOWER -> BACK_OUT -> DONE
 // SET_HEIGHT: LIFT -> DONE
 // APPROACH:   SEARCH -> APPROACH -> ALIGN (-> RETREAT -> APPROACH) -> DONE (the approach alone)
 // Any phase -> FAILED (timeout, tag lost, follower failed, lift fault, with a reason naming the
@@ -89,7 +89,7 @@ struct PickPlaceOptions {
   double back_out_timeout = 15.0;     ///< [s] BACK_OUT phase timeout, > 0
   double pallet_depth = 0.12;         ///< [m] pallet footprint depth along its face normal (tag face -> footprint centre = depth / 2), > 0
   double place_run_in = 0.3;          ///< [m] the path ends this far behind the robot's place pose; PLACE_ALIGN drives the rest, > 0
-  double place_lateral_tolerance = 0.02;  ///< [m] PLACE_ALIGN fails when the robot stops further than this across its place pose, > 0
+  double place_lateral_tolerance = 0.02;  ///< [m] PLACE_ALIGN backs off and retries (max_retries) when the robot stops further than this across its place pose, > 0
   double place_align_timeout = 30.0;  ///< [s] PLACE_ALIGN phase timeout, > 0
   bool valid(std::string* why) const;
 };
