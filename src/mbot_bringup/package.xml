@@ -8,10 +8,11 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>roslaunch</build_depend>
-  <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>mbot_common</exec_depend>
-  <exec_depend>mbot_firmware_bridge</exec_depend>
-  <exec_depend>mbot_msgs</exec_depend>
+  <depend>geometry_msgs</depend>
+  <depend>lcm</depend>
+  <depend>mbot_common</depend>
+  <depend>mbot_firmware_bridge</depend>
+  <depend>mbot_msgs</depend>
   <exec_depend>mbot_sim</exec_depend>
   <exec_depend>mbot_localization</exec_depend>
   <exec_depend>mbot_mapping</exec_depend>
@@ -22,15 +23,17 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>nav_msgs</exec_depend>
+  <depend>nav_msgs</depend>
   <exec_depend>robot_state_publisher</exec_depend>
-  <exec_depend>rosbag</exec_depend>
+  <depend>rosbag</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <depend>sensor_msgs</depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
+  <depend>tf2_msgs</depend>
   <exec_depend>tf2_ros</exec_depend>
-  <test_depend>mbot_common</test_depend>
+  <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-yaml</test_depend>
