@@ -314,4 +314,6 @@ TEST(ImportStats, SummaryAndWarningsNameChannelsDamageAndOffsets) {
   EXPECT_TRUE(has("MBOT_ODOMETRY: 1 of 5 messages dropped (first: event 3: non-finite pose)"));
   EXPECT_TRUE(has("MBOT_ENCODERS: the stamps are 1700000000.000 s behind the log time"));
   EXPECT_FALSE(has("MBOT_ODOMETRY: the stamps"));
+  s.stamps_from_log = true;  // --stamps log: the message's utime is not used
+  for (const auto& l : warnings(s)) EXPECT_EQ(l.find("the stamps are"), std::string::npos) << l;
 }

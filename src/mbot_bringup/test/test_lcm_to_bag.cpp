@@ -653,6 +653,20 @@ TEST_F(LcmToBag, EmptyMissingAndForeignFilesAreClearErrors) {
   EXPECT_NE(error(empty).find("is empty"), std::string::npos) << error(empty);
   EXPECT_NE(error(text).find("holds no valid LCM event (23 bytes"), std::string::npos) << error(text);
   EXPECT_NE(error(::testing::TempDir()).find("is a directory"), std::string::npos);
+  // The output is the input: refused before anything is written.
+  const std::string same = tmp("same.log");
+  {
+    LogWriter w(same);
+    w.put("MBOT_ODOMETRY", kT0 + 100, pose(kT0 + 100, 1.0f, 2.0f, 0.5f));
+  }
+  const std::string before = readFile(same);
+  try {
+    convertLcmLog(same, same, LcmImportOptions());
+    ADD_FAILURE() << "no error";
+  } catch (const LcmImportError& e) {
+    EXPECT_NE(std::string(e.what()).find("is the input log itself"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readFile(same), before);
   // An unwritable bag.
   const std::string log = tmp("for_unwritable.log");
   {

@@ -130,6 +130,7 @@ struct ImportStats {
   double max_angle_error = 0.0, max_time_error = 0.0;  ///< [rad], [s] over all scans
   int64_t min_first_beam_offset_us = 0, max_first_beam_offset_us = 0;  ///< times[0] - utime over the scans
   size_t tf_written = 0;
+  bool stamps_from_log = false;                   ///< --stamps log was given
   bool ground_truth_aligned = false;
   mbot_common::Pose2D ground_truth_alignment;     ///< the transform applied to ground truth
   std::vector<std::string> notes;                 ///< other warnings (alignment impossible, ...)

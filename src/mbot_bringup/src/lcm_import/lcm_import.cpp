@@ -263,7 +263,7 @@ std::vector<std::string> warnings(const ImportStats& s) {
       w.push_back(format("%s: %zu of %zu messages dropped (first: %s)", c.first.c_str(), x.dropped, x.events,
                          x.first_problem.c_str()));
     }
-    if (x.written > 0 && std::llabs(x.first_offset_us) > 1000000) {
+    if (!s.stamps_from_log && x.written > 0 && std::llabs(x.first_offset_us) > 1000000) {
       w.push_back(format("%s: the stamps are %.3f s %s the log time (an unsynced clock?); --stamps log uses the "
                          "logger's receive time",
                          c.first.c_str(), 1e-6 * static_cast<double>(std::llabs(x.first_offset_us)),

@@ -271,7 +271,12 @@ ImportStats convertLcmLog(const std::string& input, const std::string& output, c
   struct stat st;
   if (::stat(input.c_str(), &st) != 0) throw LcmImportError("cannot open " + input + ": " + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw LcmImportError(input + " is a directory, not an LCM log");
+  struct stat out_st;
+  if (::stat(output.c_str(), &out_st) == 0 && out_st.st_dev == st.st_dev && out_st.st_ino == st.st_ino) {
+    throw LcmImportError(output + " is the input log itself; give another output path");
+  }
   ImportStats stats;
+  stats.stamps_from_log = opts.stamps == StampSource::kLog;
   stats.input = input;
   stats.output = output;
   stats.file_size = static_cast<int64_t>(st.st_size);
