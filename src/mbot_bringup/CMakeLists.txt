@@ -30,7 +30,7 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_common mbot_firmware_bridge nav_msgs sensor_msgs
+  CATKIN_DEPENDS geometry_msgs mbot_common mbot_firmware_bridge mbot_msgs nav_msgs sensor_msgs
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
