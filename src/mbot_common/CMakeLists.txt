@@ -30,6 +30,7 @@ set(OWN_WARNINGS -Wall -Wextra -Werror)
 # Core library: no ROS (include/mbot_common/ except ros/). Built with its own include directory
 # only, not catkin's; test/test_layering.py checks every package's core for ROS includes.
 add_library(${PROJECT_NAME}_core
+  src/format.cpp
   src/grid_geometry.cpp
   src/params.cpp
   src/pose2d.cpp
@@ -65,6 +66,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(CATKIN_ENABLE_TESTING)
   # Core tests: no roscore, no catkin include directories.
   catkin_add_gtest(test_${PROJECT_NAME}
+    test/test_format.cpp
     test/test_pose2d.cpp
     test/test_grid_geometry.cpp
     test/test_params.cpp

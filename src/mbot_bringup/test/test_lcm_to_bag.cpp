@@ -177,6 +177,18 @@ void writeGoodLog(LogWriter& w) {
   w.put("SLAM_POSE", kT0 + 500000 + kRecvDelay, pose(kT0 + 500000, 0.9f, 2.1f, -0.4f));
 }
 
+/// writeGoodLog into the file `path`: where each event starts, its channel, the event count.
+struct GoodLog {
+  std::vector<int64_t> starts;
+  std::vector<std::string> channels;
+  size_t events = 0;
+};
+GoodLog writeGoodLogFile(const std::string& path) {
+  LogWriter w(path);
+  writeGoodLog(w);
+  return GoodLog{w.starts(), w.channels(), w.size()};  // built before w closes the file
+}
+
 template <class M>
 std::vector<M> readTopic(const std::string& bag_path, const std::string& topic, std::vector<ros::Time>* times = nullptr) {
   rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
@@ -473,14 +485,9 @@ TEST_F(LcmToBag, BadValuesAreDroppedNotWritten) {
 
 TEST_F(LcmToBag, TruncatedLogConvertsTheEventsBeforeTheCut) {
   const std::string log = tmp("truncated.log"), bag = tmp("truncated.bag");
-  std::vector<int64_t> starts;
-  size_t n = 0;
-  {
-    LogWriter w(log);
-    writeGoodLog(w);
-    starts = w.starts();
-    n = w.size();
-  }
+  const GoodLog g = writeGoodLogFile(log);
+  const std::vector<int64_t>& starts = g.starts;
+  const size_t n = g.events;
   const std::string full = readFile(log);
   // Cut in the middle of the last event's data, within its header, within its sync word.
   for (const int64_t cut : {static_cast<int64_t>(full.size()) - 5, starts.back() + 10, starts.back() + 2}) {
@@ -505,16 +512,10 @@ TEST_F(LcmToBag, TruncatedLogConvertsTheEventsBeforeTheCut) {
 
 TEST_F(LcmToBag, GarbageIsSkippedAndReported) {
   const std::string log = tmp("garbage.log"), bag = tmp("garbage.bag");
-  std::vector<int64_t> starts;
-  std::vector<std::string> channels;
-  size_t n = 0;
-  {
-    LogWriter w(log);
-    writeGoodLog(w);
-    starts = w.starts();
-    channels = w.channels();
-    n = w.size();
-  }
+  const GoodLog g = writeGoodLogFile(log);
+  const std::vector<int64_t>& starts = g.starts;
+  const std::vector<std::string>& channels = g.channels;
+  const size_t n = g.events;
   const std::string full = readFile(log);
   const std::string garbage(37, '\x5a');
   // Before the first event: skipped, no event lost.
@@ -549,16 +550,10 @@ TEST_F(LcmToBag, GarbageIsSkippedAndReported) {
 
 TEST_F(LcmToBag, BadEventHeaderIsSkippedToTheNextEvent) {
   const std::string log = tmp("bad_header.log"), bag = tmp("bad_header.bag");
-  std::vector<int64_t> starts;
-  std::vector<std::string> channels;
-  size_t n = 0;
-  {
-    LogWriter w(log);
-    writeGoodLog(w);
-    starts = w.starts();
-    channels = w.channels();
-    n = w.size();
-  }
+  const GoodLog g = writeGoodLogFile(log);
+  const std::vector<int64_t>& starts = g.starts;
+  const std::vector<std::string>& channels = g.channels;
+  const size_t n = g.events;
   ASSERT_EQ(channels[2], "MBOT_ODOMETRY");
   std::string bytes = readFile(log);
   // The channel length of event 2 (after sync, event number and timestamp) becomes 5000 (> 999).

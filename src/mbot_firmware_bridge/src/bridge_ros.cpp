@@ -202,18 +202,9 @@ void BridgeRos::handleImu(const serial::Imu& m) {
   gyro_z_ = m.gyro[2];
   sensor_msgs::Imu imu = imuToMsg(ros::Time::now(), opts_.imu_frame, {{m.gyro[0], m.gyro[1], m.gyro[2]}},
                                   {{m.accel[0], m.accel[1], m.accel[2]}}, opts_.gyro_variance, opts_.accel_variance);
-  // angles_quat is [w, x, y, z].
-  const double qw = m.angles_quat[0], qx = m.angles_quat[1], qy = m.angles_quat[2], qz = m.angles_quat[3];
-  const double norm = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
-  if (std::isfinite(norm) && norm > 0.5 && norm < 1.5) {
-    geometry_msgs::Quaternion q;
-    q.w = qw / norm;
-    q.x = qx / norm;
-    q.y = qy / norm;
-    q.z = qz / norm;
-    const double ov = opts_.orientation_variance;
-    setImuOrientation(q, {{ov, ov, ov}}, &imu);
-  }  // else no orientation estimate (REP 145), as imuToMsg leaves it
+  // angles_quat is [w, x, y, z]; not a rotation: no orientation estimate (REP 145).
+  setImuOrientationWxyz({{m.angles_quat[0], m.angles_quat[1], m.angles_quat[2], m.angles_quat[3]}},
+                        opts_.orientation_variance, &imu);
   imu_pub_.publish(imu);
 }
 

@@ -1,5 +1,7 @@
 #include "mbot_firmware_bridge/ros/msg_conversion.h"
 
+#include <cmath>
+
 #include "mbot_common/ros/msg_conversion.h"
 
 namespace mbot_firmware_bridge {
@@ -52,6 +54,18 @@ void setImuOrientation(const geometry_msgs::Quaternion& q, const std::array<doub
                        sensor_msgs::Imu* msg) {
   msg->orientation = q;
   for (int i = 0; i < 3; ++i) msg->orientation_covariance[4 * i] = variance[i];
+}
+
+bool setImuOrientationWxyz(const std::array<double, 4>& wxyz, double variance, sensor_msgs::Imu* msg) {
+  const double norm = std::sqrt(wxyz[0] * wxyz[0] + wxyz[1] * wxyz[1] + wxyz[2] * wxyz[2] + wxyz[3] * wxyz[3]);
+  if (!(std::isfinite(norm) && norm > 0.5 && norm < 1.5)) return false;
+  geometry_msgs::Quaternion q;
+  q.w = wxyz[0] / norm;
+  q.x = wxyz[1] / norm;
+  q.y = wxyz[2] / norm;
+  q.z = wxyz[3] / norm;
+  setImuOrientation(q, {{variance, variance, variance}}, msg);
+  return true;
 }
 
 nav_msgs::Odometry odometryToMsg(const ros::Time& stamp, const std::string& frame, const std::string& child_frame,

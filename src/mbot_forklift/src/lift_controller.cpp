@@ -2,23 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
 
+#include "mbot_common/format.h"
 #include "mbot_common/params.h"
 
 namespace mbot_forklift {
 
 namespace {
-std::string format(const char* fmt, ...) {
-  char buf[256];
-  va_list ap;
-  va_start(ap, fmt);
-  std::vsnprintf(buf, sizeof(buf), fmt, ap);
-  va_end(ap);
-  return buf;
-}
+using mbot_common::formatString;
 double clampAbs(double v, double m) { return std::max(-m, std::min(m, v)); }
 }  // namespace
 
@@ -125,7 +118,7 @@ TargetResult LiftController::setTarget(double height, std::string* note) {
     h = std::max(opts_.min_height, std::min(opts_.max_height, h));
     r = TargetResult::kClamped;
     if (note)
-      *note = format("target %.4f m outside the soft limits [%.4f, %.4f] m: clamped to %.4f m", height, opts_.min_height,
+      *note = formatString("target %.4f m outside the soft limits [%.4f, %.4f] m: clamped to %.4f m", height, opts_.min_height,
                      opts_.max_height, h);
   } else if (note) {
     note->clear();
@@ -218,14 +211,14 @@ double LiftController::update(double t, int64_t encoder_ticks, bool loaded) {
       // Guards on the interval that just ended, driven by the previous duty.
       const double drive = duty_ - (loaded ? opts_.gravity_duty : 0.0);
       if (stalled(t, encoder_ticks, std::abs(duty_), opts_.stall_duty, opts_.stall_speed, opts_.stall_time)) {
-        out = fault(format("stall: |duty| >= %.2f with no motion for %.2f s at %.4f m (jammed or overloaded)",
+        out = fault(formatString("stall: |duty| >= %.2f with no motion for %.2f s at %.4f m (jammed or overloaded)",
                            opts_.stall_duty, opts_.stall_time, height_));
         break;
       }
       if (std::abs(drive) >= opts_.reverse_duty && (drive > 0 ? speed_ : -speed_) < -opts_.reverse_speed) {
         if (reverse_since_ < 0.0) reverse_since_ = t_prev_;
         if (t - reverse_since_ >= opts_.reverse_time - 1e-9) {
-          out = fault(format("wrong polarity: driven %s but moving %s at %.4f m/s for %.2f s (motor or encoder reversed)",
+          out = fault(formatString("wrong polarity: driven %s but moving %s at %.4f m/s for %.2f s (motor or encoder reversed)",
                              drive > 0 ? "up" : "down", drive > 0 ? "down" : "up", speed_, opts_.reverse_time));
           break;
         }
@@ -234,12 +227,12 @@ double LiftController::update(double t, int64_t encoder_ticks, bool loaded) {
       }
       if (height_ > opts_.max_height + opts_.limit_margin ||
           (height_ < opts_.min_height - opts_.limit_margin && speed_ < -opts_.reverse_speed)) {
-        out = fault(format("height %.4f m beyond the soft limits [%.4f, %.4f] m", height_, opts_.min_height,
+        out = fault(formatString("height %.4f m beyond the soft limits [%.4f, %.4f] m", height_, opts_.min_height,
                            opts_.max_height));
         break;
       }
       if (state_ == LiftState::kMoving && t > move_deadline_) {
-        out = fault(format("move timeout: target %.4f m not reached within %.1f s (at %.4f m)", target_,
+        out = fault(formatString("move timeout: target %.4f m not reached within %.1f s (at %.4f m)", target_,
                            move_deadline_ - move_start_, height_));
         break;
       }
@@ -260,7 +253,7 @@ double LiftController::homingStep(double t, int64_t ticks) {
   if (speed_ > opts_.reverse_speed) {
     if (reverse_since_ < 0.0) reverse_since_ = t_prev_;
     if (t - reverse_since_ >= opts_.reverse_time - 1e-9)
-      return fault(format("homing: wrong polarity: driven down but moving up at %.4f m/s (motor or encoder reversed)",
+      return fault(formatString("homing: wrong polarity: driven down but moving up at %.4f m/s (motor or encoder reversed)",
                           speed_));
   } else {
     reverse_since_ = -1.0;
@@ -275,7 +268,7 @@ double LiftController::homingStep(double t, int64_t ticks) {
     return 0.0;
   }
   if (t - homing_start_ > opts_.homing_timeout)
-    return fault(format("homing: bottom stop not found within %.1f s", opts_.homing_timeout));
+    return fault(formatString("homing: bottom stop not found within %.1f s", opts_.homing_timeout));
   return -opts_.homing_duty;
 }
 

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
 
+#include "mbot_common/format.h"
 #include "mbot_common/params.h"
 
 namespace mbot_forklift {
@@ -13,14 +13,7 @@ namespace mbot_forklift {
 using mbot_common::Pose2D;
 
 namespace {
-std::string format(const char* fmt, ...) {
-  char buf[320];
-  va_list ap;
-  va_start(ap, fmt);
-  std::vsnprintf(buf, sizeof(buf), fmt, ap);
-  va_end(ap);
-  return buf;
-}
+using mbot_common::formatString;
 constexpr double kRadToDeg = 180.0 / M_PI;
 }  // namespace
 
@@ -250,7 +243,7 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
         if (approach_.hasTag()) {
           enter(Phase::kApproach, t);
         } else if (timedOut(t, opts_.search_timeout)) {
-          fail(format("tag %d not seen within %.1f s%s", tag_id_, opts_.search_timeout,
+          fail(formatString("tag %d not seen within %.1f s%s", tag_id_, opts_.search_timeout,
                       in.camera_ok ? "" : " (no tag detections arriving)"));
         } else if (!in.camera_ok) {
           out.drive = DriveMode::kStop;  // turning blind would turn past the tag
@@ -266,11 +259,11 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
         out.has_errors = true;
         out.errors = c.errors;
         if (c.status == ApproachStatus::kLost) {
-          fail(format("tag %d lost for %.1f s", tag_id_, c.since_seen));
+          fail(formatString("tag %d lost for %.1f s", tag_id_, c.since_seen));
         } else if (c.status == ApproachStatus::kAligned || c.status == ApproachStatus::kMisaligned) {
           enter(Phase::kAlign, t);
         } else if (timedOut(t, opts_.approach_timeout)) {
-          fail(format("standoff not reached within %.1f s (%.3f m to go)", opts_.approach_timeout, c.errors.rho));
+          fail(formatString("standoff not reached within %.1f s (%.3f m to go)", opts_.approach_timeout, c.errors.rho));
         } else {
           out.drive = DriveMode::kVelocity;
           out.v = c.v;
@@ -295,7 +288,7 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
               enter(Phase::kLower, t);
             }
           } else if (retries_ >= opts_.max_retries) {
-            fail(format("lateral %.3f m, yaw %.1f deg, %.3f m to the standoff line out of tolerance "
+            fail(formatString("lateral %.3f m, yaw %.1f deg, %.3f m to the standoff line out of tolerance "
                         "(%.3f m, %.1f deg) after %d retries",
                         e.lateral, e.yaw * kRadToDeg, e.distance, ao.lateral_tolerance, ao.yaw_tolerance * kRadToDeg,
                         retries_));
@@ -311,9 +304,9 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
             }
           }
         } else if (t - std::max(last_seen_, phase_start_) > ao.tag_timeout) {
-          fail(format("tag %d lost for %.1f s", tag_id_, t - std::max(last_seen_, phase_start_)));
+          fail(formatString("tag %d lost for %.1f s", tag_id_, t - std::max(last_seen_, phase_start_)));
         } else if (timedOut(t, opts_.align_timeout)) {
-          fail(format("no sighting at rest within %.1f s", opts_.align_timeout));
+          fail(formatString("no sighting at rest within %.1f s", opts_.align_timeout));
         }
         break;
       }
@@ -321,7 +314,7 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
         if (straightStep(t, in.odom, -1.0, opts_.retry_back_off, &out)) {
           enter(task_ == Task::kPlace ? Phase::kPlaceAlign : Phase::kApproach, t);
         } else if (timedOut(t, opts_.retreat_timeout)) {
-          fail(format("%.3f m back not driven within %.1f s", opts_.retry_back_off, opts_.retreat_timeout));
+          fail(formatString("%.3f m back not driven within %.1f s", opts_.retry_back_off, opts_.retreat_timeout));
         }
         break;
       case Phase::kLower:
@@ -363,7 +356,7 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
             phase_ = Phase::kDone;
           }
         } else if (timedOut(t, phase_ == Phase::kLower ? opts_.lower_timeout : opts_.lift_timeout)) {
-          fail(format("lift not at %.3f m within %.1f s (at %.3f m, %s)", lift_requested_,
+          fail(formatString("lift not at %.3f m within %.1f s (at %.3f m, %s)", lift_requested_,
                       phase_ == Phase::kLower ? opts_.lower_timeout : opts_.lift_timeout, in.lift.height,
                       liftStateName(in.lift.state)));
         }
@@ -373,14 +366,14 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
         if (straightStep(t, in.odom, 1.0, opts_.insertion_depth, &out)) {
           enter(Phase::kLift, t);
         } else if (timedOut(t, opts_.insert_timeout)) {
-          fail(format("%.3f m forward not driven within %.1f s", opts_.insertion_depth, opts_.insert_timeout));
+          fail(formatString("%.3f m forward not driven within %.1f s", opts_.insertion_depth, opts_.insert_timeout));
         }
         break;
       case Phase::kBackOut:
         if (straightStep(t, in.odom, -1.0, opts_.back_out_distance, &out)) {
           phase_ = Phase::kDone;
         } else if (timedOut(t, opts_.back_out_timeout)) {
-          fail(format("%.3f m back not driven within %.1f s", opts_.back_out_distance, opts_.back_out_timeout));
+          fail(formatString("%.3f m back not driven within %.1f s", opts_.back_out_distance, opts_.back_out_timeout));
         }
         break;
       case Phase::kDrive:
@@ -399,7 +392,7 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
           fail("the follower failed to reach the place pose");
           out.drive = DriveMode::kStop;
         } else if (timedOut(t, opts_.drive_timeout)) {
-          fail(format("place pose not reached within %.1f s", opts_.drive_timeout));
+          fail(formatString("place pose not reached within %.1f s", opts_.drive_timeout));
           out.follow_cancel = true;
           out.drive = DriveMode::kStop;
         }
@@ -427,12 +420,12 @@ PickPlaceOutputs PickPlaceMachine::step(const PickPlaceInputs& in) {
           move_start_ = in.odom;
           enter(Phase::kRetreat, t);
         } else if (c.status == ApproachStatus::kMisaligned) {
-          fail(format("stopped %.3f m across the place pose (tolerance %.3f m) after %d retries", c.errors.lateral,
+          fail(formatString("stopped %.3f m across the place pose (tolerance %.3f m) after %d retries", c.errors.lateral,
                       opts_.place_lateral_tolerance, retries_));
         } else if (c.status == ApproachStatus::kLost) {
-          fail(format("no robot pose in the place pose's frame for %.1f s", c.since_seen));
+          fail(formatString("no robot pose in the place pose's frame for %.1f s", c.since_seen));
         } else if (timedOut(t, opts_.place_align_timeout)) {
-          fail(format("place pose not reached within %.1f s (%.3f m to go)", opts_.place_align_timeout, c.errors.rho));
+          fail(formatString("place pose not reached within %.1f s (%.3f m to go)", opts_.place_align_timeout, c.errors.rho));
         } else {
           out.drive = DriveMode::kVelocity;
           out.v = c.v;

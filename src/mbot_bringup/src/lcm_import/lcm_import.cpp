@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cinttypes>
-#include <cstdarg>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <sstream>
+
+#include "mbot_common/format.h"
 
 namespace mbot_bringup {
 
@@ -160,17 +161,9 @@ ExitCode exitCodeFor(const ImportStats& s) {
 
 namespace {
 
-std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-std::string format(const char* fmt, ...) {
-  char buf[1024];
-  va_list ap;
-  va_start(ap, fmt);
-  std::vsnprintf(buf, sizeof(buf), fmt, ap);
-  va_end(ap);
-  return buf;
-}
+using mbot_common::formatString;
 
-std::string seconds(int64_t us) { return format("%.6f", 1e-6 * static_cast<double>(us)); }
+std::string seconds(int64_t us) { return formatString("%.6f", 1e-6 * static_cast<double>(us)); }
 
 const char* damageName(LogDamage::Kind k) {
   switch (k) {
@@ -188,16 +181,16 @@ std::string formatSummary(const ImportStats& s) {
   o << "lcm_to_bag: " << s.input << " -> " << s.output << ": " << s.events << " events read, " << s.written()
     << " messages written (+" << s.tf_written << " on /tf)\n";
   if (s.events > 0) {
-    o << format("  log time %s .. %s (%.3f s)\n", seconds(s.first_log_us).c_str(), seconds(s.last_log_us).c_str(),
+    o << formatString("  log time %s .. %s (%.3f s)\n", seconds(s.first_log_us).c_str(), seconds(s.last_log_us).c_str(),
                 1e-6 * static_cast<double>(s.last_log_us - s.first_log_us));
   }
-  o << format("  %-20s %-18s %-20s %8s %8s %8s %8s  %s\n", "channel", "type", "topic", "events", "written", "dropped",
+  o << formatString("  %-20s %-18s %-20s %8s %8s %8s %8s  %s\n", "channel", "type", "topic", "events", "written", "dropped",
               "bad", "stamps [s]");
   for (const auto& c : s.channels) {
     const ChannelStats& x = c.second;
     if (x.type.empty()) continue;
     const std::string span = x.written > 0 ? seconds(x.first_stamp_us) + " .. " + seconds(x.last_stamp_us) : "-";
-    o << format("  %-20s %-18s %-20s %8zu %8zu %8zu %8zu  %s\n", c.first.c_str(), x.type.c_str(),
+    o << formatString("  %-20s %-18s %-20s %8zu %8zu %8zu %8zu  %s\n", c.first.c_str(), x.type.c_str(),
                 x.topic.empty() ? "-" : x.topic.c_str(), x.events, x.written, x.dropped, x.undecodable, span.c_str());
   }
   const auto skipped = s.skippedChannels();
@@ -207,16 +200,16 @@ std::string formatSummary(const ImportStats& s) {
     o << "\n";
   }
   if (s.scans > 0) {
-    o << format("  LIDAR: %zu scans, %zu with unevenly spaced beams; first beam at utime %+.6f .. %+.6f s\n", s.scans,
+    o << formatString("  LIDAR: %zu scans, %zu with unevenly spaced beams; first beam at utime %+.6f .. %+.6f s\n", s.scans,
                 s.uneven_scans, 1e-6 * static_cast<double>(s.min_first_beam_offset_us),
                 1e-6 * static_cast<double>(s.max_first_beam_offset_us));
   }
   if (s.ground_truth_aligned) {
-    o << format("  ground truth aligned to the first odometry pose by (%.4f m, %.4f m, %.4f rad)\n",
+    o << formatString("  ground truth aligned to the first odometry pose by (%.4f m, %.4f m, %.4f rad)\n",
                 s.ground_truth_alignment.x, s.ground_truth_alignment.y, s.ground_truth_alignment.theta);
   }
   for (const auto& d : s.damage) {
-    o << format("  damage: %s at byte %" PRId64 " (%" PRId64 " bytes) after %zu valid events\n", damageName(d.kind),
+    o << formatString("  damage: %s at byte %" PRId64 " (%" PRId64 " bytes) after %zu valid events\n", damageName(d.kind),
                 d.offset, d.bytes, d.events_before);
   }
   return o.str();
@@ -225,7 +218,7 @@ std::string formatSummary(const ImportStats& s) {
 std::vector<std::string> warnings(const ImportStats& s) {
   std::vector<std::string> w;
   if (s.uneven_scans > 0) {
-    w.push_back(format(
+    w.push_back(formatString(
         "LIDAR: %zu of %zu scans have unevenly spaced beams (angle: %zu scans, %zu beams, up to %.3f deg off; "
         "time: %zu scans, %zu beams, up to %.3f ms off); a LaserScan places beam i at angle_min + i * angle_increment "
         "and stamp + i * time_increment, so those beams are off by that much",
@@ -240,15 +233,15 @@ std::vector<std::string> warnings(const ImportStats& s) {
   }
   for (const auto& d : s.damage) {
     if (d.kind == LogDamage::kTruncatedTail) {
-      w.push_back(format("the log is truncated: stopped at byte %" PRId64 " of %" PRId64 " after %zu valid events "
+      w.push_back(formatString("the log is truncated: stopped at byte %" PRId64 " of %" PRId64 " after %zu valid events "
                          "(the last %" PRId64 " bytes hold no complete event)",
                          d.offset, s.file_size, d.events_before, d.bytes));
     } else if (d.kind == LogDamage::kGarbage) {
-      w.push_back(format("the log is damaged: %" PRId64 " bytes of garbage at byte %" PRId64
+      w.push_back(formatString("the log is damaged: %" PRId64 " bytes of garbage at byte %" PRId64
                          " (after %zu valid events) skipped to the next event",
                          d.bytes, d.offset, d.events_before));
     } else {
-      w.push_back(format("the log is damaged: %" PRId64 " bytes from byte %" PRId64
+      w.push_back(formatString("the log is damaged: %" PRId64 " bytes from byte %" PRId64
                          " (after %zu valid events) hold no readable event (an invalid event header, or garbage or "
                          "a wrong length after an event); skipped to the next valid event",
                          d.bytes, d.offset, d.events_before));
@@ -257,14 +250,14 @@ std::vector<std::string> warnings(const ImportStats& s) {
   for (const auto& c : s.channels) {
     const ChannelStats& x = c.second;
     if (x.undecodable > 0) {
-      w.push_back(format("%s: %zu of %zu events are not a valid %s, skipped (first: %s)", c.first.c_str(),
+      w.push_back(formatString("%s: %zu of %zu events are not a valid %s, skipped (first: %s)", c.first.c_str(),
                          x.undecodable, x.events, x.type.c_str(), x.first_problem.c_str()));
     } else if (x.dropped > 0) {
-      w.push_back(format("%s: %zu of %zu messages dropped (first: %s)", c.first.c_str(), x.dropped, x.events,
+      w.push_back(formatString("%s: %zu of %zu messages dropped (first: %s)", c.first.c_str(), x.dropped, x.events,
                          x.first_problem.c_str()));
     }
     if (!s.stamps_from_log && x.written > 0 && std::llabs(x.first_offset_us) > 1000000) {
-      w.push_back(format("%s: the stamps are %.3f s %s the log time (an unsynced clock?); --stamps log uses the "
+      w.push_back(formatString("%s: the stamps are %.3f s %s the log time (an unsynced clock?); --stamps log uses the "
                          "logger's receive time",
                          c.first.c_str(), 1e-6 * static_cast<double>(std::llabs(x.first_offset_us)),
                          x.first_offset_us < 0 ? "behind" : "ahead of"));

@@ -90,17 +90,8 @@ bool imuToRos(const mbot_lcm_msgs::mbot_imu_t& m, int64_t stamp_us, const LcmImp
   sensor_msgs::Imu out = mbot_firmware_bridge::imuToMsg(t, opts.imu_frame, {{m.gyro[0], m.gyro[1], m.gyro[2]}},
                                                          {{m.accel[0], m.accel[1], m.accel[2]}}, opts.gyro_variance,
                                                          opts.accel_variance);
-  const double qw = m.angles_quat[0], qx = m.angles_quat[1], qy = m.angles_quat[2], qz = m.angles_quat[3];
-  const double norm = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
-  if (std::isfinite(norm) && norm > 0.5 && norm < 1.5) {
-    geometry_msgs::Quaternion q;
-    q.w = qw / norm;
-    q.x = qx / norm;
-    q.y = qy / norm;
-    q.z = qz / norm;
-    const double ov = opts.orientation_variance;
-    mbot_firmware_bridge::setImuOrientation(q, {{ov, ov, ov}}, &out);
-  }
+  mbot_firmware_bridge::setImuOrientationWxyz({{m.angles_quat[0], m.angles_quat[1], m.angles_quat[2], m.angles_quat[3]}},
+                                              opts.orientation_variance, &out);
   *imu = out;
   return true;
 }

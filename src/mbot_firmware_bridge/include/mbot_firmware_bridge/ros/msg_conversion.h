@@ -35,6 +35,10 @@ sensor_msgs::Imu imuToMsg(const ros::Time& stamp, const std::string& frame, cons
 /// Sets the orientation `q` with the diagonal covariance `variance` (roll, pitch, yaw).
 void setImuOrientation(const geometry_msgs::Quaternion& q, const std::array<double, 3>& variance,
                        sensor_msgs::Imu* msg);
+/// The firmware's orientation estimate `wxyz` ([w, x, y, z], as MBot's angles_quat), normalised,
+/// with `variance` on each axis; false (the message keeps "no orientation", REP 145) when its norm
+/// is not finite or not within [0.5, 1.5] (not a rotation).
+bool setImuOrientationWxyz(const std::array<double, 4>& wxyz, double variance, sensor_msgs::Imu* msg);
 
 /// An Odometry of the planar pose `pose` of `child_frame` in `frame` with forward speed `v`
 /// [m/s] and yaw rate `w` [rad/s]; covariances zero (see setDiagonalCovariance).
