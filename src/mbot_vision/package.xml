@@ -2,7 +2,7 @@
 <package format="2">
   <name>mbot_vision</name>
   <version>0.1.0</version>
-  <description>Camera perception of the MBot (rospy): AprilTag detection with pose and covariance, coloured-cone detection with map positions and a cone registry, and offline command-line detectors.</description>
+  <description>Camera perception of the MBot (rospy): a V4L2 / OpenCV camera driver with a calibration file, AprilTag detection with pose and covariance, coloured-cone detection with map positions and a cone registry, and offline command-line detectors.</description>
   <maintainer email="mbot@example.org">MBot workspace team</maintainer>
   <license>BSD-3-Clause</license>
 
@@ -23,5 +23,7 @@
   <exec_depend>visualization_msgs</exec_depend>
   <test_depend>python3-onnx</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>rosnode</test_depend>
   <test_depend>rostest</test_depend>
 </package>

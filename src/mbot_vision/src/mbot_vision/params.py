@@ -89,8 +89,27 @@ CONE_DETECTOR_PARAMS = (
     Param("onnx_nms", 0.45, "double", "", "IoU threshold of the non-maximum suppression"),
 )
 
+# -- camera_node (the V4L2 / OpenCV camera driver) -------------------------------------------
+CAMERA_NODE_PARAMS = (
+    Param("device", "0", "string", "",
+          "a V4L2 device index (`0`) or `/dev/videoN` path, or a video file / image sequence (`frame_%04d.png`) to replay"),
+    Param("calibration_file", "", "string", "",
+          "camera_calibration YAML (camera_info_manager's format); empty: uncalibrated, camera_info all zeros but the size"),
+    Param("width", 640, "int", "px", "frame width requested from a device, >= 0 (0: the device's default)"),
+    Param("height", 480, "int", "px", "frame height requested from a device, >= 0 (0: the device's default)"),
+    Param("fps", 30.0, "double", "Hz",
+          "frame rate requested from a device, and the replay rate of a file, >= 0 (0: the device's / file's own)"),
+    Param("fourcc", "", "string", "", "pixel format requested from a device (`MJPG`, `YUYV`, ...); empty: the device's default"),
+    Param("frame_id", "camera_optical", "string", "", "frame_id of image_raw and camera_info (the URDF's optical frame)"),
+    Param("reopen_period", 2.0, "double", "s",
+          "a source that cannot be opened or stops delivering frames is reopened this often, > 0 (a file: replayed again)"),
+    Param("scale_calibration", False, "bool", "",
+          "frames of another size than the calibration's: scale K and P when the aspect ratio agrees (else: frames dropped)"),
+)
+
 # node executable -> its table
 TABLES = {
     "tag_detector_node": TAG_DETECTOR_PARAMS,
     "cone_detector_node": CONE_DETECTOR_PARAMS,
+    "camera_node": CAMERA_NODE_PARAMS,
 }
