@@ -21,10 +21,12 @@ test: build
 # The main job: autonomous exploration of the simulated maze (SLAM, planner, Pure Pursuit,
 # frontiers) until COMPLETE or FAILED; a table and demo_output/ (map, map + paths PNG, rviz
 # screenshot, report.json). SPEEDUP=1 for real time, WORLD= another world, DEMO=square the
-# stage-one square drive (see tools/run_demo.sh for every variable).
+# stage-one square drive, MISSION=event1 the competition's Event 1 (see tools/run_demo.sh for
+# every variable).
 DEMO ?= explore
+MISSION ?=
 demo: build
-	DEMO="$(DEMO)" bash tools/run_demo.sh
+	DEMO="$(DEMO)" MISSION="$(MISSION)" bash tools/run_demo.sh
 
 bench: build
 	bash tools/run_bench.sh

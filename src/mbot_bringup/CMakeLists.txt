@@ -98,6 +98,10 @@ catkin_install_python(PROGRAMS
   scripts/ground_truth_localization
   scripts/plot_exploration
   scripts/static_tf
+  scripts/teleop_keyboard
+  scripts/lidar_driver
+  scripts/replay_report
+  scripts/event1
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(PROGRAMS scripts/record_bag.sh
@@ -108,7 +112,16 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # mbot_bringup is the top of the stack: it depends on every package whose nodes its launch
   # files start, and the rostests that need the whole simulator (sim.launch) live here.
-  roslaunch_add_file_check(launch)
+  # Every launch file with its defaults; replay.launch needs its bag (any path: the check does not open it).
+  file(GLOB _launch_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} launch/*.launch)
+  list(REMOVE_ITEM _launch_files launch/replay.launch)
+  foreach(_launch ${_launch_files})
+    roslaunch_add_file_check(${_launch})
+  endforeach()
+  roslaunch_add_file_check(launch/replay.launch bag:=/tmp/replay_check.bag)
+  roslaunch_add_file_check(launch/replay.launch bag:=/tmp/replay_check.bag mode:=localization map:=/tmp/m.yaml)
+  roslaunch_add_file_check(launch/robot.launch mode:=navigation map:=/tmp/m.yaml)
+  roslaunch_add_file_check(launch/sim.launch mode:=explore)
   # lcm_to_bag: the core without ROS, then the conversion on LCM logs the test writes itself.
   catkin_add_gtest(test_lcm_import test/test_lcm_import.cpp)
   target_link_libraries(test_lcm_import ${PROJECT_NAME}_core gtest_main)
@@ -134,6 +147,10 @@ if(CATKIN_ENABLE_TESTING)
     test/maze_follow_check.py
     test/sim_vision_check.py
     test/square_drive_check.py
+    test/mode_check.py
+    test/replay_check.py
+    test/rviz_check.py
+    test/event1_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/ground_truth_localization.test)
   add_rostest(test/square_gyrodometry.test)
@@ -155,4 +172,16 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/forklift_cancel.test)
   add_rostest(test/forklift_tag_lost.test)
   add_rostest(test/forklift_jammed_lift.test)
+  # robot.launch / sim.launch in each mode, replay.launch, the rviz views.
+  add_rostest(test/robot_mode.test)
+  add_rostest(test/sim_mode_teleop.test)
+  add_rostest(test/sim_mode_slam.test)
+  add_rostest(test/sim_mode_localization.test)
+  add_rostest(test/sim_mode_navigation.test)
+  add_rostest(test/sim_mode_explore.test)
+  add_rostest(test/replay_slam.test)
+  add_rostest(test/replay_localization.test)
+  add_rostest(test/rviz_mapping.test)
+  # the competition missions
+  add_rostest(test/event1.test)
 endif()

@@ -50,6 +50,7 @@
 
   <!-- Simulator, robot model, odometry; map -> odom comes from SLAM. -->
   <include file="$(find mbot_bringup)/launch/sim.launch">
+    <arg name="mode" value="none"/>  <!-- this file brings its own stack -->
     <arg name="world" value="$(arg world)"/>
     <arg name="speedup" value="$(arg speedup)"/>
     <arg name="seed" value="$(arg seed)"/>

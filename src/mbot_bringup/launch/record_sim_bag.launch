@@ -14,6 +14,7 @@
   <arg name="waypoints" default="[[0.0, -1.2], [1.2, -1.2], [1.2, -0.6], [1.8, -0.6], [1.8, 0.0], [1.2, 0.0], [1.2, 0.6], [0.0, 0.6], [0.0, 1.2], [1.8, 1.2], [1.8, 0.6], [2.4, 0.6], [2.4, 1.2], [2.4, -1.2]]"/>
 
   <include file="$(find mbot_bringup)/launch/sim.launch">
+    <arg name="mode" value="none"/>  <!-- this file brings its own stack -->
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="speedup" value="$(arg speedup)"/>

@@ -1,11 +1,25 @@
 <launch>
-  <!-- The simulated MBot: simulator (virtual firmware, lidar, IMU, ground truth, /clock),
-       robot model, odometry, and optionally rviz.
-       roslaunch mbot_bringup sim.launch world:=maze rviz:=true speedup:=1 seed:=0
+  <!-- The simulated MBot: simulator (virtual firmware, lidar, IMU, camera, ground truth, /clock),
+       robot model, odometry, and the stack of one use (`mode`, stack.launch), with its rviz view.
+       roslaunch mbot_bringup sim.launch mode:=slam world:=maze speedup:=1 seed:=0
+       roslaunch mbot_bringup sim.launch mode:=navigation       (the world's own map, start pose known)
+       roslaunch mbot_bringup sim.launch mode:=localization map:=my_map.yaml initial_pose:=global
+         mode          teleop | slam | localization | navigation | explore | none (teleop): stack.launch;
+                       none = the simulator alone (for launch files that bring their own stack)
+         map           localization / navigation: a map file; empty = the world's map (ground_truth/map)
+         initial_pose  localization / navigation: "x y theta" or "global"; empty = the simulator's
+                       start pose (start_x, start_y, start_yaw) when map is empty, else "0 0 0"
+         teleop        teleop_keyboard (default: true in modes teleop, slam, localization)
+         rviz_config   empty = the view of the mode (rviz/sim, mapping, localization, navigation,
+                       explore; vision with vision:=true in teleop mode)
        World and start arguments passed to mbot_sim's sim_core.launch (empty = config/sim.yaml's
        value; meanings in mbot_sim's README): resolution, unknown_is_wall, maze_seed, maze_cells,
        maze_cells_y, maze_cell_size, maze_wall_thickness, maze_loops, maze_rooms, maze_start,
        maze_closed_rooms, maze_boxed_start, start_x, start_y, start_yaw. -->
+  <arg name="mode" default="teleop"/>
+  <arg name="map" default=""/>
+  <arg name="initial_pose" default=""/>
+  <arg name="teleop" default="$(eval arg('mode') in ('teleop', 'slam', 'localization'))"/>
   <arg name="world" default="maze"/>            <!-- empty | convex | maze | maze_gen | corridor_loop | large_floor | path/to/map.yaml -->
   <arg name="rviz" default="true"/>
   <arg name="speedup" default="1.0"/>           <!-- simulated s per wall s; 0 = as fast as possible -->
@@ -14,9 +28,11 @@
   <arg name="use_gyro" default="true"/>         <!-- gyrodometry for `odom` -->
   <!-- none: map -> odom is the identity (the robot starts at the world origin, where odom
        starts); ground_truth: map -> odom from the simulator's ground truth, so map -> base_link
-       is the true pose (for testing planning and control without localization). -->
-  <arg name="localization" default="none"/>
-  <arg name="rviz_config" default="$(find mbot_bringup)/rviz/sim.rviz"/>
+       is the true pose (for testing planning and control without localization); any other
+       value (stack: the default in modes slam, localization, navigation, explore): nothing, the
+       localization of the stack (or of the including launch file) publishes it. -->
+  <arg name="localization" default="$(eval 'none' if arg('mode') in ('teleop', 'none') else 'stack')"/>
+  <arg name="rviz_config" default=""/>
   <!-- vision: true starts tag_detector_node and cone_detector_node (mbot_vision) on the
        simulated camera; tag_sizes: their per-id tag sizes. -->
   <arg name="vision" default="false"/>
@@ -92,5 +108,22 @@
   </group>
   <include if="$(arg forklift)" file="$(find mbot_forklift)/launch/forklift.launch"/>
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+  <include file="$(find mbot_bringup)/launch/stack.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="map" value="$(arg map)"/>
+    <arg name="map_topic" value="ground_truth/map"/>
+    <arg name="initial_pose" value="$(eval str(initial_pose) if str(initial_pose).strip() else
+        ' '.join(str(v) if str(v).strip() else '0' for v in (start_x, start_y, start_yaw)) if not str(map).strip() else '0 0 0')"/>
+    <arg name="teleop" value="$(arg teleop)"/>
+  </include>
+
+  <arg name="_view" value="$(eval {'slam': 'mapping', 'localization': 'localization', 'navigation': 'navigation',
+                                   'explore': 'explore'}.get(mode, 'vision' if str(vision).lower() in ('true', '1') else 'sim'))"/>
+  <arg name="_rviz_config" value="$(eval rviz_config if rviz_config.strip() else
+                                         find('mbot_bringup') + '/rviz/' + _view + '.rviz')"/>
+  <!-- localization / navigation on the world's map: the views' `map` display shows ground_truth/map. -->
+  <arg name="_rviz_map" value="$(eval 'ground_truth/map' if mode in ('localization', 'navigation') and not str(map).strip() else 'map')"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg _rviz_config)">
+    <remap from="map" to="$(arg _rviz_map)"/>
+  </node>
 </launch>

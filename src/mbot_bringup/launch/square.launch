@@ -11,6 +11,7 @@
   <arg name="side" default="1.0"/>
 
   <include file="$(find mbot_bringup)/launch/sim.launch">
+    <arg name="mode" value="none"/>  <!-- this file brings its own stack -->
     <arg name="world" value="$(arg world)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="speedup" value="$(arg speedup)"/>

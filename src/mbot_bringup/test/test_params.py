@@ -40,7 +40,8 @@ def test_every_shipped_config_belongs_to_a_table():
 
 @pytest.mark.parametrize("script", ["src/mbot_bringup/drive_node.py", "scripts/drive_square",
                                     "scripts/drive_waypoints", "scripts/ground_truth_localization",
-                                    "scripts/static_tf"])
+                                    "scripts/static_tf", "scripts/teleop_keyboard",
+                                    "src/mbot_bringup/replay_node.py", "scripts/replay_report"])
 def test_nodes_read_parameters_only_through_the_tables(script):
     src = open(os.path.join(PKG, script)).read()
     assert "get_param" not in src, script
@@ -73,6 +74,8 @@ def test_launch_files_give_bringup_nodes_only_table_parameters():
     found = launch_nodes()
     assert {t for _, t, _ in found} >= {"drive_square", "drive_waypoints", "static_tf", "ground_truth_localization"}
     for f, node_type, names in found:
+        if node_type in ("lidar_driver", "rviz_xvfb"):
+            continue  # they exec another program (the lidar driver, rviz): the parameters are its
         assert node_type in NODE_TABLE, (f, node_type)
         assert unknown_params(NODE_TABLE[node_type], names) == [], (f, node_type)
 

@@ -74,3 +74,19 @@ def test_square_waypoints():
     from mbot_common import square_waypoints
     assert square_waypoints(1.0, 1) == [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.0, 0.0)]
     assert square_waypoints(2.0, 2, clockwise=True, x0=1.0, y0=1.0) == [(3.0, 1.0), (3.0, -1.0), (1.0, -1.0), (1.0, 1.0)] * 2
+
+
+def test_path_headings_face_the_next_point():
+    from mbot_common import path_headings
+    h = path_headings([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (1.0, 1.0), (0.0, 1.0)])
+    assert h == pytest.approx([0.0, math.pi / 2, math.pi / 2, math.pi, math.pi])
+    assert path_headings([(2.0, 3.0)]) == [0.0]
+
+
+def test_path_message():
+    pytest.importorskip("nav_msgs")
+    from mbot_common import path_message, yaw_from_quaternion
+    m = path_message([(0.0, 0.0), (0.0, 2.0)], "map")
+    assert m.header.frame_id == "map" and len(m.poses) == 2
+    assert m.poses[1].pose.position.y == 2.0 and m.poses[1].header.frame_id == "map"
+    assert yaw_from_quaternion(m.poses[0].pose.orientation) == pytest.approx(math.pi / 2)

@@ -69,3 +69,9 @@ def test_config_problems_agree_and_disagree():
     assert any("README: laps" in p for p in config_problems(TABLE, good, CONFIG_TEXT, README.replace("`laps`", "`lap`")))
     assert any("row of speed" in p for p in config_problems(TABLE, good, CONFIG_TEXT, README.replace("0.25 | m/s", "0.3 | m/s")))
     assert any("laps is 4.0" in p for p in config_problems(TABLE, dict(good, laps=4.0), CONFIG_TEXT, README))
+    # a name two nodes share: one of its rows must agree, either one
+    other_node = "| `speed` | double | 0.5 | m/s | another node's speed |\n"
+    assert config_problems(TABLE, good, CONFIG_TEXT, other_node + README) == []
+    assert config_problems(TABLE, good, CONFIG_TEXT, README + other_node) == []
+    assert any("row of speed" in p for p in config_problems(TABLE, good, CONFIG_TEXT,
+                                                            other_node + README.replace("0.25 | m/s", "0.3 | m/s")))

@@ -1,6 +1,7 @@
 <launch>
   <!-- Monte Carlo localization against a map file or the `map` topic (map_file:=""). -->
   <arg name="map_file" default=""/>
+  <arg name="map_topic" default="map"/>  <!-- the map topic read when map_file is empty -->
   <arg name="use_initial_pose" default="true"/>
   <arg name="initial_pose_x" default="0.0"/>
   <arg name="initial_pose_y" default="0.0"/>
@@ -14,5 +15,6 @@
     <param name="initial_pose_y" value="$(arg initial_pose_y)"/>
     <param name="initial_pose_a" value="$(arg initial_pose_a)"/>
     <param name="sensor_model" value="$(arg sensor_model)"/>
+    <remap from="map" to="$(arg map_topic)"/>
   </node>
 </launch>

@@ -42,7 +42,7 @@ MclNode::MclNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   pf_ = std::make_unique<ParticleFilter>(params.filter);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
-  cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2);
+  cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);  // latched: rviz sees the last cloud
   status_pub_ = nh_.advertise<mbot_msgs::LocalizationStatus>("localization_status", 10, true);
   if (!opts_.map_file.empty()) {
     try {
@@ -144,17 +144,20 @@ void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
     sensor_logged_ = pf_->sensorSummary();
     ROS_INFO("mcl_node: sensor: %s", sensor_logged_.c_str());
   }
+  // The first scan after a (re)initialization shows the new cloud at once (2D Pose Estimate,
+  // global localization), not only after the robot has moved far enough for an update.
+  const bool fresh = !have_map_to_odom_;
   have_map_to_odom_ = true;
   if (r.updated) {
     ++updates_;
     last_fit_ = r.fit;
   }
   if (r.injected > 0) ROS_DEBUG("mcl_node: injected %zu random particles", r.injected);
-  const bool published = publish(msg->header.stamp, r.updated && updates_ % opts_.cloud_every == 0);
+  const bool published = publish(msg->header.stamp, r.updated && updates_ % opts_.cloud_every == 0, fresh);
   publishStatus(published, msg->header.stamp);  // with each estimate; else only a change
 }
 
-bool MclNode::publish(const ros::Time& stamp, bool cloud) {
+bool MclNode::publish(const ros::Time& stamp, bool cloud, bool cloud_always) {
   const Pose2D m2o = pf_->mapToOdom();
   if (!mbot_common::isFinite(m2o)) {
     ROS_WARN_THROTTLE(5.0, "mcl_node: non-finite estimate not published");
@@ -167,7 +170,9 @@ bool MclNode::publish(const ros::Time& stamp, bool cloud) {
   header.frame_id = opts_.global_frame;
   const PoseEstimate& e = pf_->estimate();
   pose_pub_.publish(poseEstimateToRos(e.pose, e.covariance, header));
-  if (cloud && cloud_pub_.getNumSubscribers() > 0) cloud_pub_.publish(particleCloudToRos(pf_->particles(), header));
+  if ((cloud && cloud_pub_.getNumSubscribers() > 0) || cloud_always) {
+    cloud_pub_.publish(particleCloudToRos(pf_->particles(), header));
+  }
   return true;
 }
 

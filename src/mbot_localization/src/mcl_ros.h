@@ -39,7 +39,8 @@ class MclNode {
   /// estimate, each (re)initialisation); `stamp` zero: now.
   void publishStatus(bool force, const ros::Time& stamp = ros::Time());
   /// Publishes pose, map -> odom and (when `cloud`) particlecloud; false when the estimate is not finite.
-  bool publish(const ros::Time& stamp, bool cloud);
+  // cloud: with the estimate when someone listens; cloud_always: also without listeners (latched)
+  bool publish(const ros::Time& stamp, bool cloud, bool cloud_always = false);
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;

@@ -8,15 +8,12 @@ import math
 
 import rospy
 from mbot_common import quaternion_from_yaw, yaw_from_quaternion
-from tf2_msgs.msg import TFMessage
+from mbot_common.tf_relay import run_relay
 
 
-def main():
-    rospy.init_node("tf_relay")
-    drop = set(rospy.get_param("~drop_children", ["odom"]))
+def make_hook():
     after = rospy.get_param("~kidnap_after", 0.0)
     kx, ky, ka = rospy.get_param("~kidnap_x", 0.0), rospy.get_param("~kidnap_y", 0.0), rospy.get_param("~kidnap_a", 0.0)
-    pub = rospy.Publisher("/tf", TFMessage, queue_size=500)
     state = {"t0": None, "announced": False}
 
     def kidnap(t):
@@ -28,28 +25,23 @@ def main():
         r = t.transform.rotation
         r.x, r.y, r.z, r.w = quaternion_from_yaw(yaw + ka)
 
-    def cb(msg):
-        keep = []
-        for t in msg.transforms:
-            child = t.child_frame_id.lstrip("/")
-            if child in drop:
-                continue
-            if after > 0 and child == "base_link" and t.header.frame_id.lstrip("/") == "odom":
-                st = t.header.stamp.to_sec()
-                if state["t0"] is None:
-                    state["t0"] = st
-                if st - state["t0"] > after:
-                    if not state["announced"]:
-                        rospy.loginfo("tf_relay: kidnapping at %.3f", st)
-                        rospy.set_param("/kidnap_stamp", st)
-                        state["announced"] = True
-                    kidnap(t)
-            keep.append(t)
-        if keep:
-            pub.publish(TFMessage(transforms=keep))
+    def hook(t):
+        if after > 0 and t.child_frame_id.lstrip("/") == "base_link" and t.header.frame_id.lstrip("/") == "odom":
+            st = t.header.stamp.to_sec()
+            if state["t0"] is None:
+                state["t0"] = st
+            if st - state["t0"] > after:
+                if not state["announced"]:
+                    rospy.loginfo("tf_relay: kidnapping at %.3f", st)
+                    rospy.set_param("/kidnap_stamp", st)
+                    state["announced"] = True
+                kidnap(t)
 
-    rospy.Subscriber(rospy.get_param("~input", "/tf_bag"), TFMessage, cb, queue_size=500)
-    rospy.spin()
+    return hook
+
+
+def main():
+    run_relay("tf_relay", make_hook)
 
 
 if __name__ == "__main__":

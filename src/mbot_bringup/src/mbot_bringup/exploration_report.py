@@ -150,6 +150,23 @@ def assemble_report(status, reason, sim_time_s, wall_time_s, distance_m, home_er
     return out
 
 
+def wait_for_report(path, timeout, poll=0.5):
+    """The JSON report at `path` once it exists and parses (it is written by another process),
+    or None after `timeout` seconds of wall time."""
+    import time
+    deadline = time.time() + timeout
+    while True:
+        if os.path.exists(path):
+            try:
+                with open(path) as f:
+                    return json.load(f)
+            except ValueError:
+                pass  # being written
+        if time.time() > deadline:
+            return None
+        time.sleep(poll)
+
+
 def write_report(path, report):
     with open(path, "w") as f:
         json.dump(report, f, indent=2)

@@ -58,6 +58,55 @@ EXPLORATION_REPORT_PARAMS = (
     Param("exit_when_done", True, "bool", "", "exit after writing the report (with `required`, this ends the launch)"),
 )
 
+TELEOP_PARAMS = (
+    Param("linear_speed", 0.2, "double", "m/s", "forward speed of `w` (Shift: twice), > 0"),
+    Param("angular_speed", 1.5, "double", "rad/s", "turn rate of `a` / `d` (Shift: twice), > 0"),
+    Param("rate", 20.0, "double", "Hz", "command rate while a key is held, > 0"),
+    Param("key_timeout", 0.6, "double", "s",
+          "wall time a key keeps driving after its last event (longer than the terminal's key-repeat delay), > 0"),
+)
+
+REPLAY_REPORT_PARAMS = (
+    Param("bag", "", "string", "", "the bag being played (its end time ends the replay; read with rosbag)"),
+    Param("output_dir", "replay_output", "string", "",
+          "where map.yaml/.pgm, path.csv, path.png and report.json go (created; relative to the node's working directory)"),
+    Param("mode", "slam", "string", "", "`slam` or `localization`: what is being replayed"),
+    Param("align", "", "string", "",
+          "`start`: ground truth moved onto the first estimate (the SLAM map frame); `none`: used as it is (a map in the ground truth's frame); empty: `start` for slam, `none` for localization"),
+    Param("ground_truth_topic", "ground_truth/odom", "string", "", "the bag's ground truth (nav_msgs/Odometry); missing: no error"),
+    Param("map_frame", "map", "string", "", "frame of the map and the estimated pose"),
+    Param("base_frame", "base_link", "string", "", "the robot frame"),
+    Param("sample_rate", 10.0, "double", "Hz", "path.csv rows per second of bag time, > 0"),
+    Param("stall_time", 5.0, "double", "s", "wall time without the clock advancing that also ends the replay, > 0"),
+    Param("settle_time", 2.0, "double", "s", "wall time waited after the end before the map is saved, >= 0"),
+    Param("save_map_service", "save_map", "string", "",
+          "slam mode: std_srvs/Trigger that saves the final map; empty or failing: the last `map` message is written"),
+    Param("save_path_param", "slam_node/save_path", "string", "",
+          "the parameter that service reads as its output path (set to output_dir/map.yaml before the call)"),
+    Param("exit_when_done", True, "bool", "", "exit after writing the report (with `required`, this ends the launch)"),
+)
+
+EVENT1_PARAMS = (
+    Param("waypoints", [[1.5, 0.0], [1.5, 1.5], [0.0, 1.5], [-0.5, 0.5], [0.0, 0.0]], "list", "m",
+          "the path `[[x, y], ...]` in the map frame (the start pose is the origin); the lap is origin -> waypoints -> origin (default: 6.3 m through mbot_sim's `convex` world, >= 0.38 m from every obstacle)"),
+    Param("fast_laps", 2, "int", "", "laps driven fast on the saved map with MCL after the mapping lap, >= 0"),
+    Param("mapping_speed", 0.25, "double", "m/s", "the controller's max_linear in the mapping lap, > 0"),
+    Param("fast_speed", 0.6, "double", "m/s", "the controller's max_linear in the fast laps, > 0"),
+    Param("fast_linear_accel", 1.0, "double", "m/s^2", "the controller's max_linear_accel in the fast laps, > 0"),
+    Param("lap_timeout", 120.0, "double", "s", "a lap not finished after this long (sim time) ends the event FAILED, > 0"),
+    Param("settle_time", 1.0, "double", "s", "sim time waited after each lap before its final error is taken, >= 0"),
+    Param("slam_tf_timeout", 0.5, "double", "s", "slam_node's tf_timeout (as explore_stack.launch: a loaded machine at a speed-up)"),
+    Param("slam_config", "", "string", "", "slam_node's parameters; empty: mbot_localization/config/slam_node.yaml"),
+    Param("mcl_config", "", "string", "", "mcl_node's parameters; empty: mbot_localization/config/mcl_node.yaml"),
+    Param("controller_config", "", "string", "",
+          "motion_controller_node's parameters; empty: mbot_planner/config/motion_controller_node.yaml"),
+    Param("output_dir", "event1_output", "string", "",
+          "where map.yaml/.pgm, path.csv, path.png and report.json go (created; relative to the node's working directory)"),
+    Param("ground_truth_topic", "ground_truth/odom", "string", "", "the simulator's ground truth (nav_msgs/Odometry); none on the robot: no errors"),
+    Param("sample_rate", 10.0, "double", "Hz", "path.csv rows per sim second, > 0"),
+    Param("exit_when_done", True, "bool", "", "exit after writing the report (with `required`, this ends the launch)"),
+)
+
 # node -> table; config/<node>.yaml belongs to each (drive_waypoints is drive_square's node
 # under another name and shares its table and config file).
 TABLES = {
@@ -65,4 +114,7 @@ TABLES = {
     "ground_truth_localization": GROUND_TRUTH_LOCALIZATION_PARAMS,
     "static_tf": STATIC_TF_PARAMS,
     "exploration_report": EXPLORATION_REPORT_PARAMS,
+    "teleop_keyboard": TELEOP_PARAMS,
+    "replay_report": REPLAY_REPORT_PARAMS,
+    "event1": EVENT1_PARAMS,
 }

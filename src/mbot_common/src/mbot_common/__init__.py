@@ -17,4 +17,4 @@ from mbot_common.geometry import (  # noqa: F401
     wrap_angle,
     yaw_from_quaternion,
 )
-from mbot_common.waypoints import parse_waypoints, square_waypoints  # noqa: F401
+from mbot_common.waypoints import parse_waypoints, path_headings, path_message, square_waypoints  # noqa: F401

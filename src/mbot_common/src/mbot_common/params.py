@@ -94,7 +94,8 @@ def config_problems(table, config, config_text, readme):
     """What is wrong between a node's table, its shipped config and the README, as messages
     (empty: all agree). `config`: the parsed YAML (a dict), `config_text`: its text (optional
     parameters are documented there as a comment "# name: ..."), `readme`: the README text,
-    whose rows read "| `name` | type | default | unit | meaning |"."""
+    whose rows read "| `name` | type | default | unit | meaning |" (a name that several nodes
+    share has several rows: one of them must agree)."""
     problems = []
     names = [p.name for p in table]
     if len(names) != len(set(names)):
@@ -121,12 +122,14 @@ def config_problems(table, config, config_text, readme):
         elif not re.search(r"^# %s:" % re.escape(p.name), config_text, re.M):
             problems.append("config: optional %s is not documented as a comment" % p.name)
         row = "| `%s` |" % p.name
-        line = next((l for l in readme.splitlines() if l.startswith(row)), None)
-        if line is None:
+        lines = [l for l in readme.splitlines() if l.startswith(row)]
+        if not lines:
             problems.append("README: %s is not a row of the parameter tables" % p.name)
             continue
-        cells = [c.strip() for c in line.strip().strip("|").split(" | ")]
+        # Several nodes of a package may have a parameter of the same name (each in its own
+        # table of the README): one of the rows must state this table's type, default and unit.
+        rows = [[c.strip() for c in l.strip().strip("|").split(" | ")][1:4] for l in lines]
         want = [p.type, readme_cell(p.default), p.unit or "—"]
-        if cells[1:4] != want:
-            problems.append("README: row of %s says %s, the table %s" % (p.name, cells[1:4], want))
+        if want not in rows:
+            problems.append("README: row of %s says %s, the table %s" % (p.name, rows[0], want))
     return problems
