@@ -98,6 +98,8 @@ catkin_install_python(PROGRAMS
   scripts/ground_truth_localization
   scripts/plot_exploration
   scripts/static_tf
+  scripts/umbmark
+  scripts/umbmark_fit
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(PROGRAMS scripts/record_bag.sh
@@ -134,13 +136,18 @@ if(CATKIN_ENABLE_TESTING)
     test/maze_follow_check.py
     test/sim_vision_check.py
     test/square_drive_check.py
+    test/umbmark_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/ground_truth_localization.test)
   add_rostest(test/square_gyrodometry.test)
+  # UMBmark (mbot_bringup.umbmark) in the simulator: recovers the true track and diameter ratio.
+  add_rostest(test/umbmark_sim.test)
   add_rostest(test/explore_sim.test)
   # mbot_planner's plans followed in the simulator (Pure Pursuit on ground truth).
   add_rostest(test/maze_follow.test)
   add_rostest(test/square_drive.test)
+  # The same on odometry alone (localization none) with UMBmark's calibration (issue 14's target).
+  add_rostest(test/square_drive_calibrated.test)
   # mbot_explore's explorations in the simulator (mapping_node, planner, explore_node).
   add_rostest(test/explore_maze.test)
   add_rostest(test/explore_maze_gen.test)

@@ -80,6 +80,7 @@ install(PROGRAMS bench/run_bench.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_diff_drive_odometry.cpp
+    test/test_odometry_calibration.cpp
     test/test_firmware_conversions.cpp
     test/test_lift_channel.cpp
     test/test_serial_protocol.cpp

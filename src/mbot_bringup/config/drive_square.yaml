@@ -10,5 +10,6 @@ compare_topics: [odom]         # odometries whose final error is reported
 ground_truth_topic: ground_truth/odom  # reference pose (nav_msgs/Odometry)
 timeout: 600.0                 # give up after this long [s, sim time]
 linger: 2.0                    # keep the result latched this long before exiting [s]
+start_delay: 0.5               # wait this long after the first poses before moving (gyro bias at standstill) [s]
 final_heading: 0.0             # heading to turn to after the last point [rad]
 # waypoints: [[x, y], ...]     # unset by default: drive the square; set to drive these points [m]

@@ -1,10 +1,13 @@
 # Parameters of odometry_node (private, ~name). Loaded by launch/odometry.launch.
+# The kinematic calibration (~calibration/wheel_radius, ~calibration/track) comes from the
+# robot's calibration file (odometry.launch calibration:=...), not from here.
 # Robot geometry (MBot Classic)
 wheel_radius: 0.04185        # wheel radius [m], default 0.04185, (0, 1)
 track: 0.1557                # distance between the wheels [m], default 0.1557, (0, 10)
 ticks_per_rev: 3744          # encoder counts per wheel revolution (48 x 78) [counts], default 3744, > 0
 # Gyrodometry (Borenstein & Feng 1996)
 use_gyro: true               # fuse the imu gyro; false = encoders only [bool], default true
+gyro_mode: threshold         # threshold = gyrodometry (gyro_threshold); always = the gyro's heading on every step while the gyro is healthy [string], default threshold
 gyro_timeout: 0.1            # a step without a new imu sample reuses the latest one if younger than this [s], default 0.1, >= 0
 gyro_max_latency: 0.05       # a wheel_state waits at most this long (wall time) for the imu to cover its interval [s], default 0.05, 0..1
 gyro_threshold: 0.125        # use the gyro's heading change when |gyro - encoder yaw rate| exceeds this [rad/s], default 0.125, >= 0
@@ -15,6 +18,7 @@ initial_gyro_bias: 0.0       # bias before the first estimate [rad/s], default 0
 bias_still_time: 0.5         # still for this long before samples count [s], default 0.5, >= 0
 bias_max_rate: 0.1           # gyro samples above this are not bias samples [rad/s], default 0.1, > 0
 bias_window: 2000            # running mean over at most this many samples [samples], default 2000, >= 1
+bias_min_samples: 100        # gyro_mode always: the gyro is healthy once the bias estimate has this many still samples [samples], default 100, >= 1
 # Covariance growth
 wheel_variance_per_meter: 0.0001  # variance of a wheel's distance per metre travelled [m^2/m], default 1e-4, >= 0
 gyro_variance_rate: 0.00001       # variance of the gyro heading per second integrated [rad^2/s], default 1e-5, >= 0

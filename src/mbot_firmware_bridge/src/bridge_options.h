@@ -85,6 +85,8 @@ bool readBridgeOptions(Get&& get, BridgeOptions* o, std::string* why) {
 struct BridgeNodeConfig {
   BridgeOptions bridge;
   RobotCalibration calibration;
+  /// The calibration file's odometry keys (UMBmark): validated, not used by the bridge.
+  KinematicCalibration kinematics;
   WheelControllerOptions controller;
   LiftChannelOptions lift;
 };
@@ -93,7 +95,7 @@ struct BridgeNodeConfig {
 /// calibration file (config/calibration_*.yaml, read by readCalibration alone).
 template <typename Get>
 bool readBridgeNodeConfig(Get&& get, BridgeNodeConfig* c, std::string* why) {
-  return readBridgeOptions(get, &c->bridge, why) && readCalibration(get, &c->calibration, why, "calibration") &&
+  return readBridgeOptions(get, &c->bridge, why) && readCalibration(get, &c->calibration, why, "calibration", &c->kinematics) &&
          readControllerOptions(get, &c->controller, why, "controller") &&
          readLiftChannelOptions(get, &c->lift, why, "lift");
 }

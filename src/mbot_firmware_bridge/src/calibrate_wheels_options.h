@@ -79,11 +79,13 @@ bool readCalibrateWheelsOptions(Get&& get, CalibrateWheelsOptions* o, std::strin
 struct CalibrateWheelsConfig {
   CalibrateWheelsOptions tool;
   RobotCalibration calibration;
+  KinematicCalibration kinematics;  ///< the starting file's odometry calibration, written back unchanged
 };
 
 template <typename Get>
 bool readCalibrateWheelsConfig(Get&& get, CalibrateWheelsConfig* c, std::string* why) {
-  return readCalibrateWheelsOptions(get, &c->tool, why) && readCalibration(get, &c->calibration, why, "calibration");
+  return readCalibrateWheelsOptions(get, &c->tool, why) &&
+         readCalibration(get, &c->calibration, why, "calibration", &c->kinematics);
 }
 
 }  // namespace mbot_firmware_bridge

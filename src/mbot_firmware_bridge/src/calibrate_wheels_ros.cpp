@@ -20,6 +20,7 @@ CalibrateWheelsRos::CalibrateWheelsRos(ros::NodeHandle nh, ros::NodeHandle pnh) 
   opts_ = config.tool;
   output_ = opts_.outputPath();
   start_ = config.calibration;
+  kinematics_ = config.kinematics;
   pwm_pub_ = nh_.advertise<mbot_msgs::WheelPwm>("motor_pwm_cmd", 10);
   wheel_sub_ = nh_.subscribe("wheel_state", 500, &CalibrateWheelsRos::onWheelState, this,
                              ros::TransportHints().tcpNoDelay());
@@ -218,11 +219,14 @@ bool CalibrateWheelsRos::run() {
   }
   std::ostringstream comment;
   comment << "Wheel calibration written by calibrate_wheels: mean of " << fits.size()
-          << " runs.\nEach key is [left, right]; speeds rad/s, duties [-1..1], forward positive.";
+          << " runs.\nEach key is [left, right]; speeds rad/s, duties [-1..1], forward positive."
+          << (kinematics_.hasWheelRadius() || kinematics_.hasTrack()
+                  ? "\nwheel_radius / track: the starting calibration's odometry calibration, unchanged."
+                  : "");
   const std::string tmp = output_ + ".tmp";
   {
     std::ofstream f(tmp);
-    f << calibrationToYaml(out, comment.str());
+    f << calibrationToYaml(out, comment.str(), kinematics_);
     if (!f) {
       ROS_ERROR("calibrate_wheels: cannot write %s", tmp.c_str());
       return false;

@@ -46,6 +46,7 @@ class CalibrateWheelsRos {
   CalibrateWheelsOptions opts_;
   std::string output_;  ///< the calibration file to write (opts_.outputPath())
   RobotCalibration start_;
+  KinematicCalibration kinematics_;  ///< kept from the starting calibration (UMBmark's keys)
   std::array<int, 2> motor_corr_{{1, 1}}, encoder_corr_{{1, 1}};
 
   std::mutex mutex_;

@@ -33,12 +33,15 @@ Covariance3 sandwich3(const Covariance3& a, const Covariance3& b) {
 
 bool DiffDriveOdometryOptions::valid(std::string* why) const {
   std::ostringstream msg;
+  std::string cal_why;
   if (!(wheel_radius > 0.0 && wheel_radius < 1.0)) {
     msg << "wheel_radius must be in (0, 1) m, got " << wheel_radius;
   } else if (!(track > 0.0 && track < 10.0)) {
     msg << "track must be in (0, 10) m, got " << track;
   } else if (ticks_per_rev <= 0) {
     msg << "ticks_per_rev must be > 0, got " << ticks_per_rev;
+  } else if (gyro_mode != "threshold" && gyro_mode != "always") {
+    msg << "gyro_mode must be threshold or always, got '" << gyro_mode << "'";
   } else if (!(gyro_threshold >= 0.0)) {
     msg << "gyro_threshold must be >= 0 rad/s, got " << gyro_threshold;
   } else if (!(comparison_window >= 0.0 && comparison_window <= 1.0)) {
@@ -51,6 +54,10 @@ bool DiffDriveOdometryOptions::valid(std::string* why) const {
     msg << "bias_max_rate must be > 0 rad/s, got " << bias_max_rate;
   } else if (bias_window < 1) {
     msg << "bias_window must be >= 1 sample, got " << bias_window;
+  } else if (bias_min_samples < 1) {
+    msg << "bias_min_samples must be >= 1 sample, got " << bias_min_samples;
+  } else if (!calibration.valid(&cal_why)) {
+    msg << "calibration/" << cal_why;
   } else if (!(wheel_variance_per_meter >= 0.0)) {
     msg << "wheel_variance_per_meter must be >= 0 m^2/m, got " << wheel_variance_per_meter;
   } else if (!(gyro_variance_rate >= 0.0)) {
@@ -65,8 +72,13 @@ bool DiffDriveOdometryOptions::valid(std::string* why) const {
 DiffDriveOdometry::DiffDriveOdometry(const DiffDriveOdometryOptions& opts)
     : opts_(opts), bias_(opts.initial_gyro_bias) {}
 
-double DiffDriveOdometry::ticksToMeters(double ticks) const {
-  return 2.0 * M_PI * opts_.wheel_radius * ticks / opts_.ticks_per_rev;
+double DiffDriveOdometry::ticksToMeters(double ticks, int wheel) const {
+  return 2.0 * M_PI * opts_.radius(wheel) * ticks / opts_.ticks_per_rev;
+}
+
+bool DiffDriveOdometry::gyroHealthy(double gyro_z) const {
+  return opts_.use_gyro && std::isfinite(gyro_z) &&
+         (!opts_.estimate_gyro_bias || bias_samples_ >= opts_.bias_min_samples);
 }
 
 std::pair<double, double> DiffDriveOdometry::windowRates(double dt, double enc, double gyro) {
@@ -119,17 +131,19 @@ OdometryStepResult DiffDriveOdometry::update(int64_t dl, int64_t dr, double dt, 
   r.accepted = true;
   updateBias(dl, dr, dt, gyro_z);
 
-  const double sl = ticksToMeters(static_cast<double>(dl));
-  const double sr = ticksToMeters(static_cast<double>(dr));
+  const double sl = ticksToMeters(static_cast<double>(dl), kLeft);
+  const double sr = ticksToMeters(static_cast<double>(dr), kRight);
   const double d = 0.5 * (sl + sr);
-  const double dtheta_enc = (sr - sl) / opts_.track;
+  const double b = opts_.effectiveTrack();
+  const double dtheta_enc = (sr - sl) / b;
   r.encoder_rate = dtheta_enc / dt;
   r.gyro_valid = opts_.use_gyro && std::isfinite(gyro_z);
   double dtheta = dtheta_enc;
   if (r.gyro_valid) {
     r.gyro_rate = gyro_z - bias_;
+    r.gyro_healthy = gyroHealthy(gyro_z);
     const auto rates = windowRates(dt, dtheta_enc, r.gyro_rate * dt);
-    if (std::abs(rates.second - rates.first) > opts_.gyro_threshold) {
+    if (opts_.alwaysGyro() ? r.gyro_healthy : std::abs(rates.second - rates.first) > opts_.gyro_threshold) {
       r.used_gyro = true;
       dtheta = r.gyro_rate * dt;
     }
@@ -146,7 +160,6 @@ OdometryStepResult DiffDriveOdometry::update(int64_t dl, int64_t dr, double dt, 
     var_th = opts_.gyro_variance_rate * dt;
     cov_d_th = 0.0;
   } else {
-    const double b = opts_.track;
     var_th = (kl + kr) / (b * b);
     cov_d_th = 0.5 * (kr - kl) / b;
   }

@@ -49,15 +49,27 @@ bool readOdometryNodeOptions(Get&& get, OdometryNodeOptions* o, std::string* why
   return o->valid(why);
 }
 
-/// Everything odometry_node reads (all of it is in config/odometry.yaml).
+/// Everything odometry_node reads: config/odometry.yaml (readOdometryYaml) and the robot's
+/// calibration file in ~calibration/* (odometry.launch's `calibration` argument; absent = the
+/// nominal wheel_radius / track). Of the calibration only the kinematic keys are used; the
+/// motor keys are read and validated (the same table as the bridge's) and otherwise ignored.
 struct OdometryNodeConfig {
   DiffDriveOdometryOptions odometry;
   OdometryNodeOptions node;
+  RobotCalibration motor_calibration;  ///< unused by the odometry
 };
+
+/// The part of the table in config/odometry.yaml.
+template <typename Get>
+bool readOdometryYaml(Get&& get, OdometryNodeConfig* c, std::string* why) {
+  return readDiffDriveOdometryOptions(get, &c->odometry, why) && readOdometryNodeOptions(get, &c->node, why);
+}
 
 template <typename Get>
 bool readOdometryNodeConfig(Get&& get, OdometryNodeConfig* c, std::string* why) {
-  return readDiffDriveOdometryOptions(get, &c->odometry, why) && readOdometryNodeOptions(get, &c->node, why);
+  return readOdometryYaml(get, c, why) &&
+         readCalibration(get, &c->motor_calibration, why, "calibration", &c->odometry.calibration) &&
+         c->odometry.valid(why);
 }
 
 }  // namespace mbot_firmware_bridge

@@ -39,10 +39,15 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   flush_timer_ = nh_.createWallTimer(ros::WallDuration(std::max(node_opts_.gyro_max_latency, 0.01)),
                                      [this](const ros::WallTimerEvent&) { processPending(); });
   ok_ = true;
-  ROS_INFO("odometry: %s, wheel radius %.5f m, track %.4f m, %d ticks/rev, threshold %.3f rad/s, "
-           "%s -> %s%s, publishing %s",
-           opts_.use_gyro ? "gyrodometry" : "encoders only", opts_.wheel_radius, opts_.track,
-           opts_.ticks_per_rev, opts_.gyro_threshold, node_opts_.odom_frame.c_str(), node_opts_.base_frame.c_str(),
+  const std::string mode = !opts_.use_gyro ? "encoders only"
+                           : opts_.alwaysGyro() ? "gyro heading always (while healthy)"
+                                                : "gyrodometry, threshold " + std::to_string(opts_.gyro_threshold) + " rad/s";
+  ROS_INFO("odometry: %s, wheel radius %.6f / %.6f m (%s), track %.6f m (%s), %d ticks/rev, %s -> %s%s, "
+           "publishing %s",
+           mode.c_str(), opts_.radius(kLeft), opts_.radius(kRight),
+           opts_.calibration.hasWheelRadius() ? "calibration" : "nominal", opts_.effectiveTrack(),
+           opts_.calibration.hasTrack() ? "calibration" : "nominal", opts_.ticks_per_rev,
+           node_opts_.odom_frame.c_str(), node_opts_.base_frame.c_str(),
            node_opts_.publish_tf ? " (tf)" : " (no tf)", odom_pub_.getTopic().c_str());
 }
 

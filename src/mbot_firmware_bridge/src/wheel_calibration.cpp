@@ -51,7 +51,24 @@ bool calibrationValid(const RobotCalibration& cal, std::string* why) {
   return true;
 }
 
-std::string calibrationToYaml(const RobotCalibration& cal, const std::string& comment) {
+bool KinematicCalibration::valid(std::string* why) const {
+  std::ostringstream msg;
+  const double l = wheel_radius[kLeft], r = wheel_radius[kRight];
+  if (hasWheelRadius() && !(l > 0.0 && l < 1.0 && r > 0.0 && r < 1.0)) {
+    msg << "wheel_radius must be [left, right], each in (0, 1) m (or both 0: nominal), got [" << l << ", " << r << "]";
+  } else if (hasWheelRadius() && !(r / l >= 0.8 && r / l <= 1.25)) {
+    msg << "wheel_radius: the ratio right / left must be in [0.8, 1.25], got " << r / l;
+  } else if (hasTrack() && !(track > 0.0 && track < 10.0)) {
+    msg << "track must be in (0, 10) m (or 0: nominal), got " << track;
+  } else {
+    return true;
+  }
+  if (why) *why = msg.str();
+  return false;
+}
+
+std::string calibrationToYaml(const RobotCalibration& cal, const std::string& comment,
+                              const KinematicCalibration& kin) {
   std::ostringstream out;
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
@@ -65,6 +82,9 @@ std::string calibrationToYaml(const RobotCalibration& cal, const std::string& co
   pair("intercept_pos", cal[kLeft].intercept_pos, cal[kRight].intercept_pos);
   pair("slope_neg", cal[kLeft].slope_neg, cal[kRight].slope_neg);
   pair("intercept_neg", cal[kLeft].intercept_neg, cal[kRight].intercept_neg);
+  out << std::setprecision(7);
+  if (kin.hasWheelRadius()) pair("wheel_radius", kin.wheel_radius[kLeft], kin.wheel_radius[kRight]);
+  if (kin.hasTrack()) out << "track: " << kin.track << "\n";
   return out.str();
 }
 

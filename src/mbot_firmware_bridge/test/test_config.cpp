@@ -26,6 +26,10 @@ auto readBridgeYaml = [](auto& get, BridgeNodeConfig* c, std::string* why) {
          readLiftChannelOptions(get, &c->lift, why, "lift");
 };
 auto readBridgeAll = [](auto& get, BridgeNodeConfig* c, std::string* why) { return readBridgeNodeConfig(get, c, why); };
+// config/odometry.yaml holds everything of the odometry but ~calibration (a calibration file).
+auto readOdometryYamlPart = [](auto& get, OdometryNodeConfig* c, std::string* why) {
+  return readOdometryYaml(get, c, why);
+};
 auto readOdometryAll = [](auto& get, OdometryNodeConfig* c, std::string* why) {
   return readOdometryNodeConfig(get, c, why);
 };
@@ -42,7 +46,7 @@ TEST(Config, BridgeYamlMatchesDefaults) {
 }
 
 TEST(Config, OdometryYamlMatchesDefaults) {
-  cc::expectYamlMatchesDefaults<OdometryNodeConfig>(kDir + "/config/odometry.yaml", readOdometryAll);
+  cc::expectYamlMatchesDefaults<OdometryNodeConfig>(kDir + "/config/odometry.yaml", readOdometryYamlPart);
 }
 
 TEST(Config, CalibrateWheelsYamlMatchesDefaults) {
@@ -55,19 +59,24 @@ TEST(Config, ReadmeDocumentsEveryParameter) {
   cc::expectReadmeDocuments<CalibrateWheelsConfig>(kReadme, readCalibrateAll);
 }
 
-// Each calibration file has exactly the calibration table's keys and is a valid calibration.
+// Each calibration file has only the calibration table's keys, every motor key, and is a valid
+// calibration; the kinematic keys (UMBmark) are optional, and in calibration_sim.yaml.
 TEST(Config, CalibrationFilesLoadAndAreValid) {
-  for (const char* name : {"calibration_default.yaml", "calibration_robot.yaml"}) {
+  for (const char* name : {"calibration_default.yaml", "calibration_robot.yaml", "calibration_sim.yaml"}) {
     SCOPED_TRACE(name);
     mbot_common::YamlParams yp(kDir + "/config/" + name);
     RobotCalibration cal;
+    KinematicCalibration kin;
     std::string why;
-    EXPECT_TRUE(readCalibration(yp, &cal, &why)) << why;
+    EXPECT_TRUE(readCalibration(yp, &cal, &why, "", &kin)) << why;
     EXPECT_TRUE(yp.unusedKeys().empty()) << "unknown key " << yp.unusedKeys().front();
-    mbot_common::ParamRecorder names;
+    mbot_common::ParamRecorder names;  // the motor keys: all required
     RobotCalibration d;
     ASSERT_TRUE(readCalibration(names, &d, &why));
     for (const auto& k : names.names()) EXPECT_TRUE(yp.has(k)) << k << " missing";
+    const bool sim = std::string(name) == "calibration_sim.yaml";
+    EXPECT_EQ(kin.hasTrack(), sim);
+    EXPECT_EQ(kin.hasWheelRadius(), sim);
   }
   // The stock robot: the firmware's right motor slot is mirrored.
   mbot_common::YamlParams robot(kDir + "/config/calibration_robot.yaml");

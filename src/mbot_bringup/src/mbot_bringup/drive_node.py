@@ -1,12 +1,17 @@
-"""The drive node behind scripts/drive_square and scripts/drive_waypoints.
+"""The drive nodes behind scripts/drive_square, scripts/drive_waypoints and scripts/umbmark.
 
-Drives the robot through waypoints (default: a 1 m square, four laps) following the pose on
-~pose_topic (default `odom`), records the first and last pose of every topic in
+drive_square: drives the robot through waypoints (default: a 1 m square, four laps) following
+the pose on ~pose_topic (default `odom`), records the first and last pose of every topic in
 ~compare_topics and of ~ground_truth_topic, stops, prints a table of each odometry's final
 error against ground truth, publishes it as mbot_msgs/DriveResult on `~result` (latched) and
 returns.
+
+umbmark (simulator): drives ~runs clockwise and ~runs counter-clockwise squares following an
+encoder-only odometry, takes each run's true end from ~ground_truth_topic, fits UMBmark
+(mbot_bringup.umbmark), prints the table and writes the calibration file ~output.
 """
 import math
+import os
 
 import rospy
 from geometry_msgs.msg import Point, Twist
@@ -15,9 +20,10 @@ from nav_msgs.msg import Odometry
 
 from mbot_common import parse_waypoints, pose_from_msg
 
-from mbot_bringup.params import DRIVE_PARAMS, read_private_params
+from mbot_bringup import umbmark
+from mbot_bringup.params import DRIVE_PARAMS, UMBMARK_PARAMS, read_private_params
 from mbot_bringup.square import SquareDriver, odometry_error
-from mbot_common import square_waypoints
+from mbot_common import compose, square_waypoints
 
 
 class Recorder:
@@ -37,6 +43,30 @@ class Recorder:
         if self.first is None:
             self.first = pose
         self.last = pose
+
+
+def drive(driver, follow, cmd_pub, rate_hz, timeout, node_name):
+    """Runs `driver` on the pose of the Recorder `follow` until it is done (or `timeout` s of
+    sim time), stops the robot and waits 1 s for it to come to rest. True when done."""
+    start = rospy.Time.now()
+    rate = rospy.Rate(rate_hz)
+    dt = 1.0 / rate_hz
+    while not rospy.is_shutdown():
+        if (rospy.Time.now() - start).to_sec() > timeout:
+            rospy.logerr("%s: timed out after %.0f s", node_name, timeout)
+            break
+        v, w, done = driver.command(*follow.last, dt)
+        cmd = Twist()
+        cmd.linear.x, cmd.angular.z = v, w
+        cmd_pub.publish(cmd)
+        if done:
+            break
+        rate.sleep()
+    for _ in range(10):
+        cmd_pub.publish(Twist())
+        rospy.sleep(0.05)
+    rospy.sleep(1.0)  # let the robot come to rest and the last messages arrive
+    return driver.done
 
 
 def main(node_name="drive_square"):
@@ -71,27 +101,11 @@ def main(node_name="drive_square"):
     rospy.loginfo("%s: waiting for %s and %s", node_name, pose_topic, gt_topic)
     while not rospy.is_shutdown() and (follow.last is None or gt.last is None):
         rospy.sleep(0.05)
-    # Let every odometry get a first pose before the robot moves.
-    rospy.sleep(0.5)
+    # Let every odometry get a first pose (and estimate its gyro bias) before the robot moves.
+    rospy.sleep(p["start_delay"])
     start = rospy.Time.now()
     rospy.loginfo("%s: driving %s", node_name, description)
-    rate = rospy.Rate(rate_hz)
-    dt = 1.0 / rate_hz
-    while not rospy.is_shutdown():
-        if (rospy.Time.now() - start).to_sec() > timeout:
-            rospy.logerr("%s: timed out after %.0f s", node_name, timeout)
-            break
-        v, w, done = driver.command(*follow.last, dt)
-        cmd = Twist()
-        cmd.linear.x, cmd.angular.z = v, w
-        cmd_pub.publish(cmd)
-        if done:
-            break
-        rate.sleep()
-    for _ in range(10):
-        cmd_pub.publish(Twist())
-        rospy.sleep(0.05)
-    rospy.sleep(1.0)  # let the robot come to rest and the last messages arrive
+    drive(driver, follow, cmd_pub, rate_hz, timeout, node_name)
 
     result = DriveResult(completed=driver.done, duration_s=(rospy.Time.now() - start).to_sec(), laps=laps,
                          waypoints=[Point(x=x, y=y, z=0.0) for x, y in waypoints])
@@ -118,3 +132,75 @@ def main(node_name="drive_square"):
     return 0 if driver.done else 1
 
 
+def umbmark_main(node_name="umbmark"):
+    """UMBmark in the simulator (see the module docstring); 0 on success."""
+    rospy.init_node(node_name)
+    p = read_private_params(UMBMARK_PARAMS, node_name)
+    if p is None:
+        return 2
+    if (p["side"] <= 0 or p["runs"] < 1 or p["speed"] <= 0 or p["turn_rate"] <= 0 or p["rate"] <= 0
+            or p["track"] <= 0 or len(p["wheel_radius"]) != 2 or min(p["wheel_radius"]) <= 0 or not p["output"]):
+        rospy.logfatal("%s: ~side, ~speed, ~turn_rate, ~rate, ~track, ~wheel_radius must be > 0, ~runs >= 1 "
+                       "and ~output set", node_name)
+        return 2
+    base_text = ""
+    if p["calibration"]:
+        try:
+            with open(p["calibration"]) as f:
+                base_text = f.read()
+        except OSError as e:
+            rospy.logfatal("%s: ~calibration: %s", node_name, e)
+            return 2
+    cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
+    follow = Recorder(p["odom_topic"])
+    gt = Recorder(p["ground_truth_topic"])
+    rospy.loginfo("%s: waiting for %s and %s", node_name, p["odom_topic"], p["ground_truth_topic"])
+    while not rospy.is_shutdown() and (follow.last is None or gt.last is None):
+        rospy.sleep(0.05)
+    rospy.sleep(p["start_delay"])
+    errors = {True: [], False: []}
+    lines = ["", "UMBmark runs (end error = true - odometry, start frame: x forward, y left):",
+             "  %-4s %-18s %9s %9s" % ("run", "direction", "x [m]", "y [m]")]
+    for i in range(2 * p["runs"]):
+        if rospy.is_shutdown():
+            return 1
+        clockwise = (i % 2 == 0)
+        odom_start, gt_start = follow.last, gt.last
+        # The square in the frame of this run's start pose (odometry), back to its heading.
+        points = [compose(odom_start, (x, y, 0.0))[:2] for x, y in square_waypoints(p["side"], 1, clockwise)]
+        driver = SquareDriver(points, speed=p["speed"], turn_rate=p["turn_rate"], final_heading=odom_start[2])
+        rospy.loginfo("%s: run %d of %d, %s", node_name, i + 1, 2 * p["runs"],
+                      "clockwise" if clockwise else "counter-clockwise")
+        if not drive(driver, follow, cmd_pub, p["rate"], p["run_time_limit"], node_name):
+            rospy.logerr("%s: run %d did not finish; nothing written", node_name, i + 1)
+            return 1
+        rospy.sleep(p["settle"])
+        e = umbmark.end_error(odom_start, follow.last, gt_start, gt.last)
+        errors[clockwise].append(e)
+        lines.append("  %-4d %-18s %+9.4f %+9.4f" % (i + 1, "clockwise" if clockwise else "counter-clockwise", e[0], e[1]))
+    try:
+        result = umbmark.fit(errors[True], errors[False], p["side"], p["track"], tuple(p["wheel_radius"]))
+    except ValueError as e:
+        rospy.logerr("%s: %s; nothing written", node_name, e)
+        return 1
+    lines += [""] + umbmark.table(result)
+    print("\n".join(lines), flush=True)
+    comment = ("Written by mbot_bringup's umbmark (simulator): %d + %d runs of a %.2f m square at %.2f m/s, "
+               "turn_rate %.2f rad/s,\nfollowing encoder odometry with track %.6f m and wheel radii [%.6f, %.6f] m; "
+               "E_b %.5f, E_d %.5f.\n%s"
+               % (p["runs"], p["runs"], p["side"], p["speed"], p["turn_rate"], p["track"], p["wheel_radius"][0],
+                  p["wheel_radius"][1], result.e_b, result.e_d, "Simulator seed %d." % p["seed"] if p["seed"] >= 0 else "Simulator seed not stated."))
+    text = umbmark.calibration_yaml(result, base_text, comment)
+    out = os.path.expanduser(p["output"])
+    tmp = out + ".tmp"
+    try:
+        with open(tmp, "w") as f:
+            f.write(text)
+        os.replace(tmp, out)
+    except OSError as e:
+        rospy.logerr("%s: cannot write %s: %s", node_name, out, e)
+        return 1
+    rospy.loginfo("%s: wrote %s (track %.6f m, wheel radii [%.7f, %.7f] m)", node_name, out, result.track,
+                  *result.wheel_radius)
+    rospy.sleep(p["linger"])
+    return 0

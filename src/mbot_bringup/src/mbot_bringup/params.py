@@ -23,6 +23,26 @@ DRIVE_PARAMS = (
     Param("ground_truth_topic", "ground_truth/odom", "string", "", "reference pose (nav_msgs/Odometry)"),
     Param("timeout", 600.0, "double", "s", "give up after this long (sim time)"),
     Param("linger", 2.0, "double", "s", "keep the result latched this long before exiting"),
+    Param("start_delay", 0.5, "double", "s", "wait this long after the first poses before moving (gyro bias at standstill)"),
+)
+
+UMBMARK_PARAMS = (
+    Param("side", 1.0, "double", "m", "side L of the squares, > 0"),
+    Param("runs", 5, "int", "", "runs per direction (clockwise first, alternating), >= 1"),
+    Param("speed", 0.25, "double", "m/s", "cruise speed, > 0"),
+    Param("turn_rate", 1.5, "double", "rad/s", "maximum turn rate, > 0"),
+    Param("rate", 50.0, "double", "Hz", "command rate, > 0"),
+    Param("odom_topic", "odom_umbmark", "string", "", "the encoder-only odometry the runs follow (nav_msgs/Odometry)"),
+    Param("ground_truth_topic", "ground_truth/odom", "string", "", "reference pose (nav_msgs/Odometry)"),
+    Param("track", 0.1557, "double", "m", "the followed odometry's track, > 0"),
+    Param("wheel_radius", [0.04185, 0.04185], "list", "m", "the followed odometry's `[left, right]` wheel radii, > 0"),
+    Param("calibration", "", "string", "", "calibration file whose motor keys are copied into `output` ('' = none)"),
+    Param("output", "", "string", "", "calibration file written (motor keys of `calibration` + wheel_radius, track); required"),
+    Param("start_delay", 0.5, "double", "s", "wait this long after the first poses before moving (gyro bias at standstill)"),
+    Param("settle", 1.0, "double", "s", "wait this long after each run before taking its end pose"),
+    Param("run_time_limit", 120.0, "double", "s", "give up a run after this long (sim time); nothing is written"),
+    Param("seed", -1, "int", "", "the simulator's seed, stated in the written file (-1: not stated)"),
+    Param("linger", 2.0, "double", "s", "keep the result latched this long before exiting"),
 )
 
 GROUND_TRUTH_LOCALIZATION_PARAMS = (
@@ -62,6 +82,7 @@ EXPLORATION_REPORT_PARAMS = (
 # under another name and shares its table and config file).
 TABLES = {
     "drive_square": DRIVE_PARAMS,
+    "umbmark": UMBMARK_PARAMS,
     "ground_truth_localization": GROUND_TRUTH_LOCALIZATION_PARAMS,
     "static_tf": STATIC_TF_PARAMS,
     "exploration_report": EXPLORATION_REPORT_PARAMS,

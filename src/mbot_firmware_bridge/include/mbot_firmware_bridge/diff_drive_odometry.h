@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "mbot_common/pose2d.h"
+#include "mbot_firmware_bridge/wheel_calibration.h"
 
 namespace mbot_firmware_bridge {
 
@@ -18,6 +19,11 @@ struct DiffDriveOdometryOptions {
   double track = 0.1557;          ///< distance between the wheels' contact points [m]
   int ticks_per_rev = 3744;       ///< encoder counts per wheel revolution (48 x 78)
   bool use_gyro = true;           ///< gyrodometry; false: encoders only
+  /// How the gyro's heading is used (with use_gyro): "threshold" = gyrodometry (Borenstein &
+  /// Feng), the gyro's heading change in a step when |gyro rate - encoder rate| exceeds
+  /// gyro_threshold, otherwise the encoders'; "always" = the gyro's on every step while it is
+  /// healthy (gyroHealthy()), the encoders' otherwise.
+  std::string gyro_mode = "threshold";
   /// Gyrodometry: integrate the gyro's heading change in a step when |gyro rate - encoder
   /// rate| exceeds this [rad/s]; otherwise the encoders'.
   double gyro_threshold = 0.125;
@@ -34,10 +40,26 @@ struct DiffDriveOdometryOptions {
   /// The running mean weighs at most this many samples (then it forgets the oldest
   /// exponentially, so a drifting bias is followed) [samples].
   int bias_window = 2000;
+  /// gyro_mode "always": the gyro is healthy only once the bias estimate holds at least this
+  /// many standstill samples (with estimate_gyro_bias; without, initial_gyro_bias is trusted)
+  /// [samples].
+  int bias_min_samples = 100;
   /// Variance of each wheel's travelled distance per metre it travels [m^2/m].
   double wheel_variance_per_meter = 1e-4;
   /// Variance of the gyro's heading change per second of integration [rad^2/s].
   double gyro_variance_rate = 1e-5;
+  /// The kinematic calibration (UMBmark) from the robot's calibration file, ~calibration/*
+  /// (not in this table nor in config/odometry.yaml): where set, its per-wheel radii and its
+  /// track replace wheel_radius and track.
+  KinematicCalibration calibration;
+
+  bool alwaysGyro() const { return gyro_mode == "always"; }
+  /// The radius used for `wheel` (kLeft, kRight) [m].
+  double radius(int wheel) const {
+    return calibration.hasWheelRadius() ? calibration.wheel_radius[wheel] : wheel_radius;
+  }
+  /// The track used [m].
+  double effectiveTrack() const { return calibration.hasTrack() ? calibration.track : track; }
 
   /// False (with the reason, naming the value and its allowed range) when a value is invalid.
   bool valid(std::string* why = nullptr) const;
@@ -51,6 +73,7 @@ bool readDiffDriveOdometryOptions(Get&& get, DiffDriveOdometryOptions* o, std::s
   get("track", &o->track);
   get("ticks_per_rev", &o->ticks_per_rev);
   get("use_gyro", &o->use_gyro);
+  get("gyro_mode", &o->gyro_mode);
   get("gyro_threshold", &o->gyro_threshold);
   get("comparison_window", &o->comparison_window);
   get("estimate_gyro_bias", &o->estimate_gyro_bias);
@@ -58,6 +81,7 @@ bool readDiffDriveOdometryOptions(Get&& get, DiffDriveOdometryOptions* o, std::s
   get("bias_still_time", &o->bias_still_time);
   get("bias_max_rate", &o->bias_max_rate);
   get("bias_window", &o->bias_window);
+  get("bias_min_samples", &o->bias_min_samples);
   get("wheel_variance_per_meter", &o->wheel_variance_per_meter);
   get("gyro_variance_rate", &o->gyro_variance_rate);
   return o->valid(why);
@@ -72,6 +96,7 @@ struct OdometryStepResult {
   bool accepted = false;  ///< false: dt <= 0 or not finite; the pose is unchanged
   bool used_gyro = false;  ///< the heading change came from the gyro
   bool gyro_valid = false;  ///< the gyro rate was finite and used for the comparison
+  bool gyro_healthy = false;  ///< gyroHealthy() for this step's sample
   double distance = 0.0;   ///< distance travelled along the arc [m]
   double dtheta = 0.0;     ///< heading change [rad]
   double encoder_rate = 0.0;  ///< encoders' yaw rate [rad/s]
@@ -101,10 +126,15 @@ class DiffDriveOdometry {
   double gyroBias() const { return bias_; }         ///< current bias estimate [rad/s]
   int64_t biasSamples() const { return bias_samples_; }  ///< samples in the bias estimate
   bool standingStill() const { return still_time_ >= opts_.bias_still_time; }
+  /// The gyro is healthy for a sample `gyro_z` (the node passes NaN when the imu gave no sample
+  /// within gyro_timeout of the step, so a finite one is fresh): use_gyro, `gyro_z` finite, and
+  /// the bias estimated at standstill from at least bias_min_samples samples (or not estimated
+  /// at all: estimate_gyro_bias false trusts initial_gyro_bias).
+  bool gyroHealthy(double gyro_z) const;
   const DiffDriveOdometryOptions& options() const { return opts_; }
 
-  /// Metres travelled by a wheel for `ticks` counts.
-  double ticksToMeters(double ticks) const;
+  /// Metres travelled by wheel `wheel` (kLeft, kRight) for `ticks` counts.
+  double ticksToMeters(double ticks, int wheel) const;
 
  private:
   void updateBias(int64_t delta_left, int64_t delta_right, double dt, double gyro_z);
