@@ -11,6 +11,7 @@ wheel_radius: [0.04185, 0.04185]  # the followed odometry's [left, right] wheel 
 calibration: ""                # calibration file whose motor keys are copied into output ("" = none)
 output: ""                     # calibration file written (motor keys of calibration + wheel_radius, track); required
 start_delay: 0.5               # wait this long after the first poses before moving [s]
+return_home: true             # before each run drive back to the first true pose (following ground truth)
 settle: 1.0                    # wait this long after each run before taking its end pose [s]
 run_time_limit: 120.0          # give up a run after this long [s, sim time]; nothing is written
 seed: -1                       # the simulator's seed, stated in the written file (-1: not stated)

@@ -7,7 +7,8 @@ error against ground truth, publishes it as mbot_msgs/DriveResult on `~result` (
 returns.
 
 umbmark (simulator): drives ~runs clockwise and ~runs counter-clockwise squares following an
-encoder-only odometry, takes each run's true end from ~ground_truth_topic, fits UMBmark
+encoder-only odometry (each from the start mark: ~return_home drives back to it on ground truth
+in between), takes each run's true end from ~ground_truth_topic, fits UMBmark
 (mbot_bringup.umbmark), prints the table and writes the calibration file ~output.
 """
 import math
@@ -48,13 +49,17 @@ class Recorder:
 def drive(driver, follow, cmd_pub, rate_hz, timeout, node_name):
     """Runs `driver` on the pose of the Recorder `follow` until it is done (or `timeout` s of
     sim time), stops the robot and waits 1 s for it to come to rest. True when done."""
-    start = rospy.Time.now()
+    start = last = rospy.Time.now()
     rate = rospy.Rate(rate_hz)
-    dt = 1.0 / rate_hz
     while not rospy.is_shutdown():
-        if (rospy.Time.now() - start).to_sec() > timeout:
+        now = rospy.Time.now()
+        if (now - start).to_sec() > timeout:
             rospy.logerr("%s: timed out after %.0f s", node_name, timeout)
             break
+        # The speed ramps use the sim time that really passed (a loaded machine at a high
+        # speed-up runs the loop late), bounded to [1, 5] periods.
+        dt = min(max((now - last).to_sec(), 1.0 / rate_hz), 5.0 / rate_hz)
+        last = now
         v, w, done = driver.command(*follow.last, dt)
         cmd = Twist()
         cmd.linear.x, cmd.angular.z = v, w
@@ -158,6 +163,7 @@ def umbmark_main(node_name="umbmark"):
     while not rospy.is_shutdown() and (follow.last is None or gt.last is None):
         rospy.sleep(0.05)
     rospy.sleep(p["start_delay"])
+    home = gt.last
     errors = {True: [], False: []}
     lines = ["", "UMBmark runs (end error = true - odometry, start frame: x forward, y left):",
              "  %-4s %-18s %9s %9s" % ("run", "direction", "x [m]", "y [m]")]
@@ -165,10 +171,23 @@ def umbmark_main(node_name="umbmark"):
         if rospy.is_shutdown():
             return 1
         clockwise = (i % 2 == 0)
+        if p["return_home"] and i > 0:
+            # Back onto the start mark, as a person puts the robot back: following ground truth.
+            x, y, _ = gt.last
+            if math.hypot(home[0] - x, home[1] - y) > 0.01:
+                back = SquareDriver([home[:2]], speed=p["speed"], turn_rate=p["turn_rate"], final_heading=home[2])
+                back.segment_start = (x, y)
+            else:
+                back = SquareDriver([], turn_rate=p["turn_rate"], final_heading=home[2])
+            if not drive(back, gt, cmd_pub, p["rate"], p["run_time_limit"], node_name):
+                rospy.logerr("%s: the return to the start before run %d did not finish; nothing written", node_name, i + 1)
+                return 1
+            rospy.sleep(p["settle"])
         odom_start, gt_start = follow.last, gt.last
         # The square in the frame of this run's start pose (odometry), back to its heading.
         points = [compose(odom_start, (x, y, 0.0))[:2] for x, y in square_waypoints(p["side"], 1, clockwise)]
         driver = SquareDriver(points, speed=p["speed"], turn_rate=p["turn_rate"], final_heading=odom_start[2])
+        driver.segment_start = odom_start[:2]
         rospy.loginfo("%s: run %d of %d, %s", node_name, i + 1, 2 * p["runs"],
                       "clockwise" if clockwise else "counter-clockwise")
         if not drive(driver, follow, cmd_pub, p["rate"], p["run_time_limit"], node_name):
@@ -185,7 +204,8 @@ def umbmark_main(node_name="umbmark"):
         return 1
     lines += [""] + umbmark.table(result)
     print("\n".join(lines), flush=True)
-    comment = ("Written by mbot_bringup's umbmark (simulator): %d + %d runs of a %.2f m square at %.2f m/s, "
+    comment = ("Written by mbot_bringup's umbmark (roslaunch mbot_bringup umbmark.launch, simulator):\n"
+               "%d + %d runs of a %.2f m square at %.2f m/s, "
                "turn_rate %.2f rad/s,\nfollowing encoder odometry with track %.6f m and wheel radii [%.6f, %.6f] m; "
                "E_b %.5f, E_d %.5f.\n%s"
                % (p["runs"], p["runs"], p["side"], p["speed"], p["turn_rate"], p["track"], p["wheel_radius"][0],

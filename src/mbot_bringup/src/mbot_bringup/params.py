@@ -40,6 +40,7 @@ UMBMARK_PARAMS = (
     Param("output", "", "string", "", "calibration file written (motor keys of `calibration` + wheel_radius, track); required"),
     Param("start_delay", 0.5, "double", "s", "wait this long after the first poses before moving (gyro bias at standstill)"),
     Param("settle", 1.0, "double", "s", "wait this long after each run before taking its end pose"),
+    Param("return_home", True, "bool", "", "before each run drive back to the first true pose (following ground truth), as a person puts the robot back on its start mark"),
     Param("run_time_limit", 120.0, "double", "s", "give up a run after this long (sim time); nothing is written"),
     Param("seed", -1, "int", "", "the simulator's seed, stated in the written file (-1: not stated)"),
     Param("linger", 2.0, "double", "s", "keep the result latched this long before exiting"),
