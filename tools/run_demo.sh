@@ -10,8 +10,9 @@
 # WORLD (default maze: a built-in world or a map_server YAML), SEED (default 0),
 # TIMEOUT (sim s, default 900), START ("x y theta", default the world origin),
 # MAZE_ARGS (extra roslaunch args, e.g. "maze_cells:=6 maze_seed:=3" with WORLD=maze_gen).
-# `DEMO=square` is the stage-one demo: a 1 m square four times on gyrodometry against
-# encoder-only odometry (LAPS, default 4; WORLD default empty).
+# `DEMO=square` is the stage-one demo: a 1 m square four times on gyrodometry, with the final
+# errors of encoder-only (nominal and UMBmark-calibrated), gyrodometry and gyro-always odometry
+# side by side (LAPS, default 4; WORLD default empty).
 set -o pipefail
 cd "$(dirname "$0")/.."
 source tools/ros_env.sh
@@ -87,7 +88,7 @@ rm -f "$out/.shot.png"
 
 echo "demo: full log in $out/demo.log"
 if [ "$demo" = square ]; then
-  if ! grep -A3 "Final odometry error" "$out/demo.log"; then
+  if ! grep -A7 "Final odometry error" "$out/demo.log"; then
     echo "demo: the square drive did not finish; last lines of the log:"
     tail -30 "$out/demo.log"
     exit 1
