@@ -12,8 +12,11 @@
          teleop        teleop_keyboard in this terminal (default: true in modes teleop, slam, localization)
          port          the Pico's serial port (/dev/mbot_lcm)
          control_mode  firmware: the firmware's wheel PID (VEL_CMD) | host: ours (firmware)
-         calibration   the wheel calibration (mbot_firmware_bridge/config/calibration_robot.yaml)
+         calibration   the wheel calibration (mbot_firmware_bridge/config/calibration_robot.yaml); its
+                       UMBmark keys (wheel_radius, track), when present, are odometry's too
          use_gyro      gyrodometry for `odom` (true)
+         gyro_mode     threshold: the gyro's heading only where it disagrees with the encoders | always:
+                       whenever the gyro is healthy (threshold); see mbot_firmware_bridge's odometry_node
          lidar         rplidar: rplidar_ros's rplidarNode when that package is installed or in the
                        workspace (else an error saying what to do) | none: start no lidar driver (rplidar)
          lidar_port    the lidar's serial port (/dev/rplidar)
@@ -32,6 +35,7 @@
   <arg name="control_mode" default="firmware"/>
   <arg name="calibration" default="$(find mbot_firmware_bridge)/config/calibration_robot.yaml"/>
   <arg name="use_gyro" default="true"/>
+  <arg name="gyro_mode" default="threshold"/>
   <arg name="lidar" default="rplidar"/>
   <arg name="lidar_port" default="/dev/rplidar"/>
   <arg name="camera" default="opencv"/>
@@ -55,6 +59,8 @@
   <include file="$(find mbot_bringup)/launch/description.launch"/>
   <include file="$(find mbot_firmware_bridge)/launch/odometry.launch">
     <arg name="use_gyro" value="$(arg use_gyro)"/>
+    <arg name="gyro_mode" value="$(arg gyro_mode)"/>
+    <arg name="calibration" value="$(arg calibration)"/>
   </include>
 
   <!-- RPLidar A1: 8 Hz, 360 beams; the URDF's `laser` frame. -->

@@ -26,6 +26,11 @@
   <arg name="seed" default="0"/>
   <arg name="calibration" default="$(find mbot_firmware_bridge)/config/calibration_default.yaml"/>
   <arg name="use_gyro" default="true"/>         <!-- gyrodometry for `odom` -->
+  <arg name="gyro_mode" default="threshold"/>   <!-- threshold | always (odometry_node's gyro_mode) -->
+  <!-- odometry's kinematic calibration (UMBmark's wheel_radius, track): empty = nominal; e.g.
+       $(find mbot_firmware_bridge)/config/calibration_sim.yaml, made by umbmark on this simulator.
+       (`calibration` is the virtual firmware's motor calibration.) -->
+  <arg name="odometry_calibration" default=""/>
   <!-- none: map -> odom is the identity (the robot starts at the world origin, where odom
        starts); ground_truth: map -> odom from the simulator's ground truth, so map -> base_link
        is the true pose (for testing planning and control without localization); any other
@@ -88,6 +93,8 @@
        speed-up sent 1100 tf messages per wall second to every listener. -->
   <include file="$(find mbot_firmware_bridge)/launch/odometry.launch">
     <arg name="use_gyro" value="$(arg use_gyro)"/>
+    <arg name="gyro_mode" value="$(arg gyro_mode)"/>
+    <arg name="calibration" value="$(arg odometry_calibration)"/>
     <arg name="publish_rate" value="50.0"/>
   </include>
 

@@ -756,4 +756,15 @@ TEST_F(LcmToBag, ExecutableExitCodesAndMessages) {
   r = runTool("--help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("usage:"), std::string::npos);
+
+  // A calibration file with UMBmark's kinematic keys (odometry's) converts like any other; a
+  // bad kinematic value is still a bad command line.
+  const std::string kin = tmp("exe_umbmark_calibration.yaml");
+  writeFile(kin, "encoder_polarity: [1, -1]\nwheel_radius: [0.0418, 0.0420]\ntrack: 0.172\n");
+  r = runTool(log + " " + bag + " --calibration " + kin);
+  EXPECT_EQ(r.code, 0) << r.err;
+  writeFile(kin, "wheel_radius: [0.0418, 0.0420]\ntrack: -1.0\n");
+  r = runTool(log + " " + bag + " --calibration " + kin);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("track"), std::string::npos) << r.err;
 }

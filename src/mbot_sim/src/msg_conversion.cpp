@@ -89,6 +89,22 @@ mbot_msgs::PalletArray toMsg(const PalletSample& s, const std::vector<PalletSpec
   return m;
 }
 
+mbot_msgs::ConeArray conesToMsg(const std::vector<SceneCone>& cones, const std::string& frame, const ros::Time& stamp) {
+  mbot_msgs::ConeArray m;
+  m.header.stamp = stamp;
+  m.header.frame_id = frame;
+  for (const SceneCone& c : cones) {
+    mbot_msgs::Cone out;
+    out.colour = coneColourName(c.colour);
+    out.position.x = c.x;
+    out.position.y = c.y;
+    out.confidence = 1.0f;
+    out.sightings = 0;
+    m.cones.push_back(out);
+  }
+  return m;
+}
+
 visualization_msgs::MarkerArray palletMarkers(const std::vector<PalletState>& states,
                                               const std::vector<PalletSpec>& specs, const std::string& frame,
                                               const ros::Time& stamp) {

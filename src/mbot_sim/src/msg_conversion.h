@@ -3,6 +3,7 @@
 // the world map by mbot_common's gridToRos.
 #pragma once
 
+#include <mbot_msgs/ConeArray.h>
 #include <mbot_msgs/LiftEncoder.h>
 #include <mbot_msgs/PalletArray.h>
 #include <mbot_msgs/WheelState.h>
@@ -38,6 +39,8 @@ mbot_msgs::LiftEncoder toMsg(const LiftEncoderSample& s);
 /// ground_truth/pallets: pallet i of `specs` (id i, its tag) at `s.pallets[i]`; pose.position.z
 /// is its lift (the footprint's centre on its underside).
 mbot_msgs::PalletArray toMsg(const PalletSample& s, const std::vector<PalletSpec>& specs, const std::string& frame);
+/// The scene's cones (ground truth: colour name, base centre at z = 0, confidence 1, 0 sightings).
+mbot_msgs::ConeArray conesToMsg(const std::vector<SceneCone>& cones, const std::string& frame, const ros::Time& stamp);
 /// ground_truth/pallet_markers: per pallet a wood-coloured CUBE (namespace "pallets", id i) and
 /// a TEXT_VIEW_FACING label above it ("pallets_text", "pallet i tag t", "carried" when carried).
 visualization_msgs::MarkerArray palletMarkers(const std::vector<PalletState>& states,

@@ -105,11 +105,14 @@ struct SimNodeConfig {
 /// The node's whole table: its options, the maze generator's (~maze_*), ~calibration/* (what
 /// the virtual firmware believes, loaded from a calibration file; the bridge's table) and the
 /// simulator's options (everything else: config/sim.yaml).
+/// A calibration file with UMBmark's kinematic keys (wheel_radius, track: what odometry
+/// believes) is accepted and checked; the simulator's own kinematics are `kinematics_truth`.
 template <typename Get>
 bool readSimNodeConfig(Get&& get, SimNodeConfig* c, std::string* why) {
+  mbot_firmware_bridge::KinematicCalibration odometry_only;
   return readSimNodeOptions(get, &c->node, why) && readMazeOptions(get, &c->maze, why) &&
          readCameraNodeOptions(get, &c->camera, why) &&
-         mbot_firmware_bridge::readCalibration(get, &c->sim.calibration, why, "calibration") &&
+         mbot_firmware_bridge::readCalibration(get, &c->sim.calibration, why, "calibration", &odometry_only) &&
          readSimulatorOptions(get, &c->sim, why);
 }
 

@@ -84,6 +84,10 @@ bool SimNode::init() {
   lift_height_pub_ = nh_.advertise<std_msgs::Float32>("ground_truth/lift_height", 20);
   pallets_pub_ = nh_.advertise<mbot_msgs::PalletArray>("ground_truth/pallets", 20);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("ground_truth/pallet_markers", 1, true);
+  // Every cone of the scene (the world's and the scene file's), latched once: the truth for
+  // missions and tests that score the cone detector.
+  cones_pub_ = nh_.advertise<mbot_msgs::ConeArray>("ground_truth/cones", 1, true);
+  cones_pub_.publish(conesToMsg(scene_.cones, node_opts_.map_frame, toRosTime(0.0)));
   markers_shown_ = sim_->palletStates();
   markers_pub_.publish(palletMarkers(markers_shown_, sim_->pallets(), node_opts_.map_frame, toRosTime(0.0)));
   std_msgs::Bool b;

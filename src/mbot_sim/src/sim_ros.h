@@ -64,7 +64,7 @@ class SimNode {
   bool was_collided_ = false;
 
   // The forklift: the lift's slot and the pallets' ground truth.
-  ros::Publisher lift_pub_, lift_height_pub_, pallets_pub_, markers_pub_;
+  ros::Publisher lift_pub_, lift_height_pub_, pallets_pub_, markers_pub_, cones_pub_;
   ros::Subscriber lift_sub_;
   std::vector<PalletState> markers_shown_;  ///< what ground_truth/pallet_markers shows
 

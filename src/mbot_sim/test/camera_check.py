@@ -2,13 +2,15 @@
 """rostest: the simulator's camera topics: image_raw at camera_rate (10 Hz) of simulated time,
 640 x 480 rgb8, frame camera_optical, every image stamp also a camera_info stamp, the
 calibration of config/camera_info.yaml, and an image with content (the start view: tag 0's
-black square in the middle of a lit wall)."""
+black square in the middle of a lit wall). Also ground_truth/cones: the built-in maze's six
+cones (README's table) in rainbow order, latched."""
 import time
 import unittest
 
 import rospy
 import rostest
 from rosgraph_msgs.msg import Clock
+from mbot_msgs.msg import ConeArray
 from sensor_msgs.msg import CameraInfo, Image
 
 NODE = "/mbot_sim"
@@ -56,6 +58,23 @@ class CameraTest(unittest.TestCase):
         self.assertGreater(max(centre), 150, "no white tag pixels in the middle row")
         corner = img[(5 * 640 + 5) * 3]
         self.assertTrue(60 < corner < 200, "the wall around the tag")
+
+    def test_ground_truth_cones(self):
+        got = []
+        rospy.Subscriber("ground_truth/cones", ConeArray, got.append, queue_size=2)
+        deadline = time.time() + 30.0
+        while not got and time.time() < deadline:
+            time.sleep(0.1)
+        self.assertTrue(got, "no ground_truth/cones (latched)")
+        m = got[0]
+        self.assertEqual(m.header.frame_id, "map")
+        want = [("red", 0.07, 1.27), ("orange", 2.33, 1.27), ("yellow", -0.07, -1.27), ("green", 0.53, -0.67),
+                ("blue", 1.27, 0.53), ("violet", 1.87, 0.07)]
+        self.assertEqual([c.colour for c in m.cones], [w[0] for w in want])
+        for c, (_, x, y) in zip(m.cones, want):
+            self.assertAlmostEqual(c.position.x, x, places=6)
+            self.assertAlmostEqual(c.position.y, y, places=6)
+            self.assertEqual(c.position.z, 0.0)
 
 
 if __name__ == "__main__":

@@ -93,7 +93,11 @@ int main(int argc, char** argv) {
     if (!calibration.empty()) {
       mbot_common::readParamsFile(calibration, &opts.calibration,
                                   [](mbot_common::YamlParams& get, mbot_firmware_bridge::RobotCalibration* cal,
-                                     std::string* why) { return mbot_firmware_bridge::readCalibration(get, cal, why); });
+                                     std::string* why) {
+                                    // the UMBmark keys of a calibration file are odometry's: accepted, not used
+                                    mbot_firmware_bridge::KinematicCalibration odometry_only;
+                                    return mbot_firmware_bridge::readCalibration(get, cal, why, "", &odometry_only);
+                                  });
     }
     const bool force_progress = a.flag("--progress"), no_progress = a.flag("--no-progress");
     const auto pos = a.positional();  // an unknown --option is an error
