@@ -21,7 +21,7 @@ test: build
 # The main job: autonomous exploration of the simulated maze (SLAM, planner, Pure Pursuit,
 # frontiers) until COMPLETE or FAILED; a table and demo_output/ (map, map + paths PNG, rviz
 # screenshot, report.json). SPEEDUP=1 for real time, WORLD= another world, DEMO=square the
-# stage-one square drive, MISSION=event1 the competition's Event 1 (see tools/run_demo.sh for
+# stage-one square drive, MISSION=event1|event2 a competition mission (see tools/run_demo.sh for
 # every variable).
 DEMO ?= explore
 MISSION ?=

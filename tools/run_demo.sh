@@ -13,8 +13,9 @@
 # `DEMO=square` is the stage-one demo: a 1 m square four times on gyrodometry, with the final
 # errors of encoder-only (nominal and UMBmark-calibrated), gyrodometry and gyro-always odometry
 # side by side (LAPS, default 4; WORLD default empty).
-# MISSION (event1; `make demo MISSION=event1`) runs a competition mission instead: Event 1 in
-# the convex world (SPEEDUP default 2; demo_output/ holds its report.json, map, path.png).
+# MISSION (event1 | event2; `make demo MISSION=event1`) runs a competition mission instead:
+# Event 1 in the convex world, Event 2 in the maze with its cones (SPEEDUP default 2;
+# demo_output/ holds the report.json, the map, path.png or cones.yaml).
 set -o pipefail
 cd "$(dirname "$0")/.."
 source tools/ros_env.sh
@@ -26,7 +27,8 @@ case "$demo" in
   explore) shot_name=rviz_explore.png; done_pattern="Exploration report" ;;
   square) shot_name=rviz_square.png; done_pattern="Final odometry error" ;;
   event1) shot_name=rviz_event1.png; done_pattern="Event 1 report" ;;
-  *) echo "demo: DEMO must be explore or square, MISSION event1, got '$demo'" >&2; exit 2 ;;
+  event2) shot_name=rviz_event2.png; done_pattern="Event 2 report" ;;
+  *) echo "demo: DEMO must be explore or square, MISSION event1 or event2, got '$demo'" >&2; exit 2 ;;
 esac
 rm -f "$out/$shot_name" "$out/rviz_explore_progress.png"
 
@@ -43,11 +45,12 @@ export LIBGL_ALWAYS_SOFTWARE=1
 port=$(free_port)
 export ROS_MASTER_URI="http://localhost:$port"
 
-if [ "$demo" = event1 ]; then
-  rm -f "$out/report.json" "$out/path.csv" "$out/path.png" "$out/map.yaml" "$out/map.pgm"
-  echo "demo: Event 1 in world '${WORLD:-convex}' at speed-up ${SPEEDUP:-2} (log: $out/demo.log)"
-  roslaunch -p "$port" mbot_bringup event1_sim.launch rviz:=true speedup:="${SPEEDUP:-2}" \
-    world:="${WORLD:-convex}" seed:="${SEED:-0}" output:="$PWD/$out" > "$out/demo.log" 2>&1 &
+if [ "$demo" = event1 ] || [ "$demo" = event2 ]; then
+  rm -f "$out/report.json" "$out/path.csv" "$out/path.png" "$out/map.yaml" "$out/map.pgm" "$out/cones.yaml"
+  world="${WORLD:-$([ "$demo" = event1 ] && echo convex || echo maze)}"
+  echo "demo: ${demo/event/Event } in world '$world' at speed-up ${SPEEDUP:-2} (log: $out/demo.log)"
+  roslaunch -p "$port" mbot_bringup "${demo}_sim.launch" rviz:=true speedup:="${SPEEDUP:-2}" \
+    world:="$world" seed:="${SEED:-0}" output:="$PWD/$out" > "$out/demo.log" 2>&1 &
 elif [ "$demo" = square ]; then
   roslaunch -p "$port" mbot_bringup square.launch rviz:=true speedup:="${SPEEDUP:-4}" \
     laps:="${LAPS:-4}" world:="${WORLD:-empty}" > "$out/demo.log" 2>&1 &
@@ -96,15 +99,16 @@ rm -f "$out/.shot.png"
 [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null
 
 echo "demo: full log in $out/demo.log"
-if [ "$demo" = event1 ]; then
+if [ "$demo" = event1 ] || [ "$demo" = event2 ]; then
+  title="${demo/event/Event }"
   if [ ! -f "$out/report.json" ]; then
-    echo "demo: Event 1 wrote no report (launch exit $rc); last lines of the log:"
+    echo "demo: $title wrote no report (launch exit $rc); last lines of the log:"
     tail -30 "$out/demo.log"
     exit 1
   fi
-  sed 's/\x1b\[[0-9;]*m//g' "$out/demo.log" | grep -A12 "^Event 1 report" | grep -v "^\[" || true
+  sed 's/\x1b\[[0-9;]*m//g' "$out/demo.log" | grep -A16 "^$title report" | grep -v "^\[" || true
   [ -n "$xvfb_pid" ] && [ "$shots" -gt 0 ] && echo "  rviz screenshot: $out/$shot_name"
-  echo "  report: $out/report.json, map: $out/map.yaml, paths: $out/path.png"
+  echo "  report: $out/report.json, map: $out/map.yaml$([ "$demo" = event1 ] && echo ", paths: $out/path.png" || echo ", cones: $out/cones.yaml")"
   python3 -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))["status"] == "COMPLETE" else 1)' "$out/report.json"
   exit $?
 fi

@@ -102,6 +102,7 @@ catkin_install_python(PROGRAMS
   scripts/lidar_driver
   scripts/replay_report
   scripts/event1
+  scripts/event2
   scripts/umbmark
   scripts/umbmark_fit
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -153,6 +154,7 @@ if(CATKIN_ENABLE_TESTING)
     test/replay_check.py
     test/rviz_check.py
     test/event1_check.py
+    test/event2_check.py
     test/umbmark_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/ground_truth_localization.test)
@@ -191,4 +193,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rviz_mapping.test)
   # the competition missions
   add_rostest(test/event1.test)
+  add_rostest(test/event2.test)
 endif()

@@ -128,6 +128,26 @@ EVENT1_PARAMS = (
     Param("exit_when_done", True, "bool", "", "exit after writing the report (with `required`, this ends the launch)"),
 )
 
+EVENT2_PARAMS = (
+    Param("start_seed", 1, "int", "", "seed of the random start (same seed and map: same start)"),
+    Param("standoff", 0.2, "double", "m", "the robot stops this far from a cone's centre, (0, 0.3)"),
+    Param("safety_margin", 0.10, "double", "m", "planner and explorer safety margin (as explore_stack.launch)"),
+    Param("explore_timeout", 600.0, "double", "s", "wall time for the exploration to end COMPLETE, > 0"),
+    Param("localize_timeout", 120.0, "double", "s", "wall time for the global localization (wandering on the lidar), > 0"),
+    Param("leg_timeout", 120.0, "double", "s", "sim time for each drive (to the start, a cone, back), > 0"),
+    Param("slam_tf_timeout", 0.5, "double", "s", "slam_node's tf_timeout (as explore_stack.launch)"),
+    Param("slam_config", "", "string", "", "slam_node's parameters; empty: mbot_localization/config/slam_node.yaml"),
+    Param("mcl_config", "", "string", "", "mcl_node's parameters; empty: mbot_localization/config/mcl_node.yaml"),
+    Param("planner_config", "", "string", "", "planner_node's parameters; empty: mbot_planner/config/planner_node.yaml"),
+    Param("controller_config", "", "string", "",
+          "motion_controller_node's parameters; empty: mbot_planner/config/motion_controller_node.yaml"),
+    Param("explore_config", "", "string", "", "explore_node's parameters; empty: mbot_explore/config/explore_node.yaml"),
+    Param("output_dir", "event2_output", "string", "",
+          "where map.yaml/.pgm and report.json go (created; relative to the node's working directory)"),
+    Param("ground_truth_topic", "ground_truth/odom", "string", "", "the simulator's ground truth (nav_msgs/Odometry); none on the robot: no errors"),
+    Param("exit_when_done", True, "bool", "", "exit after writing the report (with `required`, this ends the launch)"),
+)
+
 # node -> table; config/<node>.yaml belongs to each (drive_waypoints is drive_square's node
 # under another name and shares its table and config file).
 TABLES = {
@@ -139,4 +159,5 @@ TABLES = {
     "teleop_keyboard": TELEOP_PARAMS,
     "replay_report": REPLAY_REPORT_PARAMS,
     "event1": EVENT1_PARAMS,
+    "event2": EVENT2_PARAMS,
 }
