@@ -143,11 +143,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_lcm_to_bag PRIVATE ${OWN_WARNINGS})
   # test/test_replay_lcm_log.py: an MBot LCM log written from a simulator bag, converted with
   # lcm_to_bag and replayed through replay.launch (the course-log path end to end).
-  add_executable(bag_to_lcm_helper test/bag_to_lcm_helper.cpp)
+  add_executable(bag_to_lcm_for_test test/bag_to_lcm_for_test.cpp)
   #catkin_lint: ignore_once missing_directory
-  target_include_directories(bag_to_lcm_helper SYSTEM PRIVATE ${LCM_IMPORT_INCLUDES})
-  target_link_libraries(bag_to_lcm_helper ${PROJECT_NAME}_lcm_import)
-  target_compile_options(bag_to_lcm_helper PRIVATE ${OWN_WARNINGS})
+  target_include_directories(bag_to_lcm_for_test SYSTEM PRIVATE ${LCM_IMPORT_INCLUDES})
+  target_link_libraries(bag_to_lcm_for_test ${PROJECT_NAME}_lcm_import)
+  target_compile_options(bag_to_lcm_for_test PRIVATE ${OWN_WARNINGS})
   catkin_install_python(PROGRAMS
     test/forklift_check.py
     test/ground_truth_localization_check.py

@@ -1,6 +1,6 @@
 """The course-log path end to end (needs the built workspace, devel/setup.bash; skipped
 without it): an MBot LCM log written from bags/maze_turns.bag with the lcm-gen types
-(bag_to_lcm_helper: LIDAR, MBOT_ODOMETRY, GROUND_TRUTH_POSE, MBOT_IMU, utimes since the epoch),
+(bag_to_lcm_for_test: LIDAR, MBOT_ODOMETRY, GROUND_TRUTH_POSE, MBOT_IMU, utimes since the epoch),
 converted by `lcm_to_bag`, then replayed through `replay.launch mode:=slam output:=DIR` on a
 master of its own: the converted bag has scan, odometry tf and ground truth, SLAM runs on it and
 the report's RMS error against the log's ground truth is below 3 cm with a saved map."""
@@ -42,7 +42,7 @@ def test_a_converted_lcm_log_replays_through_slam(tmp_path):
     if shutil.which("roslaunch") is None:
         pytest.skip("no roslaunch")
     log, bag, out = tmp_path / "course.log", tmp_path / "course.bag", tmp_path / "replay"
-    r = subprocess.run([find("bag_to_lcm_helper"), BAG, str(log)], capture_output=True, text=True, timeout=120)
+    r = subprocess.run([find("bag_to_lcm_for_test"), BAG, str(log)], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     r = subprocess.run([find("lcm_to_bag"), str(log), str(bag), "--no-progress"], capture_output=True, text=True,
                        timeout=120)

@@ -6,7 +6,7 @@
 // test/test_replay_lcm_log.py converts the log back with lcm_to_bag and replays it through
 // replay.launch: the course-log path end to end.
 //
-//   bag_to_lcm_helper IN.bag OUT.log [--offset S]
+//   bag_to_lcm_for_test IN.bag OUT.log [--offset S]
 #include <lcm/lcm-cpp.hpp>
 #include <mbot_lcm_msgs/lidar_t.hpp>
 #include <mbot_lcm_msgs/mbot_imu_t.hpp>
@@ -56,7 +56,7 @@ mbot_lcm_msgs::pose2D_t pose2D(const nav_msgs::Odometry& m, double offset) {
 
 int main(int argc, char** argv) {
   if (argc != 3 && !(argc == 5 && std::string(argv[3]) == "--offset")) {
-    std::cerr << "usage: bag_to_lcm_helper IN.bag OUT.log [--offset S]\n";
+    std::cerr << "usage: bag_to_lcm_for_test IN.bag OUT.log [--offset S]\n";
     return 2;
   }
   const double offset = argc == 5 ? std::stod(argv[4]) : 1.0e9;
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     rosbag::Bag bag(argv[1], rosbag::bagmode::Read);
     lcm::LogFile log(argv[2], "w");
     if (!log.good()) {
-      std::cerr << "bag_to_lcm_helper: cannot write " << argv[2] << "\n";
+      std::cerr << "bag_to_lcm_for_test: cannot write " << argv[2] << "\n";
       return 1;
     }
     size_t scans = 0, odom = 0, truth = 0, imu = 0;
@@ -105,14 +105,14 @@ int main(int argc, char** argv) {
         ++imu;
       }
       if (!ok) {
-        std::cerr << "bag_to_lcm_helper: cannot encode or write an event\n";
+        std::cerr << "bag_to_lcm_for_test: cannot encode or write an event\n";
         return 1;
       }
     }
-    std::cout << "bag_to_lcm_helper: " << scans << " LIDAR, " << odom << " MBOT_ODOMETRY, " << truth
+    std::cout << "bag_to_lcm_for_test: " << scans << " LIDAR, " << odom << " MBOT_ODOMETRY, " << truth
               << " GROUND_TRUTH_POSE, " << imu << " MBOT_IMU events\n";
   } catch (const std::exception& e) {
-    std::cerr << "bag_to_lcm_helper: " << e.what() << "\n";
+    std::cerr << "bag_to_lcm_for_test: " << e.what() << "\n";
     return 1;
   }
   return 0;
