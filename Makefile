@@ -6,7 +6,7 @@ export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 JOBS ?= 2
 CATKIN := catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON
 
-.PHONY: deps build test demo bench lint clean
+.PHONY: deps build test demo bench lint clean bags
 
 deps:
 	bash tools/install_deps.sh
@@ -30,6 +30,10 @@ demo: build
 
 bench: build
 	bash tools/run_bench.sh
+
+# Re-records every bag of bags/ from the simulator, deterministically from its seeds (bags/README.md).
+bags: build
+	source devel/setup.bash && bash src/mbot_bringup/scripts/record_bag.sh all
 
 lint: deps
 	catkin_lint -W2 --strict src
