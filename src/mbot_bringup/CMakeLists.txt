@@ -142,6 +142,7 @@ if(CATKIN_ENABLE_TESTING)
     test/forklift_check.py
     test/ground_truth_localization_check.py
     test/square_result_check.py
+    test/square_bag_check.py
     test/explore_sim_check.py
     test/explore_check.py
     test/maze_follow_check.py
@@ -154,6 +155,7 @@ if(CATKIN_ENABLE_TESTING)
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/ground_truth_localization.test)
   add_rostest(test/square_gyrodometry.test)
+  add_rostest(test/square_bag.test)
   add_rostest(test/explore_sim.test)
   # mbot_planner's plans followed in the simulator (Pure Pursuit on ground truth).
   add_rostest(test/maze_follow.test)
@@ -180,6 +182,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim_mode_navigation.test)
   add_rostest(test/sim_mode_explore.test)
   add_rostest(test/replay_slam.test)
+  add_rostest(test/replay_slam_explore.test)
   add_rostest(test/replay_localization.test)
   add_rostest(test/rviz_mapping.test)
   # the competition missions

@@ -21,9 +21,11 @@
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
+  <test_depend>nav_msgs</test_depend>
   <test_depend>python3-onnx</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>rosbag</test_depend>
   <test_depend>rosnode</test_depend>
   <test_depend>rostest</test_depend>
 </package>
