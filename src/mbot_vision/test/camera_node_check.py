@@ -109,9 +109,17 @@ class CameraNodeCheck(unittest.TestCase):
         self.assertEqual(self.before_file, 0)
 
     def test_every_image_has_a_camera_info_with_its_header(self):
-        images, infos = self.images.get(), self.infos.get()
+        images = self.images.get()
         self.assertGreaterEqual(len(images), N_FRAMES + 8)
-        by_stamp = {m.header.stamp.to_nsec(): m for m, _ in infos}
+        # The node publishes each camera_info right after its image: on a loaded machine the
+        # last images' infos may still be on their way when the images were listed.
+        deadline = time.time() + 5.0
+        while True:
+            infos = self.infos.get()
+            by_stamp = {m.header.stamp.to_nsec(): m for m, _ in infos}
+            if all(img.header.stamp.to_nsec() in by_stamp for img, _ in images) or time.time() > deadline:
+                break
+            time.sleep(0.1)
         self.assertEqual(len(by_stamp), len(infos), "two camera_infos with one stamp")
         for img, _ in images:
             info = by_stamp.get(img.header.stamp.to_nsec())
