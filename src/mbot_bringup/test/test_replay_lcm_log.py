@@ -51,7 +51,7 @@ def test_a_converted_lcm_log_replays_through_slam(tmp_path):
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
     r = subprocess.run(["roslaunch", "-p", str(port), "mbot_bringup", "replay.launch", "bag:=%s" % bag,
-                        "mode:=slam", "rate:=3", "output:=%s" % out], capture_output=True, text=True, timeout=300,
+                        "mode:=slam", "rate:=5", "output:=%s" % out], capture_output=True, text=True, timeout=300,
                        env=env)
     report = out / "report.json"
     assert report.exists(), r.stdout[-3000:] + r.stderr[-2000:]
