@@ -47,7 +47,7 @@
   <node pkg="rosbag" type="play" name="play" required="$(eval output.strip() == '')"
         args="--clock -d $(arg delay) -r $(arg rate) -s $(arg start) $(arg bag) /tf:=/tf_bag"/>
   <node pkg="mbot_common" type="tf_relay" name="tf_relay">
-    <rosparam param="drop_children">[odom]</rosparam>
+    <rosparam command="load" file="$(find mbot_common)/config/tf_relay.yaml"/>
   </node>
   <include if="$(arg description)" file="$(find mbot_bringup)/launch/description.launch"/>
 

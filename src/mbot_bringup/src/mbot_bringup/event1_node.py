@@ -12,23 +12,18 @@ import os
 import threading
 import time
 
-import rospkg
 import rospy
-from std_srvs.srv import Trigger
 
 from mbot_common import parse_waypoints
 
 from mbot_bringup import event1 as ev
 from mbot_bringup import exploration_report as er
-from mbot_bringup.mission import Follower, GroundTruth, MissionError, NodeRunner, RobotPose, wait_for
+from mbot_bringup.mission import (Follower, GroundTruth, MissionError, NodeRunner, RobotPose, package_file, save_map,
+                                  wait_for)
 from mbot_bringup.params import EVENT1_PARAMS, read_private_params
 from mbot_bringup.report_node import sample
 
 NODE = "event1"
-
-
-def package_file(package, *parts):
-    return os.path.join(rospkg.RosPack().get_path(package), *parts)
 
 
 class Sampler:
@@ -60,18 +55,6 @@ class Sampler:
             with self.lock:
                 if self.path is not None:
                     sample(self, self.pose.buf, self.pose.map_frame, self.pose.base_frame)
-
-
-def save_map(path):
-    rospy.set_param("/slam_node/save_path", path)
-    try:
-        rospy.wait_for_service("save_map", timeout=10.0)
-        r = rospy.ServiceProxy("save_map", Trigger)()
-    except (rospy.ROSException, rospy.ServiceException) as e:
-        return "save_map unavailable: %s" % e
-    if not r.success or not os.path.exists(path):
-        return "save_map failed: %s" % r.message
-    return ""
 
 
 def main():

@@ -19,15 +19,14 @@ from mbot_msgs.msg import ConeArray, ExplorationStatus, LocalizationStatus
 from mbot_msgs.srv import PlanPath
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
-from std_srvs.srv import Trigger
 
 from mbot_common import wrap_angle
 
 from mbot_bringup import event2 as ev
 from mbot_bringup import exploration_report as er
 from mbot_bringup.event1 import truth_in_map
-from mbot_bringup.event1_node import package_file, save_map
-from mbot_bringup.mission import Follower, GroundTruth, MissionError, NodeRunner, RobotPose, wait_for
+from mbot_bringup.mission import (Follower, GroundTruth, MissionError, NodeRunner, RobotPose, call_trigger,
+                                  package_file, save_map, wait_for)
 from mbot_bringup.params import EVENT2_PARAMS, read_private_params
 
 NODE = "event2"
@@ -186,7 +185,7 @@ def main():
         if not wait_for(lambda: pose.get() is not None, 60.0):
             raise MissionError("no tf map -> base_link from slam_node")
         t0 = rospy.Time.now()
-        if not wait_for(lambda: _call("explore/start"), 60.0, 1.0):
+        if not wait_for(lambda: call_trigger("explore/start"), 60.0, 1.0):
             raise MissionError("explore/start refused")
         ok = wait_for(lambda: explore_status.msg is not None and explore_status.msg.state in
                       (ExplorationStatus.COMPLETE, ExplorationStatus.FAILED) and
@@ -203,7 +202,7 @@ def main():
         note = save_map(map_yaml)
         if note:
             raise MissionError(note)
-        if not _call("save_cones"):
+        if not call_trigger("save_cones"):
             rospy.logwarn("%s: save_cones failed (cones.yaml not written)", NODE)
         found = ev.rainbow_order([(c.colour, c.position.x, c.position.y) for c in
                                   (cones_msg.msg.cones if cones_msg.msg else [])])
@@ -296,11 +295,3 @@ def main():
     runner.stop_all()
     return 0
 
-
-def _call(service):
-    try:
-        rospy.wait_for_service(service, timeout=2.0)
-        r = rospy.ServiceProxy(service, Trigger)()
-    except (rospy.ROSException, rospy.ServiceException):
-        return False
-    return r.success

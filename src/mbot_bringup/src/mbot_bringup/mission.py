@@ -11,12 +11,16 @@ import math
 import time
 from collections import deque
 
+import os
+
+import rospkg
 import rosparam
 import rospy
 import tf2_ros
 from mbot_msgs.msg import FollowStatus
 from nav_msgs.msg import Odometry, Path
 from std_msgs.msg import Bool
+from std_srvs.srv import Trigger
 
 from mbot_common import path_message, pose_from_msg
 
@@ -35,6 +39,31 @@ def wait_for(pred, timeout, period=0.05):
             return False
         time.sleep(period)
     return False
+
+
+def package_file(package, *parts):
+    return os.path.join(rospkg.RosPack().get_path(package), *parts)
+
+
+def call_trigger(service, timeout=2.0):
+    """True when the std_srvs/Trigger `service` exists within `timeout` and succeeds."""
+    try:
+        rospy.wait_for_service(service, timeout=timeout)
+        return rospy.ServiceProxy(service, Trigger)().success
+    except (rospy.ROSException, rospy.ServiceException):
+        return False
+
+
+def save_map(path):
+    rospy.set_param("/slam_node/save_path", path)
+    try:
+        rospy.wait_for_service("save_map", timeout=10.0)
+        r = rospy.ServiceProxy("save_map", Trigger)()
+    except (rospy.ROSException, rospy.ServiceException) as e:
+        return "save_map unavailable: %s" % e
+    if not r.success or not os.path.exists(path):
+        return "save_map failed: %s" % r.message
+    return ""
 
 
 class NodeRunner:
