@@ -152,7 +152,6 @@ if(CATKIN_ENABLE_TESTING)
     test/forklift_check.py
     test/ground_truth_localization_check.py
     test/square_result_check.py
-    test/square_bag_check.py
     test/explore_sim_check.py
     test/explore_check.py
     test/maze_follow_check.py
@@ -169,7 +168,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/square_gyrodometry.test)
   # UMBmark (mbot_bringup.umbmark) in the simulator: recovers the true track and diameter ratio.
   add_rostest(test/umbmark_sim.test)
-  add_rostest(test/square_bag.test)
   add_rostest(test/explore_sim.test)
   # mbot_planner's plans followed in the simulator (Pure Pursuit on ground truth).
   add_rostest(test/maze_follow.test)

@@ -92,8 +92,11 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   # The explorations in the simulator need mbot_bringup's sim.launch: they are mbot_bringup's
   # rostests (explore_maze*.test, explore_pocket.test, explore_boxed_start.test).
-  catkin_install_python(PROGRAMS test/nodes_check.py test/pose_lost_check.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  catkin_install_python(PROGRAMS test/nodes_check.py test/pose_lost_check.py test/explore_bag_check.py
+                        DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/nodes.test)
   add_rostest(test/pose_lost.test)
+  # explore_node's frontiers on the project's bags/explore.bag replayed through mapping_node.
+  add_rostest(test/explore_bag.test)
   roslaunch_add_file_check(launch)
 endif()

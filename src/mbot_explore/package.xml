@@ -18,6 +18,7 @@
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <test_depend>mbot_sim</test_depend>
+  <test_depend>rosbag</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>

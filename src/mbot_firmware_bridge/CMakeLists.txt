@@ -103,6 +103,7 @@ if(CATKIN_ENABLE_TESTING)
     test/bad_params_tester.py
     test/bridge_tester.py
     test/calibration_tester.py
+    test/square_bag_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/bad_params.test)
   add_rostest(test/odometry.test)
@@ -110,6 +111,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/bridge_host.test)
   add_rostest(test/bridge_lift.test)
   add_rostest(test/bridge_lift_refused.test)
+  # odometry_node replaying the project's bags/square.bag against its ground truth.
+  add_rostest(test/square_bag.test)
   # Runs calibrate_wheels against mbot_sim (which depends on this package, so it cannot be a
   # declared dependency); registered only when mbot_sim is part of the build.
   if(NOT CATKIN_WHITELIST_PACKAGES OR "mbot_sim" IN_LIST CATKIN_WHITELIST_PACKAGES)

@@ -17,6 +17,7 @@
   <depend>std_srvs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <test_depend>rosbag</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>python3-yaml</test_depend>

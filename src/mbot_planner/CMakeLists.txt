@@ -97,7 +97,10 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   # Following plans in the simulator needs mbot_bringup's sim.launch: maze_follow.test and
   # square_drive.test are mbot_bringup's rostests.
-  catkin_install_python(PROGRAMS test/nodes_check.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  catkin_install_python(PROGRAMS test/nodes_check.py test/planner_bag_check.py
+                        DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/nodes.test)
+  # planner_node on the map mapping_node builds from the project's bags/maze_turns.bag.
+  add_rostest(test/planner_bag.test)
   roslaunch_add_file_check(launch)
 endif()

@@ -18,6 +18,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <test_depend>mbot_sim</test_depend>
+  <test_depend>rosbag</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>python3-numpy</test_depend>

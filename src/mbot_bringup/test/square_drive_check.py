@@ -8,6 +8,7 @@ import unittest
 
 import rospy
 import rostest
+from mbot_common import angle_diff, yaw_from_quaternion
 from nav_msgs.msg import Odometry
 from mbot_msgs.msg import DriveResult
 
@@ -19,6 +20,7 @@ class SquareDrive(unittest.TestCase):
         state = {"result": None, "start": None, "last": None, "travel": 0.0}
 
         def on_gt(m):
+            state["gt_yaw"] = yaw_from_quaternion(m.pose.pose.orientation)
             p = (m.pose.pose.position.x, m.pose.pose.position.y)
             if state["start"] is None:
                 state["start"] = p
@@ -27,8 +29,11 @@ class SquareDrive(unittest.TestCase):
             state["last"] = p
 
         rospy.Subscriber("ground_truth/odom", Odometry, on_gt)
-        rospy.Subscriber("odom", Odometry, lambda m: state.__setitem__(
-            "odom", (m.pose.pose.position.x, m.pose.pose.position.y)))
+        def on_odom(m):
+            state["odom"] = (m.pose.pose.position.x, m.pose.pose.position.y)
+            state["odom_yaw"] = yaw_from_quaternion(m.pose.pose.orientation)
+
+        rospy.Subscriber("odom", Odometry, on_odom)
         rospy.Subscriber("drive_path/result", DriveResult, lambda m: state.__setitem__("result", m))
         end = rospy.Time.now() + rospy.Duration(200.0)
         while not rospy.is_shutdown() and state["result"] is None:
@@ -42,8 +47,13 @@ class SquareDrive(unittest.TestCase):
         x0, y0 = rospy.get_param("~start", [0.0, 0.0])
         self.assertLess(math.hypot(sx - x0, sy - y0), 0.01, "the checker missed the start: first pose %s" % ((sx, sy),))
         err = math.hypot(fx - sx, fy - sy)
+        # The odometry's heading error at the end (the gyro's drift when it steers by the gyro).
+        yaw_err = float("nan")
+        if "odom_yaw" in state:
+            yaw_err = math.degrees(angle_diff(state["odom_yaw"], state["gt_yaw"]))
         rospy.loginfo("square: arrived %s after %.1f s; ground truth travelled %.2f m, final error vs start %.4f m; odom final %s, "
-                      "ground truth final (%.4f, %.4f)", res.completed, res.duration_s, state["travel"], err, state.get("odom"), fx, fy)
+                      "ground truth final (%.4f, %.4f); odom heading error %.2f deg", res.completed, res.duration_s,
+                      state["travel"], err, state.get("odom"), fx, fy, yaw_err)
         self.assertTrue(res.completed, res)
         self.assertGreater(state["travel"], min_travel, "it did not drive four laps")
         self.assertLessEqual(err, max_err, "ended %.3f m from the start" % err)

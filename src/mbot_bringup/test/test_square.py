@@ -5,7 +5,7 @@ import pytest
 
 from mbot_common import compose, inverse, parse_waypoints, square_waypoints, wrap_angle
 
-from mbot_bringup.square import SquareDriver, odometry_error
+from mbot_bringup.square import SquareDriver
 
 
 def simulate(driver, dt=0.01, t_max=300.0, pose=(0.0, 0.0, 0.0), bias_w=0.0):
@@ -62,20 +62,6 @@ def test_compose_inverse_roundtrip():
     b = (1.0, 0.5, -0.7)
     back = compose(inverse(a), compose(a, b))
     assert back == pytest.approx(b, abs=1e-12)
-
-
-def test_odometry_error_aligns_start_poses():
-    # Odometry starts at its own origin; ground truth starts elsewhere, rotated.
-    gt_start = (2.0, 1.0, math.pi / 2)
-    motion = (1.0, 0.0, math.pi / 2)
-    gt_end = compose(gt_start, motion)
-    pos, head = odometry_error((0.0, 0.0, 0.0), motion, gt_start, gt_end)
-    assert pos == pytest.approx(0.0, abs=1e-12)
-    assert head == pytest.approx(0.0, abs=1e-12)
-    # A 0.1 rad heading error in odometry shows up as exactly that.
-    pos, head = odometry_error((0.0, 0.0, 0.0), (1.0, 0.0, math.pi / 2 + 0.1), gt_start, gt_end)
-    assert head == pytest.approx(0.1, abs=1e-12)
-    assert pos == pytest.approx(0.0, abs=1e-12)
 
 
 def test_parse_waypoints():

@@ -10,8 +10,8 @@ import pytest
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "src"))
 
 from mbot_common import (  # noqa: E402
-    angle_diff, between, compose, inverse, parse_waypoints, pose_from_msg, quaternion_from_yaw, wrap_angle,
-    yaw_from_quaternion)
+    angle_diff, between, compose, inverse, parse_waypoints, pose_from_msg, quaternion_from_yaw, start_aligned_error,
+    wrap_angle, yaw_from_quaternion)
 
 
 def test_wrap_angle_half_open():
@@ -57,6 +57,23 @@ def test_interpolate_takes_the_shorter_arc():
     assert m[:2] == pytest.approx((1.0, -1.0))
     assert abs(m[2]) == pytest.approx(math.pi)
     assert interpolate((0, 0, 0), (1, 1, 1), 0.0) == (0, 0, 0)
+
+
+def test_start_aligned_error():
+    # Odometry starts at its own origin; ground truth starts elsewhere, rotated.
+    gt_start = (2.0, 1.0, math.pi / 2)
+    motion = (1.0, 0.0, math.pi / 2)
+    gt_end = compose(gt_start, motion)
+    pos, head = start_aligned_error((0.0, 0.0, 0.0), motion, gt_start, gt_end)
+    assert pos == pytest.approx(0.0, abs=1e-12)
+    assert head == pytest.approx(0.0, abs=1e-12)
+    # A 0.1 rad heading error in odometry shows up as exactly that.
+    pos, head = start_aligned_error((0.0, 0.0, 0.0), (1.0, 0.0, math.pi / 2 + 0.1), gt_start, gt_end)
+    assert head == pytest.approx(0.1, abs=1e-12)
+    assert pos == pytest.approx(0.0, abs=1e-12)
+    # A position error at the end, in the ground truth's frame.
+    pos, head = start_aligned_error((0.0, 0.0, 0.0), (1.0, 0.03, math.pi / 2), gt_start, gt_end)
+    assert pos == pytest.approx(0.03, abs=1e-12)
 
 
 def test_parse_waypoints():

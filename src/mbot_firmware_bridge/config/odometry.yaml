@@ -17,7 +17,8 @@ estimate_gyro_bias: true     # estimate the bias [bool], default true
 initial_gyro_bias: 0.0       # bias before the first estimate [rad/s], default 0.0, [-1, 1]
 bias_still_time: 0.5         # still for this long before samples count [s], default 0.5, >= 0
 bias_max_rate: 0.1           # gyro samples above this are not bias samples [rad/s], default 0.1, > 0
-bias_window: 2000            # running mean over at most this many samples [samples], default 2000, >= 1
+bias_walk: 0.0002            # the bias's random walk, the Kalman filter's process noise [rad/s/sqrt(s)], default 0.0002, >= 0 (0: a constant bias)
+bias_sample_noise: 0.003     # std dev of one step's gyro rate at standstill, the filter's measurement noise [rad/s], default 0.003, > 0
 bias_min_samples: 100        # gyro_mode always: the gyro is healthy once the bias estimate has this many still samples [samples], default 100, >= 1
 # Covariance growth
 wheel_variance_per_meter: 0.0001  # variance of a wheel's distance per metre travelled [m^2/m], default 1e-4, >= 0

@@ -52,8 +52,10 @@ bool DiffDriveOdometryOptions::valid(std::string* why) const {
     msg << "bias_still_time must be >= 0 s, got " << bias_still_time;
   } else if (!(bias_max_rate > 0.0)) {
     msg << "bias_max_rate must be > 0 rad/s, got " << bias_max_rate;
-  } else if (bias_window < 1) {
-    msg << "bias_window must be >= 1 sample, got " << bias_window;
+  } else if (!(bias_walk >= 0.0) || !std::isfinite(bias_walk)) {
+    msg << "bias_walk must be finite and >= 0 rad/s/sqrt(s), got " << bias_walk;
+  } else if (!(bias_sample_noise > 0.0) || !std::isfinite(bias_sample_noise)) {
+    msg << "bias_sample_noise must be finite and > 0 rad/s, got " << bias_sample_noise;
   } else if (bias_min_samples < 1) {
     msg << "bias_min_samples must be >= 1 sample, got " << bias_min_samples;
   } else if (!calibration.valid(&cal_why)) {
@@ -70,7 +72,9 @@ bool DiffDriveOdometryOptions::valid(std::string* why) const {
 }
 
 DiffDriveOdometry::DiffDriveOdometry(const DiffDriveOdometryOptions& opts)
-    : opts_(opts), bias_(opts.initial_gyro_bias) {}
+    // Before the first standstill sample the bias is only known to lie within +-bias_max_rate
+    // (larger readings are never taken for it): the variance of a uniform spread there.
+    : opts_(opts), bias_(opts.initial_gyro_bias), bias_var_(opts.bias_max_rate * opts.bias_max_rate / 3.0) {}
 
 double DiffDriveOdometry::ticksToMeters(double ticks, int wheel) const {
   return 2.0 * M_PI * opts_.radius(wheel) * ticks / opts_.ticks_per_rev;
@@ -112,6 +116,8 @@ void DiffDriveOdometry::reset(const Pose2D& pose) {
 }
 
 void DiffDriveOdometry::updateBias(int64_t dl, int64_t dr, double dt, double gyro_z) {
+  // Kalman prediction: the bias wanders by bias_walk^2 per second, moving or not.
+  bias_var_ += opts_.bias_walk * opts_.bias_walk * dt;
   if (dl != 0 || dr != 0) {
     still_time_ = 0.0;
     return;
@@ -121,8 +127,11 @@ void DiffDriveOdometry::updateBias(int64_t dl, int64_t dr, double dt, double gyr
       std::abs(gyro_z) > opts_.bias_max_rate)
     return;
   ++bias_samples_;
-  const double n = static_cast<double>(std::min<int64_t>(bias_samples_, opts_.bias_window));
-  bias_ += (gyro_z - bias_) / n;
+  // Kalman update with the standstill reading (the true rate is zero).
+  const double r = opts_.bias_sample_noise * opts_.bias_sample_noise;
+  const double k = bias_var_ / (bias_var_ + r);
+  bias_ += k * (gyro_z - bias_);
+  bias_var_ *= 1.0 - k;
 }
 
 OdometryStepResult DiffDriveOdometry::update(int64_t dl, int64_t dr, double dt, double gyro_z) {

@@ -128,9 +128,9 @@ void OdometryRos::processPending() {
     ++steps_;
     if (r.used_gyro) ++gyro_steps_;
     ROS_INFO_THROTTLE(30.0, "odometry: %ld steps, %.1f%% with the gyro's heading; gyro bias "
-                            "%.5f rad/s from %ld still samples",
+                            "%.5f +- %.5f rad/s from %ld still samples",
                       static_cast<long>(steps_), 100.0 * gyro_steps_ / steps_, odo_->gyroBias(),
-                      static_cast<long>(odo_->biasSamples()));
+                      odo_->gyroBiasSigma(), static_cast<long>(odo_->biasSamples()));
     // publish_rate: skip steps closer than its period to the last published one (1% slack, so
     // 220 Hz steps give a steady 50 Hz rather than alternating gaps).
     if (node_opts_.publish_rate > 0.0 && stamp.toSec() - last_publish_stamp_ < 0.99 / node_opts_.publish_rate &&

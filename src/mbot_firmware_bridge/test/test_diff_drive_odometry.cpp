@@ -237,6 +237,50 @@ TEST(GyroBias, IgnoresLargeRatesAndWaitsForStillTime) {
   EXPECT_DOUBLE_EQ(fixed.gyroBias(), 0.01);
 }
 
+// The bias filter: after a drive during which the bias moved, a 1.5 s stop re-estimates it
+// (a running mean over all earlier samples would stay near the old value).
+TEST(GyroBias, ShortStopAfterDrivingFollowsAMovedBias) {
+  DiffDriveOdometryOptions o;  // bias_walk 0.0002, bias_sample_noise 0.003, still time 0.5 s
+  DiffDriveOdometry odo(o);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.003);
+  // 30 s at rest at 220 Hz with bias 0.004.
+  for (int i = 0; i < 6600; ++i) odo.update(0, 0, 1.0 / 220, 0.004 + noise(rng));
+  EXPECT_NEAR(odo.gyroBias(), 0.004, 2e-4);
+  const double sigma_rest = odo.gyroBiasSigma();
+  // At rest the filter's spread settles where the walk and the samples balance,
+  // sqrt(bias_walk * bias_sample_noise * sqrt(dt)) = 2.0e-4 rad/s.
+  EXPECT_NEAR(sigma_rest, 2.0e-4, 2e-5);
+  // 15 s driving straight; meanwhile the bias moved to 0.006 (the filter cannot see that).
+  for (int i = 0; i < 3300; ++i) odo.update(10, 10, 1.0 / 220, 0.006 + noise(rng));
+  EXPECT_NEAR(odo.gyroBias(), 0.004, 2e-4);
+  EXPECT_NEAR(odo.gyroBiasSigma(), std::sqrt(sigma_rest * sigma_rest + 0.0002 * 0.0002 * 15.0), 1e-6);
+  // 1.5 s stop: 0.5 s before samples count, then 1 s of samples.
+  for (int i = 0; i < 330; ++i) odo.update(0, 0, 1.0 / 220, 0.006 + noise(rng));
+  EXPECT_NEAR(odo.gyroBias(), 0.006, 4e-4);
+  // The same with bias_walk 0: the mean of every standstill sample, still near the old bias.
+  DiffDriveOdometryOptions c = o;
+  c.bias_walk = 0.0;
+  DiffDriveOdometry mean(c);
+  for (int i = 0; i < 6600; ++i) mean.update(0, 0, 1.0 / 220, 0.004 + noise(rng));
+  for (int i = 0; i < 3300; ++i) mean.update(10, 10, 1.0 / 220, 0.006 + noise(rng));
+  for (int i = 0; i < 330; ++i) mean.update(0, 0, 1.0 / 220, 0.006 + noise(rng));
+  EXPECT_LT(mean.gyroBias(), 0.0045);
+}
+
+TEST(GyroBias, FilterOptionsValidated) {
+  DiffDriveOdometryOptions o;
+  std::string why;
+  o.bias_walk = -1e-4;
+  EXPECT_FALSE(o.valid(&why));
+  EXPECT_EQ(why.rfind("bias_walk", 0), 0u) << why;
+  o.bias_walk = 0.0;
+  EXPECT_TRUE(o.valid(&why)) << why;
+  o.bias_sample_noise = 0.0;
+  EXPECT_FALSE(o.valid(&why));
+  EXPECT_EQ(why.rfind("bias_sample_noise", 0), 0u) << why;
+}
+
 TEST(DiffDriveOdometry, CovarianceGrowsAndStaysSymmetric) {
   DiffDriveOdometry odo(encodersOnly());
   double prev_trace = 0;

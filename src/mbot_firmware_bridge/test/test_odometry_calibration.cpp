@@ -147,7 +147,9 @@ TEST(GyroAlways, UsesTheGyroOnEveryHealthyStep) {
   standStill(&always, 2.0, bias);
   standStill(&threshold, 2.0, bias);
   ASSERT_GE(always.biasSamples(), o.bias_min_samples);
-  EXPECT_NEAR(always.gyroBias(), bias, 1e-9);
+  EXPECT_NEAR(always.gyroBias(), bias, 1e-7);  // the bias filter, 330 noiseless samples
+  const double bias_left = bias - always.gyroBias();
+  const double theta_rest = always.pose().theta;  // the filter's residual while it converged
   // A turn whose encoder rate is 5 % above the gyro's (0.05 rad/s at 1 rad/s: below the threshold).
   const double dt = 1.0 / 220.0;
   const double m = 2.0 * M_PI * 0.04185 / kTicks;
@@ -161,7 +163,8 @@ TEST(GyroAlways, UsesTheGyroOnEveryHealthyStep) {
     ASSERT_TRUE(ra.used_gyro && ra.gyro_healthy);
     ASSERT_FALSE(rt.used_gyro);
   }
-  EXPECT_NEAR(always.pose().theta, mbot_common::wrapAngle(steps * true_rate * dt), 1e-9);
+  EXPECT_NEAR(theta_rest, 0.0, 1e-6);
+  EXPECT_NEAR(always.pose().theta, mbot_common::wrapAngle(theta_rest + steps * (true_rate + bias_left) * dt), 1e-9);
   EXPECT_NEAR(threshold.pose().theta, mbot_common::wrapAngle(steps * enc_rate * dt), 1e-9);
 }
 

@@ -12,3 +12,4 @@ start_delay: 0.0                    # [s] wait this long (after /clock starts) b
 timeout: 300.0                      # [s] give up waiting after this long
 ground_truth_topic: ground_truth/odom  # for ~result (nav_msgs/Odometry)
 linger: 2.0                         # [s] keep running after the result
+corner_pause: 0.0                   # [s] > 0 (the square, with wait): each side its own plan, resting this long at every corner (stop, turn in place, drive straight; the odometry re-estimates the gyro bias); 0: one plan, corners rounded

@@ -5,7 +5,7 @@ scripts/drive_square. Pose algebra and angle wrapping are mbot_common's.
 """
 import math
 
-from mbot_common import compose, inverse, wrap_angle
+from mbot_common import start_aligned_error, wrap_angle
 
 
 class SquareDriver:
@@ -92,12 +92,5 @@ class SquareDriver:
         v, w = self._ramp(v_want, w_want, dt)
         return v, w, False
 
-
-def odometry_error(odom_start, odom_end, gt_start, gt_end):
-    """Error of an odometry estimate against ground truth after aligning their start poses.
-
-    Returns (position error [m], heading error [rad], signed).
-    """
-    aligned = compose(gt_start, compose(inverse(odom_start), odom_end))
-    dx, dy = aligned[0] - gt_end[0], aligned[1] - gt_end[1]
-    return math.hypot(dx, dy), wrap_angle(aligned[2] - gt_end[2])
+# The odometry's end error against ground truth after aligning the start poses (mbot_common's).
+odometry_error = start_aligned_error

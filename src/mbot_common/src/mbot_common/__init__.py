@@ -14,6 +14,7 @@ from mbot_common.geometry import (  # noqa: F401
     pose_from_msg,
     quaternion_from_yaw,
     quaternion_msg_from_yaw,
+    start_aligned_error,
     wrap_angle,
     yaw_from_quaternion,
 )

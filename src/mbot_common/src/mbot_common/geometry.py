@@ -92,3 +92,15 @@ def interpolate(a, b, s):
     """Linear in x and y, along the shorter arc in theta; s = 0 gives a, s = 1 gives b."""
     dth = wrap_angle(b[2] - a[2])
     return (a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), wrap_angle(a[2] + s * dth))
+
+
+def start_aligned_error(est_start, est_end, gt_start, gt_end):
+    """End error of an estimate (odometry, a replayed track) against ground truth after aligning
+    their start poses: the estimate's motion from `est_start` to `est_end`, applied at
+    `gt_start`, against `gt_end`. Poses are (x, y, theta).
+
+    Returns (position error [m], heading error [rad], signed: estimate minus truth).
+    """
+    aligned = compose(gt_start, compose(inverse(est_start), est_end))
+    dx, dy = aligned[0] - gt_end[0], aligned[1] - gt_end[1]
+    return math.hypot(dx, dy), wrap_angle(aligned[2] - gt_end[2])

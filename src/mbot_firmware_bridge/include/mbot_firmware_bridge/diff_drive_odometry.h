@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <limits>
@@ -37,9 +38,14 @@ struct DiffDriveOdometryOptions {
   double bias_still_time = 0.5;
   /// Gyro samples with |rate| above this are not used for the bias (robot picked up) [rad/s].
   double bias_max_rate = 0.1;
-  /// The running mean weighs at most this many samples (then it forgets the oldest
-  /// exponentially, so a drifting bias is followed) [samples].
-  int bias_window = 2000;
+  /// The bias is a scalar Kalman filter's state: a random walk of this strength (a MEMS gyro's
+  /// bias wanders with temperature), so its uncertainty grows while the robot moves and a short
+  /// stop re-estimates it; 0 = a constant bias (the mean of every standstill sample)
+  /// [rad/s/sqrt(s)].
+  double bias_walk = 0.0002;
+  /// Standard deviation of one step's gyro rate at standstill (the sensor's white noise at the
+  /// step rate), the filter's measurement noise [rad/s].
+  double bias_sample_noise = 0.003;
   /// gyro_mode "always": the gyro is healthy only once the bias estimate holds at least this
   /// many standstill samples (with estimate_gyro_bias; without, initial_gyro_bias is trusted)
   /// [samples].
@@ -80,7 +86,8 @@ bool readDiffDriveOdometryOptions(Get&& get, DiffDriveOdometryOptions* o, std::s
   get("initial_gyro_bias", &o->initial_gyro_bias);
   get("bias_still_time", &o->bias_still_time);
   get("bias_max_rate", &o->bias_max_rate);
-  get("bias_window", &o->bias_window);
+  get("bias_walk", &o->bias_walk);
+  get("bias_sample_noise", &o->bias_sample_noise);
   get("bias_min_samples", &o->bias_min_samples);
   get("wheel_variance_per_meter", &o->wheel_variance_per_meter);
   get("gyro_variance_rate", &o->gyro_variance_rate);
@@ -124,6 +131,7 @@ class DiffDriveOdometry {
   double angularVelocity() const { return w_; }   ///< of the last accepted step [rad/s]
   const Covariance2& twistCovariance() const { return twist_cov_; }  ///< of (v, w)
   double gyroBias() const { return bias_; }         ///< current bias estimate [rad/s]
+  double gyroBiasSigma() const { return std::sqrt(bias_var_); }  ///< its standard deviation [rad/s]
   int64_t biasSamples() const { return bias_samples_; }  ///< samples in the bias estimate
   bool standingStill() const { return still_time_ >= opts_.bias_still_time; }
   /// The gyro is healthy for a sample `gyro_z` (the node passes NaN when the imu gave no sample
@@ -154,6 +162,7 @@ class DiffDriveOdometry {
   double v_ = 0.0;
   double w_ = 0.0;
   double bias_ = 0.0;
+  double bias_var_ = 0.0;  ///< variance of bias_ [rad^2/s^2]
   int64_t bias_samples_ = 0;
   double still_time_ = 0.0;
 };

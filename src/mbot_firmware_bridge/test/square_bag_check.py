@@ -3,7 +3,7 @@
 1 m square driven by ground truth in the simulator). odometry_node runs twice on the bag's
 wheel_state + imu: gyrodometry on `~gyro_topic`, encoders only on `~encoder_topic`. Once the bag
 has played, each estimate's final pose is compared with ground truth after aligning the start
-poses (mbot_bringup.square.odometry_error, as drive_square reports it):
+poses (mbot_common.start_aligned_error, as mbot_bringup's drive_square reports it):
 
 - gyrodometry within `~max_gyro_position_error` [m] and `~max_gyro_heading_error` [rad];
 - the encoder odometry's heading error at least 1 / `~max_ratio` times gyrodometry's (the
@@ -24,8 +24,7 @@ import rospy
 import rostest
 from nav_msgs.msg import Odometry
 
-from mbot_bringup.square import odometry_error
-from mbot_common import compose, inverse, pose_from_msg
+from mbot_common import compose, inverse, pose_from_msg, start_aligned_error
 
 
 class Track:
@@ -72,11 +71,11 @@ class SquareBagCheck(unittest.TestCase):
                 self.assertGreater(len(tr.poses), 1000, "%d messages on %s" % (len(tr.poses), tr.topic))
             self.assertGreater(gt.stamps[-1] - gt.stamps[0], rospy.get_param("~min_duration", 100.0),
                                "the bag did not play to its end")
-            gyro_pos, gyro_head = odometry_error(gyro.poses[0], gyro.poses[-1], self.gt_pose(gt, gyro.stamps[0]),
+            gyro_pos, gyro_head = start_aligned_error(gyro.poses[0], gyro.poses[-1], self.gt_pose(gt, gyro.stamps[0]),
                                                  gt.poses[-1])
-            enc_pos, enc_head = odometry_error(enc.poses[0], enc.poses[-1], self.gt_pose(gt, enc.stamps[0]),
+            enc_pos, enc_head = start_aligned_error(enc.poses[0], enc.poses[-1], self.gt_pose(gt, enc.stamps[0]),
                                                gt.poses[-1])
-            bag_pos, bag_head = odometry_error(bag_odom.poses[0], bag_odom.poses[-1],
+            bag_pos, bag_head = start_aligned_error(bag_odom.poses[0], bag_odom.poses[-1],
                                                self.gt_pose(gt, bag_odom.stamps[0]), gt.poses[-1])
             rms = self.path_rms(gyro, gt)
             diff = math.hypot(gyro.poses[-1][0] - bag_odom.poses[-1][0], gyro.poses[-1][1] - bag_odom.poses[-1][1])
