@@ -190,6 +190,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/forklift_jammed_lift.test)
   # robot.launch / sim.launch in each mode, replay.launch, the rviz views.
   add_rostest(test/robot_mode.test)
+  add_rostest(test/robot_mode_navigation.test)
+  add_rostest(test/robot_mode_explore.test)
   add_rostest(test/sim_mode_teleop.test)
   add_rostest(test/sim_mode_slam.test)
   add_rostest(test/sim_mode_localization.test)

@@ -9,7 +9,10 @@
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>roslaunch</build_depend>
   <depend>geometry_msgs</depend>
-  <depend>lcm</depend>
+  <!-- rosdep keys of ros/rosdistro's base.yaml (Debian: liblcm-dev / liblcm1); lcm-gen, which the
+       build runs, is Debian's liblcm-bin (no rosdep key; tools/debian-packages.txt installs it). -->
+  <build_depend>liblcm-dev</build_depend>
+  <exec_depend>liblcm</exec_depend>
   <depend>mbot_common</depend>
   <depend>mbot_firmware_bridge</depend>
   <depend>mbot_msgs</depend>

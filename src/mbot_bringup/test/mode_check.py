@@ -6,8 +6,12 @@ with ~goal [x, y] (navigation), the goal sent on move_base_simple/goal is planne
 driven to: the ground truth ends within ~goal_tolerance of it. With ~status_topic and
 ~status_states, the topic (any message with a `state` field) must reach one of the states.
 With ~emulator_port (robot.launch), mbot_firmware_bridge's pty firmware emulator plays the Pico
-on that port first."""
+on that port first. With ~scan_world (a map_server YAML; robot.launch lidar:=none), this node
+plays the lidar: a 360-beam `scan` in frame `laser` at 8 Hz, ray-cast once in that world from
+~scan_pose [x, y, theta] (the lidar's view does not follow the emulated wheels), for the modes
+that need scans."""
 import math
+import threading
 import time
 import unittest
 
@@ -18,8 +22,51 @@ import tf2_ros
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path
 from rospy.msg import AnyMsg
+from sensor_msgs.msg import LaserScan
 
 from mbot_common import pose_from_msg
+
+
+def cast_scan(world_yaml, pose, beams=360, range_max=12.0):
+    """Ranges [m] of `beams` rays from `pose` (x, y, theta) to the first occupied cell of a
+    map_server map (steps of half a cell; inf when nothing is hit within range_max)."""
+    from mbot_bringup.exploration_report import read_map_pgm_yaml
+    img, res, origin = read_map_pgm_yaml(world_yaml)
+    h, w = img.shape
+    occupied = img < 128  # dark = occupied (negate 0)
+    ranges = []
+    for i in range(beams):
+        a = pose[2] + 2.0 * math.pi * i / beams
+        c, s = math.cos(a), math.sin(a)
+        r, hit = 0.0, float("inf")
+        while r < range_max:
+            col = int(math.floor((pose[0] + r * c - origin[0]) / res))
+            row = h - 1 - int(math.floor((pose[1] + r * s - origin[1]) / res))
+            if not (0 <= col < w and 0 <= row < h):
+                break
+            if occupied[row, col]:
+                hit = r
+                break
+            r += 0.5 * res
+        ranges.append(hit)
+    return ranges
+
+
+def play_lidar(world_yaml, pose, stop):
+    """Publishes the ray-cast scan on `scan` at 8 Hz until `stop` is set."""
+    ranges = cast_scan(world_yaml, pose)
+    pub = rospy.Publisher("scan", LaserScan, queue_size=2)
+    while not stop.is_set() and not rospy.is_shutdown():
+        m = LaserScan()
+        m.header.stamp = rospy.Time.now()
+        m.header.frame_id = "laser"
+        m.angle_min, m.angle_increment = 0.0, 2.0 * math.pi / len(ranges)
+        m.angle_max = m.angle_min + m.angle_increment * (len(ranges) - 1)
+        m.scan_time = 0.125
+        m.range_min, m.range_max = 0.15, 12.0
+        m.ranges = ranges
+        pub.publish(m)
+        time.sleep(0.125)
 
 
 def wait_for(pred, timeout, period=0.1):
@@ -46,6 +93,12 @@ class ModeCheck(unittest.TestCase):
             self.emu = FirmwareEmulator(rospy.get_param("~emulator_port"), rate=100.0)
             self.emu.start()
             self.addCleanup(self.emu.stop)
+        if rospy.get_param("~scan_world", ""):
+            stop = threading.Event()
+            lidar = threading.Thread(target=play_lidar, daemon=True,
+                                     args=(rospy.get_param("~scan_world"), rospy.get_param("~scan_pose", [0.0, 0.0, 0.0]), stop))
+            lidar.start()
+            self.addCleanup(stop.set)
 
         got = {t: 0 for t in topics}
         subs = [rospy.Subscriber(t, AnyMsg, lambda m, t=t: got.__setitem__(t, got[t] + 1), queue_size=5)
