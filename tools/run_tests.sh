@@ -12,6 +12,13 @@ mkdir -p "$results"
 # shellcheck disable=SC1091
 source devel/setup.bash
 
+echo "== building the tests (gtest binaries and test-only executables, -j${JOBS:-2})"
+# `run_tests` below must run -j1, and would then also compile the test binaries one at a time
+# (about 7 minutes on this machine); built here in parallel first. A build error shows up again
+# in run_tests, which records it as a failure.
+catkin_make tests -j"${JOBS:-2}" -DPYTHON_EXECUTABLE=/usr/bin/python3 > "$root/build/build_tests.log" 2>&1 ||
+  echo "building the tests failed (see build/build_tests.log); run_tests reports it"
+
 echo "== gtests and rostests (catkin run_tests)"
 # One test at a time: the machine has two cores and the rostests run simulators.
 catkin_make run_tests -j1 -DPYTHON_EXECUTABLE=/usr/bin/python3 > "$root/build/run_tests.log" 2>&1
