@@ -107,3 +107,18 @@ def test_path_message():
     assert m.header.frame_id == "map" and len(m.poses) == 2
     assert m.poses[1].pose.position.y == 2.0 and m.poses[1].header.frame_id == "map"
     assert yaw_from_quaternion(m.poses[0].pose.orientation) == pytest.approx(math.pi / 2)
+
+
+def test_wait_until_quiet():
+    from mbot_common import wait_until_quiet
+    counts = iter([0, 0, 3, 5, 5, 5, 5, 5, 5])
+    state = {"n": 0}
+
+    def count():
+        state["n"] = next(counts, 5)
+        return state["n"]
+    assert wait_until_quiet(count, 0.02, 5.0, poll=0.01)
+    assert state["n"] == 5
+    # Nothing ever arrives: False after the wall limit; stop() ends it at once.
+    assert not wait_until_quiet(lambda: 0, 0.01, 0.05, poll=0.01)
+    assert not wait_until_quiet(lambda: 1, 10.0, 5.0, stop=lambda: True, poll=0.01)

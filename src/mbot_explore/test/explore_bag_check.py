@@ -22,6 +22,7 @@ from collections import defaultdict
 import numpy as np
 import rospy
 import rostest
+from mbot_common import wait_until_quiet
 from mbot_msgs.msg import ExplorationStatus
 from nav_msgs.msg import OccupancyGrid, Odometry
 from visualization_msgs.msg import MarkerArray
@@ -67,7 +68,7 @@ class ExploreOnBag(unittest.TestCase):
         self.world = None
         self.markers = []  # (bag time, groups)
         self.status = []  # (bag time, frontier_count, explored_area)
-        self.gt_wall = None
+        self.gt_count = 0
         self.t0 = None
         rospy.Subscriber("world/map", OccupancyGrid, self.on_world)
         rospy.Subscriber("map", OccupancyGrid, lambda m: setattr(self, "map", m))
@@ -89,7 +90,7 @@ class ExploreOnBag(unittest.TestCase):
     def on_gt(self, m):
         if self.t0 is None:
             self.t0 = m.header.stamp.to_sec()
-        self.gt_wall = time.monotonic()
+        self.gt_count += 1
 
     def bag_time(self):
         return rospy.Time.now().to_sec() - self.t0 if self.t0 is not None else -1.0
@@ -102,12 +103,11 @@ class ExploreOnBag(unittest.TestCase):
 
     def test_frontiers_on_a_recorded_exploration(self):
         end = time.monotonic() + 60.0
-        while not rospy.is_shutdown() and (self.world is None or self.gt_wall is None):
+        while not rospy.is_shutdown() and (self.world is None or self.gt_count == 0):
             self.assertLess(time.monotonic(), end, "no world map or no bag")
             time.sleep(0.05)
         # Until the bag has ended: its ground truth silent for 2 s of wall time.
-        while not rospy.is_shutdown() and time.monotonic() - self.gt_wall < 2.0:
-            time.sleep(0.05)
+        wait_until_quiet(lambda: self.gt_count, 2.0, 110.0, rospy.is_shutdown, poll=0.05)
         time.sleep(1.0)
         self.assertGreater(len(self.markers), 5, "too few frontier markers")
         res = self.world.info.resolution

@@ -24,7 +24,7 @@ import rospy
 import rostest
 from nav_msgs.msg import Odometry
 
-from mbot_common import compose, inverse, pose_from_msg, start_aligned_error
+from mbot_common import compose, inverse, pose_from_msg, start_aligned_error, wait_until_quiet
 
 
 class Track:
@@ -56,15 +56,8 @@ class SquareBagCheck(unittest.TestCase):
         enc = Track(rospy.get_param("~encoder_topic", "odom_encoders_replay"), lock)
         bag_odom = Track(rospy.get_param("~bag_odom_topic", "odom_bag"), lock)
         gt = Track("ground_truth/odom", lock)
-        wall_limit, quiet = rospy.get_param("~wall_limit", 100.0), rospy.get_param("~quiet", 3.0)
-        w0, last_n, last_change = time.time(), 0, time.time()
-        while time.time() - w0 < wall_limit and not rospy.is_shutdown():
-            time.sleep(0.5)
-            n = len(gt.stamps)
-            if n != last_n:
-                last_n, last_change = n, time.time()
-            elif n > 0 and time.time() - last_change > quiet:
-                break
+        wait_until_quiet(lambda: len(gt.stamps), rospy.get_param("~quiet", 3.0), rospy.get_param("~wall_limit", 100.0),
+                         rospy.is_shutdown)
         time.sleep(1.0)
         with lock:
             for tr in (gyro, enc, bag_odom, gt):

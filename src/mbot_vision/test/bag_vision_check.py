@@ -14,7 +14,6 @@ exactly the world's colours, each within `~cone_tolerance` [m] of its true posit
 import math
 import sys
 import threading
-import time
 import unittest
 
 import numpy as np
@@ -25,6 +24,7 @@ import yaml
 from mbot_msgs.msg import AprilTagDetectionArray, ConeArray
 from nav_msgs.msg import Odometry
 
+from mbot_common import wait_until_quiet
 from mbot_common.tf_lookup import TfLookup, matrix, rotation_from_quaternion
 
 
@@ -63,16 +63,8 @@ class BagVisionCheck(unittest.TestCase):
 
     def wait_for_bag_end(self):
         """Until ground truth has come and then stopped for `~quiet` wall seconds."""
-        wall_limit, quiet = rospy.get_param("~wall_limit", 120.0), rospy.get_param("~quiet", 4.0)
-        w0, last_n, last_change = time.time(), 0, time.time()
-        while time.time() - w0 < wall_limit and not rospy.is_shutdown():
-            time.sleep(0.5)
-            n = len(self.gt_stamps)
-            if n != last_n:
-                last_n, last_change = n, time.time()
-            elif n > 0 and time.time() - last_change > quiet:
-                return True
-        return False
+        return wait_until_quiet(lambda: len(self.gt_stamps), rospy.get_param("~quiet", 4.0),
+                                rospy.get_param("~wall_limit", 120.0), rospy.is_shutdown)
 
     def test_tags_and_cones(self):
         self.assertTrue(self.wait_for_bag_end(), "the bag did not play (%d ground-truth messages)" % len(self.gt_stamps))

@@ -19,12 +19,11 @@ from geometry_msgs.msg import Point, Twist
 from mbot_msgs.msg import DriveResult
 from nav_msgs.msg import Odometry
 
-from mbot_common import parse_waypoints, pose_from_msg
+from mbot_common import compose, parse_waypoints, pose_from_msg, square_waypoints, start_aligned_error
 
 from mbot_bringup import umbmark
 from mbot_bringup.params import DRIVE_PARAMS, UMBMARK_PARAMS, read_private_params
-from mbot_bringup.square import SquareDriver, odometry_error
-from mbot_common import compose, square_waypoints
+from mbot_bringup.square import SquareDriver
 
 
 class Recorder:
@@ -126,7 +125,7 @@ def main(node_name="drive_square"):
         if rec.first is None:
             lines.append("  %-22s %27s" % (topic, "no messages"))
             continue
-        pos, head = odometry_error(rec.first, rec.last, gt.first, gt.last)
+        pos, head = start_aligned_error(rec.first, rec.last, gt.first, gt.last)
         result.odometry_topics.append(topic)
         result.position_error_m.append(pos)
         result.heading_error_rad.append(head)

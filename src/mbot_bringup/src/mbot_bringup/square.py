@@ -1,11 +1,12 @@
-"""Driving a square with a go-to-point controller, and scoring odometry against ground truth.
+"""Driving a square with a go-to-point controller (the odometry's score against ground truth is
+mbot_common.start_aligned_error).
 
 Pure Python (no rospy) so it can be tested without a roscore; the ROS node is
 scripts/drive_square. Pose algebra and angle wrapping are mbot_common's.
 """
 import math
 
-from mbot_common import start_aligned_error, wrap_angle
+from mbot_common import wrap_angle
 
 
 class SquareDriver:
@@ -91,6 +92,3 @@ class SquareDriver:
         w_want = max(-self.turn_rate, min(self.turn_rate, 3.0 * heading_err))
         v, w = self._ramp(v_want, w_want, dt)
         return v, w, False
-
-# The odometry's end error against ground truth after aligning the start poses (mbot_common's).
-odometry_error = start_aligned_error

@@ -75,7 +75,7 @@ def end_error(odom_start, odom_end, true_start, true_end):
     """The end error (true - odometry) of one run in the frame of the true start pose.
 
     Poses are (x, y, theta); the odometry is aligned to the truth at the start (as
-    mbot_bringup.square.odometry_error). Returns (e_x, e_y) [m].
+    mbot_common.start_aligned_error). Returns (e_x, e_y) [m].
     """
     aligned = compose(true_start, compose(inverse(odom_start), odom_end))
     dx, dy = true_end[0] - aligned[0], true_end[1] - aligned[1]

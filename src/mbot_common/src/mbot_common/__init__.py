@@ -18,4 +18,5 @@ from mbot_common.geometry import (  # noqa: F401
     wrap_angle,
     yaw_from_quaternion,
 )
+from mbot_common.waiting import wait_until_quiet  # noqa: F401
 from mbot_common.waypoints import parse_waypoints, path_headings, path_message, square_waypoints  # noqa: F401
