@@ -110,9 +110,10 @@ void OdometryRos::processPending() {
     const PendingStep& p = pending_.front();
     const double t = p.stamp.toSec();
     // Wait for the imu to cover this step's interval, but not longer than the latency bound
-    // (a silent imu must not stop the odometry).
+    // (a silent imu must not stop the odometry). The size bound only caps the memory: it must
+    // not cut the latency bound short when wheel steps arrive fast (a bag played at 4x).
     const bool waited_enough = (now - p.arrived).toSec() > node_opts_.gyro_max_latency ||
-                               pending_.size() > 64;
+                               pending_.size() > kMaxPendingSteps;
     if (opts_.use_gyro && gyro_.covered() < t && !waited_enough) break;
     const double gyro = opts_.use_gyro ? gyro_.mean(t - p.chk.dt, t, node_opts_.gyro_timeout)
                                        : std::numeric_limits<double>::quiet_NaN();

@@ -43,6 +43,8 @@ class OdometryRos {
   /// A stamp more than kTimeJump before the newest: clear every buffer and restart.
   void restartAfterTimeJump(const char* topic, const ros::Time& stamp);
   static constexpr double kTimeJump = 1.0;  ///< [s]
+  /// Wheel steps waiting for the imu, at most (a memory cap; ~gyro_max_latency is the bound).
+  static constexpr size_t kMaxPendingSteps = 2000;
   double last_wheel_stamp_ = -std::numeric_limits<double>::infinity();
   double last_publish_stamp_ = -std::numeric_limits<double>::infinity();  ///< publish_rate
 
