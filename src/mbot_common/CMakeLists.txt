@@ -43,11 +43,13 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC include PRIVATE ${YAML_CP
 target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${OWN_WARNINGS})
 
-# ROS glue (include/mbot_common/ros/): message conversions, the tf helper, ROS parameters, the bag reader.
+# ROS glue (include/mbot_common/ros/): message conversions, the tf helper, ROS parameters, the bag reader,
+# the queue of scans waiting for their poses.
 add_library(${PROJECT_NAME}_ros
   src/bag_reader.cpp
   src/msg_conversion.cpp
   src/ros_params.cpp
+  src/scan_queue.cpp
   src/tf_lookup.cpp
 )
 target_include_directories(${PROJECT_NAME}_ros PUBLIC include)
@@ -77,7 +79,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_core gtest_main)
   target_compile_options(test_${PROJECT_NAME} PRIVATE ${OWN_WARNINGS})
   # ROS glue tests (conversions and the tf helper on a local buffer: no roscore).
-  catkin_add_gtest(test_${PROJECT_NAME}_ros test/test_bag_reader.cpp test/test_msg_conversion.cpp test/test_tf_lookup.cpp)
+  catkin_add_gtest(test_${PROJECT_NAME}_ros test/test_bag_reader.cpp test/test_msg_conversion.cpp test/test_scan_queue.cpp
+    test/test_tf_lookup.cpp)
   target_include_directories(test_${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_${PROJECT_NAME}_ros ${PROJECT_NAME}_ros gtest_main)
   target_compile_options(test_${PROJECT_NAME}_ros PRIVATE ${OWN_WARNINGS})

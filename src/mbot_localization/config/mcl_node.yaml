@@ -5,7 +5,7 @@ global_frame: map           # frame of the map and the pose
 odom_frame: odom            # odometry frame (tf odom -> base_link from the odometry node)
 base_frame: base_link       # robot frame
 transform_tolerance: 0.1    # [s] map -> odom is stamped scan time + this, so consumers can look up "now"; [0, 10]
-tf_timeout: 0.1             # [s] how long to wait for odom -> base_link at a scan's time; [0, 5]
+tf_timeout: 0.5             # [s] a scan waits at most this long after its last beam for odom -> base_link there (ROS time); [0, 5]
 use_initial_pose: true      # true: start around initial_pose_*; false: global localization at start
 initial_pose_x: 0.0         # [m]
 initial_pose_y: 0.0         # [m]

@@ -7,7 +7,7 @@ map_file: ""                # mode localization_only: the map (map_server .yaml 
 save_path: slam_map.yaml    # save_map writes this map_server YAML + PGM (relative to the node's working directory)
 map_publish_rate: 1.0       # [Hz] the latched `map` is republished at most this often when it changed; (0, 100]
 transform_tolerance: 0.1    # [s] map -> odom is stamped scan time + this; [0, 10]
-tf_timeout: 0.1             # [s] how long to wait for odom -> base_link at a scan's time; [0, 5]
+tf_timeout: 0.5             # [s] a scan waits at most this long after its last beam for odom -> base_link there (ROS time); [0, 5]
 time_jump_tolerance: 1.0    # [s] a scan older than the previous one by more than this clears map and filter; > 0
 # --- SLAM ---
 mode: full                  # full, mapping_only (poses from tf map -> base_link), localization_only (map_file)

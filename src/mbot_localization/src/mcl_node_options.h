@@ -15,7 +15,7 @@ struct MclNodeOptions {
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
   double transform_tolerance = 0.1;  ///< map -> odom is stamped scan time + this [s], [0, 10]
-  double tf_timeout = 0.1;           ///< wait for odometry tf at a scan's time [s], [0, 5]
+  double tf_timeout = 0.5;           ///< a scan waits this long after its last beam for odometry tf [s], [0, 5]
   bool use_initial_pose = true;      ///< start at initial_pose_*; false: global localization
   double initial_pose_x = 0.0, initial_pose_y = 0.0, initial_pose_a = 0.0;  ///< [m, m, rad]
   double initial_std_xy = 0.05;      ///< [m], >= 0

@@ -60,6 +60,8 @@ MclNode::MclNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
     ROS_INFO("mcl_node: waiting for a map on %s", map_sub_.getTopic().c_str());
   }
   scan_sub_ = nh_.subscribe("scan", 5, &MclNode::scanCallback, this);
+  scans_ = mbot_common::ScanQueue("mcl_node", 20, opts_.tf_timeout);
+  scan_timer_ = nh_.createTimer(ros::Duration(0.01), [this](const ros::TimerEvent&) { processScans(); });
   initial_sub_ = nh_.subscribe("initialpose", 2, &MclNode::initialPoseCallback, this);
   global_srv_ = nh_.advertiseService("global_localization", &MclNode::globalLocalization, this);
   publishStatus(true);
@@ -108,6 +110,7 @@ void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
     ROS_WARN("mcl_node: time jumped back from %.3f to %.3f (bag loop?): resetting the filter and tf buffer",
              previous.toSec(), msg->header.stamp.toSec());
     tf_buffer_.clear();
+    scans_.clear();
     pf_->reset();
     if (have_map_) startFilter();
     return;
@@ -121,18 +124,27 @@ void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "mcl_node: filter not initialized (no initial pose): scan dropped");
     return;
   }
-  if (const char* why = unusableScanReason(*msg)) {
+  if (const char* why = mbot_common::unusableScanReason(*msg)) {
     ROS_WARN_THROTTLE(5.0, "mcl_node: %s dropped", why);
     return;
   }
+  // Odometry usually arrives after the scan: it waits (in order, without blocking) until tf
+  // has odom -> base_link at its first and last beam, at most tf_timeout after the last.
+  scans_.push(msg);
+  processScans();
+}
+
+void MclNode::processScans() {
+  scans_.process(
+      ros::Time::now(), mbot_common::tfPoseSource(tf_, opts_.odom_frame, opts_.base_frame),
+      [this](const sensor_msgs::LaserScan& scan, const Pose2D& o0, const Pose2D& o1) { useScan(scan, o0, o1); });
+}
+
+void MclNode::useScan(const sensor_msgs::LaserScan& msg, const Pose2D& o0, const Pose2D& o1) {
+  if (!pf_->initialized()) return;  // reset while it waited
   Pose2D mount;
-  if (!laser_mounts_.get(tf_, opts_.base_frame, msg->header.frame_id, &mount)) return;
-  const auto start = tf_.lookup(opts_.odom_frame, opts_.base_frame, msg->header.stamp, opts_.tf_timeout);
-  if (!start) return;
-  const Pose2D o0 = start.pose;
-  const auto at_end = tf_.lookup(opts_.odom_frame, opts_.base_frame, lastBeamStamp(*msg), opts_.tf_timeout);
-  const Pose2D o1 = at_end ? at_end.pose : o0;
-  const mbot_common::LaserScanData scan = mbot_common::scanFromRos(*msg);
+  if (!laser_mounts_.get(tf_, opts_.base_frame, msg.header.frame_id, &mount)) return;
+  const mbot_common::LaserScanData scan = mbot_common::scanFromRos(msg);
   UpdateResult r;
   try {
     r = pf_->update(scan, o0, o1, mount);
@@ -153,8 +165,8 @@ void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
     last_fit_ = r.fit;
   }
   if (r.injected > 0) ROS_DEBUG("mcl_node: injected %zu random particles", r.injected);
-  const bool published = publish(msg->header.stamp, r.updated && updates_ % opts_.cloud_every == 0, fresh);
-  publishStatus(published, msg->header.stamp);  // with each estimate; else only a change
+  const bool published = publish(msg.header.stamp, r.updated && updates_ % opts_.cloud_every == 0, fresh);
+  publishStatus(published, msg.header.stamp);  // with each estimate; else only a change
 }
 
 bool MclNode::publish(const ros::Time& stamp, bool cloud, bool cloud_always) {

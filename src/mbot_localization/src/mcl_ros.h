@@ -16,6 +16,7 @@
 #include <string>
 
 #include "mbot_common/pose2d.h"
+#include "mbot_common/ros/scan_queue.h"
 #include "mbot_common/ros/tf_lookup.h"
 #include "mbot_localization/particle_filter.h"
 #include "mcl_node_options.h"
@@ -32,6 +33,10 @@ class MclNode {
  private:
   void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+  /// Feeds the filter the queued scans whose odometry has arrived (scan callback and timer).
+  void processScans();
+  /// One scan into the filter with the odometry at its first and last beam, and the outputs.
+  void useScan(const sensor_msgs::LaserScan& scan, const mbot_common::Pose2D& o0, const mbot_common::Pose2D& o1);
   void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
   bool globalLocalization(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
   void startFilter();
@@ -54,6 +59,8 @@ class MclNode {
   ros::Subscriber map_sub_, scan_sub_, initial_sub_;
   ros::Publisher pose_pub_, cloud_pub_, status_pub_;
   ros::ServiceServer global_srv_;
+  mbot_common::ScanQueue scans_{"mcl_node", 20, 0.1};  ///< scans waiting for odometry (wait: tf_timeout)
+  ros::Timer scan_timer_;
   LaserMounts laser_mounts_;
   TimeJumpDetector time_jump_;
   bool have_map_to_odom_ = false;

@@ -14,20 +14,6 @@ bool TimeJumpDetector::jumpedBack(const ros::Time& stamp, double tolerance, ros:
   return !last.isZero() && stamp + ros::Duration(tolerance) < last;
 }
 
-const char* unusableScanReason(const sensor_msgs::LaserScan& s) {
-  if (s.ranges.empty()) return "empty scan (0 beams)";
-  if (!std::isfinite(s.angle_min) || !std::isfinite(s.angle_increment) || !std::isfinite(s.time_increment) ||
-      !std::isfinite(s.range_min) || !std::isfinite(s.range_max) || !(s.range_max > 0.0f)) {
-    return "scan with non-finite angles, time increment or range limits";
-  }
-  return nullptr;
-}
-
-ros::Time lastBeamStamp(const sensor_msgs::LaserScan& s) {
-  const double span = s.ranges.size() > 1 ? static_cast<double>(s.time_increment) * (s.ranges.size() - 1) : 0.0;
-  return s.header.stamp + ros::Duration(std::max(0.0, span));
-}
-
 bool LaserMounts::get(const mbot_common::TfPoseLookup& tf, const std::string& base_frame,
                       const std::string& laser_frame, mbot_common::Pose2D* mount) {
   const std::string laser = mbot_common::stripSlash(laser_frame);

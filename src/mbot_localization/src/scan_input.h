@@ -1,6 +1,6 @@
 // Scan input that mcl_node and slam_node share: a scan stamp that jumps back in time (a bag
-// that loops, a restarted simulator), scans that cannot be used at all, and the laser's
-// mounting from tf. ROS glue.
+// that loops, a restarted simulator) and the laser's mounting from tf (unusable scans and the
+// queue for their odometry: mbot_common/ros/scan_queue.h). ROS glue.
 #pragma once
 
 #include <ros/time.h>
@@ -24,13 +24,6 @@ class TimeJumpDetector {
  private:
   ros::Time last_;
 };
-
-/// Why a scan cannot be used at all, or nullptr when it can: no beams, or a non-finite angle,
-/// time increment or range limit, or range_max <= 0.
-const char* unusableScanReason(const sensor_msgs::LaserScan& scan);
-
-/// Stamp of the scan's last beam: its stamp plus time_increment for each further beam.
-ros::Time lastBeamStamp(const sensor_msgs::LaserScan& scan);
 
 /// The mounting (pose in the base frame) of each laser frame, looked up in tf once and kept.
 class LaserMounts {

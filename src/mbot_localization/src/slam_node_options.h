@@ -17,7 +17,7 @@ struct SlamNodeOptions {
   std::string save_path = "slam_map.yaml";  ///< save_map writes here (relative to the node's cwd)
   double map_publish_rate = 1.0;     ///< [Hz], (0, 100]
   double transform_tolerance = 0.1;  ///< map -> odom is stamped scan time + this [s], [0, 10]
-  double tf_timeout = 0.1;           ///< [s], [0, 5]
+  double tf_timeout = 0.5;           ///< a scan waits this long after its last beam for odometry tf [s], [0, 5]
   double time_jump_tolerance = 1.0;  ///< [s], > 0
   bool valid(std::string* why) const {
     mbot_common::ParamCheck c(why);

@@ -48,6 +48,7 @@ SlamNode::SlamNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
   cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2);
   scan_sub_ = nh_.subscribe("scan", 5, &SlamNode::scanCallback, this);
+  scans_ = mbot_common::ScanQueue("slam_node", 20, opts_.tf_timeout);
   save_srv_ = nh_.advertiseService("save_map", &SlamNode::onSave, this);
   map_timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.map_publish_rate), &SlamNode::publishMap, this);
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("diagnostics", 2);
@@ -65,45 +66,23 @@ void SlamNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
              previous.toSec(), msg->header.stamp.toSec());
     tf_buffer_.clear();
     slam_->reset();
-    pending_.clear();
+    scans_.clear();
     ++map_version_;
   }
-  if (const char* why = unusableScanReason(*msg)) {
+  if (const char* why = mbot_common::unusableScanReason(*msg)) {
     ROS_WARN_THROTTLE(5.0, "slam_node: %s dropped", why);
     return;
   }
   // Odometry usually arrives after the scan (and a scan's last beam is up to scan_time later
   // than its stamp): queue it instead of blocking the callback.
-  if (pending_.size() >= 20) {
-    ROS_WARN_THROTTLE(5.0, "slam_node: 20 scans wait for odometry %s -> %s: dropping the oldest", opts_.odom_frame.c_str(),
-                      opts_.base_frame.c_str());
-    pending_.pop_front();
-  }
-  pending_.push_back(msg);
+  scans_.push(msg);
   processPending();
 }
 
 void SlamNode::processPending() {
-  while (!pending_.empty()) {
-    const sensor_msgs::LaserScan::ConstPtr msg = pending_.front();
-    const ros::Time end = lastBeamStamp(*msg);
-    std::string err;
-    if (tf_buffer_.canTransform(opts_.odom_frame, opts_.base_frame, end, ros::Duration(0.0), &err)) {
-      const auto o0 = tf_.lookup(opts_.odom_frame, opts_.base_frame, msg->header.stamp);
-      const auto o1 = o0 ? tf_.lookup(opts_.odom_frame, opts_.base_frame, end) : o0;
-      if (o0 && o1) {
-        pending_.pop_front();
-        processScan(*msg, o0.pose, o1.pose);
-        continue;
-      }
-    }
-    if (ros::Time::now() - end <= ros::Duration(opts_.tf_timeout)) return;  // wait for it
-    // Waited long enough: say what is missing (the tf lookup warns, throttled) and drop it.
-    ROS_WARN_THROTTLE(5.0, "slam_node: no odometry %s -> %s at the scan's first and last beam (%.3f .. %.3f) within "
-                      "tf_timeout %.2f s: scan dropped", opts_.odom_frame.c_str(), opts_.base_frame.c_str(),
-                      msg->header.stamp.toSec(), end.toSec(), opts_.tf_timeout);
-    pending_.pop_front();
-  }
+  scans_.process(
+      ros::Time::now(), mbot_common::tfPoseSource(tf_, opts_.odom_frame, opts_.base_frame),
+      [this](const sensor_msgs::LaserScan& scan, const Pose2D& o0, const Pose2D& o1) { processScan(scan, o0, o1); });
 }
 
 void SlamNode::processScan(const sensor_msgs::LaserScan& m, const Pose2D& o0, const Pose2D& o1) {
@@ -111,7 +90,7 @@ void SlamNode::processScan(const sensor_msgs::LaserScan& m, const Pose2D& o0, co
   Pose2D mount;
   if (!laser_mounts_.get(tf_, opts_.base_frame, msg->header.frame_id, &mount)) return;
   const mbot_common::LaserScanData scan = mbot_common::scanFromRos(*msg);
-  const ros::Time end = lastBeamStamp(*msg);
+  const ros::Time end = mbot_common::lastBeamStamp(*msg);
   Pose2D g0, g1;
   const bool given = slam_opts_.mode == SlamMode::kMappingOnly;
   if (given) {

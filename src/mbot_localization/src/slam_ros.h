@@ -9,11 +9,11 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
-#include <deque>
 #include <memory>
 #include <string>
 
 #include "mbot_common/pose2d.h"
+#include "mbot_common/ros/scan_queue.h"
 #include "mbot_common/ros/tf_lookup.h"
 #include "mbot_localization/slam.h"
 #include "scan_input.h"
@@ -51,7 +51,7 @@ class SlamNode {
   ros::Publisher map_pub_, pose_pub_, cloud_pub_, diag_pub_;
   ros::ServiceServer save_srv_;
   ros::Timer map_timer_, pending_timer_, diag_timer_;
-  std::deque<sensor_msgs::LaserScan::ConstPtr> pending_;  ///< scans waiting for their odometry
+  mbot_common::ScanQueue scans_{"slam_node", 20, 0.5};  ///< scans waiting for their odometry (wait: tf_timeout)
   LaserMounts laser_mounts_;
   TimeJumpDetector time_jump_;
   size_t map_version_ = 0, published_version_ = 0;

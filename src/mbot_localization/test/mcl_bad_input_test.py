@@ -5,6 +5,8 @@ base_link -> laser, the scans (ray cast in a 4 m x 3 m room) and the map topic.
  - the map arrives on `map`: poses follow the robot (driving at 0.1 m/s) within 5 cm;
  - NaN / +Inf / -Inf / empty scans, scans with 90 and 720 beams instead of 360, non-finite angle
    fields: the node keeps running, every pose it publishes stays finite and within 5 cm;
+ - tf 0.3 s behind the scans (a slow relay, another machine): every scan waits for its odometry
+   and is used (a pose for each, within 5 cm);
  - initialpose in the wrong frame, with NaN, or outside the map: ignored;
  - time going backwards by 30 s: the filter resets (a status of the restarted filter: lost, no
    fit mean yet) and tracks again;
@@ -79,12 +81,14 @@ class BadInputTest(unittest.TestCase):
         self.t = 100.0
         self.x0 = 1.0  # robot x at t = 100 s; y 1.5, heading 0, drives +x at 0.1 m/s (odom == map)
         self.t_drive0 = 100.0
+        self.tf_queue = []  # odom -> base_link not yet published (tick's tf_lag)
 
     def robot(self):
         return self.x0 + 0.1 * (self.t - self.t_drive0), 1.5, 0.0
 
-    def tick(self, steps, scan_kind="ok"):
-        """Advances sim time by steps * 0.05 s; a scan every other step (kind decides what)."""
+    def tick(self, steps, scan_kind="ok", tf_lag=0.0):
+        """Advances sim time by steps * 0.05 s; a scan every other step (kind decides what);
+        odom -> base_link published `tf_lag` s after its stamp."""
         for k in range(steps):
             self.t += 0.05
             stamp = rospy.Time.from_sec(self.t)
@@ -95,7 +99,9 @@ class BadInputTest(unittest.TestCase):
             tr.header.frame_id, tr.child_frame_id = "odom", "base_link"
             tr.transform.translation.x, tr.transform.translation.y = x, y
             tr.transform.rotation.z, tr.transform.rotation.w = math.sin(a / 2), math.cos(a / 2)
-            self.tf.publish(TFMessage(transforms=[tr]))
+            self.tf_queue.append(tr)
+            while self.tf_queue and self.tf_queue[0].header.stamp.to_sec() <= self.t - tf_lag + 1e-6:
+                self.tf.publish(TFMessage(transforms=[self.tf_queue.pop(0)]))
             if k % 2 == 1:
                 self.scan.publish(self.make_scan(stamp - rospy.Duration(0.05), scan_kind))
             time.sleep(0.02)
@@ -170,6 +176,12 @@ class BadInputTest(unittest.TestCase):
             self.tick(8)
             got = self.check_poses(since)
             rospy.loginfo("after %s scans: %d poses, last x %.3f", kind, len(got), got[-1].pose.pose.position.x)
+        # 3b. tf lags the scans by 0.3 s: each scan waits for it (tf_timeout 0.5 s) and is used.
+        since, n_poses = self.t, len(self.poses)
+        self.tick(40, tf_lag=0.3)
+        self.tick(10)
+        got = self.check_poses(since, n_poses)
+        self.assertGreaterEqual(len(got), 22, "%d poses from 25 scans behind a lagging tf" % len(got))
         # 4. Bad initial poses are ignored.
         bad = PoseWithCovarianceStamped()
         bad.header.frame_id = "odom"

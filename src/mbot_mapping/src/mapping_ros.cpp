@@ -22,6 +22,7 @@ bool MappingNode::init() {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   scan_sub_ = nh_.subscribe("scan", 20, &MappingNode::onScan, this);
+  scans_ = mbot_common::ScanQueue("mapping_node", 50, opts_.pose_wait);
   if (opts_.pose_source == "topic") pose_sub_ = nh_.subscribe(opts_.pose_topic, 200, &MappingNode::onPose, this);
   save_srv_ = nh_.advertiseService("save_map", &MappingNode::onSave, this);
   publish_timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.publish_rate), [this](const ros::TimerEvent&) { publishMap(); });
@@ -45,19 +46,12 @@ void MappingNode::onPose(const nav_msgs::OdometryConstPtr& msg) {
 }
 
 void MappingNode::onScan(const sensor_msgs::LaserScanConstPtr& msg) {
-  if (msg->ranges.empty() || !std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment) ||
-      !std::isfinite(msg->time_increment) || !std::isfinite(msg->range_min) || !std::isfinite(msg->range_max)) {
-    ROS_WARN_THROTTLE(5.0, "mapping_node: scan at t = %.3f dropped: no ranges or a non-finite angle/time/range field",
-                      msg->header.stamp.toSec());
+  if (const char* why = mbot_common::unusableScanReason(*msg)) {
+    ROS_WARN_THROTTLE(5.0, "mapping_node: scan at t = %.3f dropped: %s", msg->header.stamp.toSec(), why);
     ++dropped_;
     return;
   }
-  pending_.push_back(msg);
-  while (pending_.size() > 50) {
-    pending_.pop_front();
-    ++dropped_;
-    ROS_WARN_THROTTLE(5.0, "mapping_node: more than 50 scans wait for poses; dropping the oldest");
-  }
+  scans_.push(msg);
   processPending();
 }
 
@@ -85,36 +79,21 @@ bool MappingNode::laserPose(const std::string& frame, Pose2D* p) {
 }
 
 void MappingNode::processPending() {
-  while (!pending_.empty()) {
-    const auto msg = pending_.front();
-    const LaserScanData scan = mbot_common::scanFromRos(*msg);
-    const ros::Time t0 = msg->header.stamp;
-    const ros::Time t1 = t0 + ros::Duration(scan.endTime() - scan.stamp);
-    // While a scan may still wait, a missing pose is normal (tf lags the scan); once it has
-    // waited pose_wait, the failing lookup is logged (throttled) and the scan dropped.
-    const bool give_up = (ros::Time::now() - t1).toSec() > opts_.pose_wait;
-    Pose2D a, b, laser;
-    if (poseAt(t0, &a, give_up) && poseAt(t1, &b, give_up)) {
-      pending_.pop_front();
-      if (!laserPose(msg->header.frame_id, &laser)) {
-        ++dropped_;
-        continue;
-      }
-      const InsertStats st = mapper_->addScan(scan, a, b, laser);
-      if (st.clipped > 0) {
-        ROS_WARN_THROTTLE(10.0, "mapping_node: %zu beams left the fixed-size grid (see ~grow, ~max_cells)", st.clipped);
-      }
-      continue;
-    }
-    if (give_up) {
-      pending_.pop_front();
-      ++dropped_;
-      ROS_WARN_THROTTLE(5.0, "mapping_node: no pose covering the scan at t = %.3f .. %.3f within %.2f s; dropped (%zu so far)",
-                        t0.toSec(), t1.toSec(), opts_.pose_wait, dropped_);
-      continue;
-    }
-    break;  // wait for newer poses
-  }
+  // While a scan may still wait, a missing pose is normal (tf lags the scan); once it has
+  // waited pose_wait, the failing lookup is logged (throttled) and the scan dropped.
+  scans_.process(
+      ros::Time::now(), [this](const ros::Time& t, bool give_up, Pose2D* p) { return poseAt(t, p, give_up); },
+      [this](const sensor_msgs::LaserScan& msg, const Pose2D& a, const Pose2D& b) {
+        Pose2D laser;
+        if (!laserPose(msg.header.frame_id, &laser)) {
+          ++dropped_;
+          return;
+        }
+        const InsertStats st = mapper_->addScan(mbot_common::scanFromRos(msg), a, b, laser);
+        if (st.clipped > 0) {
+          ROS_WARN_THROTTLE(10.0, "mapping_node: %zu beams left the fixed-size grid (see ~grow, ~max_cells)", st.clipped);
+        }
+      });
 }
 
 void MappingNode::publishMap() {

@@ -10,13 +10,13 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
-#include <deque>
 #include <memory>
 #include <string>
 
 #include "mapping_node_options.h"
 #include "mbot_common/pose2d.h"
 #include "mbot_common/pose_history.h"
+#include "mbot_common/ros/scan_queue.h"
 #include "mbot_common/ros/tf_lookup.h"
 #include "mbot_mapping/mapper.h"
 
@@ -45,7 +45,7 @@ class MappingNode {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   mbot_common::TfPoseLookup tf_{tf_buffer_, "mapping_node"};
   mbot_common::PoseHistory history_{30.0};
-  std::deque<sensor_msgs::LaserScanConstPtr> pending_;
+  mbot_common::ScanQueue scans_{"mapping_node", 50, 0.5};  ///< scans waiting for poses (wait: pose_wait)
   std::string laser_frame_;
   mbot_common::Pose2D base_to_laser_;
   bool have_laser_ = false;
@@ -53,7 +53,7 @@ class MappingNode {
   ros::Publisher map_pub_;
   ros::ServiceServer save_srv_;
   ros::Timer publish_timer_, pending_timer_;
-  size_t dropped_ = 0;
+  size_t dropped_ = 0;  ///< unusable scans, or no laser mounting (the queue counts its own drops)
 };
 
 }  // namespace mbot_mapping
