@@ -9,9 +9,11 @@ CATKIN := catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=$(PY) -DCAT
 .PHONY: deps build test demo bench lint clean bags
 
 deps:
+	@echo "== deps ($$(date +%T))"
 	bash tools/install_deps.sh
 
 build: deps
+	@echo "== build ($$(date +%T))"
 	$(CATKIN) -j$(JOBS)
 
 # Builds, runs every gtest, rostest and pytest and catkin_lint, then prints one summary line.

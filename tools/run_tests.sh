@@ -11,15 +11,17 @@ rm -rf "$results"
 mkdir -p "$results"
 # shellcheck disable=SC1091
 source devel/setup.bash
+t_start=$SECONDS
+phase() { echo "== $1 ($(date +%T), $((SECONDS - t_start)) s into the tests)"; }
 
-echo "== building the tests (gtest binaries and test-only executables, -j${JOBS:-2})"
+phase "building the tests (gtest binaries and test-only executables, -j${JOBS:-2})"
 # `run_tests` below must run -j1, and would then also compile the test binaries one at a time
 # (about 7 minutes on this machine); built here in parallel first. A build error shows up again
 # in run_tests, which records it as a failure.
 catkin_make tests -j"${JOBS:-2}" -DPYTHON_EXECUTABLE=/usr/bin/python3 > "$root/build/build_tests.log" 2>&1 ||
   echo "building the tests failed (see build/build_tests.log); run_tests reports it"
 
-echo "== gtests and rostests (catkin run_tests)"
+phase "gtests and rostests (catkin run_tests)"
 # One test at a time: the machine has two cores and the rostests run simulators.
 catkin_make run_tests -j1 -DPYTHON_EXECUTABLE=/usr/bin/python3 > "$root/build/run_tests.log" 2>&1
 rc=$?
@@ -32,7 +34,7 @@ if [ $rc -ne 0 ]; then
   printf '<testsuite name="build" tests="1" failures="1"><testcase classname="build" name="run_tests"><failure message="catkin_make run_tests exited with %s (see build/run_tests.log)"/></testcase></testsuite>\n' "$rc" > "$results/build/run_tests.xml"
 fi
 
-echo "== pytest"
+phase "pytest"
 for d in src/*/; do
   pkg=$(basename "$d")
   if [ -d "$d/test" ] && compgen -G "$d/test/test_*.py" >/dev/null; then
@@ -41,9 +43,9 @@ for d in src/*/; do
   fi
 done
 
-echo "== catkin_lint"
+phase "catkin_lint"
 mkdir -p "$results/catkin_lint"
 /usr/bin/python3 tools/lint_to_junit.py "$results/catkin_lint/catkin_lint.xml" src
 
-echo "== summary"
+phase "summary"
 /usr/bin/python3 tools/test_summary.py "$results"
