@@ -105,6 +105,7 @@ catkin_install_python(PROGRAMS
   scripts/event2
   scripts/umbmark
   scripts/umbmark_fit
+  scripts/mbot_check_network
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(PROGRAMS scripts/record_bag.sh
