@@ -21,12 +21,13 @@ find_package(catkin REQUIRED COMPONENTS
   sensor_msgs
   std_srvs
   tf2_ros
+  visualization_msgs
 )
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS diagnostic_msgs geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2_ros
+  CATKIN_DEPENDS diagnostic_msgs geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2_ros visualization_msgs
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)

@@ -111,7 +111,7 @@ def two_machines():
         renv = ns.env(ns.robot)
         assert renv["ROS_IP"] == ns.robot_ip and renv["ROS_MASTER_URI"] == "http://%s:11311" % ns.robot_ip
         robot = ns.popen(ns.robot, ["roslaunch", "mbot_bringup", "sim.launch", "mode:=navigation", "rviz:=false",
-                                    "world:=maze", "speedup:=1.0"], renv, os.path.join(ns.logs, "robot.log"))
+                                    "world:=maze", "speedup:=2.0"], renv, os.path.join(ns.logs, "robot.log"))
         lenv = ns.env(ns.laptop)
         assert lenv["ROS_IP"] == ns.laptop_ip and lenv["ROS_MASTER_URI"] == renv["ROS_MASTER_URI"]
         t0 = time.time()

@@ -1,11 +1,12 @@
 // The messages mcl_node and slam_node publish for an estimate: tf map -> odom, the pose with
-// its covariance and the particle cloud. ROS glue.
+// its covariance, its covariance ellipse and the particle cloud. ROS glue.
 #pragma once
 
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <std_msgs/Header.h>
+#include <visualization_msgs/Marker.h>
 
 #include <array>
 #include <string>
@@ -20,6 +21,12 @@ namespace mbot_localization {
 geometry_msgs::PoseWithCovarianceStamped poseEstimateToRos(const mbot_common::Pose2D& pose,
                                                            const std::array<double, 9>& covariance,
                                                            const std_msgs::Header& header);
+
+/// The 95 % position ellipse of the estimate (covarianceEllipse) as a flat translucent
+/// cylinder at the pose, 2 cm high; an ellipse smaller than 1 mm is drawn 1 mm wide.
+visualization_msgs::Marker covarianceEllipseMarker(const mbot_common::Pose2D& pose,
+                                                   const std::array<double, 9>& covariance,
+                                                   const std_msgs::Header& header, const std::string& ns);
 
 /// The particles' poses.
 geometry_msgs::PoseArray particleCloudToRos(const ParticleSet& particles, const std_msgs::Header& header);

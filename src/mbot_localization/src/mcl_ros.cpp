@@ -42,6 +42,7 @@ MclNode::MclNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   pf_ = std::make_unique<ParticleFilter>(params.filter);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
+  ellipse_pub_ = nh_.advertise<visualization_msgs::Marker>("pose_ellipse", 2);
   cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);  // latched: rviz sees the last cloud
   status_pub_ = nh_.advertise<mbot_msgs::LocalizationStatus>("localization_status", 10, true);
   if (!opts_.map_file.empty()) {
@@ -182,6 +183,7 @@ bool MclNode::publish(const ros::Time& stamp, bool cloud, bool cloud_always) {
   header.frame_id = opts_.global_frame;
   const PoseEstimate& e = pf_->estimate();
   pose_pub_.publish(poseEstimateToRos(e.pose, e.covariance, header));
+  if (ellipse_pub_.getNumSubscribers() > 0) ellipse_pub_.publish(covarianceEllipseMarker(e.pose, e.covariance, header, "mcl_node"));
   if ((cloud && cloud_pub_.getNumSubscribers() > 0) || cloud_always) {
     cloud_pub_.publish(particleCloudToRos(pf_->particles(), header));
   }

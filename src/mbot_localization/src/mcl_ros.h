@@ -57,7 +57,7 @@ class MclNode {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber map_sub_, scan_sub_, initial_sub_;
-  ros::Publisher pose_pub_, cloud_pub_, status_pub_;
+  ros::Publisher pose_pub_, ellipse_pub_, cloud_pub_, status_pub_;
   ros::ServiceServer global_srv_;
   mbot_common::ScanQueue scans_{"mcl_node", 20, 0.1};  ///< scans waiting for odometry (wait: tf_timeout)
   ros::Timer scan_timer_;

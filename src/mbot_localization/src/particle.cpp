@@ -51,6 +51,17 @@ double PoseEstimate::stdX() const { return std::sqrt(std::max(0.0, covariance[0]
 double PoseEstimate::stdY() const { return std::sqrt(std::max(0.0, covariance[4])); }
 double PoseEstimate::stdTheta() const { return std::sqrt(std::max(0.0, covariance[8])); }
 
+CovarianceEllipse covarianceEllipse(const std::array<double, 9>& c, double k) {
+  auto finite = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  const double a = std::max(0.0, finite(c[0])), d = std::max(0.0, finite(c[4])), b = finite(0.5 * (c[1] + c[3]));
+  const double mean = 0.5 * (a + d), half = std::hypot(0.5 * (a - d), b);
+  CovarianceEllipse e;
+  e.semi_major = k * std::sqrt(std::max(0.0, mean + half));
+  e.semi_minor = k * std::sqrt(std::max(0.0, mean - half));
+  e.angle = 0.5 * std::atan2(2.0 * b, a - d);
+  return e;
+}
+
 PoseEstimate estimatePose(const ParticleSet& particles, const ClusterOptions& opts) {
   PoseEstimate est;
   if (particles.empty()) return est;

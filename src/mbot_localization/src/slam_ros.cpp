@@ -47,6 +47,7 @@ SlamNode::SlamNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
   cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2);
+  ellipse_pub_ = nh_.advertise<visualization_msgs::Marker>("pose_ellipse", 2);
   scan_sub_ = nh_.subscribe("scan", 5, &SlamNode::scanCallback, this);
   scans_ = mbot_common::ScanQueue("slam_node", 20, opts_.tf_timeout);
   save_srv_ = nh_.advertiseService("save_map", &SlamNode::onSave, this);
@@ -126,6 +127,9 @@ void SlamNode::processScan(const sensor_msgs::LaserScan& m, const Pose2D& o0, co
   header.frame_id = opts_.global_frame;
   // mapping_only: the poses are given, no covariance.
   pose_pub_.publish(poseEstimateToRos(st.pose, given ? std::array<double, 9>{} : slam_->filter().estimate().covariance, header));
+  if (!given && ellipse_pub_.getNumSubscribers() > 0) {
+    ellipse_pub_.publish(covarianceEllipseMarker(st.pose, slam_->filter().estimate().covariance, header, "slam_node"));
+  }
   if (!given && cloud_pub_.getNumSubscribers() > 0) cloud_pub_.publish(particleCloudToRos(slam_->filter().particles(), header));
 }
 

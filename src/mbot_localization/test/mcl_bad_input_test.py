@@ -2,7 +2,8 @@
 """mcl_node with bad input; this test owns /clock (use_sim_time), the tf odom -> base_link and
 base_link -> laser, the scans (ray cast in a 4 m x 3 m room) and the map topic.
  - no map yet: scans are dropped with a warning, no pose, global_localization fails, the node lives;
- - the map arrives on `map`: poses follow the robot (driving at 0.1 m/s) within 5 cm;
+ - the map arrives on `map`: poses follow the robot (driving at 0.1 m/s) within 5 cm; the
+   `pose_ellipse` marker sits at the pose, in `map`, with the 95 % axes of its covariance;
  - NaN / +Inf / -Inf / empty scans, scans with 90 and 720 beams instead of 360, non-finite angle
    fields: the node keeps running, every pose it publishes stays finite and within 5 cm;
  - tf 0.3 s behind the scans (a slow relay, another machine): every scan waits for its odometry
@@ -24,6 +25,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from std_srvs.srv import Empty
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import Marker
 
 RES = 0.05
 
@@ -77,6 +79,8 @@ class BadInputTest(unittest.TestCase):
         self.initial = rospy.Publisher("initialpose", PoseWithCovarianceStamped, queue_size=2)
         self.poses, self.status = [], []
         rospy.Subscriber("pose", PoseWithCovarianceStamped, lambda m: self.poses.append(m), queue_size=100)
+        self.ellipses = []
+        rospy.Subscriber("pose_ellipse", Marker, lambda m: self.ellipses.append(m), queue_size=100)
         rospy.Subscriber("localization_status", LocalizationStatus, lambda m: self.status.append(m), queue_size=100)
         self.t = 100.0
         self.x0 = 1.0  # robot x at t = 100 s; y 1.5, heading 0, drives +x at 0.1 m/s (odom == map)
@@ -151,6 +155,24 @@ class BadInputTest(unittest.TestCase):
                             "pose (%.3f, %.3f) vs truth (%.3f, 1.5) at %.2f" % (q.position.x, q.position.y, tx, t))
         return got
 
+    def check_ellipse(self):
+        by_stamp = {p.header.stamp: p for p in self.poses}
+        pairs = [(m, by_stamp[m.header.stamp]) for m in self.ellipses if m.header.stamp in by_stamp]
+        self.assertTrue(pairs, "no pose_ellipse marker with the stamp of a pose")
+        m, p = pairs[-1]
+        self.assertEqual(m.header.frame_id, "map")
+        self.assertEqual(m.type, Marker.CYLINDER)
+        self.assertAlmostEqual(m.pose.position.x, p.pose.pose.position.x, places=6)
+        self.assertAlmostEqual(m.pose.position.y, p.pose.pose.position.y, places=6)
+        c = p.pose.covariance
+        a, b, d = c[0], c[1], c[7]
+        half = math.hypot((a - d) / 2, b)
+        major = 2 * math.sqrt(5.991) * math.sqrt(max(0.0, (a + d) / 2 + half))
+        minor = 2 * math.sqrt(5.991) * math.sqrt(max(0.0, (a + d) / 2 - half))
+        self.assertAlmostEqual(m.scale.x, max(0.001, major), delta=1e-4)
+        self.assertAlmostEqual(m.scale.y, max(0.001, minor), delta=1e-4)
+        self.assertGreater(m.scale.x, 0.001, "a tracking cloud has some spread")
+
     def test_bad_input(self):
         static = TransformStamped()
         static.header.frame_id, static.child_frame_id = "base_link", "laser"
@@ -169,6 +191,7 @@ class BadInputTest(unittest.TestCase):
         since = self.t
         self.tick(40)
         self.check_poses(since + 0.5)
+        self.check_ellipse()
         # 3. Garbage scans, each followed by good ones.
         for kind in ("nan", "inf", "neginf", "empty", "beams90", "beams720", "mixed", "badangle"):
             since = self.t

@@ -409,3 +409,32 @@ TEST(ParticleFilter, InvalidOptionsAndMissingMap) {
   pf.initialize(Pose2D(), 0.1, 0.1);
   EXPECT_THROW(pf.update(mbot_common::LaserScanData(), Pose2D(), Pose2D(), Pose2D()), std::logic_error);
 }
+
+TEST(CovarianceEllipse, AxesAndAngleFromTheCovariance) {
+  // Axis-aligned: std 0.2 along x, 0.1 along y.
+  CovarianceEllipse e = covarianceEllipse({0.04, 0.0, 0.0, 0.0, 0.01, 0.0, 0.0, 0.0, 0.5}, 1.0);
+  EXPECT_NEAR(e.semi_major, 0.2, 1e-12);
+  EXPECT_NEAR(e.semi_minor, 0.1, 1e-12);
+  EXPECT_NEAR(e.angle, 0.0, 1e-12);
+  // The same ellipse turned by 30 degrees: R diag(0.04, 0.01) R^T.
+  const double t = M_PI / 6, c = std::cos(t), s = std::sin(t);
+  const double xx = 0.04 * c * c + 0.01 * s * s, yy = 0.04 * s * s + 0.01 * c * c, xy = (0.04 - 0.01) * c * s;
+  e = covarianceEllipse({xx, xy, 0.0, xy, yy, 0.0, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(e.semi_major, kEllipse95 * 0.2, 1e-12);
+  EXPECT_NEAR(e.semi_minor, kEllipse95 * 0.1, 1e-12);
+  EXPECT_NEAR(e.angle, t, 1e-12);
+  // 95 %: of 20000 samples of that Gaussian, 95 % +- 0.5 % fall inside.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n01;
+  int inside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double u = 0.2 * n01(rng), v = 0.1 * n01(rng);  // in the ellipse's axes
+    if ((u / e.semi_major) * (u / e.semi_major) + (v / e.semi_minor) * (v / e.semi_minor) <= 1.0) ++inside;
+  }
+  EXPECT_NEAR(inside / 20000.0, 0.95, 0.005);
+  // Degenerate input: no NaN, no negative axis.
+  e = covarianceEllipse({std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0});
+  EXPECT_EQ(e.semi_major, 0.0);
+  EXPECT_EQ(e.semi_minor, 0.0);
+  EXPECT_TRUE(std::isfinite(e.angle));
+}

@@ -47,6 +47,16 @@ struct PoseEstimate {
   double stdTheta() const;
 };
 
+/// The ellipse of an x, y covariance (the upper-left 2x2 of a row-major 3x3): semi-axes `k`
+/// standard deviations long along the eigenvectors (k = sqrt(5.991): 95 % of a 2D Gaussian),
+/// `angle` of the major axis from +x [rad, (-pi/2, pi/2]]. Negative or non-finite variances
+/// count as 0.
+struct CovarianceEllipse {
+  double semi_major = 0.0, semi_minor = 0.0, angle = 0.0;
+};
+constexpr double kEllipse95 = 2.447746830680816;  ///< sqrt(chi-square(2 dof) at 0.95 = 5.991)
+CovarianceEllipse covarianceEllipse(const std::array<double, 9>& covariance, double k = kEllipse95);
+
 /// Clusters the particles by connecting occupied xy bins (8-neighbourhood) and returns the
 /// weighted mean (circular mean for theta) and covariance of the heaviest cluster. Weights are
 /// exp(log_w) relative to the largest (need not be normalised). Empty set: zero pose, 0 weight.
