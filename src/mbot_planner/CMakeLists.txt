@@ -12,6 +12,7 @@ find_package(catkin REQUIRED COMPONENTS
   nav_msgs
   roscpp
   tf2_ros
+  visualization_msgs
 )
 find_package(mrpt-maps REQUIRED)
 find_package(mrpt-nav REQUIRED)
@@ -19,7 +20,7 @@ find_package(mrpt-nav REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp tf2_ros
+  CATKIN_DEPENDS geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp tf2_ros visualization_msgs
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)

@@ -14,6 +14,7 @@
   <depend>nav_msgs</depend>
   <depend>roscpp</depend>
   <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <depend>mrpt2</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>std_msgs</exec_depend>

@@ -1,6 +1,7 @@
 #include "estimate_msgs.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "mbot_common/ros/msg_conversion.h"
 
@@ -40,6 +41,50 @@ visualization_msgs::Marker covarianceEllipseMarker(const mbot_common::Pose2D& po
   m.color.b = 1.0f;
   m.color.a = 0.4f;
   return m;
+}
+
+visualization_msgs::MarkerArray poseGraphMarkers(const PoseGraph& graph, const std_msgs::Header& header) {
+  visualization_msgs::MarkerArray out;
+  visualization_msgs::Marker clear;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  out.markers.push_back(clear);
+  auto make = [&](const char* ns, int type, double width, float r, float g, float b) {
+    visualization_msgs::Marker m;
+    m.header = header;
+    m.ns = ns;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = width;
+    m.color.r = r;
+    m.color.g = g;
+    m.color.b = b;
+    m.color.a = 1.0f;
+    return m;
+  };
+  auto point = [](const mbot_common::Pose2D& p) {
+    geometry_msgs::Point q;
+    q.x = p.x;
+    q.y = p.y;
+    q.z = 0.03;
+    return q;
+  };
+  visualization_msgs::Marker nodes = make("nodes", visualization_msgs::Marker::SPHERE_LIST, 0.03, 0.2f, 0.5f, 1.0f);
+  for (const auto& p : graph.poses()) nodes.points.push_back(point(p));
+  visualization_msgs::Marker chain = make("edges", visualization_msgs::Marker::LINE_LIST, 0.005, 0.7f, 0.7f, 0.7f);
+  visualization_msgs::Marker loops = make("loop_closures", visualization_msgs::Marker::LINE_LIST, 0.012, 0.1f, 1.0f, 0.2f);
+  for (const PoseGraphEdge& e : graph.edges()) {
+    if (e.from < 0 || e.to < 0 || static_cast<size_t>(e.from) >= graph.size() || static_cast<size_t>(e.to) >= graph.size()) {
+      continue;
+    }
+    visualization_msgs::Marker& m = std::abs(e.to - e.from) == 1 ? chain : loops;
+    m.points.push_back(point(graph.pose(e.from)));
+    m.points.push_back(point(graph.pose(e.to)));
+  }
+  for (auto* m : {&nodes, &chain, &loops}) {
+    if (!m->points.empty()) out.markers.push_back(*m);
+  }
+  return out;
 }
 
 geometry_msgs::PoseArray particleCloudToRos(const ParticleSet& particles, const std_msgs::Header& header) {

@@ -7,12 +7,14 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <std_msgs/Header.h>
 #include <visualization_msgs/Marker.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <array>
 #include <string>
 
 #include "mbot_common/pose2d.h"
 #include "mbot_localization/particle.h"
+#include "mbot_localization/pose_graph.h"
 
 namespace mbot_localization {
 
@@ -27,6 +29,11 @@ geometry_msgs::PoseWithCovarianceStamped poseEstimateToRos(const mbot_common::Po
 visualization_msgs::Marker covarianceEllipseMarker(const mbot_common::Pose2D& pose,
                                                    const std::array<double, 9>& covariance,
                                                    const std_msgs::Header& header, const std::string& ns);
+
+/// The pose graph for rviz: DELETEALL, then namespace `nodes` (SPHERE_LIST at the optimised
+/// node poses), `edges` (LINE_LIST, grey: edges between consecutive nodes, the chain) and
+/// `loop_closures` (LINE_LIST, green: every other edge). Empty namespaces are left out.
+visualization_msgs::MarkerArray poseGraphMarkers(const PoseGraph& graph, const std_msgs::Header& header);
 
 /// The particles' poses.
 geometry_msgs::PoseArray particleCloudToRos(const ParticleSet& particles, const std_msgs::Header& header);

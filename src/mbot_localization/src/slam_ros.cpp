@@ -48,6 +48,7 @@ SlamNode::SlamNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
   cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2);
   ellipse_pub_ = nh_.advertise<visualization_msgs::Marker>("pose_ellipse", 2);
+  graph_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("pose_graph", 1, true);
   scan_sub_ = nh_.subscribe("scan", 5, &SlamNode::scanCallback, this);
   scans_ = mbot_common::ScanQueue("slam_node", 20, opts_.tf_timeout);
   save_srv_ = nh_.advertiseService("save_map", &SlamNode::onSave, this);
@@ -138,6 +139,12 @@ void SlamNode::publishMap(const ros::TimerEvent&) {
   published_version_ = map_version_;
   const auto& grid = slam_opts_.mode == SlamMode::kLocalizationOnly ? slam_->localizationMap() : slam_->grid();
   map_pub_.publish(mbot_mapping::toRos(mbot_mapping::toOccupancyMap(grid), opts_.global_frame, ros::Time::now()));
+  if (slam_opts_.graph && graph_pub_.getNumSubscribers() > 0) {
+    std_msgs::Header header;
+    header.stamp = ros::Time::now();
+    header.frame_id = opts_.global_frame;
+    graph_pub_.publish(poseGraphMarkers(slam_->poseGraph(), header));
+  }
 }
 
 void SlamNode::publishDiagnostics(const ros::TimerEvent&) {

@@ -48,7 +48,7 @@ class SlamNode {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber scan_sub_;
-  ros::Publisher map_pub_, pose_pub_, ellipse_pub_, cloud_pub_, diag_pub_;
+  ros::Publisher map_pub_, pose_pub_, ellipse_pub_, graph_pub_, cloud_pub_, diag_pub_;
   ros::ServiceServer save_srv_;
   ros::Timer map_timer_, pending_timer_, diag_timer_;
   mbot_common::ScanQueue scans_{"slam_node", 20, 0.5};  ///< scans waiting for their odometry (wait: tf_timeout)

@@ -7,7 +7,9 @@
   global: localized and within ~max_error within ~converge_within (10 s) of the first pose,
           and within ~max_error from then on; never lost once localized.
   slam:   (slam_node) RMS position error below ~max_rms (3 cm) over the drive; the latched map
-          arrives with occupied cells; save_map writes a map_server YAML + PGM.
+          arrives with occupied cells; save_map writes a map_server YAML + PGM; `pose_graph`
+          (rviz markers) has at least 10 nodes, each within ~max_error of the true track, and
+          one chain edge between each pair of consecutive nodes.
   kidnap: (tf_relay shifts the odometry at /kidnap_stamp) the error first exceeds ~kidnap_min_error;
           status lost within ~lost_within (2 s) of the jump, then localized again, every pose
           from ~settle (3 s) after that within ~max_error, and within ~max_error over the last
@@ -29,6 +31,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import LaserScan
 from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import MarkerArray
 
 GLOBAL, LOCALIZED, LOST = LocalizationStatus.GLOBAL, LocalizationStatus.LOCALIZED, LocalizationStatus.LOST
 NAMES = {LocalizationStatus.UNINITIALIZED: "uninitialized", GLOBAL: "global", LOCALIZED: "localized", LOST: "lost"}
@@ -55,6 +58,9 @@ class MclBagCheck(unittest.TestCase):
         rospy.Subscriber("localization_status", LocalizationStatus, self.on_status, queue_size=200)
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=50)
         rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=500)
+        self.graphs = []
+        if self.mode == "slam":
+            rospy.Subscriber("pose_graph", MarkerArray, self.graphs.append, queue_size=5)
 
     def on_gt(self, m):
         with self.lock:
@@ -171,6 +177,18 @@ class MclBagCheck(unittest.TestCase):
             res = rospy.ServiceProxy("save_map", Trigger)()
             self.assertTrue(res.success, res.message)
             self.assertTrue(os.path.exists(path) and os.path.exists(path[:-5] + ".pgm"))
+            self.assertTrue(self.graphs, "no pose_graph markers")
+            by_ns = {x.ns: x for x in self.graphs[-1].markers}
+            nodes = by_ns["nodes"].points
+            self.assertGreaterEqual(len(nodes), 10)
+            self.assertEqual(by_ns["nodes"].header.frame_id, "map")
+            with self.lock:
+                track = list(self.gt)
+            far = max(min(math.hypot(n.x - g[0], n.y - g[1]) for g in track) for n in nodes)
+            rospy.loginfo("slam: pose graph %d nodes, %d loop closures, farthest node %.4f m from the true track",
+                          len(nodes), len(by_ns["loop_closures"].points) // 2 if "loop_closures" in by_ns else 0, far)
+            self.assertLess(far, self.max_error)
+            self.assertEqual(len(by_ns["edges"].points), 2 * (len(nodes) - 1))
         elif self.mode == "kidnap":
             k = rospy.get_param("/kidnap_stamp")
             after = [(t, e) for t, e in errs if t > k]

@@ -36,6 +36,7 @@ MotionControllerRos::MotionControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh
   pursuit_ = std::make_unique<PurePursuit>(opts_.pursuit);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   state_pub_ = nh_.advertise<FollowStatus>("follow_status", 10, true);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("pursuit_markers", 2, true);
   plan_sub_ = nh_.subscribe("plan", 1, &MotionControllerRos::planCallback, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.rate), &MotionControllerRos::timerCallback, this);
   publishState();
@@ -85,6 +86,50 @@ void MotionControllerRos::publish(const Command& c) {
   last_cmd_ = c;
 }
 
+void MotionControllerRos::publishMarkers(const mbot_common::Pose2D* pose) {
+  const bool show = pose != nullptr && pursuit_->hasPath() && pursuit_->state() != FollowState::kArrived;
+  if (!show && !markers_shown_) return;  // cleared already
+  if (markers_pub_.getNumSubscribers() == 0) return;
+  visualization_msgs::MarkerArray arr;
+  visualization_msgs::Marker clear;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  arr.markers.push_back(clear);
+  if (show) {
+    const Point2 target = pursuit_->lookaheadPoint();
+    visualization_msgs::Marker point;
+    point.header.frame_id = opts_.map_frame;
+    point.header.stamp = ros::Time::now();
+    point.ns = "lookahead";
+    point.type = visualization_msgs::Marker::SPHERE;
+    point.action = visualization_msgs::Marker::ADD;
+    point.pose.position.x = target.x;
+    point.pose.position.y = target.y;
+    point.pose.position.z = 0.02;
+    point.pose.orientation.w = 1.0;
+    point.scale.x = point.scale.y = point.scale.z = 0.05;
+    point.color.r = 1.0f;
+    point.color.g = 0.5f;
+    point.color.a = 1.0f;
+    arr.markers.push_back(point);
+    visualization_msgs::Marker arc = point;
+    arc.ns = "arc";
+    arc.type = visualization_msgs::Marker::LINE_STRIP;
+    arc.pose.position.x = arc.pose.position.y = 0.0;
+    arc.scale.x = 0.01;  // line width
+    arc.scale.y = arc.scale.z = 0.0;
+    for (const Point2& q : pursuitArc(*pose, target)) {
+      geometry_msgs::Point g;
+      g.x = q.x;
+      g.y = q.y;
+      g.z = 0.02;
+      arc.points.push_back(g);
+    }
+    if (arc.points.size() >= 2) arr.markers.push_back(arc);
+  }
+  markers_pub_.publish(arr);
+  markers_shown_ = show;
+}
+
 void MotionControllerRos::publishState() {
   const uint8_t state = stale_ ? static_cast<uint8_t>(FollowStatus::STALE_POSE) : followStatusState(pursuit_->state());
   if (last_state_ == state && last_message_ == message_) return;
@@ -109,6 +154,7 @@ void MotionControllerRos::timerCallback(const ros::TimerEvent& e) {
   if (!pursuit_->hasPath() || pursuit_->state() == FollowState::kArrived) {
     if (moving) publish(pursuit_->stop(dt));
     publishState();
+    publishMarkers(nullptr);
     return;
   }
   mbot_common::TfPoseResult pose = tf_lookup_.lookup(opts_.map_frame, opts_.base_frame, ros::Time(0));
@@ -131,6 +177,7 @@ void MotionControllerRos::timerCallback(const ros::TimerEvent& e) {
     ROS_WARN_THROTTLE(2.0, "motion_controller_node: pose %s -> %s is stale or missing: stopping",
                       opts_.map_frame.c_str(), opts_.base_frame.c_str());
     publish(pursuit_->stop(dt));
+    publishMarkers(nullptr);
     if (!stale_) {
       std::ostringstream why;
       why.precision(3);
@@ -152,6 +199,7 @@ void MotionControllerRos::timerCallback(const ros::TimerEvent& e) {
   }
   publish(pursuit_->update(pose.pose, dt));
   publishState();
+  publishMarkers(&pose.pose);
   if (pursuit_->state() == FollowState::kArrived) {
     ROS_INFO("motion_controller_node: arrived (%.3f m from the last waypoint)",
              std::hypot(pursuit_->path().back().x - pose.pose.x, pursuit_->path().back().y - pose.pose.y));

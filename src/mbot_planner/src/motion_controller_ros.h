@@ -8,6 +8,7 @@
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "mbot_common/ros/tf_lookup.h"
 #include "mbot_planner/pure_pursuit.h"
@@ -26,6 +27,9 @@ class MotionControllerRos {
   void publish(const Command& c);
   /// Drops the path (a rejected or empty plan): stops; `why` goes into the status.
   void rejectPlan(const std::string& why);
+  /// pursuit_markers: the lookahead point and the arc from `pose` to it while following; one
+  /// DELETEALL when following ends (`pose` null: no path, arrived or no pose).
+  void publishMarkers(const mbot_common::Pose2D* pose);
   /// Publishes follow_status when the state or its message changed.
   void publishState();
 
@@ -37,7 +41,8 @@ class MotionControllerRos {
   tf2_ros::TransformListener tf_listener_;
   mbot_common::TfPoseLookup tf_lookup_;
   ros::Subscriber plan_sub_;
-  ros::Publisher cmd_pub_, state_pub_;
+  ros::Publisher cmd_pub_, state_pub_, markers_pub_;
+  bool markers_shown_ = false;  ///< the last pursuit_markers showed a lookahead
   ros::Timer timer_;
   ros::Time last_tick_;
   Command last_cmd_;

@@ -6,6 +6,35 @@
 
 namespace mbot_planner {
 
+std::vector<Point2> pursuitArc(const mbot_common::Pose2D& pose, const Point2& target, double step) {
+  if (!mbot_common::isFinite(pose) || !std::isfinite(target.x) || !std::isfinite(target.y) || !(step > 0.0)) return {};
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double dx = target.x - pose.x, dy = target.y - pose.y;
+  const double x = c * dx + s * dy, y = -s * dx + c * dy;  // the target in the robot's frame
+  const double d2 = x * x + y * y;
+  std::vector<Point2> out;
+  if (d2 < 1e-12) return {{pose.x, pose.y}};
+  const double kappa = 2.0 * y / d2;
+  // Heading change along the arc to the target: twice the chord's angle to the heading.
+  const double turn = 2.0 * std::atan2(y, x);
+  const double length = std::abs(kappa) < 1e-9 ? std::sqrt(d2) : std::abs(turn / kappa);
+  const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
+  out.reserve(static_cast<size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) {
+    const double t = length * i / n;
+    double lx, ly;  // the point at arc length t, in the robot's frame
+    if (std::abs(kappa) < 1e-9) {
+      lx = t * (x >= 0.0 ? 1.0 : -1.0);
+      ly = 0.0;
+    } else {
+      lx = std::sin(kappa * t) / kappa;
+      ly = (1.0 - std::cos(kappa * t)) / kappa;
+    }
+    out.push_back({pose.x + c * lx - s * ly, pose.y + s * lx + c * ly});
+  }
+  return out;
+}
+
 namespace {
 double clampAbs(double v, double m) { return std::max(-m, std::min(m, v)); }
 }  // namespace

@@ -35,6 +35,7 @@ from mbot_msgs.msg import FollowStatus, PlanStatus
 from mbot_msgs.srv import PlanPath, PlanPathRequest
 from nav_msgs.msg import OccupancyGrid, Path
 from nav_msgs.srv import GetPlan, GetPlanRequest
+from visualization_msgs.msg import MarkerArray
 
 PKG = rospkg.RosPack().get_path("mbot_planner")
 RES = 0.05
@@ -86,6 +87,14 @@ def without_seq(msg):
     return m
 
 
+def segment_distance(p, a, b):
+    """Distance from point p to the segment a-b."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    L2 = dx * dx + dy * dy
+    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / L2))
+    return math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy)
+
+
 class Nodes(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -95,6 +104,8 @@ class Nodes(unittest.TestCase):
         rospy.Subscriber("cmd_vel", Twist, lambda m: cls.cmds.append((rospy.get_time(), m.linear.x, m.angular.z)))
         rospy.Subscriber("follow_status", FollowStatus, lambda m: cls.follow.append(m))
         cls.dgrid = []
+        cls.pursuit = []
+        rospy.Subscriber("pursuit_markers", MarkerArray, lambda m: cls.pursuit.append(m))
         rospy.Subscriber("planner/distance_grid", OccupancyGrid, lambda m: cls.dgrid.append(m))
         cls.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
         cls.goal_pub = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1)
@@ -245,6 +256,27 @@ class Nodes(unittest.TestCase):
         self.map_pub.publish(make_map())
         rospy.sleep(0.5)
 
+    def check_pursuit_markers(self, robot, plan):
+        """pursuit_markers while following: the lookahead point on the plan, at most the
+        lookahead away, and the arc from the robot to it."""
+        end = rospy.Time.now() + rospy.Duration(3.0)
+        got = None
+        while got is None and rospy.Time.now() < end:
+            for a in reversed(self.pursuit):
+                ns = {m.ns: m for m in a.markers}
+                if "lookahead" in ns and "arc" in ns:
+                    got = ns
+                    break
+            rospy.sleep(0.05)
+        self.assertIsNotNone(got, "no pursuit_markers with a lookahead point and an arc")
+        la, arc = got["lookahead"].pose.position, got["arc"].points
+        self.assertEqual(got["arc"].header.frame_id, "map")
+        self.assertLessEqual(math.hypot(la.x - robot[0], la.y - robot[1]), 0.4 + 1e-6)
+        pts = [(p.pose.position.x, p.pose.position.y) for p in plan.poses]
+        self.assertLess(min(segment_distance((la.x, la.y), a, b) for a, b in zip(pts, pts[1:])), 0.01)
+        self.assertLess(math.hypot(arc[0].x - robot[0], arc[0].y - robot[1]), 0.01)
+        self.assertLess(math.hypot(arc[-1].x - la.x, arc[-1].y - la.y), 1e-6)
+
     def test_3_replans_when_the_map_blocks_the_path(self):
         self.__class__.robot = (0.5, 1.0, 0.0)
         rospy.sleep(0.5)
@@ -256,6 +288,7 @@ class Nodes(unittest.TestCase):
         self.assertGreater(len(self.plans), n)
         first = self.plans[-1]
         self.assertGreater(len(first.poses), 1)
+        self.check_pursuit_markers((0.5, 1.0), first)
         # A wall at x = 1.5 m with a gap at the top rows 30..36 (y 1.5..1.85 m) cuts the straight path.
         n, n_s = len(self.plans), len(self.statuses)
         self.map_pub.publish(make_map(wall_x=30, gap=(30, 36)))

@@ -224,3 +224,36 @@ TEST(PurePursuit, RejectsAMinLookaheadAboveTheLookahead) {
   o.max_corner_cut = -0.01;
   EXPECT_THROW(PurePursuit{o}, std::invalid_argument);
 }
+
+TEST(PursuitArc, FromTheRobotTangentToItsHeadingToTheTarget) {
+  const mbot_common::Pose2D pose{1.0, 2.0, 0.7};
+  const Point2 target{1.3, 2.5};
+  const std::vector<Point2> arc = pursuitArc(pose, target, 0.01);
+  ASSERT_GE(arc.size(), 10u);
+  EXPECT_NEAR(arc.front().x, pose.x, 1e-12);
+  EXPECT_NEAR(arc.front().y, pose.y, 1e-12);
+  EXPECT_NEAR(arc.back().x, target.x, 1e-9);
+  EXPECT_NEAR(arc.back().y, target.y, 1e-9);
+  // Tangent to the heading at the robot.
+  const double start_dir = std::atan2(arc[1].y - arc[0].y, arc[1].x - arc[0].x);
+  EXPECT_NEAR(mbot_common::wrapAngle(start_dir - pose.theta), 0.0, 0.05);
+  // Every point on the circle of radius 1 / kappa around the centre left or right of the robot.
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double dx = target.x - pose.x, dy = target.y - pose.y;
+  const double x = c * dx + s * dy, y = -s * dx + c * dy;
+  const double r = (x * x + y * y) / (2.0 * y);
+  const double cx = pose.x - s * r, cy = pose.y + c * r;
+  for (const Point2& p : arc) EXPECT_NEAR(std::hypot(p.x - cx, p.y - cy), std::abs(r), 1e-9);
+  // About `step` apart.
+  for (size_t i = 1; i < arc.size(); ++i) EXPECT_LE(std::hypot(arc[i].x - arc[i - 1].x, arc[i].y - arc[i - 1].y), 0.0101);
+}
+
+TEST(PursuitArc, StraightAheadAndBadInput) {
+  const std::vector<Point2> line = pursuitArc({0.0, 0.0, 0.0}, {0.5, 0.0}, 0.1);
+  ASSERT_EQ(line.size(), 6u);
+  for (const Point2& p : line) EXPECT_NEAR(p.y, 0.0, 1e-12);
+  EXPECT_NEAR(line.back().x, 0.5, 1e-12);
+  EXPECT_TRUE(pursuitArc({0.0, 0.0, std::nan("")}, {0.5, 0.0}).empty());
+  EXPECT_TRUE(pursuitArc({0.0, 0.0, 0.0}, {INFINITY, 0.0}).empty());
+  EXPECT_EQ(pursuitArc({0.0, 0.0, 0.0}, {0.0, 0.0}).size(), 1u);
+}

@@ -12,6 +12,7 @@ import rostest
 import tf2_ros
 from mbot_msgs.msg import AprilTagDetectionArray
 from sensor_msgs.msg import CameraInfo, Image
+from visualization_msgs.msg import MarkerArray
 
 from mbot_vision.camera import PinholeCamera
 from mbot_vision.tag_pose import rotation_angle, rotation_from_quaternion
@@ -52,6 +53,8 @@ class TagDetectorCheck(unittest.TestCase):
         cls.info_pub = rospy.Publisher("camera/camera_info", CameraInfo, queue_size=1)
         cls.received = []
         rospy.Subscriber("tag_detections", AprilTagDetectionArray, cls.received.append)
+        cls.markers = []
+        rospy.Subscriber("tag_markers", MarkerArray, cls.markers.append)
         cls.tf = tf2_ros.Buffer(rospy.Duration(30.0))
         cls.listener = tf2_ros.TransformListener(cls.tf)
         truth = []
@@ -110,6 +113,18 @@ class TagDetectorCheck(unittest.TestCase):
             p = d.pose.pose.pose.position
             self.assertAlmostEqual(tr.transform.translation.x, p.x, places=6)
             self.assertAlmostEqual(tr.transform.translation.z, p.z, places=6)
+        # rviz markers of the same image: per tag its axes from its position and its id.
+        end = rospy.Time.now() + rospy.Duration(3.0)
+        arrays = []
+        while not arrays and rospy.Time.now() < end:
+            arrays = [a for a in self.markers if len(a.markers) > 1 and a.markers[1].header.stamp == m.header.stamp]
+            rospy.sleep(0.05)
+        self.assertTrue(arrays, "no tag_markers for the detections")
+        ids = sorted(x.text for x in arrays[-1].markers if x.ns == "tag_ids")
+        self.assertEqual(ids, sorted("id %d" % d.id for d in m.detections))
+        for x, d in zip([x for x in arrays[-1].markers if x.ns == "tag_axes"], m.detections):
+            self.assertEqual(x.header.frame_id, "camera_optical")
+            self.assertAlmostEqual(x.points[0].z, d.pose.pose.pose.position.z, places=6)
 
     def test_2_empty_image_gives_an_empty_array(self):
         m = self.publish_until(self.empty, lambda m: True)

@@ -38,6 +38,12 @@ struct Command {
 };
 
 enum class FollowState { kIdle, kTurning, kTracking, kArrived };
+
+/// The arc Pure Pursuit steers along: the circle through the robot, tangent to its heading, and
+/// through `target` (curvature 2 y / (x^2 + y^2), target at (x, y) in the robot's frame),
+/// sampled from the robot to the target about every `step` metres (at least 2 points; a
+/// straight segment when the target lies on the heading line). Non-finite input: empty.
+std::vector<Point2> pursuitArc(const mbot_common::Pose2D& pose, const Point2& target, double step = 0.02);
 const char* followStateName(FollowState s);
 
 class PurePursuit {

@@ -9,7 +9,9 @@ publishes
 - tf camera frame -> `tag_<id>` per tag when ~publish_tf (the tag with the largest margin when
   an id is seen twice);
 - `tag_detections_image` (sensor_msgs/Image bgr8: outlines, ids, axes) only while someone
-  subscribes.
+  subscribes;
+- `tag_markers` (visualization_msgs/MarkerArray: each tag's axes and id, mbot_vision.tag_markers)
+  only while someone subscribes.
 
 Bad input is a throttled warning naming the problem, and the image is skipped (no message):
 corrupt or truncated image data, an unsupported encoding, no camera_info yet, a camera_info
@@ -26,6 +28,7 @@ import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from mbot_msgs.msg import AprilTagDetection, AprilTagDetectionArray
 from sensor_msgs.msg import CameraInfo, Image
+from visualization_msgs.msg import MarkerArray
 
 from mbot_common.params import read_private_params
 from mbot_vision.camera import CameraModelError, PinholeCamera
@@ -33,6 +36,7 @@ from mbot_vision.latest_frame import LatestFrameWorker
 from mbot_vision.params import TAG_DETECTOR_PARAMS
 from mbot_vision.tag_cli import options_from_params
 from mbot_vision.tag_pipeline import TagPipeline, TagSizes, TagSizesError
+from mbot_vision.tag_markers import tag_markers
 from mbot_vision.tag_pose import quaternion_from_rotation
 from mbot_vision.tags import ImageError, TagOptionsError, gray_from_buffer
 
@@ -96,6 +100,7 @@ class TagDetectorNode:
         self._last_warn = {}
         self.det_pub = rospy.Publisher("tag_detections", AprilTagDetectionArray, queue_size=5)
         self.image_pub = rospy.Publisher("tag_detections_image", Image, queue_size=1)
+        self.markers_pub = rospy.Publisher("tag_markers", MarkerArray, queue_size=2)
         self.tf_pub = tf2_ros.TransformBroadcaster() if p["publish_tf"] else None
         self.worker = LatestFrameWorker(self.process, name="tag_detector", on_error=self._on_error).start()
         self.info_sub = rospy.Subscriber("camera/camera_info", CameraInfo, self.info_callback, queue_size=1)
@@ -182,6 +187,8 @@ class TagDetectorNode:
             if key not in best or d.decision_margin > best[key].decision_margin:
                 best[key] = d
         self.det_pub.publish(out)
+        if self.markers_pub.get_num_connections() > 0:
+            self.markers_pub.publish(tag_markers(out))
         if self.tf_pub is not None and best:
             transforms = []
             for (family, tag_id), d in sorted(best.items()):
