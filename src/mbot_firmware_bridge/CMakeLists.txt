@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
+  diagnostic_updater
   geometry_msgs
   mbot_common
   mbot_msgs
@@ -22,7 +23,7 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS geometry_msgs mbot_common mbot_msgs nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros
+  CATKIN_DEPENDS diagnostic_updater geometry_msgs mbot_common mbot_msgs nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)

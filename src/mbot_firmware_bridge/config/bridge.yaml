@@ -7,6 +7,9 @@ reconnect_period: 1.0        # poll for a vanished/absent device this often [s],
 read_rate: 500.0             # read the device this often [Hz], default 500, [10, 5000]
 timesync_rate: 10.0          # TIMESYNC (feeds the firmware's 1 s watchdog) [Hz], default 10, [2, 1000]
 stats_period: 10.0           # log the decoder's frame/rejection counters this often [s], default 10, > 0
+battery_channel: 3           # ANALOG_IN channel holding the battery voltage (the firmware's BATT (V)), default 3, 0..3
+battery_warn_voltage: 10.0   # diagnostics WARN below this battery voltage [V], default 10.0, >= 0 (0: never)
+link_timeout: 0.5            # diagnostics ERROR when no frame arrived from the firmware this long [s], default 0.5, > 0
 # Commands
 control_mode: firmware       # firmware: cmd_vel -> VEL_CMD; host: cmd_vel -> wheel controller -> MOTOR_PWM_CMD [string], default firmware
 cmd_timeout: 0.5             # stop when the last cmd_vel/motor_pwm_cmd is older than this; also the lift duty's watchdog (forklift/lift_pwm) [s], default 0.5, > 0

@@ -30,6 +30,9 @@ struct BridgeOptions {
   double orientation_variance = 1e-3;  ///< [rad^2]
   int ticks_per_rev = 3744;
   double stats_period = 10.0;     ///< [s]
+  int battery_channel = 3;        ///< ANALOG_IN channel of the battery voltage (the firmware's "BATT (V)"), 0..3
+  double battery_warn_voltage = 10.0;  ///< [V] diagnostics WARN below, >= 0 (0: never)
+  double link_timeout = 0.5;      ///< [s] diagnostics ERROR when no frame arrived this long, > 0
 
   bool valid(std::string* why) const {
     std::ostringstream m;
@@ -51,6 +54,9 @@ struct BridgeOptions {
       m << "gyro_variance, accel_variance and orientation_variance must be >= 0";
     else if (ticks_per_rev <= 0) m << "ticks_per_rev must be > 0, got " << ticks_per_rev;
     else if (!(stats_period > 0.0)) m << "stats_period must be > 0 s, got " << stats_period;
+    else if (battery_channel < 0 || battery_channel > 3) m << "battery_channel must be in 0..3, got " << battery_channel;
+    else if (!(battery_warn_voltage >= 0.0)) m << "battery_warn_voltage must be >= 0 V, got " << battery_warn_voltage;
+    else if (!(link_timeout > 0.0)) m << "link_timeout must be > 0 s, got " << link_timeout;
     else return true;
     if (why) *why = m.str();
     return false;
@@ -76,6 +82,9 @@ bool readBridgeOptions(Get&& get, BridgeOptions* o, std::string* why) {
   get("orientation_variance", &o->orientation_variance);
   get("ticks_per_rev", &o->ticks_per_rev);
   get("stats_period", &o->stats_period);
+  get("battery_channel", &o->battery_channel);
+  get("battery_warn_voltage", &o->battery_warn_voltage);
+  get("link_timeout", &o->link_timeout);
   return o->valid(why);
 }
 

@@ -3,6 +3,7 @@
 #include <mbot_msgs/LiftEncoder.h>
 #include <mbot_msgs/WheelState.h>
 #include <nav_msgs/Odometry.h>
+#include <sensor_msgs/BatteryState.h>
 #include <sensor_msgs/Imu.h>
 
 #include <chrono>
@@ -30,6 +31,11 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 50);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("firmware_odom", 20);
   lift_pub_ = nh_.advertise<mbot_msgs::LiftEncoder>("forklift/lift_encoder", 50);
+  battery_pub_ = nh_.advertise<sensor_msgs::BatteryState>("battery_state", 5);
+  diagnostics_.setHardwareID("mbot_pico " + o.port);
+  diagnostics_.add("serial link", this, &BridgeRos::linkDiagnostics);
+  diagnostics_.add("battery", this, &BridgeRos::batteryDiagnostics);
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &BridgeRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   pwm_sub_ = nh_.subscribe("motor_pwm_cmd", 10, &BridgeRos::onMotorPwm, this,
                            ros::TransportHints().tcpNoDelay());
@@ -129,6 +135,7 @@ void BridgeRos::onReadTimer(const ros::WallTimerEvent&) {
 
 void BridgeRos::handle(const serial::Packet& p) {
   using serial::Topic;
+  last_frame_ = steadyNow();
   switch (static_cast<Topic>(p.topic)) {
     case Topic::kEncoders: {
       serial::Encoders e;
@@ -154,8 +161,11 @@ void BridgeRos::handle(const serial::Packet& p) {
       if (serial::parse(p.payload, &pose)) publishFirmwareOdom(pose);
       break;
     }
-    case Topic::kAnalogIn:
-      break;  // battery/ADC readings: not used
+    case Topic::kAnalogIn: {
+      serial::Analog a;
+      if (serial::parse(p.payload, &a)) handleAnalog(a);
+      break;
+    }
     default:
       ROS_WARN_THROTTLE(5.0, "mbot_bridge: ignoring host->firmware topic %s received from the firmware",
                         serial::topicName(p.topic));
@@ -349,6 +359,79 @@ bool BridgeRos::onResetEncoders(std_srvs::Trigger::Request&, std_srvs::Trigger::
   res.success = send(serial::Topic::kEncodersReset, e);
   res.message = res.success ? "ENCODERS_RESET sent" : "not connected to " + opts_.port;
   return true;
+}
+
+void BridgeRos::handleAnalog(const serial::Analog& a) {
+  const double v = a.volts[static_cast<size_t>(opts_.battery_channel)];
+  if (!std::isfinite(v)) {
+    ROS_WARN_THROTTLE(5.0, "mbot_bridge: ANALOG_IN channel %d is not finite: battery reading ignored", opts_.battery_channel);
+    return;
+  }
+  battery_volts_ = v;
+  battery_time_ = steadyNow();
+  sensor_msgs::BatteryState b;
+  b.header.stamp = ros::Time::now();
+  b.voltage = static_cast<float>(v);
+  b.current = b.charge = b.capacity = b.design_capacity = b.percentage = std::numeric_limits<float>::quiet_NaN();
+  b.temperature = std::numeric_limits<float>::quiet_NaN();
+  b.power_supply_status = sensor_msgs::BatteryState::POWER_SUPPLY_STATUS_UNKNOWN;
+  b.power_supply_health = sensor_msgs::BatteryState::POWER_SUPPLY_HEALTH_UNKNOWN;
+  b.power_supply_technology = sensor_msgs::BatteryState::POWER_SUPPLY_TECHNOLOGY_UNKNOWN;
+  b.present = true;
+  battery_pub_.publish(b);
+}
+
+void BridgeRos::linkDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const serial::DecoderStats& s = decoder_.stats();
+  const double now = steadyNow();
+  const double dt = diag_time_ < 0.0 ? 0.0 : now - diag_time_;
+  const uint64_t frames = s.frames - diag_frames_, rejected = s.rejected() - diag_rejected_,
+                 skipped = s.skipped_bytes - diag_skipped_;
+  diag_frames_ = s.frames;
+  diag_rejected_ = s.rejected();
+  diag_skipped_ = s.skipped_bytes;
+  diag_time_ = now;
+  const double age = last_frame_ < 0.0 ? -1.0 : now - last_frame_;
+  st.add("port", opts_.port);
+  st.add("connected", port_.isOpen() ? "true" : "false");
+  st.add("control mode", opts_.control_mode);
+  st.addf("frames per second", "%.1f", dt > 0.0 ? frames / dt : 0.0);
+  st.addf("rejected frames per second", "%.1f", dt > 0.0 ? rejected / dt : 0.0);
+  st.addf("skipped bytes per second", "%.1f", dt > 0.0 ? skipped / dt : 0.0);
+  st.add("frames", std::to_string(s.frames));
+  st.add("rejected frames", std::to_string(s.rejected()));
+  st.add("invalid payloads", std::to_string(invalid_payloads_));
+  st.addf("last frame age s", "%.3f", age);
+  if (!port_.isOpen()) {
+    st.summaryf(DiagnosticStatus::ERROR, "not connected to %s: %s", opts_.port.c_str(), last_connect_error_.c_str());
+  } else if (age < 0.0 || age > opts_.link_timeout) {
+    st.summaryf(DiagnosticStatus::ERROR, "no frame from the firmware for %s (link_timeout %.2f s)",
+                age < 0.0 ? "ever" : (std::to_string(age) + " s").c_str(), opts_.link_timeout);
+  } else if (rejected > 0) {
+    st.summaryf(DiagnosticStatus::WARN, "%lu frames rejected in the last %.1f s (garbage on the line?)",
+                static_cast<unsigned long>(rejected), dt);
+  } else {
+    st.summary(DiagnosticStatus::OK, "ok");
+  }
+}
+
+void BridgeRos::batteryDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  st.add("channel", std::to_string(opts_.battery_channel));
+  st.addf("voltage", "%.2f", battery_volts_);
+  st.addf("warn below", "%.2f", opts_.battery_warn_voltage);
+  const double age = battery_time_ < 0.0 ? -1.0 : steadyNow() - battery_time_;
+  st.addf("reading age s", "%.1f", age);
+  if (battery_time_ < 0.0) {
+    st.summary(DiagnosticStatus::STALE, "no ANALOG_IN reading yet");
+  } else if (age > 5.0) {
+    st.summaryf(DiagnosticStatus::STALE, "last ANALOG_IN %.1f s ago", age);
+  } else if (battery_volts_ < opts_.battery_warn_voltage) {
+    st.summaryf(DiagnosticStatus::WARN, "battery low: %.2f V (warn below %.2f V)", battery_volts_, opts_.battery_warn_voltage);
+  } else {
+    st.summaryf(DiagnosticStatus::OK, "%.2f V", battery_volts_);
+  }
 }
 
 void BridgeRos::onStatsTimer(const ros::WallTimerEvent&) {

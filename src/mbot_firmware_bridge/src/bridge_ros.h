@@ -1,6 +1,7 @@
 // ROS glue of mbot_bridge_node: the serial link to the MBot Classic's Pico firmware.
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/Twist.h>
 #include <mbot_msgs/ResetOdometry.h>
 #include <mbot_msgs/WheelPwm.h>
@@ -9,6 +10,7 @@
 #include <std_srvs/Trigger.h>
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -41,6 +43,11 @@ class BridgeRos {
   void onTimesyncTimer(const ros::WallTimerEvent&);
   void onWatchdogTimer(const ros::WallTimerEvent&);
   void onStatsTimer(const ros::WallTimerEvent&);
+  /// diagnostics: the serial link (connection, frames and rejections per second, last frame's
+  /// age) and the battery (ANALOG_IN voltage).
+  void linkDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
+  void batteryDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
+  void handleAnalog(const serial::Analog& a);
 
   void handle(const serial::Packet& p);
   void handleEncoders(const serial::Encoders& e);
@@ -86,7 +93,14 @@ class BridgeRos {
   std::array<double, 2> pwm_duty_{{0.0, 0.0}};  ///< the latest motor_pwm_cmd (forward duty)
   std::unique_ptr<LiftDutyCommand> lift_;       ///< forklift/lift_pwm (refuses all in firmware mode)
 
-  ros::Publisher wheel_pub_, imu_pub_, odom_pub_, lift_pub_;
+  ros::Publisher wheel_pub_, imu_pub_, odom_pub_, lift_pub_, battery_pub_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diag_timer_;
+  double last_frame_ = -1.0;  ///< steady time of the last decoded frame [s]; -1: none yet
+  double battery_volts_ = std::numeric_limits<double>::quiet_NaN();
+  double battery_time_ = -1.0;  ///< steady time of the last ANALOG_IN [s]
+  uint64_t diag_frames_ = 0, diag_rejected_ = 0, diag_skipped_ = 0;  ///< counters at the last diagnostics
+  double diag_time_ = -1.0;
   ros::Subscriber cmd_sub_, pwm_sub_, lift_sub_;
   ros::ServiceServer reset_odom_srv_, reset_enc_srv_;
   ros::WallTimer read_timer_, reconnect_timer_, timesync_timer_, watchdog_timer_, stats_timer_;

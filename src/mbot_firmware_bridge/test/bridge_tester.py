@@ -21,12 +21,13 @@ import unittest
 
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist
 from mbot_msgs.msg import LiftEncoder, WheelPwm, WheelState
 from mbot_msgs.srv import ResetOdometry
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
-from sensor_msgs.msg import Imu
+from sensor_msgs.msg import BatteryState, Imu
 from std_msgs.msg import Float32
 from std_srvs.srv import Trigger
 
@@ -61,6 +62,8 @@ class BridgeTestBase(unittest.TestCase):
         cls.imu = Recorder('imu', Imu)
         cls.odom = Recorder('firmware_odom', Odometry)
         cls.logs = Recorder('/rosout', Log)
+        cls.diag = Recorder('/diagnostics', DiagnosticArray)
+        cls.battery = Recorder('battery_state', BatteryState)
         cls.cmd_pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
         cls.pwm_pub = rospy.Publisher('motor_pwm_cmd', WheelPwm, queue_size=10)
         if cls.mode == 'host':
@@ -81,6 +84,19 @@ class BridgeTestBase(unittest.TestCase):
         t.linear.x = v
         t.angular.z = w
         self.cmd_pub.publish(t)
+
+    def wait_status(self, task, since, pred, timeout=4.0):
+        """The first diagnostics status of `task` (name ending in ': task') after `since` for
+        which pred(status, values dict) holds; fails after `timeout` s."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            for a in self.diag.since(since):
+                for st in a.status:
+                    if st.name.endswith(': ' + task) and pred(st, {kv.key: kv.value for kv in st.values}):
+                        return st
+            time.sleep(0.05)
+        got = [(st.level, st.message) for a in self.diag.since(since) for st in a.status if st.name.endswith(task)]
+        self.fail('no diagnostics %r as expected since %.1f s: %s' % (task, since, got[-3:]))
 
     def wait_cmd(self, name, since, timeout=1.0, pred=lambda f: True):
         deadline = time.monotonic() + timeout
@@ -133,6 +149,13 @@ class FirmwareModeTest(BridgeTestBase):
         oq = od[-1].pose.pose.orientation
         self.assertLess(abs(yaw_from_quaternion(oq) - yaw), 0.05)
         self.emu.speed_override = None
+        # The battery (ANALOG_IN channel 3: the emulator sends 11.1 V) and the link's health.
+        b = self.battery.since(0)
+        self.assertTrue(b, 'no battery_state')
+        self.assertAlmostEqual(b[-1].voltage, 11.1, places=4)
+        self.wait_status('battery', t0, lambda st, v: st.level == DiagnosticStatus.OK and v['voltage'] == '11.10')
+        self.wait_status('serial link', t0, lambda st, v: st.level == DiagnosticStatus.OK and
+                         float(v['frames per second']) > 100.0 and v['connected'] == 'true')
 
     def test_2_commands_out_and_watchdog(self):
         t = time.monotonic()
@@ -217,6 +240,8 @@ class FirmwareModeTest(BridgeTestBase):
         self.assertTrue(stats, 'no serial stats log line')
         rejected = int(stats[-1].split('rejected ')[1].split(' ')[0])
         self.assertGreater(rejected, 0)
+        self.wait_status('serial link', t0, lambda st, v: st.level == DiagnosticStatus.WARN and 'rejected' in st.message
+                         and float(v['rejected frames per second']) > 0.0)
         self.emu.speed_override = None
 
     def test_5_reconnect(self):
@@ -225,6 +250,7 @@ class FirmwareModeTest(BridgeTestBase):
         t_gone = time.monotonic()
         time.sleep(1.0)
         self.assertEqual(len(self.wheel.since(t_gone)), 0)
+        self.wait_status('serial link', t_gone, lambda st, v: st.level == DiagnosticStatus.ERROR)
         self.emu.appear()
         t_back = time.monotonic()
         deadline = t_back + 5.0
