@@ -12,6 +12,7 @@ find_package(mrpt-obs REQUIRED)
 find_package(mrpt-bayes REQUIRED)
 find_package(catkin REQUIRED COMPONENTS
   diagnostic_msgs
+  diagnostic_updater
   geometry_msgs
   mbot_common
   mbot_mapping
@@ -27,7 +28,7 @@ find_package(catkin REQUIRED COMPONENTS
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS diagnostic_msgs geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2_ros visualization_msgs
+  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp sensor_msgs std_srvs tf2_ros visualization_msgs
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)

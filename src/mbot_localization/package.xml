@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
+  <depend>diagnostic_updater</depend>
   <depend>geometry_msgs</depend>
   <depend>libopencv-dev</depend>
   <depend>mbot_common</depend>

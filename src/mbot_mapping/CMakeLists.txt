@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
+  diagnostic_updater
   geometry_msgs
   mbot_common
   nav_msgs
@@ -25,7 +26,7 @@ find_package(mrpt-ros1bridge REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS geometry_msgs mbot_common nav_msgs rosbag roscpp sensor_msgs std_srvs tf2 tf2_msgs tf2_ros
+  CATKIN_DEPENDS diagnostic_updater geometry_msgs mbot_common nav_msgs rosbag roscpp sensor_msgs std_srvs tf2 tf2_msgs tf2_ros
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)

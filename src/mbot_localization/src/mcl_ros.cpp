@@ -62,6 +62,9 @@ MclNode::MclNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   }
   scan_sub_ = nh_.subscribe("scan", 5, &MclNode::scanCallback, this);
   scans_ = mbot_common::ScanQueue("mcl_node", 20, opts_.tf_timeout);
+  diagnostics_.setHardwareID("none");
+  diagnostics_.add("localization", this, &MclNode::diagnostics);
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   scan_timer_ = nh_.createTimer(ros::Duration(0.01), [this](const ros::TimerEvent&) { processScans(); });
   initial_sub_ = nh_.subscribe("initialpose", 2, &MclNode::initialPoseCallback, this);
   global_srv_ = nh_.advertiseService("global_localization", &MclNode::globalLocalization, this);
@@ -168,6 +171,28 @@ void MclNode::useScan(const sensor_msgs::LaserScan& msg, const Pose2D& o0, const
   if (r.injected > 0) ROS_DEBUG("mcl_node: injected %zu random particles", r.injected);
   const bool published = publish(msg.header.stamp, r.updated && updates_ % opts_.cloud_every == 0, fresh);
   publishStatus(published, msg.header.stamp);  // with each estimate; else only a change
+}
+
+void MclNode::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const LocalizationStatus s = pf_ ? pf_->status() : LocalizationStatus::kUninitialized;
+  st.add("status", statusName(s));
+  st.add("map", have_map_ ? "yes" : "no");
+  st.add("particles", std::to_string(pf_ ? pf_->particles().size() : 0));
+  st.add("sensor updates", std::to_string(updates_));
+  st.addf("fit", "%.3f", last_fit_);
+  st.addf("fit mean", "%.3f", pf_ ? pf_->fitSlow() : 0.0);
+  st.add("scans used", std::to_string(scans_.used()));
+  st.add("scans dropped (no odometry in time)", std::to_string(scans_.droppedLate()));
+  st.add("scans dropped (queue full)", std::to_string(scans_.droppedFull()));
+  st.add("scans waiting", std::to_string(scans_.size()));
+  if (!have_map_) {
+    st.summary(DiagnosticStatus::ERROR, "no map");
+  } else if (s == LocalizationStatus::kLocalized) {
+    st.summary(DiagnosticStatus::OK, "localized");
+  } else {
+    st.summaryf(DiagnosticStatus::WARN, "not localized: %s", statusName(s));
+  }
 }
 
 bool MclNode::publish(const ros::Time& stamp, bool cloud, bool cloud_always) {

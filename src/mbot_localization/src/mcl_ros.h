@@ -3,6 +3,7 @@
 // out, initialpose and global_localization in.
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
@@ -40,6 +41,8 @@ class MclNode {
   void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
   bool globalLocalization(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
   void startFilter();
+  /// diagnostics: the filter's status, fit, particles and the scan queue's counts.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   /// Publishes localization_status when the state changed, or always with `force` (each
   /// estimate, each (re)initialisation); `stamp` zero: now.
   void publishStatus(bool force, const ros::Time& stamp = ros::Time());
@@ -61,6 +64,8 @@ class MclNode {
   ros::ServiceServer global_srv_;
   mbot_common::ScanQueue scans_{"mcl_node", 20, 0.1};  ///< scans waiting for odometry (wait: tf_timeout)
   ros::Timer scan_timer_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diag_timer_;
   LaserMounts laser_mounts_;
   TimeJumpDetector time_jump_;
   bool have_map_to_odom_ = false;

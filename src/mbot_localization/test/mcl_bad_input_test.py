@@ -2,8 +2,10 @@
 """mcl_node with bad input; this test owns /clock (use_sim_time), the tf odom -> base_link and
 base_link -> laser, the scans (ray cast in a 4 m x 3 m room) and the map topic.
  - no map yet: scans are dropped with a warning, no pose, global_localization fails, the node lives;
+   its diagnostics say ERROR "no map";
  - the map arrives on `map`: poses follow the robot (driving at 0.1 m/s) within 5 cm; the
-   `pose_ellipse` marker sits at the pose, in `map`, with the 95 % axes of its covariance;
+   `pose_ellipse` marker sits at the pose, in `map`, with the 95 % axes of its covariance; the
+   diagnostics say OK "localized" with the scans used counted;
  - NaN / +Inf / -Inf / empty scans, scans with 90 and 720 beams instead of 360, non-finite angle
    fields: the node keeps running, every pose it publishes stays finite and within 5 cm;
  - tf 0.3 s behind the scans (a slow relay, another machine): every scan waits for its odometry
@@ -18,6 +20,7 @@ import unittest
 
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped
 from mbot_msgs.msg import LocalizationStatus
 from nav_msgs.msg import OccupancyGrid
@@ -80,6 +83,8 @@ class BadInputTest(unittest.TestCase):
         self.poses, self.status = [], []
         rospy.Subscriber("pose", PoseWithCovarianceStamped, lambda m: self.poses.append(m), queue_size=100)
         self.ellipses = []
+        self.diag = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: self.diag.append(m), queue_size=100)
         rospy.Subscriber("pose_ellipse", Marker, lambda m: self.ellipses.append(m), queue_size=100)
         rospy.Subscriber("localization_status", LocalizationStatus, lambda m: self.status.append(m), queue_size=100)
         self.t = 100.0
@@ -155,6 +160,22 @@ class BadInputTest(unittest.TestCase):
                             "pose (%.3f, %.3f) vs truth (%.3f, 1.5) at %.2f" % (q.position.x, q.position.y, tx, t))
         return got
 
+    def diagnostics(self, level, message, timeout=4.0):
+        """The latest 'localization' diagnostics status, waiting (while ticking the clock) until
+        it has `level` and `message`."""
+        end = time.time() + timeout
+        last = None
+        while time.time() < end:
+            for a in reversed(self.diag):
+                sts = [x for x in a.status if x.name.endswith(": localization")]
+                if sts:
+                    last = sts[0]
+                    break
+            if last is not None and last.level == level and last.message == message:
+                return {kv.key: kv.value for kv in last.values}
+            self.tick(2)
+        self.fail("diagnostics: %s" % (None if last is None else (last.level, last.message)))
+
     def check_ellipse(self):
         by_stamp = {p.header.stamp: p for p in self.poses}
         pairs = [(m, by_stamp[m.header.stamp]) for m in self.ellipses if m.header.stamp in by_stamp]
@@ -185,6 +206,7 @@ class BadInputTest(unittest.TestCase):
         rospy.wait_for_service("global_localization", 10.0)
         with self.assertRaises(rospy.ServiceException):
             rospy.ServiceProxy("global_localization", Empty)()
+        self.diagnostics(DiagnosticStatus.ERROR, "no map")
         # 2. The map arrives.
         self.map.publish(room_grid())
         time.sleep(1.0)
@@ -192,6 +214,9 @@ class BadInputTest(unittest.TestCase):
         self.tick(40)
         self.check_poses(since + 0.5)
         self.check_ellipse()
+        v = self.diagnostics(DiagnosticStatus.OK, "localized")
+        self.assertGreater(int(v["scans used"]), 10)
+        self.assertEqual(v["status"], "localized")
         # 3. Garbage scans, each followed by good ones.
         for kind in ("nan", "inf", "neginf", "empty", "beams90", "beams720", "mixed", "badangle"):
             since = self.t

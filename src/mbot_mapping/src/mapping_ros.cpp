@@ -23,6 +23,9 @@ bool MappingNode::init() {
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   scan_sub_ = nh_.subscribe("scan", 20, &MappingNode::onScan, this);
   scans_ = mbot_common::ScanQueue("mapping_node", 50, opts_.pose_wait);
+  diagnostics_.setHardwareID("none");
+  diagnostics_.add("mapping", this, &MappingNode::diagnostics);
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   if (opts_.pose_source == "topic") pose_sub_ = nh_.subscribe(opts_.pose_topic, 200, &MappingNode::onPose, this);
   save_srv_ = nh_.advertiseService("save_map", &MappingNode::onSave, this);
   publish_timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.publish_rate), [this](const ros::TimerEvent&) { publishMap(); });
@@ -94,6 +97,27 @@ void MappingNode::processPending() {
           ROS_WARN_THROTTLE(10.0, "mapping_node: %zu beams left the fixed-size grid (see ~grow, ~max_cells)", st.clipped);
         }
       });
+}
+
+void MappingNode::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const size_t used = scans_.used(), late = scans_.droppedLate(), full = scans_.droppedFull();
+  const size_t seen = used + late + full + dropped_;
+  st.add("poses from", opts_.pose_source == "tf" ? "tf " + opts_.map_frame + " -> " + opts_.base_frame : opts_.pose_topic);
+  st.add("scans inserted", std::to_string(used));
+  st.add("scans dropped (no pose in time)", std::to_string(late));
+  st.add("scans dropped (queue full)", std::to_string(full));
+  st.add("scans dropped (unusable, no laser mounting)", std::to_string(dropped_));
+  st.add("grid cells", std::to_string(mapper_->grid().width()) + " x " + std::to_string(mapper_->grid().height()));
+  const size_t drops = seen - used, new_drops = drops - diag_drops_;
+  diag_drops_ = drops;
+  if (seen == 0) {
+    st.summary(DiagnosticStatus::WARN, "no scan yet");
+  } else if (new_drops > 0) {
+    st.summaryf(DiagnosticStatus::WARN, "%zu scans dropped in the last second", new_drops);
+  } else {
+    st.summary(DiagnosticStatus::OK, "ok");
+  }
 }
 
 void MappingNode::publishMap() {

@@ -2,6 +2,7 @@
 // or a nav_msgs/Odometry topic such as ground_truth/odom), publishes `map`, offers `save_map`.
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -36,6 +37,8 @@ class MappingNode {
   bool poseAt(const ros::Time& t, mbot_common::Pose2D* p, bool warn);
   bool laserPose(const std::string& frame, mbot_common::Pose2D* p);
   void publishMap();
+  /// diagnostics: scans inserted and dropped (by reason), the grid's size.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   bool onSave(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
 
   ros::NodeHandle nh_, pnh_;
@@ -53,7 +56,10 @@ class MappingNode {
   ros::Publisher map_pub_;
   ros::ServiceServer save_srv_;
   ros::Timer publish_timer_, pending_timer_;
-  size_t dropped_ = 0;  ///< unusable scans, or no laser mounting (the queue counts its own drops)
+  size_t dropped_ = 0;
+  size_t diag_drops_ = 0;  ///< all drops at the last diagnostics
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diag_timer_;  ///< unusable scans, or no laser mounting (the queue counts its own drops)
 };
 
 }  // namespace mbot_mapping

@@ -4,7 +4,8 @@ one taking poses from tf (map -> odom -> base_link, map -> odom from ground trut
 ground_truth/odom, must each build a map whose occupied cells match the simulator's world
 (occupied-cell IoU >= 0.7 at 0.05 m, class agreement >= 0.95 over cells both observed); the
 save_map service writes it; malformed scans and a NaN pose sent before the bag are dropped
-without stopping the nodes; an invalid parameter stops a node with an error naming it."""
+without stopping the nodes; each node's diagnostics count the scans it inserted and the three
+malformed ones it dropped, and end OK; an invalid parameter stops a node with an error naming it."""
 import json
 import os
 import subprocess
@@ -16,6 +17,7 @@ import rosbag
 import rospkg
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
@@ -37,6 +39,8 @@ class MappingNodeTest(unittest.TestCase):
             self.bag_end = b.get_end_time()
 
     def test_maps_from_tf_and_from_topic(self):
+        diag = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, diag.append, queue_size=100)
         # Malformed scans before the bag starts: empty, NaN increment, NaN time increment.
         pub = rospy.Publisher("/scan", LaserScan, queue_size=10)
         deadline = time.time() + 10.0
@@ -86,6 +90,15 @@ class MappingNodeTest(unittest.TestCase):
             print("mapping_node (%s) vs world: %s" % (ns, json.dumps(m)))
             self.assertGreaterEqual(m["occupied_iou"], 0.7, ns)
             self.assertGreaterEqual(m["class_agreement"], 0.95, ns)
+        time.sleep(1.5)  # one more diagnostics round after the bag
+        for ns in ("via_tf", "via_topic"):
+            sts = [x for a in diag for x in a.status if ns in x.name and x.name.endswith(": mapping")]
+            self.assertTrue(sts, "no diagnostics of %s" % ns)
+            v = {kv.key: kv.value for kv in sts[-1].values}
+            print("%s diagnostics: %s %s %s" % (ns, sts[-1].level, sts[-1].message, v))
+            self.assertEqual(sts[-1].level, DiagnosticStatus.OK, ns)
+            self.assertGreater(int(v["scans inserted"]), 300, ns)
+            self.assertEqual(int(v["scans dropped (unusable, no laser mounting)"]), 3, ns)
         # Saving to an unwritable path fails cleanly and the node keeps serving.
         rospy.set_param("/via_tf/mapping/save_path", "/nonexistent_dir/x.yaml")
         res = rospy.ServiceProxy("/via_tf/save_map", Trigger)()
