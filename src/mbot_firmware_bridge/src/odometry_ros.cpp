@@ -35,6 +35,9 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
                              ros::TransportHints().tcpNoDelay());
   }
   reset_srv_ = nh_.advertiseService("reset_odometry", &OdometryRos::onReset, this);
+  diagnostics_.setHardwareID("none");
+  diagnostics_.add("odometry", this, &OdometryRos::diagnostics);
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   // Flushes the last wheel samples when the messages stop (nothing else would trigger it).
   flush_timer_ = nh_.createWallTimer(ros::WallDuration(std::max(node_opts_.gyro_max_latency, 0.01)),
                                      [this](const ros::WallTimerEvent&) { processPending(); });
@@ -49,6 +52,33 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
            opts_.calibration.hasTrack() ? "calibration" : "nominal", opts_.ticks_per_rev,
            node_opts_.odom_frame.c_str(), node_opts_.base_frame.c_str(),
            node_opts_.publish_tf ? " (tf)" : " (no tf)", odom_pub_.getTopic().c_str());
+}
+
+void OdometryRos::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const ros::WallTime now = ros::WallTime::now();
+  const double dt = diag_time_.isZero() ? 0.0 : (now - diag_time_).toSec();
+  const int64_t steps = steps_ - diag_steps_, bad_imu = gyro_nan_ + gyro_late_ - diag_bad_imu_;
+  diag_steps_ = steps_;
+  diag_bad_imu_ = gyro_nan_ + gyro_late_;
+  diag_time_ = now;
+  st.add("mode", !opts_.use_gyro ? "encoders only" : opts_.alwaysGyro() ? "gyro always" : "gyrodometry");
+  st.add("steps", std::to_string(steps_));
+  st.addf("steps per second", "%.1f", dt > 0.0 ? steps / dt : 0.0);
+  st.addf("gyro share", "%.3f", steps_ > 0 ? static_cast<double>(gyro_steps_) / steps_ : 0.0);
+  st.addf("gyro bias rad/s", "%.5f", odo_ ? odo_->gyroBias() : 0.0);
+  st.addf("gyro bias sigma rad/s", "%.5f", odo_ ? odo_->gyroBiasSigma() : 0.0);
+  st.add("imu samples not finite", std::to_string(gyro_nan_));
+  st.add("imu samples out of order", std::to_string(gyro_late_));
+  if (steps_ == 0) {
+    st.summary(DiagnosticStatus::WARN, "no wheel_state yet");
+  } else if (dt > 0.0 && steps == 0) {
+    st.summaryf(DiagnosticStatus::WARN, "no wheel_state for %.1f s", dt);
+  } else if (opts_.use_gyro && bad_imu > 0) {
+    st.summaryf(DiagnosticStatus::WARN, "%ld imu samples rejected in the last second", static_cast<long>(bad_imu));
+  } else {
+    st.summary(DiagnosticStatus::OK, "ok");
+  }
 }
 
 void OdometryRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {

@@ -1,6 +1,7 @@
 // ROS glue of the odometry node: wheel_state + imu in, odom + tf out, reset service.
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <mbot_msgs/ResetOdometry.h>
 #include <mbot_msgs/WheelState.h>
 #include <ros/ros.h>
@@ -42,6 +43,8 @@ class OdometryRos {
   void processPending();
   /// A stamp more than kTimeJump before the newest: clear every buffer and restart.
   void restartAfterTimeJump(const char* topic, const ros::Time& stamp);
+  /// diagnostics: wheel steps and their rate, the gyro's share, its bias, rejected samples.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   static constexpr double kTimeJump = 1.0;  ///< [s]
   /// Wheel steps waiting for the imu, at most (a memory cap; ~gyro_max_latency is the bound).
   static constexpr size_t kMaxPendingSteps = 2000;
@@ -64,7 +67,10 @@ class OdometryRos {
   ros::Subscriber wheel_sub_, imu_sub_;
   ros::Publisher odom_pub_;
   ros::ServiceServer reset_srv_;
-  ros::WallTimer flush_timer_;
+  ros::WallTimer flush_timer_, diag_timer_;
+  diagnostic_updater::Updater diagnostics_;
+  int64_t diag_steps_ = 0, diag_bad_imu_ = 0;  ///< counters at the last diagnostics
+  ros::WallTime diag_time_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };
 

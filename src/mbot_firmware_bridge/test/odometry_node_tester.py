@@ -9,6 +9,7 @@ import unittest
 
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from mbot_common import yaw_from_quaternion
 from mbot_msgs.msg import WheelState
 from mbot_msgs.srv import ResetOdometry
@@ -61,6 +62,8 @@ class OdometryNodeTest(unittest.TestCase):
         rospy.sleep(0.5)
         cls.stamp = rospy.Time.now().to_sec()
         cls.ticks = [0, 0]
+        cls.diag = []
+        rospy.Subscriber('/diagnostics', DiagnosticArray, cls.diag.append, queue_size=100)
 
     @classmethod
     def on_tf(cls, msg):
@@ -190,6 +193,20 @@ class OdometryNodeTest(unittest.TestCase):
         self.wait_for(self.gyro, n0 + 50)
         expect_th = 50 * 4 * M_PER_TICK / TRACK
         self.assertAlmostEqual(self.pose(self.gyro)[2], expect_th, delta=1e-6)
+        # The diagnostics count the NaN samples and say so.
+        t_nan = rospy.get_time()
+        deadline = t_nan + 4.0
+        got = None
+        while got is None and rospy.get_time() < deadline:
+            for a in list(self.diag):
+                for st in a.status:
+                    v = {kv.key: kv.value for kv in st.values}
+                    if st.name.split(':')[0].strip('/') == 'odometry' and int(v.get('imu samples not finite', 0)) >= 100 \
+                            and st.level == DiagnosticStatus.WARN and 'imu samples rejected' in st.message:
+                        got = v
+            rospy.sleep(0.1)
+        self.assertIsNotNone(got, 'no diagnostics WARN counting the NaN imu samples')
+        self.assertGreater(int(got['steps']), 50)
         # delta_time 0 and negative: skipped (no odometry message for them).
         n1 = self.gyro.count()
         self.send(0, 0, 0.0, dt=0.0, stamp_step=0.01)
