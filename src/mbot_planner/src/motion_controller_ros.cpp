@@ -37,6 +37,9 @@ MotionControllerRos::MotionControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   state_pub_ = nh_.advertise<FollowStatus>("follow_status", 10, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("pursuit_markers", 2, true);
+  diagnostics_.setHardwareID("none");
+  diagnostics_.add("motion controller", this, &MotionControllerRos::diagnostics);
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   plan_sub_ = nh_.subscribe("plan", 1, &MotionControllerRos::planCallback, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.rate), &MotionControllerRos::timerCallback, this);
   publishState();
@@ -128,6 +131,23 @@ void MotionControllerRos::publishMarkers(const mbot_common::Pose2D* pose) {
   }
   markers_pub_.publish(arr);
   markers_shown_ = show;
+}
+
+void MotionControllerRos::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const char* state = stale_ ? "stale_pose" : followStateName(pursuit_->state());
+  st.add("state", state);
+  st.add("reason", message_);
+  st.addf("distance to go m", "%.3f", pursuit_->hasPath() ? pursuit_->distanceToGo() : 0.0);
+  st.addf("command v m/s", "%.3f", last_cmd_.v);
+  st.addf("command w rad/s", "%.3f", last_cmd_.w);
+  if (stale_) {
+    st.summary(DiagnosticStatus::WARN, message_);
+  } else if (!message_.empty()) {
+    st.summaryf(DiagnosticStatus::WARN, "%s: %s", state, message_.c_str());
+  } else {
+    st.summary(DiagnosticStatus::OK, state);
+  }
 }
 
 void MotionControllerRos::publishState() {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
@@ -30,6 +31,8 @@ class MotionControllerRos {
   /// pursuit_markers: the lookahead point and the arc from `pose` to it while following; one
   /// DELETEALL when following ends (`pose` null: no path, arrived or no pose).
   void publishMarkers(const mbot_common::Pose2D* pose);
+  /// diagnostics: the follow state, its reason, distance to go, the last command.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   /// Publishes follow_status when the state or its message changed.
   void publishState();
 
@@ -42,7 +45,9 @@ class MotionControllerRos {
   mbot_common::TfPoseLookup tf_lookup_;
   ros::Subscriber plan_sub_;
   ros::Publisher cmd_pub_, state_pub_, markers_pub_;
-  bool markers_shown_ = false;  ///< the last pursuit_markers showed a lookahead
+  bool markers_shown_ = false;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diag_timer_;  ///< the last pursuit_markers showed a lookahead
   ros::Timer timer_;
   ros::Time last_tick_;
   Command last_cmd_;

@@ -28,6 +28,9 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   planner_ = std::make_unique<AStarPlanner>(opts_.astar);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   status_pub_ = nh_.advertise<PlanStatus>("plan_status", 10, true);
+  diagnostics_.setHardwareID("none");
+  diagnostics_.add("planner", this, &PlannerRos::diagnostics);
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   if (opts_.publish_distance_grid) distance_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("distance_grid", 1, true);
   map_sub_ = nh_.subscribe("map", 1, &PlannerRos::mapCallback, this);
   goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &PlannerRos::goalCallback, this);
@@ -124,10 +127,39 @@ bool PlannerRos::inMapFrame(const geometry_msgs::PoseStamped& pose, const char* 
   return true;  // NaN / outside the map are typed failures of the planner
 }
 
+void PlannerRos::publishStatus(const PlanStatus& s) {
+  status_pub_.publish(s);
+  (s.found ? plans_found_ : plans_failed_)++;
+  last_status_ = s;
+  have_status_ = true;
+}
+
+void PlannerRos::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  st.add("map", have_map_ ? "yes" : "no");
+  st.add("plans found", std::to_string(plans_found_));
+  st.add("plans failed", std::to_string(plans_failed_));
+  if (have_status_) {
+    st.add("last plan", last_status_.found ? "found" : last_status_.error_name);
+    st.add("last plan source", last_status_.source);
+    st.addf("last plan time ms", "%.2f", last_status_.time_ms);
+    st.addf("last plan length m", "%.2f", last_status_.length_m);
+    st.add("last plan message", last_status_.message);
+  }
+  if (!have_map_) {
+    st.summary(DiagnosticStatus::WARN, "no map yet");
+  } else if (have_status_ && !last_status_.found) {
+    st.summaryf(DiagnosticStatus::WARN, "last plan failed: %s: %s", last_status_.error_name.c_str(),
+                last_status_.message.c_str());
+  } else {
+    st.summary(DiagnosticStatus::OK, "ok");
+  }
+}
+
 PlanStatus PlannerRos::rejectRequest(uint8_t error, const std::string& message, const std::string& source,
                                      const Point2& start, const Point2& goal) {
   const PlanStatus s = nodeFailureStatus(error, message, source, start, goal, opts_.map_frame, ros::Time::now());
-  status_pub_.publish(s);
+  publishStatus(s);
   return s;
 }
 
@@ -147,7 +179,7 @@ PlanResult PlannerRos::runPlan(const Point2& start, const Point2& goal, const st
     r.path.clear();
   }
   const PlanStatus s = planStatusToMsg(r, source, ms, opts_.map_frame, ros::Time::now());
-  status_pub_.publish(s);
+  publishStatus(s);
   if (status) *status = s;
   return r;
 }

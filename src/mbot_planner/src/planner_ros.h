@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <mbot_msgs/PlanPath.h>
 #include <mbot_msgs/PlanStatus.h>
@@ -44,6 +45,10 @@ class PlannerRos {
   /// A request the node cannot plan: warns, publishes and returns the status.
   mbot_msgs::PlanStatus rejectRequest(uint8_t error, const std::string& message, const std::string& source,
                                       const Point2& start, const Point2& goal);
+  /// Publishes a plan status and counts it for the diagnostics.
+  void publishStatus(const mbot_msgs::PlanStatus& s);
+  /// diagnostics: map, plans found / failed, the last plan's outcome and time.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   /// The robot's position from tf; false with the reason.
   bool robotPosition(Point2* p, std::string* why);
   /// The position of a pose in map_frame; false (with the reason) in another frame.
@@ -65,6 +70,11 @@ class PlannerRos {
   ros::Subscriber map_sub_, goal_sub_;
   ros::Publisher plan_pub_, status_pub_, distance_pub_;
   ros::ServiceServer plan_srv_, make_plan_srv_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diag_timer_;
+  size_t plans_found_ = 0, plans_failed_ = 0;
+  bool have_status_ = false;
+  mbot_msgs::PlanStatus last_status_;
 };
 
 }  // namespace mbot_planner

@@ -29,6 +29,7 @@ import rospy
 import rostest
 import tf2_ros
 import yaml
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
 from mbot_common import quaternion_msg_from_yaw
 from mbot_msgs.msg import FollowStatus, PlanStatus
@@ -105,6 +106,8 @@ class Nodes(unittest.TestCase):
         rospy.Subscriber("follow_status", FollowStatus, lambda m: cls.follow.append(m))
         cls.dgrid = []
         cls.pursuit = []
+        cls.diag = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: cls.diag.append(m), queue_size=100)
         rospy.Subscriber("pursuit_markers", MarkerArray, lambda m: cls.pursuit.append(m))
         rospy.Subscriber("planner/distance_grid", OccupancyGrid, lambda m: cls.dgrid.append(m))
         cls.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
@@ -227,6 +230,10 @@ class Nodes(unittest.TestCase):
             self.assertTrue(st.message, name)
             for v in (st.start.x, st.start.y, st.goal.x, st.goal.y, st.length_m, st.min_clearance_m):
                 self.assertTrue(math.isfinite(v), "%s: a non-finite value in the status" % name)
+        # The diagnostics name the last failure and count them.
+        v = self.wait_diagnostics("planner", DiagnosticStatus.WARN, "last plan failed: NoRobotPose")
+        self.assertGreaterEqual(int(v["plans failed"]), len(cases))
+        self.assertGreaterEqual(int(v["plans found"]), 1)
         # make_plan answers nav_msgs/GetPlan with the same planner (and publishes the status).
         greq = GetPlanRequest()
         greq.start = ok_start
@@ -255,6 +262,20 @@ class Nodes(unittest.TestCase):
         self.assertGreater(len(plan.poses), 1)
         self.map_pub.publish(make_map())
         rospy.sleep(0.5)
+
+    def wait_diagnostics(self, task, level, text, timeout=3.0):
+        """The values of the first diagnostics status of `task` whose level is `level` and whose
+        message contains `text`, arriving within `timeout` s."""
+        n = len(self.diag)
+        end = rospy.Time.now() + rospy.Duration(timeout)
+        while rospy.Time.now() < end:
+            for a in self.diag[n:]:
+                for st in a.status:
+                    if st.name.endswith(": " + task) and st.level == level and text in st.message:
+                        return {kv.key: kv.value for kv in st.values}
+            rospy.sleep(0.05)
+        got = [(st.level, st.message) for a in self.diag[n:] for st in a.status if st.name.endswith(task)]
+        self.fail("no diagnostics %r %d %r: %s" % (task, level, text, got[-3:]))
 
     def check_pursuit_markers(self, robot, plan):
         """pursuit_markers while following: the lookahead point on the plan, at most the
@@ -348,6 +369,9 @@ class Nodes(unittest.TestCase):
         self.assertEqual(self.follow[-1].state, FollowStatus.STALE_POSE)
         self.assertEqual(self.follow[-1].state_name, "stale_pose")
         self.assertIn("map -> base_link", self.follow[-1].message)
+        v = self.wait_diagnostics("motion controller", DiagnosticStatus.WARN, "map -> base_link")
+        self.assertEqual(v["state"], "stale_pose")
+        self.assertEqual(float(v["command v m/s"]), 0.0)
         # Fresh pose again, then an empty plan stops it.
         self.__class__.robot = (0.5, 0.5, 0.0)
         rospy.sleep(1.0)
