@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
+  diagnostic_updater
   geometry_msgs
   mbot_common
   mbot_mapping
@@ -20,7 +21,7 @@ find_package(catkin REQUIRED COMPONENTS
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_common mbot_mapping mbot_msgs mbot_planner nav_msgs roscpp std_srvs tf2_ros
+  CATKIN_DEPENDS diagnostic_updater geometry_msgs mbot_common mbot_mapping mbot_msgs mbot_planner nav_msgs roscpp std_srvs tf2_ros
                  visualization_msgs
 )
 

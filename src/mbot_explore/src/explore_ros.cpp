@@ -42,6 +42,9 @@ ExploreRos::ExploreRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   selector_ = std::make_unique<TargetSelector>(opts_.selector);
   explorer_ = std::make_unique<Explorer>(opts_.explorer);
   status_pub_ = nh_.advertise<mbot_msgs::ExplorationStatus>("exploration_status", 10, true);
+  diagnostics_.setHardwareID("none");
+  diagnostics_.add("exploration", this, &ExploreRos::diagnostics);
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("frontiers", 1, true);
@@ -491,6 +494,31 @@ void ExploreRos::publishStatus() {
   m.target_switches = static_cast<uint32_t>(selector_->switches());
   m.frontiers_blacklisted = static_cast<uint32_t>(selector_->blacklistedCount());
   status_pub_.publish(m);
+}
+
+void ExploreRos::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  if (!explorer_) {
+    st.summary(DiagnosticStatus::ERROR, "not configured");
+    return;
+  }
+  const ExploreState s = explorer_->state();
+  const double res = have_map_ ? finder_->geometry().resolution : 0.0;
+  st.add("state", exploreStateName(s));
+  st.add("reason", explorer_->reason());
+  st.add("map", have_map_ ? "yes" : "no");
+  st.add("frontiers", std::to_string(finder_ ? finder_->count() : 0));
+  st.add("frontiers blacklisted", std::to_string(selector_ ? selector_->blacklistedCount() : 0));
+  st.addf("explored area m2", "%.2f", known_cells_ * res * res);
+  st.addf("distance m", "%.2f", explorer_->distance());
+  st.addf("elapsed s", "%.1f", explorer_->elapsed(ros::Time::now().toSec()));
+  if (s == ExploreState::kFailed) {
+    st.summaryf(DiagnosticStatus::ERROR, "FAILED: %s", explorer_->reason().c_str());
+  } else if (!have_map_) {
+    st.summaryf(DiagnosticStatus::WARN, "%s: no map yet", exploreStateName(s));
+  } else {
+    st.summary(DiagnosticStatus::OK, exploreStateName(s));
+  }
 }
 
 void ExploreRos::publishMarkers() {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <mbot_msgs/LocalizationStatus.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
@@ -51,6 +52,8 @@ class ExploreRos {
   void stageUnreachable(const mbot_planner::CostField& field, const mbot_common::Pose2D& pose);
   void onStateChange(double now);
   void publishStatus();
+  /// diagnostics: the state and its reason, frontiers, explored area, distance, time.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   void publishMarkers();
   void saveMap();
 
@@ -62,6 +65,8 @@ class ExploreRos {
   mbot_common::TfPoseLookup tf_lookup_;
   ros::Subscriber map_sub_, loc_sub_;
   ros::Publisher status_pub_, plan_pub_, cmd_pub_, marker_pub_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diag_timer_;
   ros::ServiceServer start_srv_, stop_srv_;
   ros::ServiceClient plan_client_;
   ros::Timer timer_, status_timer_;

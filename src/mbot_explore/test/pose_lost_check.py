@@ -2,7 +2,8 @@
 """rostest: explore_node when its localization dies. The test itself publishes the robot pose
 (tf map -> base_link, 20 Hz) and a map, starts the exploration, then stops publishing the pose
 (as a crashed slam_node would): explore_node must stop the robot (zero cmd_vel) and end FAILED
-"no robot pose" within pose_timeout + localization_grace (+1 s), not wait for stuck_timeout."""
+"no robot pose" within pose_timeout + localization_grace (+1 s), not wait for stuck_timeout;
+its diagnostics go from OK IN_PROGRESS to ERROR "FAILED: ... no robot pose ..."."""
 import os
 import sys
 import threading
@@ -12,6 +13,7 @@ import unittest
 import rospy
 import rostest
 import tf2_ros
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist
 from mbot_msgs.msg import ExplorationStatus
 from nav_msgs.msg import OccupancyGrid
@@ -26,6 +28,17 @@ class PoseLostCheck(unittest.TestCase):
         st = {"status": None, "cmds": []}
         rospy.Subscriber("exploration_status", ExplorationStatus, lambda m: st.update(status=m))
         rospy.Subscriber("cmd_vel", Twist, lambda m: st["cmds"].append(m))
+        diag = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, diag.append)
+
+        def exploration_diag(since):
+            end = time.time() + 3.0
+            while time.time() < end:
+                sts = [x for a in diag[since:] for x in a.status if x.name.endswith(": exploration")]
+                if sts:
+                    return sts[-1]
+                time.sleep(0.1)
+            self.fail("no exploration diagnostics")
         map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
         br = tf2_ros.TransformBroadcaster()
         alive = {"on": True}
@@ -48,6 +61,8 @@ class PoseLostCheck(unittest.TestCase):
         self.assertTrue(r.success, r.message)
         time.sleep(1.0)
         self.assertEqual(st["status"].state, ExplorationStatus.IN_PROGRESS)
+        d = exploration_diag(len(diag))
+        self.assertEqual((d.level, d.message), (DiagnosticStatus.OK, "IN_PROGRESS"))
 
         grace = rospy.get_param("explore/localization_grace")
         timeout = rospy.get_param("explore/pose_timeout")
@@ -63,6 +78,10 @@ class PoseLostCheck(unittest.TestCase):
         self.assertGreater(took, grace)  # the grace was granted
         self.assertTrue(st["cmds"] and st["cmds"][-1].linear.x == 0.0 and st["cmds"][-1].angular.z == 0.0,
                         "the robot was not stopped")
+        d = exploration_diag(len(diag))
+        self.assertEqual(d.level, DiagnosticStatus.ERROR)
+        self.assertIn("FAILED", d.message)
+        self.assertIn("no robot pose", d.message)
 
 
 if __name__ == "__main__":
