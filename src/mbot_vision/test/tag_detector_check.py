@@ -10,6 +10,7 @@ import numpy as np
 import rospy
 import rostest
 import tf2_ros
+from diagnostic_msgs.msg import DiagnosticArray
 from mbot_msgs.msg import AprilTagDetectionArray
 from sensor_msgs.msg import CameraInfo, Image
 from visualization_msgs.msg import MarkerArray
@@ -54,6 +55,8 @@ class TagDetectorCheck(unittest.TestCase):
         cls.received = []
         rospy.Subscriber("tag_detections", AprilTagDetectionArray, cls.received.append)
         cls.markers = []
+        cls.diag = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, cls.diag.append)
         rospy.Subscriber("tag_markers", MarkerArray, cls.markers.append)
         cls.tf = tf2_ros.Buffer(rospy.Duration(30.0))
         cls.listener = tf2_ros.TransformListener(cls.tf)
@@ -149,6 +152,23 @@ class TagDetectorCheck(unittest.TestCase):
             rospy.sleep(0.1)
         # still alive: the scene is detected again once a valid camera_info arrives
         self.check_scene()
+        # The diagnostics counted the bad images and the frames without intrinsics.
+        v = self.wait_diagnostics(lambda st, v: int(v.get("skipped: bad image", 0)) >= 2 and
+                                  int(v.get("skipped: no usable camera_info", 0)) >= 1)
+        self.assertGreater(int(v["detections"]), 0)
+
+    def wait_diagnostics(self, pred, seconds=4.0):
+        """The values of the newest 'tag detection' diagnostics status for which pred(status,
+        values) holds, within `seconds`."""
+        end = rospy.Time.now() + rospy.Duration(seconds)
+        while rospy.Time.now() < end:
+            for a in reversed(self.diag):
+                for st in a.status:
+                    v = {kv.key: kv.value for kv in st.values}
+                    if st.name.endswith(": tag detection") and pred(st, v):
+                        return v
+            rospy.sleep(0.1)
+        self.fail("no tag detection diagnostics as expected")
 
     def test_4_no_camera_info_publishes_nothing_and_recovers(self):
         # a fresh node name is not possible here; a camera_info with zero K stands for "no

@@ -33,6 +33,7 @@ from mbot_vision import cones
 from mbot_vision.camera import CameraModelError, PinholeCamera
 from mbot_vision.cone_cli import load_colours
 from mbot_vision.cone_registry import ConeRegistry
+from mbot_vision.health import FrameHealth, start_diagnostics
 from mbot_vision.latest_frame import LatestFrameWorker
 from mbot_vision.params import CONE_DETECTOR_PARAMS
 
@@ -106,6 +107,8 @@ class ConeDetectorNode:
         self.detections_pub = rospy.Publisher("cone_detections", ConeArray, queue_size=5)
         self.markers_pub = rospy.Publisher("cone_markers", MarkerArray, queue_size=1, latch=True)
         self.image_pub = rospy.Publisher("cone_detections_image", Image, queue_size=1)
+        self.health = FrameHealth("images")
+        self.diagnostics = start_diagnostics("cone detection", self.health)
         self.worker = LatestFrameWorker(self.process, name=NODE, on_error=self.on_error).start()
         rospy.Subscriber("camera/camera_info", CameraInfo, self.on_info, queue_size=1)
         rospy.Subscriber("camera/image_raw", Image, self.worker.submit, queue_size=1, buff_size=2 ** 24)
@@ -132,6 +135,7 @@ class ConeDetectorNode:
     def on_error(self, exc, msg):
         rospy.logwarn_throttle(5.0, "%s: frame at t=%.3f failed: %s: %s", NODE, msg.header.stamp.to_sec(),
                                type(exc).__name__, exc)
+        self.health.skipped("exception")
 
     def on_save(self, _req):
         path = os.path.abspath(os.path.expanduser(self.p["cones_file"]))
@@ -158,26 +162,31 @@ class ConeDetectorNode:
             cam = self.camera
         if cam is None:
             rospy.logwarn_throttle(5.0, "%s: no usable camera/camera_info yet: image skipped", NODE)
+            self.health.skipped("no usable camera_info")
             return
         if cam.width and (msg.width != cam.width or msg.height != cam.height):
             rospy.logwarn_throttle(5.0, "%s: image %dx%d but camera_info %dx%d: image skipped", NODE, msg.width,
                                    msg.height, cam.width, cam.height)
+            self.health.skipped("size differs from camera_info")
             return
         try:
             bgr = self.bridge.imgmsg_to_cv2(msg, "bgr8")
         except (CvBridgeError, ValueError, TypeError) as e:
             rospy.logwarn_throttle(5.0, "%s: cannot convert image (encoding %r, %dx%d, %d bytes): %s", NODE,
                                    msg.encoding, msg.width, msg.height, len(msg.data), e)
+            self.health.skipped("bad image")
             return
         stamp = msg.header.stamp
         optical = msg.header.frame_id or "camera_optical"
         mount_tf = self.tf.lookup(self.p["base_frame"], optical, stamp)
         map_tf = self.tf.lookup(self.p["map_frame"], self.p["base_frame"], stamp)
         if mount_tf is None or map_tf is None:
+            self.health.skipped("no tf")
             return
         m_mount, m_map = matrix(mount_tf), matrix(map_tf)
         if m_mount is None or m_map is None:
             rospy.logwarn_throttle(5.0, "%s: degenerate transform at t=%.3f: image skipped", NODE, stamp.to_sec())
+            self.health.skipped("degenerate tf")
             return
         mount = cones.CameraMount(cam, m_mount[0], m_mount[1])
         found = self.detect(bgr, mount)
@@ -192,6 +201,7 @@ class ConeDetectorNode:
                                   sightings=1))
         self.detections_pub.publish(out)
         self.frames += 1
+        self.health.frame(len(out.cones))
         if self.image_pub.get_num_connections() > 0:
             self.image_pub.publish(self.overlay(bgr, found, msg.header))
 

@@ -11,7 +11,9 @@ publishes
 - `tag_detections_image` (sensor_msgs/Image bgr8: outlines, ids, axes) only while someone
   subscribes;
 - `tag_markers` (visualization_msgs/MarkerArray: each tag's axes and id, mbot_vision.tag_markers)
-  only while someone subscribes.
+  only while someone subscribes;
+- `/diagnostics` (`<node>: tag detection`, mbot_vision.health): images handled and skipped by
+  reason, their rate, detections, the newest image's age.
 
 Bad input is a throttled warning naming the problem, and the image is skipped (no message):
 corrupt or truncated image data, an unsupported encoding, no camera_info yet, a camera_info
@@ -32,6 +34,7 @@ from visualization_msgs.msg import MarkerArray
 
 from mbot_common.params import read_private_params
 from mbot_vision.camera import CameraModelError, PinholeCamera
+from mbot_vision.health import FrameHealth, start_diagnostics
 from mbot_vision.latest_frame import LatestFrameWorker
 from mbot_vision.params import TAG_DETECTOR_PARAMS
 from mbot_vision.tag_cli import options_from_params
@@ -102,6 +105,8 @@ class TagDetectorNode:
         self.image_pub = rospy.Publisher("tag_detections_image", Image, queue_size=1)
         self.markers_pub = rospy.Publisher("tag_markers", MarkerArray, queue_size=2)
         self.tf_pub = tf2_ros.TransformBroadcaster() if p["publish_tf"] else None
+        self.health = FrameHealth("images")
+        self.diagnostics = start_diagnostics("tag detection", self.health)
         self.worker = LatestFrameWorker(self.process, name="tag_detector", on_error=self._on_error).start()
         self.info_sub = rospy.Subscriber("camera/camera_info", CameraInfo, self.info_callback, queue_size=1)
         self.image_sub = rospy.Subscriber("camera/image_raw", Image, self.image_callback, queue_size=1,
@@ -124,6 +129,7 @@ class TagDetectorNode:
 
     def _on_error(self, exc, msg):
         self.warn("exception", "image skipped: %s: %s" % (type(exc).__name__, exc))
+        self.health.skipped("exception")
 
     def camera_for(self, width, height):
         """The PinholeCamera of the newest camera_info, or None after a warning."""
@@ -156,9 +162,11 @@ class TagDetectorNode:
             gray = gray_from_buffer(msg.encoding, msg.width, msg.height, msg.step, msg.data, msg.is_bigendian)
         except ImageError as e:
             self.warn("image", "bad image on %s: %s; skipped" % (self.image_sub.resolved_name, e))
+            self.health.skipped("bad image")
             return
         camera = self.camera_for(msg.width, msg.height)
         if camera is None:
+            self.health.skipped("no usable camera_info")
             return
         estimates = self.pipeline.process(gray, camera)
         parent = msg.header.frame_id or self.p["camera_frame"]
@@ -187,6 +195,7 @@ class TagDetectorNode:
             if key not in best or d.decision_margin > best[key].decision_margin:
                 best[key] = d
         self.det_pub.publish(out)
+        self.health.frame(len(out.detections))
         if self.markers_pub.get_num_connections() > 0:
             self.markers_pub.publish(tag_markers(out))
         if self.tf_pub is not None and best:
