@@ -53,6 +53,9 @@ ForkliftRos::ForkliftRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   lift_pub_ = nh_.advertise<std_msgs::Float32>("forklift/lift_pwm", 10);
   state_pub_ = nh_.advertise<mbot_msgs::ForkliftState>("forklift_state", 10);
+  diagnostics_.setHardwareID("forklift");
+  diagnostics_.add("forklift", this, &ForkliftRos::diagnostics);
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("forklift/markers", 1, true);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   odom_sub_ = nh_.subscribe("odom", 20, &ForkliftRos::odomCallback, this);
@@ -512,6 +515,26 @@ void ForkliftRos::publishFeedback(const PickPlaceOutputs& out) {
 void ForkliftRos::stateTick(const ros::TimerEvent&) {
   publishState();
   publishMarkers();
+}
+
+void ForkliftRos::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const LiftStatus s = lift_->status();
+  st.add("task", taskName(machine_->task()));
+  st.add("phase", phaseName(machine_->phase()));
+  st.add("task reason", machine_->reason());
+  st.add("lift state", liftStateName(s.state));
+  st.addf("lift height m", "%.4f", s.height);
+  st.addf("lift target m", "%.4f", s.target);
+  st.add("carrying", machine_->carrying() ? "true" : "false");
+  st.add("lift encoder", have_encoder_ ? "yes" : "none yet");
+  if (s.state == LiftState::kFault) {
+    st.summaryf(DiagnosticStatus::ERROR, "lift fault: %s", s.reason.c_str());
+  } else if (!have_encoder_) {
+    st.summary(DiagnosticStatus::WARN, "no forklift/lift_encoder yet");
+  } else {
+    st.summaryf(DiagnosticStatus::OK, "%s %s", taskName(machine_->task()), phaseName(machine_->phase()));
+  }
 }
 
 void ForkliftRos::publishState() {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <actionlib/server/simple_action_server.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <mbot_msgs/AprilTagDetectionArray.h>
 #include <mbot_msgs/FollowStatus.h>
 #include <mbot_msgs/ForkliftAction.h>
@@ -70,6 +71,10 @@ class ForkliftRos {
   ros::ServiceClient plan_client_;
   ros::ServiceServer home_srv_;
   ros::Timer timer_, state_timer_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diag_timer_;
+  /// diagnostics: the task and phase, the lift's state, height and fault, the link to the lift.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
 
   // Odometry.
   mbot_common::PoseHistory odom_history_{5.0};

@@ -12,6 +12,7 @@ import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist
 from mbot_msgs.msg import ForkliftAction, ForkliftGoal, ForkliftState
 from std_msgs.msg import Float32
@@ -31,6 +32,8 @@ class Watch:
         rospy.Subscriber("lift_plant/height", Float32, self.on_height)
         rospy.Subscriber("forklift/lift_pwm", Float32, self.on_duty)
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd)
+        self.diag = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diag)
 
     def on_state(self, m):
         with self.lock:
@@ -38,6 +41,9 @@ class Watch:
 
     def on_height(self, m):
         self.height = m.data
+
+    def on_diag(self, m):
+        self.diag.append(m)
 
     def on_duty(self, m):
         self.duty = m.data
@@ -133,6 +139,17 @@ class ForkliftLinkCheck(unittest.TestCase):
         rospy.set_param(PLANT + "/silent", True)
         self.assertTrue(self.w.wait(lambda s: s.state == ForkliftState.FAULT and "no forklift/lift_encoder" in s.reason, 3.0),
                         "no fault: %s" % self.w.state)
+        # The diagnostics say so too (ERROR with the fault's reason).
+        end = time.time() + 3.0
+        fault = None
+        while fault is None and time.time() < end:
+            for a in list(self.w.diag):
+                for st in a.status:
+                    if st.name.endswith(": forklift") and st.level == DiagnosticStatus.ERROR and \
+                            "no forklift/lift_encoder" in st.message:
+                        fault = st
+            time.sleep(0.1)
+        self.assertIsNotNone(fault, "no ERROR diagnostics for the lift fault")
         rospy.set_param(PLANT + "/silent", False)
         time.sleep(0.3)
         home = rospy.ServiceProxy("forklift/home", Trigger)
