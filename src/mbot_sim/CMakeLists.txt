@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
+  diagnostic_updater
   geometry_msgs
   mbot_common
   mbot_firmware_bridge
@@ -26,7 +27,7 @@ pkg_check_modules(APRILTAG REQUIRED apriltag)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs mbot_common mbot_firmware_bridge mbot_msgs nav_msgs roscpp rosgraph_msgs roslib sensor_msgs std_msgs visualization_msgs
+  CATKIN_DEPENDS diagnostic_updater geometry_msgs mbot_common mbot_firmware_bridge mbot_msgs nav_msgs roscpp rosgraph_msgs roslib sensor_msgs std_msgs visualization_msgs
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)

@@ -75,6 +75,9 @@ bool SimNode::init() {
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 5);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odom", 20);
   collision_pub_ = nh_.advertise<std_msgs::Bool>("ground_truth/collision", 5, true);
+  diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_);
+  diagnostics_->setHardwareID("simulator");
+  diagnostics_->add("simulator", this, &SimNode::diagnostics);
   clearance_pub_ = nh_.advertise<std_msgs::Float32>("ground_truth/clearance", 20);
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimNode::onCmdVel, this, ros::TransportHints().tcpNoDelay());
@@ -263,6 +266,23 @@ void SimNode::publishClock() {
   clock_pub_.publish(c);
 }
 
+void SimNode::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const double speedup = node_opts_.speedup;
+  st.addf("simulated time s", "%.2f", sim_->time());
+  st.addf("real-time factor", "%.2f", diag_rtf_);
+  st.add("target speed-up", speedup > 0.0 ? std::to_string(speedup) : std::string("as fast as possible"));
+  st.add("contacts", std::to_string(collisions_));
+  st.add("in contact", was_collided_ ? "true" : "false");
+  if (was_collided_) {
+    st.summary(DiagnosticStatus::WARN, "the robot touches an obstacle");
+  } else if (speedup > 0.0 && diag_rtf_ < 0.8 * speedup) {
+    st.summaryf(DiagnosticStatus::WARN, "real-time factor %.2f, below the speed-up %.2f (CPU too slow)", diag_rtf_, speedup);
+  } else {
+    st.summaryf(DiagnosticStatus::OK, "real-time factor %.2f", diag_rtf_);
+  }
+}
+
 void SimNode::publish(const SimOutputs& out) {
   for (const auto& s : out.wheel_states) wheel_pub_.publish(toMsg(s));
   for (const auto& s : out.imu) imu_pub_.publish(toMsg(s, node_opts_.imu_frame));
@@ -282,6 +302,7 @@ void SimNode::publish(const SimOutputs& out) {
       b.data = s.collided;
       collision_pub_.publish(b);
       if (s.collided) {
+        ++collisions_;
         ROS_WARN_STREAM_THROTTLE(1.0, "mbot_sim: " << describeContact(s.contact) << " at (" << s.pose.x << ", "
                                           << s.pose.y << ")");
       }
@@ -316,8 +337,8 @@ void SimNode::run() {
   int64_t next_clock_ns = 0;
   Clock::time_point wall_ref = Clock::now();
   int64_t sim_ref_ns = sim_->timeNs();
-  Clock::time_point report_wall = wall_ref;
-  int64_t report_sim_ns = sim_ref_ns;
+  Clock::time_point report_wall = wall_ref, diag_wall = wall_ref;
+  int64_t report_sim_ns = sim_ref_ns, diag_sim_ns = sim_ref_ns;
   SimOutputs out;
   // The camera renders and publishes on its own thread (stepCamera hands it the frames).
   if (renderer_ && !camera_thread_.joinable()) camera_thread_ = std::thread(&SimNode::cameraLoop, this);
@@ -346,6 +367,13 @@ void SimNode::run() {
         wall_ref = now;
         sim_ref_ns = sim_->timeNs();
       }
+    }
+    const double diag_wall_s = std::chrono::duration<double>(now - diag_wall).count();
+    if (diag_wall_s >= 1.0) {
+      diag_rtf_ = (sim_->timeNs() - diag_sim_ns) * 1e-9 / diag_wall_s;
+      diag_wall = now;
+      diag_sim_ns = sim_->timeNs();
+      diagnostics_->force_update();
     }
     const double report_wall_s = std::chrono::duration<double>(now - report_wall).count();
     if (report_wall_s >= 10.0) {

@@ -2,6 +2,7 @@
 // core on its own clock and publishes /clock.
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/Twist.h>
 #include <mbot_msgs/WheelPwm.h>
 #include <ros/callback_queue.h>
@@ -62,6 +63,11 @@ class SimNode {
       map_pub_;
   ros::Subscriber cmd_sub_, pwm_sub_;
   bool was_collided_ = false;
+  int64_t collisions_ = 0;  ///< contacts begun
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+  double diag_rtf_ = 0.0;   ///< real-time factor over the last diagnostics period
+  /// diagnostics: simulated time, real-time factor against the target speed-up, contacts.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
 
   // The forklift: the lift's slot and the pallets' ground truth.
   ros::Publisher lift_pub_, lift_height_pub_, pallets_pub_, markers_pub_, cones_pub_;

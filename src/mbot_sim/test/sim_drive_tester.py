@@ -6,6 +6,7 @@ import unittest
 
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist
 from mbot_common import wrap_angle, yaw_from_quaternion
 from mbot_msgs.msg import WheelState
@@ -26,6 +27,8 @@ class SimDriveTest(unittest.TestCase):
         rospy.Subscriber("wheel_state", WheelState, self.wheel.append)
         rospy.Subscriber("imu", Imu, self.imu.append)
         rospy.Subscriber("/clock", Clock, lambda m: self.clock.append(m.clock.to_sec()))
+        self.diag = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, self.diag.append)
         self.pub = rospy.Publisher("cmd_vel", Twist, queue_size=10)
         start = time.time()
         while (not self.clock or not self.truth or self.pub.get_num_connections() == 0) and \
@@ -124,6 +127,13 @@ class SimDriveTest(unittest.TestCase):
         self.assertEqual(self.imu[-1].header.frame_id, "imu_link")
         self.assertEqual(self.truth[-1].header.frame_id, "map")
         self.assertEqual(self.truth[-1].child_frame_id, "base_link")
+        # Diagnostics: OK at about the speed-up (2x), no contact in the empty arena.
+        sims = [st for a in self.diag for st in a.status if st.name.endswith(": simulator")]
+        self.assertTrue(sims, "no simulator diagnostics")
+        v = {kv.key: kv.value for kv in sims[-1].values}
+        self.assertEqual(sims[-1].level, DiagnosticStatus.OK, sims[-1].message)
+        self.assertAlmostEqual(float(v["real-time factor"]), 2.0, delta=0.4)
+        self.assertEqual(v["contacts"], "0")
 
 
     def test_world_map(self):
