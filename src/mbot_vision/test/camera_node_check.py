@@ -21,6 +21,7 @@ import numpy as np
 import rosnode
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import CameraInfo, Image
 
@@ -83,6 +84,7 @@ class CameraNodeCheck(unittest.TestCase):
         cls.video = rospy.get_param("~video")
         cls.cal = load_calibration(rospy.get_param("~calibration"))
         cls.log = Topic("/rosout", Log)
+        cls.diag = Topic("/diagnostics", DiagnosticArray)
         cls.started = time.monotonic()
         cls.images = Topic("camera/image_raw", Image)
         cls.infos = Topic("camera/camera_info", CameraInfo)
@@ -189,6 +191,15 @@ class CameraNodeCheck(unittest.TestCase):
         self.assertTrue(attempts and max(attempts) >= 10, warns)  # it keeps trying
         # the calibrated node's wait for the file was reported too, and it recovered
         self.assertTrue(any(m.name == "/camera" and "opened" in m.msg for m, _ in self.log.get()))
+        # Diagnostics: the missing device's node WARNs that no frame ever came; the calibrated
+        # node counted the frames it published.
+        sts = [st for a, _ in self.diag.get() for st in a.status]
+        missing = [st for st in sts if st.name == "camera_missing: camera"]
+        self.assertTrue(missing and missing[-1].level == DiagnosticStatus.WARN and missing[-1].message == "no frames yet",
+                        [(st.name, st.message) for st in sts[-6:]])
+        good = [st for st in sts if st.name == "camera: camera"]
+        self.assertTrue(good, "no diagnostics of /camera")
+        self.assertGreaterEqual(max(int({kv.key: kv.value for kv in st.values}["frames handled"]) for st in good), N_FRAMES)
 
 
 if __name__ == "__main__":

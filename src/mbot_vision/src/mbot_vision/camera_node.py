@@ -14,6 +14,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from mbot_common.params import read_private_params
 from mbot_vision.camera_driver import (CalibrationError, CaptureLoop, CaptureOptions, image_fields,
                                        load_calibration)
+from mbot_vision.health import FrameHealth, start_diagnostics
 from mbot_vision.params import CAMERA_NODE_PARAMS
 
 
@@ -33,6 +34,10 @@ class CameraNode:
         self.info_pub = rospy.Publisher("camera/camera_info", CameraInfo, queue_size=2)
         self.seq = 0
         prefix = node_name + ": "
+        # A source that stops delivering (or cannot be opened) shows as "no frames for N s".
+        fps = p["fps"] if p["fps"] > 0 else 30.0
+        self.health = FrameHealth("frames", stale_after=max(2.0, 3.0 / fps))
+        self.diagnostics = start_diagnostics("camera", self.health)
         self.loop = CaptureLoop(CaptureOptions.from_params(p), calibration, self.publish, rospy.Time.now,
                                 info=lambda s: rospy.loginfo(prefix + s), warn=lambda s: rospy.logwarn(prefix + s),
                                 error=lambda s: rospy.logerr(prefix + s))
@@ -42,6 +47,7 @@ class CameraNode:
             encoding, h, w, step, data = image_fields(frame)
         except ValueError as e:
             self.loop.error("encoding", "%s: frame dropped" % e)
+            self.health.skipped("unsupported frame")
             return
         img = Image()
         img.header.seq = self.seq
@@ -53,6 +59,7 @@ class CameraNode:
         self.seq += 1
         self.image_pub.publish(img)
         self.info_pub.publish(info)
+        self.health.frame()
 
 
 def main(node_name="camera"):
