@@ -5,8 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  diagnostic_updater
   actionlib
+  diagnostic_updater
   geometry_msgs
   mbot_common
   mbot_msgs
@@ -23,7 +23,7 @@ find_package(catkin REQUIRED COMPONENTS
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS diagnostic_updater actionlib geometry_msgs mbot_common mbot_msgs nav_msgs roscpp std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros
+  CATKIN_DEPENDS actionlib diagnostic_updater geometry_msgs mbot_common mbot_msgs nav_msgs roscpp std_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros
                  visualization_msgs
 )
 

@@ -7,8 +7,8 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <depend>diagnostic_updater</depend>
   <depend>actionlib</depend>
+  <depend>diagnostic_updater</depend>
   <depend>geometry_msgs</depend>
   <depend>mbot_common</depend>
   <depend>mbot_msgs</depend>

@@ -108,6 +108,8 @@ class BadInputTest(unittest.TestCase):
             tr.header.frame_id, tr.child_frame_id = "odom", "base_link"
             tr.transform.translation.x, tr.transform.translation.y = x, y
             tr.transform.rotation.z, tr.transform.rotation.w = math.sin(a / 2), math.cos(a / 2)
+            if not hasattr(self, "tf_queue"):  # slam_bad_input_test reuses tick with its own setUp
+                self.tf_queue = []
             self.tf_queue.append(tr)
             while self.tf_queue and self.tf_queue[0].header.stamp.to_sec() <= self.t - tf_lag + 1e-6:
                 self.tf.publish(TFMessage(transforms=[self.tf_queue.pop(0)]))

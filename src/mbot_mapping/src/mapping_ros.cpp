@@ -89,7 +89,7 @@ void MappingNode::processPending() {
       [this](const sensor_msgs::LaserScan& msg, const Pose2D& a, const Pose2D& b) {
         Pose2D laser;
         if (!laserPose(msg.header.frame_id, &laser)) {
-          ++dropped_;
+          ++dropped_no_mount_;
           return;
         }
         const InsertStats st = mapper_->addScan(mbot_common::scanFromRos(msg), a, b, laser);
@@ -102,12 +102,13 @@ void MappingNode::processPending() {
 void MappingNode::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
   using diagnostic_msgs::DiagnosticStatus;
   const size_t used = scans_.used(), late = scans_.droppedLate(), full = scans_.droppedFull();
-  const size_t seen = used + late + full + dropped_;
+  const size_t seen = used + late + full + dropped_ + dropped_no_mount_;
   st.add("poses from", opts_.pose_source == "tf" ? "tf " + opts_.map_frame + " -> " + opts_.base_frame : opts_.pose_topic);
   st.add("scans inserted", std::to_string(used));
   st.add("scans dropped (no pose in time)", std::to_string(late));
   st.add("scans dropped (queue full)", std::to_string(full));
-  st.add("scans dropped (unusable, no laser mounting)", std::to_string(dropped_));
+  st.add("scans dropped (unusable)", std::to_string(dropped_));
+  st.add("scans dropped (no laser mounting in tf)", std::to_string(dropped_no_mount_));
   st.add("grid cells", std::to_string(mapper_->grid().width()) + " x " + std::to_string(mapper_->grid().height()));
   const size_t drops = seen - used, new_drops = drops - diag_drops_;
   diag_drops_ = drops;

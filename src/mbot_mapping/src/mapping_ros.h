@@ -56,10 +56,11 @@ class MappingNode {
   ros::Publisher map_pub_;
   ros::ServiceServer save_srv_;
   ros::Timer publish_timer_, pending_timer_;
-  size_t dropped_ = 0;
-  size_t diag_drops_ = 0;  ///< all drops at the last diagnostics
+  size_t dropped_ = 0;           ///< unusable scans (the queue counts its own drops)
+  size_t dropped_no_mount_ = 0;  ///< scans without the laser's mounting in tf
+  size_t diag_drops_ = 0;        ///< all drops at the last diagnostics
   diagnostic_updater::Updater diagnostics_;
-  ros::WallTimer diag_timer_;  ///< unusable scans, or no laser mounting (the queue counts its own drops)
+  ros::WallTimer diag_timer_;
 };
 
 }  // namespace mbot_mapping

@@ -98,7 +98,7 @@ class MappingNodeTest(unittest.TestCase):
             print("%s diagnostics: %s %s %s" % (ns, sts[-1].level, sts[-1].message, v))
             self.assertEqual(sts[-1].level, DiagnosticStatus.OK, ns)
             self.assertGreater(int(v["scans inserted"]), 300, ns)
-            self.assertEqual(int(v["scans dropped (unusable, no laser mounting)"]), 3, ns)
+            self.assertEqual(int(v["scans dropped (unusable)"]), 3, ns)
         # Saving to an unwritable path fails cleanly and the node keeps serving.
         rospy.set_param("/via_tf/mapping/save_path", "/nonexistent_dir/x.yaml")
         res = rospy.ServiceProxy("/via_tf/save_map", Trigger)()

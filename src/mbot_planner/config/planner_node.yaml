@@ -20,4 +20,5 @@ map_frame: map                  # default map: frame of the map, goals and plans
 base_frame: base_link           # default base_link: the robot frame (start of goal plans)
 tf_timeout: 0.5                 # default 0.5 s: wait this long for tf map -> base_link when a plan starts at the robot, [0, 10]
 publish_distance_grid: true     # default true: publish ~distance_grid (nav_msgs/OccupancyGrid) for rviz
+publish_inflated_zone: true     # default true: publish ~inflated_zone (nav_msgs/OccupancyGrid) for rviz: 100 within robot_radius of an obstacle, 50 within robot_radius + safety_margin
 distance_grid_display_max: 0.5  # default 0.5 m: ~distance_grid shows 100 at an obstacle falling to 0 at this distance, > 0

@@ -15,6 +15,7 @@ struct PlannerNodeOptions {
   std::string map_frame = "map";
   std::string base_frame = "base_link";
   bool publish_distance_grid = true;
+  bool publish_inflated_zone = true;
   double distance_grid_display_max = 0.5;  ///< [m] > 0
   double tf_timeout = 0.5;                 ///< [s] wait for the robot pose this long, [0, 10]
 
@@ -41,6 +42,7 @@ bool readPlannerNodeOptions(Get&& get, PlannerNodeOptions* o, std::string* why) 
   get("base_frame", &o->base_frame);
   get("tf_timeout", &o->tf_timeout);
   get("publish_distance_grid", &o->publish_distance_grid);
+  get("publish_inflated_zone", &o->publish_inflated_zone);
   get("distance_grid_display_max", &o->distance_grid_display_max);
   return o->valid(why);
 }

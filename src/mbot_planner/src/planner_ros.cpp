@@ -32,6 +32,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   diagnostics_.add("planner", this, &PlannerRos::diagnostics);
   diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
   if (opts_.publish_distance_grid) distance_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("distance_grid", 1, true);
+  if (opts_.publish_inflated_zone) inflated_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("inflated_zone", 1, true);
   map_sub_ = nh_.subscribe("map", 1, &PlannerRos::mapCallback, this);
   goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &PlannerRos::goalCallback, this);
   plan_srv_ = nh_.advertiseService("plan_path", &PlannerRos::planPathService, this);
@@ -84,6 +85,10 @@ void PlannerRos::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   if (!changed) return;
   if (opts_.publish_distance_grid) {
     distance_pub_.publish(distanceGridToMsg(*grid_, opts_.distance_grid_display_max, opts_.map_frame, msg->header.stamp));
+  }
+  if (opts_.publish_inflated_zone) {
+    inflated_pub_.publish(inflatedZoneToMsg(*grid_, map_values_, opts_.astar.robot_radius, opts_.astar.safety_margin,
+                                            opts_.map_frame, msg->header.stamp));
   }
   // Replan when the current path is no longer safe.
   if (!have_goal_ || current_path_.size() < 2) return;

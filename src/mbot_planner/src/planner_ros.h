@@ -68,7 +68,7 @@ class PlannerRos {
   tf2_ros::TransformListener tf_listener_;
   mbot_common::TfPoseLookup tf_lookup_;
   ros::Subscriber map_sub_, goal_sub_;
-  ros::Publisher plan_pub_, status_pub_, distance_pub_;
+  ros::Publisher plan_pub_, status_pub_, distance_pub_, inflated_pub_;
   ros::ServiceServer plan_srv_, make_plan_srv_;
   diagnostic_updater::Updater diagnostics_;
   ros::WallTimer diag_timer_;

@@ -52,6 +52,22 @@ bool pathFromMsg(const nav_msgs::Path& msg, std::vector<Point2>* path, std::stri
   return true;
 }
 
+nav_msgs::OccupancyGrid inflatedZoneToMsg(const ObstacleDistanceGrid& grid, const std::vector<int8_t>& map_values,
+                                          double radius, double margin, const std::string& frame, const ros::Time& stamp) {
+  const auto& d = grid.distances();
+  std::vector<int8_t> data(d.size(), 0);
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (i < map_values.size() && map_values[i] < 0) {
+      data[i] = -1;
+    } else if (d[i] < radius) {
+      data[i] = 100;
+    } else if (d[i] < radius + margin) {
+      data[i] = 50;
+    }
+  }
+  return mbot_common::gridToRos(grid.geometry(), data, frame, stamp);
+}
+
 nav_msgs::OccupancyGrid distanceGridToMsg(const ObstacleDistanceGrid& grid, double display_max,
                                           const std::string& frame, const ros::Time& stamp) {
   const auto& d = grid.distances();

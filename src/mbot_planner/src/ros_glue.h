@@ -23,6 +23,10 @@ bool pathFromMsg(const nav_msgs::Path& msg, std::vector<Point2>* path, std::stri
 
 /// The obstacle distances as an OccupancyGrid for rviz: 100 at an obstacle, falling linearly to
 /// 0 at `display_max` metres.
+/// The inflated zone for rviz: 100 where the obstacle distance is below `radius`, 50 below
+/// `radius + margin`, 0 elsewhere; -1 where `map_values` (the map's cells, same size) is -1.
+nav_msgs::OccupancyGrid inflatedZoneToMsg(const ObstacleDistanceGrid& grid, const std::vector<int8_t>& map_values,
+                                          double radius, double margin, const std::string& frame, const ros::Time& stamp);
 nav_msgs::OccupancyGrid distanceGridToMsg(const ObstacleDistanceGrid& grid, double display_max,
                                           const std::string& frame, const ros::Time& stamp);
 

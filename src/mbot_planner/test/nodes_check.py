@@ -110,6 +110,8 @@ class Nodes(unittest.TestCase):
         rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: cls.diag.append(m), queue_size=100)
         rospy.Subscriber("pursuit_markers", MarkerArray, lambda m: cls.pursuit.append(m))
         rospy.Subscriber("planner/distance_grid", OccupancyGrid, lambda m: cls.dgrid.append(m))
+        cls.zone = []
+        rospy.Subscriber("planner/inflated_zone", OccupancyGrid, lambda m: cls.zone.append(m))
         cls.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
         cls.goal_pub = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1)
         cls.plan_pub = rospy.Publisher("plan", Path, queue_size=1, latch=True)
@@ -199,6 +201,27 @@ class Nodes(unittest.TestCase):
         expected = max(0, round(100 * (1 - 0.5 / display_max)))
         self.assertEqual(g.data[20 * W + 10], expected)
         self.assertEqual(g.data[20 * W + 2], round(100 * (1 - 0.1 / display_max)))
+        # ~inflated_zone: 100 within robot_radius (0.1 m) of the west wall, 50 within the safety
+        # margin (0.12 m), 0 beyond; unknown cells -1.
+        self.assertTrue(self.zone, "no ~inflated_zone")
+        z = self.zone[-1]
+        self.assertEqual((z.info.width, z.info.height, z.header.frame_id), (W, H, "map"))
+        self.assertEqual([z.data[20 * W + x] for x in range(5)], [100, 100, 50, 0, 0])
+        m = make_map()
+        for y in range(10, 15):
+            for x in range(30, 40):
+                m.data[y * W + x] = -1
+        n = len(self.zone)
+        self.map_pub.publish(m)
+        end = rospy.Time.now() + rospy.Duration(3.0)
+        while len(self.zone) == n and rospy.Time.now() < end:
+            rospy.sleep(0.02)
+        self.assertGreater(len(self.zone), n, "no ~inflated_zone after a map change")
+        z = self.zone[-1]
+        self.assertEqual(z.data[12 * W + 35], -1)
+        self.assertEqual(z.data[20 * W + 35], 0)
+        self.map_pub.publish(make_map())
+        rospy.sleep(0.5)
 
     def test_2_bad_goals_are_typed_failures(self):
         ok_start = pose(0.5, 0.5)

@@ -44,7 +44,8 @@ TEST(Config, TablesNameEveryFieldOnce) {
   mbot_common::ParamRecorder r;
   std::string why;
   ASSERT_TRUE(readPlannerNodeOptions(r, &p, &why)) << why;
-  EXPECT_EQ(r.names().size(), 22u);
+  EXPECT_EQ(r.names().size(), 23u);
+  EXPECT_EQ(r.values().at("publish_inflated_zone"), "true");
   EXPECT_EQ(r.values().at("landmark_refresh_plans"), "20");
   EXPECT_EQ(r.values().count("max_time_s"), 1u);
   EXPECT_EQ(r.values().at("max_time_s"), "0.5");
