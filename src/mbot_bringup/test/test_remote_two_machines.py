@@ -38,7 +38,15 @@ def netns_supported():
     r = run("ip", "netns", "add", name, check=False)
     if r.returncode != 0:
         return "ip netns add failed: %s" % r.stdout.strip()
-    run("ip", "netns", "del", name, check=False)
+    try:
+        # What the test needs besides: running a process in it, and a veth pair.
+        for cmd in (["ip", "netns", "exec", name, "true"],
+                    ["ip", "-n", name, "link", "add", "mbprobe0", "type", "veth", "peer", "name", "mbprobe1"]):
+            r = run(*cmd, check=False)
+            if r.returncode != 0:
+                return "%s failed: %s" % (" ".join(cmd[:4]), r.stdout.strip())
+    finally:
+        run("ip", "netns", "del", name, check=False)
     return None
 
 
