@@ -142,8 +142,8 @@ void ForkliftRos::goalCallback() {
     r.reason = "invalid goal: " + bad;
     machine_->reset();
     active_ = false;
-    server_->setAborted(r, r.reason);
     if (was_active) publishStop();
+    server_->setAborted(r, r.reason);
     return;
   }
   active_ = true;
@@ -183,6 +183,9 @@ void ForkliftRos::finish(const PickPlaceOutputs& out) {
   r.success = out.success;
   r.reason = out.reason;
   if (!plan_error_.empty() && !out.success) r.reason += " (" + plan_error_ + ")";
+  // Stop before the result goes out: a client that has the result may rely on the base being stopped.
+  if (follow_ != Follow::kIdle) stopFollowing();
+  publishStop();
   if (out.success) {
     ROS_INFO("%s: %s done", kNode, taskName(machine_->task()));
     server_->setSucceeded(r);
@@ -195,8 +198,6 @@ void ForkliftRos::finish(const PickPlaceOutputs& out) {
   }
   active_ = false;
   cancel_ = false;
-  if (follow_ != Follow::kIdle) stopFollowing();
-  publishStop();
   // Keep carrying() (the pallet stays on the forks) but end the task.
   machine_->reset();
 }

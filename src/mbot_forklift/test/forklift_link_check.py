@@ -110,6 +110,14 @@ class ForkliftLinkCheck(unittest.TestCase):
         state, res = self.run_goal(self.goal(command=ForkliftGoal.PICK, tag_id=5), 20.0)
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertEqual(res.reason, "SEARCH: tag 5 not seen within 3.0 s")
+        # The stop goes out before the result, but on another topic: allow it 0.5 s to arrive.
+        end = time.time() + 0.5
+        while time.time() < end:
+            with self.w.lock:
+                last = self.w.cmds[-1]
+            if (last[1], last[2]) == (0.0, 0.0):
+                break
+            time.sleep(0.02)
         with self.w.lock:
             turning = [c for c in self.w.cmds if c[0] > t0 and c[2] != 0.0]
             last = self.w.cmds[-1]
