@@ -176,7 +176,8 @@ if(CATKIN_ENABLE_TESTING)
   # The same on odometry alone (localization none) with UMBmark's calibration (issue 14's target).
   add_rostest(test/square_drive_calibrated.test)
   # mbot_explore's explorations in the simulator (mapping_node, planner, explore_node).
-  add_rostest(test/explore_maze.test)
+  # explore_maze.test itself (the built-in maze, ground-truth poses) is run by hand: explore_sim.test
+  # drives the same maze with SLAM, explore_maze_gen.test this file on a generated maze.
   add_rostest(test/explore_maze_gen.test)
   add_rostest(test/explore_pocket.test)
   add_rostest(test/explore_boxed_start.test)

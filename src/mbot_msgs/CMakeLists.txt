@@ -26,7 +26,7 @@ add_message_files(FILES
   WheelPwm.msg
   WheelState.msg
 )
-add_service_files(FILES PlanPath.srv ResetOdometry.srv)
+add_service_files(FILES PlanPath.srv ResetOdometry.srv SetSlamMode.srv)
 add_action_files(FILES Forklift.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs nav_msgs std_msgs)
 

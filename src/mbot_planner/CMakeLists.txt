@@ -12,6 +12,7 @@ find_package(catkin REQUIRED COMPONENTS
   mbot_msgs
   nav_msgs
   roscpp
+  std_srvs
   tf2_ros
   visualization_msgs
 )
@@ -21,7 +22,7 @@ find_package(mrpt-nav REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS diagnostic_updater geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp tf2_ros visualization_msgs
+  CATKIN_DEPENDS diagnostic_updater geometry_msgs mbot_common mbot_mapping mbot_msgs nav_msgs roscpp std_srvs tf2_ros visualization_msgs
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)
@@ -99,9 +100,11 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   # Following plans in the simulator needs mbot_bringup's sim.launch: maze_follow.test and
   # square_drive.test are mbot_bringup's rostests.
-  catkin_install_python(PROGRAMS test/nodes_check.py test/planner_bag_check.py
+  catkin_install_python(PROGRAMS test/cancel_goal_check.py test/nodes_check.py test/planner_bag_check.py
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/nodes.test)
+  # cancel_goal (the rviz panel's button) on the same synthetic map.
+  add_rostest(test/cancel_goal.test)
   # planner_node on the map mapping_node builds from the project's bags/maze_turns.bag.
   add_rostest(test/planner_bag.test)
   roslaunch_add_file_check(launch)

@@ -14,6 +14,7 @@
   <depend>mbot_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>roscpp</depend>
+  <depend>std_srvs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <depend>mrpt2</depend>

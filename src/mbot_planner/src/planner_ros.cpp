@@ -1,6 +1,7 @@
 #include "planner_ros.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -37,6 +38,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &PlannerRos::goalCallback, this);
   plan_srv_ = nh_.advertiseService("plan_path", &PlannerRos::planPathService, this);
   make_plan_srv_ = nh_.advertiseService("make_plan", &PlannerRos::makePlanService, this);
+  cancel_srv_ = nh_.advertiseService("cancel_goal", &PlannerRos::cancelGoalService, this);
   ok_ = true;
   ROS_INFO("planner_node: robot radius %.3f m + margin %.3f m, clearance cost below %.3f m (factor %.2f, exponent %.2f)",
            opts_.astar.robot_radius, opts_.astar.safety_margin, opts_.astar.max_distance_with_cost,
@@ -241,6 +243,24 @@ PlanStatus PlannerRos::answer(const geometry_msgs::PoseStamped& start_msg, const
   const PlanResult r = runPlan(start, goal, "service", tolerance, &status);
   *plan = pathToMsg(r.path, opts_.map_frame, ros::Time::now());
   return status;
+}
+
+bool PlannerRos::cancelGoalService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  // An empty plan stops motion_controller_node whoever sent the path it follows (a goal here,
+  // explore_node, forklift_node); the goal is forgotten, so map updates no longer replan it.
+  char buf[160];
+  if (have_goal_) {
+    std::snprintf(buf, sizeof(buf), "cancelled the goal (%.2f, %.2f): path cleared", goal_.x, goal_.y);
+  } else {
+    std::snprintf(buf, sizeof(buf), "no goal of the planner's own: path cleared");
+  }
+  have_goal_ = false;
+  current_path_.clear();
+  plan_pub_.publish(pathToMsg({}, opts_.map_frame, ros::Time::now()));
+  res.success = true;
+  res.message = buf;
+  ROS_INFO("planner_node: cancel_goal: %s", buf);
+  return true;
 }
 
 bool PlannerRos::planPathService(mbot_msgs::PlanPath::Request& req, mbot_msgs::PlanPath::Response& res) {

@@ -1,6 +1,7 @@
-// planner_node glue: map -> ObstacleDistanceGrid, the plan_path (mbot_msgs/PlanPath) and
-// make_plan (nav_msgs/GetPlan) services, move_base_simple/goal, plan publication, the typed
-// plan_status and replanning when the map makes the current path unsafe.
+// planner_node glue: map -> ObstacleDistanceGrid, the plan_path (mbot_msgs/PlanPath),
+// make_plan (nav_msgs/GetPlan) and cancel_goal (std_srvs/Trigger) services,
+// move_base_simple/goal, plan publication, the typed plan_status and replanning when the map
+// makes the current path unsafe.
 #pragma once
 
 #include <memory>
@@ -15,6 +16,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_listener.h>
 
 #include "mbot_common/ros/tf_lookup.h"
@@ -35,6 +37,8 @@ class PlannerRos {
   void goalCallback(const geometry_msgs::PoseStamped::ConstPtr& msg);
   bool planPathService(mbot_msgs::PlanPath::Request& req, mbot_msgs::PlanPath::Response& res);
   bool makePlanService(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res);
+  /// cancel_goal: forgets the goal and publishes an empty plan (the follower stops).
+  bool cancelGoalService(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   /// Both services: plans from `start` (an empty frame: the robot's pose) to `goal`; the plan is
   /// empty on failure; the status is published and returned.
   mbot_msgs::PlanStatus answer(const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
@@ -69,7 +73,7 @@ class PlannerRos {
   mbot_common::TfPoseLookup tf_lookup_;
   ros::Subscriber map_sub_, goal_sub_;
   ros::Publisher plan_pub_, status_pub_, distance_pub_, inflated_pub_;
-  ros::ServiceServer plan_srv_, make_plan_srv_;
+  ros::ServiceServer plan_srv_, make_plan_srv_, cancel_srv_;
   diagnostic_updater::Updater diagnostics_;
   ros::WallTimer diag_timer_;
   size_t plans_found_ = 0, plans_failed_ = 0;
