@@ -99,6 +99,7 @@ catkin_install_python(PROGRAMS
   scripts/plot_exploration
   scripts/static_tf
   scripts/teleop_keyboard
+  scripts/robot_control
   scripts/lidar_driver
   scripts/replay_report
   scripts/event1
@@ -150,6 +151,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(bag_to_lcm_for_test ${PROJECT_NAME}_lcm_import)
   target_compile_options(bag_to_lcm_for_test PRIVATE ${OWN_WARNINGS})
   catkin_install_python(PROGRAMS
+    test/stop_robot_check.py
     test/forklift_check.py
     test/ground_truth_localization_check.py
     test/square_result_check.py
@@ -166,6 +168,8 @@ if(CATKIN_ENABLE_TESTING)
     test/umbmark_check.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/ground_truth_localization.test)
+  # stop_robot (robot_control) against services and an action server played by the test.
+  add_rostest(test/stop_robot.test)
   add_rostest(test/square_gyrodometry.test)
   # UMBmark (mbot_bringup.umbmark) in the simulator: recovers the true track and diameter ratio.
   add_rostest(test/umbmark_sim.test)

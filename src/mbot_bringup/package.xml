@@ -8,6 +8,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>roslaunch</build_depend>
+  <exec_depend>actionlib_msgs</exec_depend>
   <depend>geometry_msgs</depend>
   <!-- rosdep keys of ros/rosdistro's base.yaml (Debian: liblcm-dev / liblcm1); lcm-gen, which the
        build runs, is Debian's liblcm-bin (no rosdep key; tools/debian-packages.txt installs it). -->

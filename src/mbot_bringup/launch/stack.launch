@@ -20,6 +20,7 @@
                        "global" for global localization ("0 0 0")
          sensor_model  mcl_node's sensor model: likelihood | beam (likelihood; global needs likelihood)
          teleop        start teleop_keyboard (true in modes teleop, slam, localization)
+         robot_control start robot_control (`stop_robot`: zero cmd_vel, every goal and action cancelled) (true)
          explore_config, autostart, safety_margin: explore_stack.launch's (explore mode) -->
   <arg name="mode" default="teleop"/>
   <arg name="map" default=""/>
@@ -27,6 +28,7 @@
   <arg name="initial_pose" default="0 0 0"/>
   <arg name="sensor_model" default="likelihood"/>
   <arg name="teleop" default="$(eval arg('mode') in ('teleop', 'slam', 'localization'))"/>
+  <arg name="robot_control" default="true"/>
   <arg name="explore_config" default="$(find mbot_explore)/config/explore_node.yaml"/>
   <arg name="autostart" default="true"/>
   <arg name="safety_margin" default="0.10"/>
@@ -68,6 +70,10 @@
     <arg name="autostart" value="$(arg autostart)"/>
     <arg name="safety_margin" value="$(arg safety_margin)"/>
   </include>
+
+  <node if="$(arg robot_control)" pkg="mbot_bringup" type="robot_control" name="robot_control" output="screen">
+    <rosparam command="load" file="$(find mbot_bringup)/config/robot_control.yaml"/>
+  </node>
 
   <node if="$(arg teleop)" pkg="mbot_bringup" type="teleop_keyboard" name="teleop_keyboard" output="screen">
     <rosparam command="load" file="$(find mbot_bringup)/config/teleop_keyboard.yaml"/>

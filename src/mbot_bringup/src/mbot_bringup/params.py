@@ -150,6 +150,16 @@ EVENT2_PARAMS = (
 
 # node -> table; config/<node>.yaml belongs to each (drive_waypoints is drive_square's node
 # under another name and shares its table and config file).
+ROBOT_CONTROL_PARAMS = (
+    Param("stop_services", ["explore/stop", "cancel_goal"], "string list", "",
+          "std_srvs/Trigger services `stop_robot` calls (relative names); one not advertised is skipped"),
+    Param("stop_actions", ["forklift"], "string list", "",
+          "actionlib servers whose every goal `stop_robot` cancels (an empty GoalID on `<name>/cancel`)"),
+    Param("hold_time", 1.0, "double", "s", "`stop_robot` publishes zero `cmd_vel` this long, >= 0"),
+    Param("hold_rate", 20.0, "double", "Hz", "rate of those zero commands, > 0"),
+    Param("service_timeout", 1.0, "double", "s", "wait at most this long for each stop service, > 0"),
+)
+
 TABLES = {
     "drive_square": DRIVE_PARAMS,
     "umbmark": UMBMARK_PARAMS,
@@ -160,4 +170,5 @@ TABLES = {
     "replay_report": REPLAY_REPORT_PARAMS,
     "event1": EVENT1_PARAMS,
     "event2": EVENT2_PARAMS,
+    "robot_control": ROBOT_CONTROL_PARAMS,
 }
