@@ -125,7 +125,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
-  catkin_install_python(PROGRAMS test/mcl_bad_input_test.py test/mcl_bag_check.py test/offline_tools_test.py
+  catkin_install_python(PROGRAMS test/mcl_bad_input_test.py test/mcl_bag_check.py test/offline_tools_test.py test/slam_mode_check.py
     test/slam_bad_input_test.py test/tf_relay.py test/scan_mangler.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/offline_tools.test)
@@ -136,5 +136,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/mcl_bad_input.test)
   add_rostest(test/slam_bad_input.test)
   add_rostest(test/slam_node.test)
+  # set_slam_mode: full SLAM <-> localization_only on the same bag.
+  add_rostest(test/slam_mode.test)
   add_rostest(test/slam_mixed_beams.test)
 endif()

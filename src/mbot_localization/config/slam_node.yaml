@@ -9,6 +9,8 @@ map_publish_rate: 1.0       # [Hz] the latched `map` is republished at most this
 transform_tolerance: 0.1    # [s] map -> odom is stamped scan time + this; [0, 10]
 tf_timeout: 0.5             # [s] a scan waits at most this long after its last beam for odom -> base_link there (ROS time); [0, 5]
 time_jump_tolerance: 1.0    # [s] a scan older than the previous one by more than this clears map and filter; > 0
+initial_std_xy: 0.05        # [m] set_slam_mode to localization_only with an initial_pose: the particle cloud's spread; [0, 1]
+initial_std_theta: 0.05     # [rad] its heading spread; [0, 1]
 # --- SLAM ---
 mode: full                  # full, mapping_only (poses from tf map -> base_link), localization_only (map_file)
 refine: true                # scan-to-map refinement of each estimate (false: the report's design)

@@ -1,11 +1,33 @@
 #include "estimate_msgs.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "mbot_common/ros/msg_conversion.h"
 
 namespace mbot_localization {
+
+namespace {
+float finiteOrZero(double v) { return std::isfinite(v) ? static_cast<float>(v) : 0.0f; }
+}  // namespace
+
+mbot_msgs::LocalizationStatus localizationStatusToRos(LocalizationStatus s, double fit, double fit_mean,
+                                                      size_t particles, const std_msgs::Header& header) {
+  mbot_msgs::LocalizationStatus m;
+  m.header = header;
+  switch (s) {
+    case LocalizationStatus::kUninitialized: m.state = mbot_msgs::LocalizationStatus::UNINITIALIZED; break;
+    case LocalizationStatus::kGlobal: m.state = mbot_msgs::LocalizationStatus::GLOBAL; break;
+    case LocalizationStatus::kLocalized: m.state = mbot_msgs::LocalizationStatus::LOCALIZED; break;
+    case LocalizationStatus::kLost: m.state = mbot_msgs::LocalizationStatus::LOST; break;
+  }
+  m.state_name = statusName(s);
+  m.fit = finiteOrZero(fit);
+  m.fit_mean = finiteOrZero(fit_mean);
+  m.particles = static_cast<uint32_t>(particles);
+  return m;
+}
 
 geometry_msgs::PoseWithCovarianceStamped poseEstimateToRos(const mbot_common::Pose2D& pose,
                                                            const std::array<double, 9>& covariance,

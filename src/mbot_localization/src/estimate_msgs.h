@@ -1,10 +1,11 @@
 // The messages mcl_node and slam_node publish for an estimate: tf map -> odom, the pose with
-// its covariance, its covariance ellipse and the particle cloud. ROS glue.
+// its covariance, its covariance ellipse, the particle cloud and the localization status. ROS glue.
 #pragma once
 
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <mbot_msgs/LocalizationStatus.h>
 #include <std_msgs/Header.h>
 #include <visualization_msgs/Marker.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -14,6 +15,7 @@
 
 #include "mbot_common/pose2d.h"
 #include "mbot_localization/particle.h"
+#include "mbot_localization/particle_filter.h"
 #include "mbot_localization/pose_graph.h"
 
 namespace mbot_localization {
@@ -34,6 +36,11 @@ visualization_msgs::Marker covarianceEllipseMarker(const mbot_common::Pose2D& po
 /// node poses), `edges` (LINE_LIST, grey: edges between consecutive nodes, the chain) and
 /// `loop_closures` (LINE_LIST, green: every other edge). Empty namespaces are left out.
 visualization_msgs::MarkerArray poseGraphMarkers(const PoseGraph& graph, const std_msgs::Header& header);
+
+/// `localization_status`: the filter's state with the fit of the last update and its long-run
+/// mean (non-finite values as 0) and the particle count.
+mbot_msgs::LocalizationStatus localizationStatusToRos(LocalizationStatus s, double fit, double fit_mean,
+                                                      size_t particles, const std_msgs::Header& header);
 
 /// The particles' poses.
 geometry_msgs::PoseArray particleCloudToRos(const ParticleSet& particles, const std_msgs::Header& header);

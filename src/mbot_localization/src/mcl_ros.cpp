@@ -16,22 +16,6 @@ namespace mbot_localization {
 using mbot_common::Pose2D;
 using mbot_common::stripSlash;
 
-namespace {
-
-uint8_t statusConstant(LocalizationStatus s) {
-  switch (s) {
-    case LocalizationStatus::kUninitialized: return mbot_msgs::LocalizationStatus::UNINITIALIZED;
-    case LocalizationStatus::kGlobal: return mbot_msgs::LocalizationStatus::GLOBAL;
-    case LocalizationStatus::kLocalized: return mbot_msgs::LocalizationStatus::LOCALIZED;
-    case LocalizationStatus::kLost: return mbot_msgs::LocalizationStatus::LOST;
-  }
-  return mbot_msgs::LocalizationStatus::UNINITIALIZED;
-}
-
-float finiteOrZero(double v) { return std::isfinite(v) ? static_cast<float>(v) : 0.0f; }
-
-}  // namespace
-
 MclNode::MclNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   MclNodeParams params;
   if (!mbot_common::readRosParams(pnh_, "mcl_node", &params, readMclNodeParams<mbot_common::RosParams&>)) {
@@ -62,6 +46,7 @@ MclNode::MclNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   }
   scan_sub_ = nh_.subscribe("scan", 5, &MclNode::scanCallback, this);
   scans_ = mbot_common::ScanQueue("mcl_node", 20, opts_.tf_timeout);
+  odom_at_ = mbot_common::tfPoseSource(tf_, opts_.odom_frame, opts_.base_frame);
   diagnostics_.setHardwareID("none");
   diagnostics_.add("localization", this, &MclNode::diagnostics);
   diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
@@ -140,7 +125,7 @@ void MclNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
 
 void MclNode::processScans() {
   scans_.process(
-      ros::Time::now(), mbot_common::tfPoseSource(tf_, opts_.odom_frame, opts_.base_frame),
+      ros::Time::now(), odom_at_,
       [this](const sensor_msgs::LaserScan& scan, const Pose2D& o0, const Pose2D& o1) { useScan(scan, o0, o1); });
 }
 
@@ -225,15 +210,10 @@ void MclNode::publishStatus(bool force, const ros::Time& stamp) {
       ROS_INFO("mcl_node: %s -> %s", statusName(last_status_), statusName(s));
     }
   }
-  mbot_msgs::LocalizationStatus m;
-  m.header.stamp = stamp.isZero() ? ros::Time::now() : stamp;
-  m.header.frame_id = opts_.global_frame;
-  m.state = statusConstant(s);
-  m.state_name = statusName(s);
-  m.fit = finiteOrZero(last_fit_);
-  m.fit_mean = finiteOrZero(pf_ ? pf_->fitSlow() : 0.0);
-  m.particles = pf_ ? static_cast<uint32_t>(pf_->particles().size()) : 0u;
-  status_pub_.publish(m);
+  std_msgs::Header header;
+  header.stamp = stamp.isZero() ? ros::Time::now() : stamp;
+  header.frame_id = opts_.global_frame;
+  status_pub_.publish(localizationStatusToRos(s, last_fit_, pf_ ? pf_->fitSlow() : 0.0, pf_ ? pf_->particles().size() : 0, header));
   last_status_ = s;
   status_published_ = true;
 }

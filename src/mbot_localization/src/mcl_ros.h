@@ -63,6 +63,7 @@ class MclNode {
   ros::Publisher pose_pub_, ellipse_pub_, cloud_pub_, status_pub_;
   ros::ServiceServer global_srv_;
   mbot_common::ScanQueue scans_{"mcl_node", 20, 0.1};  ///< scans waiting for odometry (wait: tf_timeout)
+  mbot_common::ScanQueue::PoseAt odom_at_;  ///< odom -> base_link from tf, for scans_
   ros::Timer scan_timer_;
   diagnostic_updater::Updater diagnostics_;
   ros::WallTimer diag_timer_;

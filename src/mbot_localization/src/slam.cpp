@@ -420,17 +420,18 @@ SlamStep Slam::addScanGraph(const mbot_common::LaserScanData& scan, const Pose2D
   SlamStep step;
   base_to_laser_ = base_to_laser;
   if (!started_) {
-    // The map frame starts at the first odometry pose.
-    filter_.initialize(odom_start, 0.0, 0.0);
+    // The map frame starts at the first odometry pose (or where setStart put it).
+    const Pose2D start = mbot_common::compose(start_map_to_odom_, odom_start);
+    filter_.initialize(start, 0.0, 0.0);
     started_ = true;
-    addNode(scan, odom_start, odom_start, odom_end);
+    addNode(scan, start, odom_start, odom_end);
     track_scans_.push_back({scan, 0, Pose2D(), between(odom_start, odom_end)});
     rebuildLocalMap();
     filter_.update(scan, odom_start, odom_end, base_to_laser);  // consumes the init
     refs_.push_back({0, Pose2D()});
     last_map_to_odom_ = filter_.mapToOdom();
     step.inserted = true;
-    step.pose = odom_start;
+    step.pose = start;
     return step;
   }
   const UpdateResult r = filter_.update(scan, odom_start, odom_end, base_to_laser);
@@ -537,6 +538,12 @@ void Slam::setMap(const mbot_mapping::OccupancyGrid& grid) {
   filter_.setMap(grid);
 }
 
+void Slam::setStart(const Pose2D& map_to_odom, double std_xy, double std_theta) {
+  start_map_to_odom_ = map_to_odom;
+  start_std_xy_ = std_xy;
+  start_std_theta_ = std_theta;
+}
+
 void Slam::reset() {
   mapper_ = mbot_mapping::Mapper(opts_.mapper);
   filter_.reset();
@@ -636,9 +643,10 @@ SlamStep Slam::addScan(const mbot_common::LaserScanData& scan, const Pose2D& odo
   if (opts_.mode == SlamMode::kFull && opts_.graph) return addScanGraph(scan, odom_start, odom_end, base_to_laser);
   if (opts_.mode == SlamMode::kLocalizationOnly && !have_fixed_map_) throw std::logic_error("localization-only SLAM needs a map");
   if (!started_) {
-    // The map frame starts at the first odometry pose (full SLAM) or at the given start.
-    const Pose2D start = given_start ? *given_start : odom_start;
-    filter_.initialize(start, 0.0, 0.0);
+    // The map frame starts at the first odometry pose (or where setStart put it).
+    const Pose2D start = given_start ? *given_start : mbot_common::compose(start_map_to_odom_, odom_start);
+    const bool spread = opts_.mode == SlamMode::kLocalizationOnly;
+    filter_.initialize(start, spread ? start_std_xy_ : 0.0, spread ? start_std_theta_ : 0.0);
     started_ = true;
     if (opts_.mode == SlamMode::kFull) {
       mapper_.addScan(scan, start, carry(start, odom_start, odom_end), base_to_laser);

@@ -19,12 +19,15 @@ struct SlamNodeOptions {
   double transform_tolerance = 0.1;  ///< map -> odom is stamped scan time + this [s], [0, 10]
   double tf_timeout = 0.5;           ///< a scan waits this long after its last beam for odometry tf [s], [0, 5]
   double time_jump_tolerance = 1.0;  ///< [s], > 0
+  double initial_std_xy = 0.05;     ///< set_slam_mode with an initial_pose: the cloud's spread [m], [0, 1]
+  double initial_std_theta = 0.05;  ///< ... [rad], [0, 1]
   bool valid(std::string* why) const {
     mbot_common::ParamCheck c(why);
     c.notEmpty("global_frame", global_frame).notEmpty("odom_frame", odom_frame).notEmpty("base_frame", base_frame);
     c.notEmpty("save_path", save_path).rangeOpenLow("map_publish_rate", map_publish_rate, 0.0, 100.0, "Hz");
     c.range("transform_tolerance", transform_tolerance, 0.0, 10.0, "s").range("tf_timeout", tf_timeout, 0.0, 5.0, "s");
     c.above("time_jump_tolerance", time_jump_tolerance, 0.0, "s");
+    c.range("initial_std_xy", initial_std_xy, 0.0, 1.0, "m").range("initial_std_theta", initial_std_theta, 0.0, 1.0, "rad");
     return c.ok();
   }
 };
@@ -40,6 +43,8 @@ bool readSlamNodeOptions(Get&& get, SlamNodeOptions* o, std::string* why) {
   get("transform_tolerance", &o->transform_tolerance);
   get("tf_timeout", &o->tf_timeout);
   get("time_jump_tolerance", &o->time_jump_tolerance);
+  get("initial_std_xy", &o->initial_std_xy);
+  get("initial_std_theta", &o->initial_std_theta);
   return o->valid(why);
 }
 

@@ -4,9 +4,12 @@
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <std_msgs/String.h>
 
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
 
 #include "estimate_msgs.h"
 #include "mbot_common/ros/msg_conversion.h"
@@ -51,7 +54,12 @@ SlamNode::SlamNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
   graph_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("pose_graph", 1, true);
   scan_sub_ = nh_.subscribe("scan", 5, &SlamNode::scanCallback, this);
   scans_ = mbot_common::ScanQueue("slam_node", 20, opts_.tf_timeout);
+  odom_at_ = mbot_common::tfPoseSource(tf_, opts_.odom_frame, opts_.base_frame);
   save_srv_ = nh_.advertiseService("save_map", &SlamNode::onSave, this);
+  mode_pub_ = nh_.advertise<std_msgs::String>("slam_mode", 1, true);
+  status_pub_ = nh_.advertise<mbot_msgs::LocalizationStatus>("localization_status", 10, true);
+  mode_srv_ = nh_.advertiseService("set_slam_mode", &SlamNode::onSetMode, this);
+  publishMode();
   map_timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.map_publish_rate), &SlamNode::publishMap, this);
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("diagnostics", 2);
   diag_timer_ = nh_.createTimer(ros::Duration(1.0), &SlamNode::publishDiagnostics, this);
@@ -83,7 +91,7 @@ void SlamNode::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg) {
 
 void SlamNode::processPending() {
   scans_.process(
-      ros::Time::now(), mbot_common::tfPoseSource(tf_, opts_.odom_frame, opts_.base_frame),
+      ros::Time::now(), odom_at_,
       [this](const sensor_msgs::LaserScan& scan, const Pose2D& o0, const Pose2D& o1) { processScan(scan, o0, o1); });
 }
 
@@ -132,6 +140,121 @@ void SlamNode::processScan(const sensor_msgs::LaserScan& m, const Pose2D& o0, co
     ellipse_pub_.publish(covarianceEllipseMarker(st.pose, slam_->filter().estimate().covariance, header, "slam_node"));
   }
   if (!given && cloud_pub_.getNumSubscribers() > 0) cloud_pub_.publish(particleCloudToRos(slam_->filter().particles(), header));
+  if (slam_opts_.mode == SlamMode::kLocalizationOnly) publishStatus(msg->header.stamp);
+}
+
+void SlamNode::publishStatus(const ros::Time& stamp) {
+  // Only in localization_only: in full SLAM the filter tracks its own map (always "localized"),
+  // and explore_node pauses on a LOST it would read here.
+  const ParticleFilter& f = slam_->filter();
+  std_msgs::Header header;
+  header.stamp = stamp;
+  header.frame_id = opts_.global_frame;
+  status_pub_.publish(localizationStatusToRos(f.status(), f.fitFast(), f.fitSlow(), f.particles().size(), header));
+}
+
+void SlamNode::publishMode() {
+  std_msgs::String m;
+  m.data = slamModeName(slam_opts_.mode);
+  mode_pub_.publish(m);
+}
+
+bool SlamNode::onSetMode(mbot_msgs::SetSlamMode::Request& req, mbot_msgs::SetSlamMode::Response& res) {
+  res.success = switchMode(req, &res.message);
+  if (res.success) {
+    ROS_INFO("slam_node: set_slam_mode: %s", res.message.c_str());
+  } else {
+    ROS_WARN("slam_node: set_slam_mode refused: %s", res.message.c_str());
+  }
+  return true;
+}
+
+bool SlamNode::switchMode(const mbot_msgs::SetSlamMode::Request& req, std::string* message) {
+  using Req = mbot_msgs::SetSlamMode::Request;
+  SlamMode target;
+  if (req.mode == Req::FULL) {
+    target = SlamMode::kFull;
+  } else if (req.mode == Req::LOCALIZATION_ONLY) {
+    target = SlamMode::kLocalizationOnly;
+  } else {
+    *message = "mode must be '" + Req::FULL + "' or '" + Req::LOCALIZATION_ONLY + "' (got '" + req.mode + "')";
+    return false;
+  }
+  if (slam_opts_.mode == SlamMode::kMappingOnly) {
+    *message = "slam_node runs in mapping_only (poses from tf): it does not switch";
+    return false;
+  }
+  const bool started = slam_->scans() > 0;
+  Pose2D map_to_odom = slam_->mapToOdom();  // identity before the first scan
+  double std_xy = 0.0, std_theta = 0.0;
+  std::string start_text = started ? "the current estimate" : "the next scan's odometry pose";
+  mbot_mapping::OccupancyGrid map;
+  std::string map_text;
+  if (target == SlamMode::kLocalizationOnly) {
+    if (!req.map_file.empty()) {
+      try {
+        map = mbot_mapping::loadAnyMap(req.map_file);
+      } catch (const std::exception& e) {
+        *message = "cannot load map_file '" + req.map_file + "': " + e.what();
+        return false;
+      }
+      map_text = req.map_file;
+    } else if (slam_opts_.mode == SlamMode::kLocalizationOnly) {
+      map = slam_->localizationMap();
+      map_text = "the map in use";
+    } else if (slam_->inserted() > 0) {
+      map = slam_->grid();
+      map_text = "the map built so far (" + std::to_string(slam_->inserted()) + " scans)";
+    } else {
+      *message = "no map built yet: give map_file";
+      return false;
+    }
+    if (!req.initial_pose.empty()) {
+      std::istringstream in(req.initial_pose);
+      Pose2D p;
+      std::string rest;
+      if (!(in >> p.x >> p.y >> p.theta) || (in >> rest) || !mbot_common::isFinite(p)) {
+        *message = "initial_pose must be \"x y theta\" (three finite numbers; got '" + req.initial_pose + "')";
+        return false;
+      }
+      const auto odom = tf_.lookup(opts_.odom_frame, opts_.base_frame, ros::Time(0), 0.2);
+      if (!odom) {
+        *message = "initial_pose needs tf " + opts_.odom_frame + " -> " + opts_.base_frame + ": " + odom.message;
+        return false;
+      }
+      map_to_odom = mbot_common::compose(p, mbot_common::inverse(odom.pose));
+      std_xy = opts_.initial_std_xy;
+      std_theta = opts_.initial_std_theta;
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "(%.3f, %.3f, %.3f)", p.x, p.y, p.theta);
+      start_text = buf;
+    }
+  } else if (slam_opts_.mode == SlamMode::kFull) {
+    *message = "already in full SLAM: nothing changed";
+    return true;
+  }
+  SlamOptions opts = slam_opts_;
+  opts.mode = target;
+  std::unique_ptr<Slam> next;
+  try {
+    next = std::make_unique<Slam>(opts);
+    if (target == SlamMode::kLocalizationOnly) next->setMap(map);
+  } catch (const std::exception& e) {
+    *message = std::string("cannot start ") + slamModeName(target) + ": " + e.what();
+    return false;
+  }
+  next->setStart(map_to_odom, std_xy, std_theta);
+  slam_ = std::move(next);
+  slam_opts_ = opts;
+  sensor_logged_ = false;
+  ++map_version_;
+  publishMode();
+  if (target == SlamMode::kFull) {
+    *message = "full SLAM: a new map from the current pose on (map frame unchanged)";
+  } else {
+    *message = "localization_only on " + map_text + ", starting at " + start_text;
+  }
+  return true;
 }
 
 void SlamNode::publishMap(const ros::TimerEvent&) {
@@ -148,21 +271,39 @@ void SlamNode::publishMap(const ros::TimerEvent&) {
 }
 
 void SlamNode::publishDiagnostics(const ros::TimerEvent&) {
-  if (slam_opts_.mode != SlamMode::kFull) return;  // the health describes full SLAM
-  const SlamHealth h = slam_->health();
   diagnostic_msgs::DiagnosticStatus st;
   st.name = ros::this_node::getName() + ": SLAM";
   st.hardware_id = "slam";
-  const std::vector<std::string> doubts = h.doubts(slam_->options().filter.sensor.max_range);
-  st.level = doubts.empty() ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
-  st.message = doubts.empty() ? "ok" : doubts.front();
-  for (size_t i = 1; i < doubts.size(); ++i) st.message += "; " + doubts[i];
   auto add = [&](const std::string& k, const std::string& v) {
     diagnostic_msgs::KeyValue kv;
     kv.key = k;
     kv.value = v;
     st.values.push_back(kv);
   };
+  diagnostic_msgs::DiagnosticArray a;
+  add("mode", slamModeName(slam_opts_.mode));
+  if (slam_opts_.mode != SlamMode::kFull) {
+    // The health describes full SLAM; localization_only reports the filter's status.
+    if (slam_opts_.mode == SlamMode::kLocalizationOnly) {
+      const LocalizationStatus s = slam_->filter().status();
+      st.level = s == LocalizationStatus::kLocalized ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
+      st.message = s == LocalizationStatus::kLocalized ? "localized" : std::string("not localized: ") + statusName(s);
+      add("status", statusName(s));
+    } else {
+      st.level = diagnostic_msgs::DiagnosticStatus::OK;
+      st.message = "mapping only";
+    }
+    add("scans", std::to_string(slam_->scans()));
+    a.header.stamp = ros::Time::now();
+    a.status.push_back(st);
+    diag_pub_.publish(a);
+    return;
+  }
+  const SlamHealth h = slam_->health();
+  const std::vector<std::string> doubts = h.doubts(slam_->options().filter.sensor.max_range);
+  st.level = doubts.empty() ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
+  st.message = doubts.empty() ? "ok" : doubts.front();
+  for (size_t i = 1; i < doubts.size(); ++i) st.message += "; " + doubts[i];
   add("scans", std::to_string(h.scans));
   add("scored scans", std::to_string(h.scored_scans));
   add("weak scans", std::to_string(h.weak_scans));
@@ -175,7 +316,6 @@ void SlamNode::publishDiagnostics(const ros::TimerEvent&) {
   add("normalized chi2", std::to_string(h.normalized_chi2));
   add("map size m", std::to_string(h.map_width_m) + " x " + std::to_string(h.map_height_m));
   add("sensor", slam_->sensorSummary());
-  diagnostic_msgs::DiagnosticArray a;
   a.header.stamp = ros::Time::now();
   a.status.push_back(st);
   diag_pub_.publish(a);

@@ -1,7 +1,9 @@
 // ROS glue of slam_node: scans + tf odometry into Slam; map (latched, at ~map_publish_rate),
-// pose, particlecloud, map -> odom out; save_map service.
+// pose, particlecloud, map -> odom, slam_mode (and localization_status in localization_only)
+// out; save_map and set_slam_mode services.
 #pragma once
 
+#include <mbot_msgs/SetSlamMode.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/Trigger.h>
@@ -36,6 +38,14 @@ class SlamNode {
   /// `diagnostics` at 1 Hz: the run's health (Slam::health), WARN with the doubts.
   void publishDiagnostics(const ros::TimerEvent&);
   bool onSave(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  /// set_slam_mode: a new Slam in the requested mode whose map frame is where the old one was.
+  bool onSetMode(mbot_msgs::SetSlamMode::Request& req, mbot_msgs::SetSlamMode::Response& res);
+  /// The switch itself; false with the reason (nothing changed then).
+  bool switchMode(const mbot_msgs::SetSlamMode::Request& req, std::string* message);
+  /// Latched `slam_mode` (std_msgs/String): the mode's name.
+  void publishMode();
+  /// localization_only: `localization_status` with each estimate (the filter's status).
+  void publishStatus(const ros::Time& stamp);
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
@@ -48,10 +58,11 @@ class SlamNode {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber scan_sub_;
-  ros::Publisher map_pub_, pose_pub_, ellipse_pub_, graph_pub_, cloud_pub_, diag_pub_;
-  ros::ServiceServer save_srv_;
+  ros::Publisher map_pub_, pose_pub_, ellipse_pub_, graph_pub_, cloud_pub_, diag_pub_, mode_pub_, status_pub_;
+  ros::ServiceServer save_srv_, mode_srv_;
   ros::Timer map_timer_, pending_timer_, diag_timer_;
   mbot_common::ScanQueue scans_{"slam_node", 20, 0.5};  ///< scans waiting for their odometry (wait: tf_timeout)
+  mbot_common::ScanQueue::PoseAt odom_at_;  ///< odom -> base_link from tf, for scans_
   LaserMounts laser_mounts_;
   TimeJumpDetector time_jump_;
   size_t map_version_ = 0, published_version_ = 0;

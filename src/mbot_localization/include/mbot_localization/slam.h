@@ -166,6 +166,12 @@ class Slam {
   const std::string& sensorSummary() const { return sensor_summary_; }
   /// Localization-only mode: the fixed map; the filter starts at `start`.
   void setMap(const mbot_mapping::OccupancyGrid& grid);
+  /// Where the map frame lies at the first scan (full and localization only; call before it):
+  /// the first pose is `map_to_odom` composed with that scan's odometry. The default identity
+  /// puts the map frame at the first odometry pose. A mode switch passes the old mapToOdom(), so
+  /// the map frame stays where it was. Localization only: the filter starts as a Gaussian cloud
+  /// with `std_xy` [m] and `std_theta` [rad] there (full SLAM starts without spread).
+  void setStart(const mbot_common::Pose2D& map_to_odom, double std_xy = 0.0, double std_theta = 0.0);
   /// One scan. Full / localization: `odom_*` drive the filter. Mapping only: `given_start` /
   /// `given_end` (robot poses in the map frame at the first and last beam) must be non-null.
   SlamStep addScan(const mbot_common::LaserScanData& scan, const mbot_common::Pose2D& odom_start, const mbot_common::Pose2D& odom_end,
@@ -204,6 +210,8 @@ class Slam {
   mbot_mapping::OccupancyGrid fixed_map_;
   bool have_fixed_map_ = false;
   bool started_ = false;
+  mbot_common::Pose2D start_map_to_odom_;  ///< setStart: the map frame at the first scan
+  double start_std_xy_ = 0.0, start_std_theta_ = 0.0;
   size_t scans_ = 0, inserted_ = 0, map_updates_ = 0;
   mbot_common::Pose2D last_map_to_odom_;
 
