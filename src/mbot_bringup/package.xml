@@ -21,6 +21,7 @@
   <exec_depend>mbot_localization</exec_depend>
   <exec_depend>mbot_mapping</exec_depend>
   <exec_depend>mbot_planner</exec_depend>
+  <exec_depend>mbot_rviz</exec_depend>
   <exec_depend>mbot_explore</exec_depend>
   <exec_depend>mbot_forklift</exec_depend>
   <exec_depend>mbot_vision</exec_depend>

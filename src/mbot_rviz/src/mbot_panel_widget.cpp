@@ -16,6 +16,7 @@
 #include <QMessageBox>
 #include <QMetaObject>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -64,6 +65,17 @@ QPushButton* button(const char* text, const char* name, const char* tip) {
   return b;
 }
 
+/// A scroll area that asks for its whole content's height (QScrollArea asks for at most 24 lines),
+/// so that rviz gives the panel its room when the dock has it, and scrolls only when it has not.
+class FullHintScrollArea : public QScrollArea {
+ public:
+  QSize sizeHint() const override {
+    QSize s = QScrollArea::sizeHint();
+    if (widget()) s.setHeight(widget()->sizeHint().height() + 2 * frameWidth());
+    return s;
+  }
+};
+
 }  // namespace
 
 MBotPanelWidget::MBotPanelWidget(const ros::NodeHandle& nh, QWidget* parent) : QWidget(parent), nh_(nh) {
@@ -96,6 +108,8 @@ MBotPanelWidget::~MBotPanelWidget() {
 void MBotPanelWidget::buildWidgets() {
   auto* status_box = new QGroupBox("Status");
   auto* form = new QFormLayout(status_box);
+  form->setContentsMargins(6, 4, 6, 4);
+  form->setVerticalSpacing(3);
   localization_label_ = statusLabel("localization_label");
   exploration_label_ = statusLabel("exploration_label");
   battery_label_ = statusLabel("battery_label");
@@ -137,11 +151,13 @@ void MBotPanelWidget::buildWidgets() {
   grid->addWidget(slam, 2, 0);
   grid->addWidget(localize, 2, 1);
   grid->addWidget(initial_pose_edit_, 3, 0, 1, 2);
-  grid->addWidget(cancel, 4, 0, 1, 2);
 
   auto* stop_robot = button("STOP ROBOT", "stop_robot_button",
                             "stop_robot (std_srvs/Trigger, robot_control): zero cmd_vel, cancel every goal and action");
-  stop_robot->setMinimumHeight(48);
+  stop_robot->setMinimumHeight(44);
+  stop_robot->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  cancel->setMinimumHeight(44);
+  cancel->setStyleSheet("QPushButton { font-weight: bold; }");
   stop_robot->setStyleSheet(
       "QPushButton { background-color: #d00000; color: white; font-weight: bold; font-size: 16pt; }"
       "QPushButton:pressed { background-color: #900000; }");
@@ -177,12 +193,29 @@ void MBotPanelWidget::buildWidgets() {
   fgrid->addWidget(height_spin_, 2, 0, 1, 3);
   fgrid->addWidget(set_height, 2, 3);
 
+  // Status and STOP ROBOT always in view; the other buttons scroll when the dock is short, so
+  // the panel never forces rviz's window taller than its saved geometry.
+  auto* buttons = new QWidget;
+  auto* buttons_layout = new QVBoxLayout(buttons);
+  buttons_layout->setContentsMargins(0, 0, 0, 0);
+  buttons_layout->addWidget(robot_box);
+  buttons_layout->addWidget(fork_box);
+  buttons_layout->addStretch(1);
+  auto* scroll = new FullHintScrollArea;
+  scroll->setObjectName("buttons_scroll_area");
+  scroll->setWidget(buttons);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumHeight(60);
   auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(status_box);
-  layout->addWidget(stop_robot);
-  layout->addWidget(robot_box);
-  layout->addWidget(fork_box);
-  layout->addStretch(1);
+  auto* stop_row = new QHBoxLayout;
+  stop_row->addWidget(stop_robot, 3);
+  stop_row->addWidget(cancel, 1);
+  layout->addLayout(stop_row);
+  layout->addWidget(scroll, 1);
 
   connect(start, &QPushButton::clicked, this, [this] { startExploration(); });
   connect(stop, &QPushButton::clicked, this, [this] { stopExploration(); });

@@ -51,11 +51,18 @@ def screenshot(display, path):
 
 
 def ocr(path):
-    """The screen's text, lower case, whitespace squeezed (upscaled grey image: rviz's small font)."""
-    big = path[:-4] + "_ocr.png"
-    subprocess.run(["convert", path, "-colorspace", "Gray", "-resize", "200%", big], timeout=30, check=True)
-    out = subprocess.run(["tesseract", big, "-", "--psm", "11"], capture_output=True, text=True, timeout=60)
-    return re.sub(r"\s+", " ", out.stdout.lower())
+    """The screen's text, lower case, whitespace squeezed: tesseract on the upscaled grey image
+    (rviz's small font), automatic page segmentation; and on it thresholded and negated, sparse
+    text (light text on a dark button: STOP ROBOT)."""
+    texts = []
+    for name, extra, psm in (("ocr", [], "3"), ("ocr_negated", ["-threshold", "50%", "-negate"], "11")):
+        big = path[:-4] + "_%s.png" % name
+        subprocess.run(["convert", path, "-colorspace", "Gray", "-resize", "200%"] + extra + [big], timeout=30,
+                       check=True)
+        out = subprocess.run(["tesseract", big, "-", "--psm", psm], capture_output=True, text=True, timeout=60)
+        texts.append(out.stdout.lower())
+        os.remove(big)
+    return re.sub(r"\s+", " ", " | ".join(texts))
 
 
 class PanelInRviz(unittest.TestCase):
