@@ -30,6 +30,8 @@ EXPECTED = {
     "the link's frame rate (187.5 frames/s)": r"187\.5 ?frames",
     "the MCL status": r"mcl: ?localized",
 }
+# rviz's PluginlibFactory error for a panel class it cannot load.
+LOAD_ERROR = r"(?i)mbot_rviz/MBotPanel.*(failed|could not)"
 
 
 def free_display():
@@ -137,6 +139,8 @@ class PanelInRviz(unittest.TestCase):
         missing, text = list(EXPECTED), ""
         while time.time() < deadline:
             self.assertIsNone(self.rviz.poll(), "rviz exited:\n" + self.rviz_output()[-3000:])
+            if re.search(LOAD_ERROR, self.rviz_output()):
+                break  # no need to wait for a panel that cannot appear
             time.sleep(2.0)
             screenshot(self.display, self.shot)
             text = ocr(self.shot)
@@ -145,7 +149,7 @@ class PanelInRviz(unittest.TestCase):
                 break
         out = self.rviz_output()
         rospy.loginfo("panel_rviz_check: screenshot %s; OCR: %s", self.shot, text[:600])
-        self.assertNotRegex(out, r"(?i)mbot_rviz/MBotPanel.*(failed|could not)", "rviz could not load the panel:\n" + out)
+        self.assertNotRegex(out, LOAD_ERROR, "rviz could not load the panel:\n" + out)
         self.assertNotRegex(out, r"(?i)failed to load library.*mbot_rviz", out)
         self.assertFalse(missing, "the screenshot %s does not show %s; OCR read: %s" % (self.shot, missing, text))
 
