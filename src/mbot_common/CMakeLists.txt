@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
+  diagnostic_updater
   geometry_msgs
   nav_msgs
   rosbag
@@ -22,7 +23,7 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS geometry_msgs nav_msgs rosbag roscpp sensor_msgs tf2 tf2_msgs tf2_ros
+  CATKIN_DEPENDS diagnostic_updater geometry_msgs nav_msgs rosbag roscpp sensor_msgs tf2 tf2_msgs tf2_ros
 )
 
 set(OWN_WARNINGS -Wall -Wextra -Werror)

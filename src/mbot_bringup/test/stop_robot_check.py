@@ -10,6 +10,7 @@ plan is cancelled. One stop_robot call must:
 - answer success with a message naming each step, and name `slow_stop` (a service that does
   not answer within service_timeout) as failed: then success is false.
 With no services advertised (the second call) the answer says "not running" and succeeds.
+robot_control's diagnostics (`<node>: stop_robot`) report the failed stop as WARN.
 """
 import sys
 import threading
@@ -20,6 +21,7 @@ import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist
 from mbot_msgs.msg import ForkliftAction, ForkliftGoal
 from std_srvs.srv import Trigger, TriggerResponse
@@ -32,6 +34,9 @@ class StopRobot(unittest.TestCase):
         cls.cmds, cls.calls = [], []
         cls.driving = True
         rospy.Subscriber("cmd_vel", Twist, cls.on_cmd, queue_size=100)
+        cls.diag = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: cls.diag.extend(
+            s for s in m.status if s.name.endswith(": stop_robot")), queue_size=50)
         cls.cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=10)
         cls.srvs = [rospy.Service(n, Trigger, cls.handler(n)) for n in ("explore/stop", "cancel_goal", "slow_stop")]
         cls.server = actionlib.SimpleActionServer("forklift", ForkliftAction, cls.execute, auto_start=False)
@@ -106,6 +111,13 @@ class StopRobot(unittest.TestCase):
         self.assertEqual(before_answer[-1][1:], (0.0, 0.0))
         self.assertGreater(zeros[-1][0] - zeros[0][0], 0.8)
         self.assertGreater(t1 - t0, 1.0)  # 0.5 s timeout + 1.0 s hold
+        # robot_control's diagnostics report the failed stop (WARN) within 2 s.
+        end = time.time() + 3.0
+        while time.time() < end and not (self.diag and self.diag[-1].message.startswith("last stop FAILED")):
+            time.sleep(0.05)
+        self.assertTrue(self.diag, "no robot_control diagnostics")
+        self.assertEqual(self.diag[-1].level, DiagnosticStatus.WARN, self.diag[-1])
+        self.assertIn("slow_stop: no answer", self.diag[-1].message)
 
     def test_2_nothing_running(self):
         for s in self.srvs:

@@ -42,9 +42,7 @@ ExploreRos::ExploreRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   selector_ = std::make_unique<TargetSelector>(opts_.selector);
   explorer_ = std::make_unique<Explorer>(opts_.explorer);
   status_pub_ = nh_.advertise<mbot_msgs::ExplorationStatus>("exploration_status", 10, true);
-  diagnostics_.setHardwareID("none");
-  diagnostics_.add("exploration", this, &ExploreRos::diagnostics);
-  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
+  diagnostics_.start(nh_, "none", "exploration", this, &ExploreRos::diagnostics);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("frontiers", 1, true);

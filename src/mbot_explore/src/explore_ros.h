@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <mbot_msgs/LocalizationStatus.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
@@ -16,6 +15,7 @@
 
 #include "explore_node_options.h"
 #include "mbot_common/ros/tf_lookup.h"
+#include "mbot_common/ros/node_diagnostics.h"
 #include "mbot_explore/explorer.h"
 #include "mbot_explore/frontier_finder.h"
 #include "mbot_explore/frontier_goals.h"
@@ -65,8 +65,7 @@ class ExploreRos {
   mbot_common::TfPoseLookup tf_lookup_;
   ros::Subscriber map_sub_, loc_sub_;
   ros::Publisher status_pub_, plan_pub_, cmd_pub_, marker_pub_;
-  diagnostic_updater::Updater diagnostics_;
-  ros::WallTimer diag_timer_;
+  mbot_common::NodeDiagnostics diagnostics_;
   ros::ServiceServer start_srv_, stop_srv_;
   ros::ServiceClient plan_client_;
   ros::Timer timer_, status_timer_;

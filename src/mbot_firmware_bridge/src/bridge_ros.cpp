@@ -32,10 +32,8 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("firmware_odom", 20);
   lift_pub_ = nh_.advertise<mbot_msgs::LiftEncoder>("forklift/lift_encoder", 50);
   battery_pub_ = nh_.advertise<sensor_msgs::BatteryState>("battery_state", 5);
-  diagnostics_.setHardwareID("mbot_pico " + o.port);
-  diagnostics_.add("serial link", this, &BridgeRos::linkDiagnostics);
-  diagnostics_.add("battery", this, &BridgeRos::batteryDiagnostics);
-  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
+  diagnostics_.start(nh_, "mbot_pico " + o.port, "serial link", this, &BridgeRos::linkDiagnostics);
+  diagnostics_.updater.add("battery", this, &BridgeRos::batteryDiagnostics);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &BridgeRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   pwm_sub_ = nh_.subscribe("motor_pwm_cmd", 10, &BridgeRos::onMotorPwm, this,
                            ros::TransportHints().tcpNoDelay());

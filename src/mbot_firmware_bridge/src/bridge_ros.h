@@ -1,7 +1,6 @@
 // ROS glue of mbot_bridge_node: the serial link to the MBot Classic's Pico firmware.
 #pragma once
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/Twist.h>
 #include <mbot_msgs/ResetOdometry.h>
 #include <mbot_msgs/WheelPwm.h>
@@ -20,6 +19,8 @@
 #include "mbot_firmware_bridge/serial_port.h"
 #include "mbot_firmware_bridge/serial_protocol.h"
 #include "mbot_firmware_bridge/wheel_controller.h"
+
+#include "mbot_common/ros/node_diagnostics.h"
 
 namespace mbot_firmware_bridge {
 
@@ -94,8 +95,7 @@ class BridgeRos {
   std::unique_ptr<LiftDutyCommand> lift_;       ///< forklift/lift_pwm (refuses all in firmware mode)
 
   ros::Publisher wheel_pub_, imu_pub_, odom_pub_, lift_pub_, battery_pub_;
-  diagnostic_updater::Updater diagnostics_;
-  ros::WallTimer diag_timer_;
+  mbot_common::NodeDiagnostics diagnostics_;
   double last_frame_ = -1.0;  ///< steady time of the last decoded frame [s]; -1: none yet
   double battery_volts_ = std::numeric_limits<double>::quiet_NaN();
   double battery_time_ = -1.0;  ///< steady time of the last ANALOG_IN [s]

@@ -35,9 +35,7 @@ OdometryRos::OdometryRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
                              ros::TransportHints().tcpNoDelay());
   }
   reset_srv_ = nh_.advertiseService("reset_odometry", &OdometryRos::onReset, this);
-  diagnostics_.setHardwareID("none");
-  diagnostics_.add("odometry", this, &OdometryRos::diagnostics);
-  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
+  diagnostics_.start(nh_, "none", "odometry", this, &OdometryRos::diagnostics);
   // Flushes the last wheel samples when the messages stop (nothing else would trigger it).
   flush_timer_ = nh_.createWallTimer(ros::WallDuration(std::max(node_opts_.gyro_max_latency, 0.01)),
                                      [this](const ros::WallTimerEvent&) { processPending(); });

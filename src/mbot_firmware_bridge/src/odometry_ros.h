@@ -1,7 +1,6 @@
 // ROS glue of the odometry node: wheel_state + imu in, odom + tf out, reset service.
 #pragma once
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <mbot_msgs/ResetOdometry.h>
 #include <mbot_msgs/WheelState.h>
 #include <ros/ros.h>
@@ -15,6 +14,8 @@
 
 #include "mbot_firmware_bridge/diff_drive_odometry.h"
 #include "odometry_options.h"
+
+#include "mbot_common/ros/node_diagnostics.h"
 
 namespace mbot_firmware_bridge {
 
@@ -67,8 +68,8 @@ class OdometryRos {
   ros::Subscriber wheel_sub_, imu_sub_;
   ros::Publisher odom_pub_;
   ros::ServiceServer reset_srv_;
-  ros::WallTimer flush_timer_, diag_timer_;
-  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer flush_timer_;
+  mbot_common::NodeDiagnostics diagnostics_;
   int64_t diag_steps_ = 0, diag_bad_imu_ = 0;  ///< counters at the last diagnostics
   ros::WallTime diag_time_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;

@@ -53,9 +53,7 @@ ForkliftRos::ForkliftRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   lift_pub_ = nh_.advertise<std_msgs::Float32>("forklift/lift_pwm", 10);
   state_pub_ = nh_.advertise<mbot_msgs::ForkliftState>("forklift_state", 10);
-  diagnostics_.setHardwareID("forklift");
-  diagnostics_.add("forklift", this, &ForkliftRos::diagnostics);
-  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
+  diagnostics_.start(nh_, "forklift", "forklift", this, &ForkliftRos::diagnostics);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("forklift/markers", 1, true);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   odom_sub_ = nh_.subscribe("odom", 20, &ForkliftRos::odomCallback, this);

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <actionlib/server/simple_action_server.h>
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <mbot_msgs/AprilTagDetectionArray.h>
 #include <mbot_msgs/FollowStatus.h>
 #include <mbot_msgs/ForkliftAction.h>
@@ -22,6 +21,7 @@
 #include "forklift_node_options.h"
 #include "mbot_common/pose_history.h"
 #include "mbot_common/ros/tf_lookup.h"
+#include "mbot_common/ros/node_diagnostics.h"
 #include "mbot_forklift/lift_controller.h"
 #include "mbot_forklift/pick_place.h"
 
@@ -71,8 +71,7 @@ class ForkliftRos {
   ros::ServiceClient plan_client_;
   ros::ServiceServer home_srv_;
   ros::Timer timer_, state_timer_;
-  diagnostic_updater::Updater diagnostics_;
-  ros::WallTimer diag_timer_;
+  mbot_common::NodeDiagnostics diagnostics_;
   /// diagnostics: the task and phase, the lift's state, height and fault, the link to the lift.
   void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
 

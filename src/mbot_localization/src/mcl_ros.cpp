@@ -47,9 +47,7 @@ MclNode::MclNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   scan_sub_ = nh_.subscribe("scan", 5, &MclNode::scanCallback, this);
   scans_ = mbot_common::ScanQueue("mcl_node", 20, opts_.tf_timeout);
   odom_at_ = mbot_common::tfPoseSource(tf_, opts_.odom_frame, opts_.base_frame);
-  diagnostics_.setHardwareID("none");
-  diagnostics_.add("localization", this, &MclNode::diagnostics);
-  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
+  diagnostics_.start(nh_, "none", "localization", this, &MclNode::diagnostics);
   scan_timer_ = nh_.createTimer(ros::Duration(0.01), [this](const ros::TimerEvent&) { processScans(); });
   initial_sub_ = nh_.subscribe("initialpose", 2, &MclNode::initialPoseCallback, this);
   global_srv_ = nh_.advertiseService("global_localization", &MclNode::globalLocalization, this);

@@ -3,7 +3,6 @@
 // out, initialpose and global_localization in.
 #pragma once
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
@@ -19,6 +18,7 @@
 #include "mbot_common/pose2d.h"
 #include "mbot_common/ros/scan_queue.h"
 #include "mbot_common/ros/tf_lookup.h"
+#include "mbot_common/ros/node_diagnostics.h"
 #include "mbot_localization/particle_filter.h"
 #include "mcl_node_options.h"
 #include "scan_input.h"
@@ -65,8 +65,7 @@ class MclNode {
   mbot_common::ScanQueue scans_{"mcl_node", 20, 0.1};  ///< scans waiting for odometry (wait: tf_timeout)
   mbot_common::ScanQueue::PoseAt odom_at_;  ///< odom -> base_link from tf, for scans_
   ros::Timer scan_timer_;
-  diagnostic_updater::Updater diagnostics_;
-  ros::WallTimer diag_timer_;
+  mbot_common::NodeDiagnostics diagnostics_;
   LaserMounts laser_mounts_;
   TimeJumpDetector time_jump_;
   bool have_map_to_odom_ = false;

@@ -23,9 +23,7 @@ bool MappingNode::init() {
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   scan_sub_ = nh_.subscribe("scan", 20, &MappingNode::onScan, this);
   scans_ = mbot_common::ScanQueue("mapping_node", 50, opts_.pose_wait);
-  diagnostics_.setHardwareID("none");
-  diagnostics_.add("mapping", this, &MappingNode::diagnostics);
-  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
+  diagnostics_.start(nh_, "none", "mapping", this, &MappingNode::diagnostics);
   if (opts_.pose_source == "topic") pose_sub_ = nh_.subscribe(opts_.pose_topic, 200, &MappingNode::onPose, this);
   save_srv_ = nh_.advertiseService("save_map", &MappingNode::onSave, this);
   publish_timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.publish_rate), [this](const ros::TimerEvent&) { publishMap(); });

@@ -2,7 +2,6 @@
 // or a nav_msgs/Odometry topic such as ground_truth/odom), publishes `map`, offers `save_map`.
 #pragma once
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -19,6 +18,7 @@
 #include "mbot_common/pose_history.h"
 #include "mbot_common/ros/scan_queue.h"
 #include "mbot_common/ros/tf_lookup.h"
+#include "mbot_common/ros/node_diagnostics.h"
 #include "mbot_mapping/mapper.h"
 
 namespace mbot_mapping {
@@ -59,8 +59,7 @@ class MappingNode {
   size_t dropped_ = 0;           ///< unusable scans (the queue counts its own drops)
   size_t dropped_no_mount_ = 0;  ///< scans without the laser's mounting in tf
   size_t diag_drops_ = 0;        ///< all drops at the last diagnostics
-  diagnostic_updater::Updater diagnostics_;
-  ros::WallTimer diag_timer_;
+  mbot_common::NodeDiagnostics diagnostics_;
 };
 
 }  // namespace mbot_mapping

@@ -37,9 +37,7 @@ MotionControllerRos::MotionControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   state_pub_ = nh_.advertise<FollowStatus>("follow_status", 10, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("pursuit_markers", 2, true);
-  diagnostics_.setHardwareID("none");
-  diagnostics_.add("motion controller", this, &MotionControllerRos::diagnostics);
-  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
+  diagnostics_.start(nh_, "none", "motion controller", this, &MotionControllerRos::diagnostics);
   plan_sub_ = nh_.subscribe("plan", 1, &MotionControllerRos::planCallback, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.rate), &MotionControllerRos::timerCallback, this);
   publishState();

@@ -5,13 +5,13 @@
 #include <memory>
 #include <string>
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "mbot_common/ros/tf_lookup.h"
+#include "mbot_common/ros/node_diagnostics.h"
 #include "mbot_planner/pure_pursuit.h"
 #include "motion_controller_node_options.h"
 
@@ -45,9 +45,8 @@ class MotionControllerRos {
   mbot_common::TfPoseLookup tf_lookup_;
   ros::Subscriber plan_sub_;
   ros::Publisher cmd_pub_, state_pub_, markers_pub_;
-  bool markers_shown_ = false;
-  diagnostic_updater::Updater diagnostics_;
-  ros::WallTimer diag_timer_;  ///< the last pursuit_markers showed a lookahead
+  bool markers_shown_ = false;  ///< the last pursuit_markers showed a lookahead
+  mbot_common::NodeDiagnostics diagnostics_;
   ros::Timer timer_;
   ros::Time last_tick_;
   Command last_cmd_;

@@ -29,9 +29,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   planner_ = std::make_unique<AStarPlanner>(opts_.astar);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   status_pub_ = nh_.advertise<PlanStatus>("plan_status", 10, true);
-  diagnostics_.setHardwareID("none");
-  diagnostics_.add("planner", this, &PlannerRos::diagnostics);
-  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
+  diagnostics_.start(nh_, "none", "planner", this, &PlannerRos::diagnostics);
   if (opts_.publish_distance_grid) distance_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("distance_grid", 1, true);
   if (opts_.publish_inflated_zone) inflated_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("inflated_zone", 1, true);
   map_sub_ = nh_.subscribe("map", 1, &PlannerRos::mapCallback, this);

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <mbot_msgs/PlanPath.h>
 #include <mbot_msgs/PlanStatus.h>
@@ -20,6 +19,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "mbot_common/ros/tf_lookup.h"
+#include "mbot_common/ros/node_diagnostics.h"
 #include "mbot_planner/astar_planner.h"
 #include "mbot_planner/obstacle_distance_grid.h"
 #include "planner_node_options.h"
@@ -74,8 +74,7 @@ class PlannerRos {
   ros::Subscriber map_sub_, goal_sub_;
   ros::Publisher plan_pub_, status_pub_, distance_pub_, inflated_pub_;
   ros::ServiceServer plan_srv_, make_plan_srv_, cancel_srv_;
-  diagnostic_updater::Updater diagnostics_;
-  ros::WallTimer diag_timer_;
+  mbot_common::NodeDiagnostics diagnostics_;
   size_t plans_found_ = 0, plans_failed_ = 0;
   bool have_status_ = false;
   mbot_msgs::PlanStatus last_status_;

@@ -20,6 +20,7 @@ from mbot_msgs.msg import DriveResult
 from nav_msgs.msg import Odometry
 
 from mbot_common import compose, parse_waypoints, pose_from_msg, square_waypoints, start_aligned_error
+from mbot_common.diagnostics import ERROR, OK, StateReport, start_diagnostics
 
 from mbot_bringup import umbmark
 from mbot_bringup.params import DRIVE_PARAMS, UMBMARK_PARAMS, read_private_params
@@ -102,6 +103,8 @@ def main(node_name="drive_square"):
     recorders = {t: (follow if t == pose_topic else Recorder(t)) for t in p["compare_topics"]}
     gt = Recorder(gt_topic)
 
+    state = StateReport("waiting for %s and %s" % (pose_topic, gt_topic))
+    diagnostics = start_diagnostics("drive", state.fill)  # noqa: F841 (kept for the node's life)
     rospy.loginfo("%s: waiting for %s and %s", node_name, pose_topic, gt_topic)
     while not rospy.is_shutdown() and (follow.last is None or gt.last is None):
         rospy.sleep(0.05)
@@ -109,7 +112,9 @@ def main(node_name="drive_square"):
     rospy.sleep(p["start_delay"])
     start = rospy.Time.now()
     rospy.loginfo("%s: driving %s", node_name, description)
+    state.set("driving %s" % description)
     drive(driver, follow, cmd_pub, rate_hz, timeout, node_name)
+    state.set("done" if driver.done else "timed out", OK if driver.done else ERROR)
 
     result = DriveResult(completed=driver.done, duration_s=(rospy.Time.now() - start).to_sec(), laps=laps,
                          waypoints=[Point(x=x, y=y, z=0.0) for x, y in waypoints])
@@ -158,6 +163,8 @@ def umbmark_main(node_name="umbmark"):
     cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
     follow = Recorder(p["odom_topic"])
     gt = Recorder(p["ground_truth_topic"])
+    state = StateReport("waiting for %s and %s" % (p["odom_topic"], p["ground_truth_topic"]))
+    diagnostics = start_diagnostics("umbmark", state.fill)  # noqa: F841 (kept for the node's life)
     rospy.loginfo("%s: waiting for %s and %s", node_name, p["odom_topic"], p["ground_truth_topic"])
     while not rospy.is_shutdown() and (follow.last is None or gt.last is None):
         rospy.sleep(0.05)
@@ -187,6 +194,7 @@ def umbmark_main(node_name="umbmark"):
         points = [compose(odom_start, (x, y, 0.0))[:2] for x, y in square_waypoints(p["side"], 1, clockwise)]
         driver = SquareDriver(points, speed=p["speed"], turn_rate=p["turn_rate"], final_heading=odom_start[2])
         driver.segment_start = odom_start[:2]
+        state.set("run %d of %d" % (i + 1, 2 * p["runs"]))
         rospy.loginfo("%s: run %d of %d, %s", node_name, i + 1, 2 * p["runs"],
                       "clockwise" if clockwise else "counter-clockwise")
         if not drive(driver, follow, cmd_pub, p["rate"], p["run_time_limit"], node_name):

@@ -15,6 +15,7 @@ import time
 import rospy
 
 from mbot_common import parse_waypoints
+from mbot_common.diagnostics import ERROR, OK, StateReport, start_diagnostics
 
 from mbot_bringup import event1 as ev
 from mbot_bringup import exploration_report as er
@@ -82,6 +83,8 @@ def main():
     mcl_config = p["mcl_config"] or package_file("mbot_localization", "config", "mcl_node.yaml")
     ctrl_config = p["controller_config"] or package_file("mbot_planner", "config", "motion_controller_node.yaml")
 
+    state = StateReport("waiting for the clock")
+    diagnostics = start_diagnostics("event1 mission", state.fill)  # noqa: F841 (kept for the node's life)
     truth = GroundTruth(p["ground_truth_topic"])
     pose = RobotPose()
     follower = Follower()
@@ -97,6 +100,7 @@ def main():
     def drive(phase, index):
         lp = ev.Lap(phase, index)
         laps.append(lp)
+        state.set("%s lap %d" % (phase, index), phase=phase, lap=index, laps_done=len(laps) - 1)
         sampler.start_lap()
         try:
             lp.time_s = follower.follow(lap, p["lap_timeout"])
@@ -116,6 +120,7 @@ def main():
 
     try:
         # (a) mapping lap with SLAM
+        state.set("starting SLAM")
         runner.start("mbot_localization", "slam_node", "slam_node", [slam_config],
                      {"mode": "full", "tf_timeout": p["slam_tf_timeout"]})
         runner.start("mbot_planner", "motion_controller_node", "motion_controller", [ctrl_config],
@@ -132,6 +137,7 @@ def main():
         runner.stop("slam_node")
         # (b) fast laps with MCL on the saved map, from SLAM's last pose
         if p["fast_laps"] > 0:
+            state.set("localizing on the saved map")
             runner.start("mbot_localization", "mcl_node", "mcl_node", [mcl_config],
                          {"map_file": map_yaml, "use_initial_pose": True, "initial_pose_x": start[0],
                           "initial_pose_y": start[1], "initial_pose_a": start[2]})
@@ -149,6 +155,8 @@ def main():
         rospy.logerr("%s: FAILED: %s", NODE, e)
     finally:
         follower.stop()
+    state.set("FAILED: %s" % reason if status == "FAILED" else "COMPLETE", ERROR if status == "FAILED" else OK,
+              laps_done=sum(1 for lp in laps if lp.completed))
 
     report = ev.assemble(laps, truth.first, truth.collisions, map_saved, er.path_length(lap), status, reason)
     er.write_path_csv(os.path.join(out, "path.csv"), sampler.all_rows)

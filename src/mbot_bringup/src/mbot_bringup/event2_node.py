@@ -21,6 +21,7 @@ from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
 
 from mbot_common import wrap_angle
+from mbot_common.diagnostics import ERROR, OK, StateReport, start_diagnostics
 
 from mbot_bringup import event2 as ev
 from mbot_bringup import exploration_report as er
@@ -150,6 +151,8 @@ def main():
     ctrl_config = cfg("mbot_planner", "motion_controller_node.yaml", p["controller_config"])
     explore_config = cfg("mbot_explore", "explore_node.yaml", p["explore_config"])
 
+    state = StateReport("waiting for the clock")
+    diagnostics = start_diagnostics("event2 mission", state.fill)  # noqa: F841 (kept for the node's life)
     truth = GroundTruth(p["ground_truth_topic"])
     pose = RobotPose()
     follower = Follower()
@@ -175,6 +178,7 @@ def main():
 
     try:
         # (a) explore with SLAM while the cone detector registers cones
+        state.set("exploring")
         runner.start("mbot_localization", "slam_node", "slam_node", [slam_config],
                      {"mode": "full", "tf_timeout": p["slam_tf_timeout"]})
         runner.start("mbot_planner", "planner_node", "planner", [planner_config],
@@ -215,6 +219,7 @@ def main():
             raise MissionError("no cone registered")
 
         # (b) a random start, reached on SLAM, then global localization on the saved map
+        state.set("driving to a random start", cones_found=len(found))
         home = pose.get()
         rng = ev.make_rng(p["start_seed"])
         for cand in ev.start_candidates(free_cells(map_msg.msg), home[:2], rng):
@@ -226,6 +231,7 @@ def main():
         if start is None:
             raise MissionError("no reachable random start")
         rospy.loginfo("%s: random start (%.2f, %.2f, %.2f); global localization", NODE, *start)
+        state.set("global localization")
         runner.stop("slam_node")
         runner.start("mbot_localization", "mcl_node", "mcl_node", [mcl_config],
                      {"map_file": map_yaml, "use_initial_pose": False})
@@ -244,6 +250,7 @@ def main():
         for colour, cx, cy in found:
             v = ev.Visit(colour, (cx, cy))
             visits.append(v)
+            state.set("visiting the %s cone" % colour, cones_visited=sum(1 for x in visits if x.completed))
             t_leg = rospy.Time.now()
             here = pose.get() or start
             path = None
@@ -269,6 +276,7 @@ def main():
             ev.score_visit(v, truth_pose_map(), truth_map)
             rospy.loginfo("%s: %s cone visited after %.1f s: %s m from it", NODE, colour, v.time_s,
                           "n/a" if v.distance_to_cone_m is None else "%.3f" % v.distance_to_cone_m)
+        state.set("returning to the start", cones_visited=sum(1 for x in visits if x.completed))
         path = plan_to(start[:2], 0.1)
         if path is None:
             raise MissionError("no path back to the start")
@@ -285,6 +293,7 @@ def main():
     finally:
         follower.stop()
         cmd.publish(Twist())
+    state.set("FAILED: %s" % reason if status == "FAILED" else "COMPLETE", ERROR if status == "FAILED" else OK)
 
     report = ev.assemble(status, reason, exploration, cones, visits, start, return_error, loc_time,
                          truth.collisions, len(truth_cones.msg.cones) if truth_cones.msg else None)

@@ -14,6 +14,8 @@ import rospy
 import tf2_ros
 from nav_msgs.msg import OccupancyGrid, Odometry
 
+from mbot_common.diagnostics import OK, WARN, StateReport, start_diagnostics
+
 from mbot_bringup import exploration_report as er
 from mbot_bringup import replay
 from mbot_bringup.params import REPLAY_REPORT_PARAMS, read_private_params
@@ -65,6 +67,8 @@ def main():
     for name in ("report.json", "path.csv", "map.yaml", "map.pgm", "path.png"):
         if os.path.exists(os.path.join(out, name)):
             os.remove(os.path.join(out, name))
+    state = StateReport("replaying %s in mode %s" % (os.path.basename(p["bag"]), p["mode"]), bag_duration_s=bag_duration)
+    diagnostics = start_diagnostics("replay report", state.fill)  # noqa: F841 (kept for the node's life)
     w = Watcher(1.0 / p["sample_rate"])
     buf = tf2_ros.Buffer(rospy.Duration(10.0))
     listener = tf2_ros.TransformListener(buf)  # noqa: F841 (kept alive)
@@ -81,6 +85,7 @@ def main():
             if now > 0.0 and wall0 is None:
                 wall0 = time.time()
             sample(w, buf, p["map_frame"], p["base_frame"])
+            state.update(samples=len(w.path.rows))
             if end.update(now, time.time()):
                 break
             time.sleep(period / 4.0)  # wall time: the clock may stop at the bag's end
@@ -109,6 +114,7 @@ def main():
         except (ImportError, ValueError, OSError) as e:
             rospy.logwarn("%s: no path.png (%s)", NODE, e)
     er.write_report(os.path.join(out, "report.json"), report)  # last: its presence means all is written
+    state.set("report written", WARN if notes else OK, samples=len(rows), notes=len(notes))
     print("\nReplay report (%s):\n%s" % (os.path.join(out, "report.json"), replay.summary(report)), flush=True)
     if not p["exit_when_done"]:
         rospy.spin()

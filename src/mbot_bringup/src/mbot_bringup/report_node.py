@@ -21,6 +21,7 @@ from std_msgs.msg import Bool, Float32
 from std_srvs.srv import Trigger
 
 from mbot_common import pose_from_msg
+from mbot_common.diagnostics import ERROR, OK, StateReport, start_diagnostics
 
 from mbot_bringup import exploration_report as er
 from mbot_bringup.params import EXPLORATION_REPORT_PARAMS, read_private_params
@@ -170,6 +171,8 @@ def main():
         if os.path.exists(os.path.join(out, name)):
             os.remove(os.path.join(out, name))
     wall0 = time.time()
+    state = StateReport("waiting for the clock")
+    diagnostics = start_diagnostics("exploration report", state.fill)  # noqa: F841 (kept for the node's life)
     w = Watcher(1.0 / p["sample_rate"])
     w.start = (p["start_x"], p["start_y"], p["start_yaw"])
     buf = tf2_ros.Buffer(rospy.Duration(10.0))
@@ -186,6 +189,8 @@ def main():
     t0 = rospy.Time.now()
     rospy.loginfo("%s: watching the exploration; output in %s, timeout %.0f s sim", NODE, out, p["run_timeout"])
     rate = rospy.Rate(p["sample_rate"])
+    state.set("waiting for the exploration to start" if p["start_service"] else "watching the exploration",
+              output_dir=out)
     status, reason = "FAILED", "interrupted"
     start_called = not p["start_service"]
     next_try = t0
@@ -195,6 +200,8 @@ def main():
             if not start_called and have_pose and rospy.Time.now() >= next_try:
                 start_called = call_start(p["start_service"])
                 next_try = rospy.Time.now() + rospy.Duration(1.0)
+                if start_called:
+                    state.set("watching the exploration")
             s = w.status
             if s is not None and s.state in (ExplorationStatus.COMPLETE, ExplorationStatus.FAILED):
                 status, reason = STATE_NAMES[s.state], s.reason
@@ -206,6 +213,7 @@ def main():
             rate.sleep()
         end = rospy.Time.now()
         wall_end = time.time()
+        state.set("exploration %s: settling, then writing the report" % status)
         settle_until = end + rospy.Duration(p["settle_time"])
         while not rospy.is_shutdown() and rospy.Time.now() < settle_until:
             sample(w, buf, p["map_frame"], p["base_frame"])
@@ -229,6 +237,8 @@ def main():
             notes.append(note)
     for n in notes:
         rospy.logwarn("%s: %s", NODE, n)
+    state.set("report written: exploration %s%s" % (status, ": " + reason if reason else ""),
+              OK if status == "COMPLETE" else ERROR, warnings=len(notes))
 
     er.write_path_csv(os.path.join(out, "path.csv"), w.path.rows)
     final = w.truths[-1][1] if w.truths else None

@@ -19,6 +19,8 @@ from actionlib_msgs.msg import GoalID
 from geometry_msgs.msg import Twist
 from std_srvs.srv import Trigger, TriggerResponse
 
+from mbot_common.diagnostics import OK, WARN, StateReport, start_diagnostics
+
 from mbot_bringup.params import ROBOT_CONTROL_PARAMS, read_private_params
 
 
@@ -33,6 +35,7 @@ class StopRobot:
         self.proxy = trigger_proxy or self._call_trigger
         self.lock = threading.Lock()  # one stop at a time
         self.stops = 0
+        self.state = StateReport("ready: no stop requested", stops=0)
 
     def _call_trigger(self, name):
         """(answered, success, message) of one Trigger call; not advertised -> (False, True, ...)."""
@@ -82,6 +85,8 @@ class StopRobot:
                 parts.append("cmd_vel: zero for %.1f s" % hold)
             message = "; ".join(parts)
             (rospy.loginfo if ok else rospy.logwarn)("robot_control: stop_robot: %s", message)
+            self.state.set("last stop %s: %s" % ("ok" if ok else "FAILED", message), OK if ok else WARN,
+                           stops=self.stops)
             return ok, message
 
     def on_service(self, _req):
@@ -111,6 +116,7 @@ def main():
         return 2
     stopper = StopRobot(p)
     rospy.Service("stop_robot", Trigger, stopper.on_service)
+    diagnostics = start_diagnostics("stop_robot", stopper.state.fill)  # noqa: F841 (kept for the node's life)
     rospy.loginfo("robot_control: stop_robot ready (services %s, actions %s)",
                   ", ".join(p["stop_services"]) or "none", ", ".join(p["stop_actions"]) or "none")
     rospy.spin()

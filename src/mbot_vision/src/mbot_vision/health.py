@@ -5,7 +5,7 @@ writes it into a diagnostic_updater status."""
 import threading
 import time
 
-OK, WARN, ERROR = 0, 1, 2  # diagnostic_msgs/DiagnosticStatus levels
+from mbot_common.diagnostics import ERROR, OK, WARN  # noqa: F401 (the levels, re-exported)
 
 
 class FrameHealth:
@@ -65,22 +65,6 @@ class FrameHealth:
 
 
 def start_diagnostics(task, health, hardware_id="camera", period=1.0):
-    """A diagnostic_updater.Updater with one task filled from `health`, updated every `period`
-    wall seconds from a daemon thread (so a stopped sim clock does not stop it)."""
-    import diagnostic_updater
-    import rospy
-
-    updater = diagnostic_updater.Updater()
-    updater.setHardwareID(hardware_id)
-    updater.add(task, health.fill)
-
-    def loop():
-        while not rospy.is_shutdown():
-            time.sleep(period)
-            try:
-                updater.force_update()
-            except Exception as e:  # noqa: BLE001 - a failed publish must not kill the thread
-                rospy.logwarn_throttle(10.0, "diagnostics %s: %s" % (task, e))
-
-    threading.Thread(target=loop, name="diagnostics", daemon=True).start()
-    return updater
+    """mbot_common.diagnostics.start_diagnostics with one task filled from `health`."""
+    from mbot_common.diagnostics import start_diagnostics as start
+    return start(task, health.fill, hardware_id, period)
