@@ -22,6 +22,7 @@
   <exec_depend>libqt5-widgets</exec_depend>
   <test_depend>rosgraph</test_depend>
   <test_depend>rospy</test_depend>
+  <test_depend>python3-yaml</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>tesseract-ocr</test_depend>
 

@@ -3,12 +3,14 @@
 
 Starts Xvfb on a free display and rviz -d ~config on it (rviz's output in ~log), publishes the
 status topics the panel shows (as mcl_node: the test node's name in panel_rviz.test), and checks
+ - every mbot_bringup/rviz/*.rviz (the directory of ~config) lists the panel, not collapsed,
  - the rviz plugin index (`rospack plugins --attrib=plugin rviz`) lists mbot_rviz,
  - rviz runs and its output has no load error for mbot_rviz/MBotPanel,
  - a screenshot (~screenshot, in the test results dir) shows the panel with the live values:
    tesseract OCR of the screen finds the panel's STOP ROBOT button, the battery voltage and the
    link's frame rate that this node publishes (values that appear nowhere else on the screen).
 """
+import glob
 import os
 import re
 import signal
@@ -22,6 +24,7 @@ import rostest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from mbot_msgs.msg import ExplorationStatus, ForkliftState, LocalizationStatus
 from sensor_msgs.msg import BatteryState
+import yaml
 
 # What the panel must show, as OCR reads it (lower case, spaces squeezed); each is a regex.
 EXPECTED = {
@@ -126,6 +129,17 @@ class PanelInRviz(unittest.TestCase):
         self.log.flush()
         with open(self.log_path) as f:
             return f.read()
+
+    def test_0_every_shipped_config_has_the_panel(self):
+        rviz_dir = os.path.dirname(self.config)
+        configs = sorted(glob.glob(os.path.join(rviz_dir, "*.rviz")))
+        self.assertGreater(len(configs), 1, rviz_dir)
+        for path in configs:
+            with open(path) as f:
+                cfg = yaml.safe_load(f)
+            names = [p.get("Name") for p in cfg.get("Panels", []) if p.get("Class") == "mbot_rviz/MBotPanel"]
+            self.assertEqual(names, ["MBot"], "%s: one mbot_rviz/MBotPanel named MBot in Panels" % path)
+            self.assertEqual(cfg["Window Geometry"].get("MBot"), {"collapsed": False}, path)
 
     def test_1_plugin_is_indexed(self):
         out = subprocess.run(["rospack", "plugins", "--attrib=plugin", "rviz"], capture_output=True, text=True,
