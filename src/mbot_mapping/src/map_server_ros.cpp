@@ -44,6 +44,7 @@ bool MapServerNode::init() {
   service_ = nh_.advertiseService("static_map", &MapServerNode::onGetMap, this);
   map_pub_.publish(msg_);
   meta_pub_.publish(msg_.info);
+  diagnostics_.start(nh_, "none", "map", this, &MapServerNode::diagnostics);
   ROS_INFO("map_server: serving %s: %u x %u cells at %.3f m in frame %s", opts_.map_file.c_str(), msg_.info.width,
            msg_.info.height, msg_.info.resolution, opts_.frame_id.c_str());
   return true;
@@ -51,7 +52,17 @@ bool MapServerNode::init() {
 
 bool MapServerNode::onGetMap(nav_msgs::GetMap::Request&, nav_msgs::GetMap::Response& res) {
   res.map = msg_;
+  ++requests_;
   return true;
+}
+
+void MapServerNode::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  st.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "serving %s", opts_.map_file.c_str());
+  st.add("map file", opts_.map_file);
+  st.add("frame", opts_.frame_id);
+  st.addf("size cells", "%u x %u", msg_.info.width, msg_.info.height);
+  st.addf("resolution m", "%.3f", msg_.info.resolution);
+  st.add("static_map requests", std::to_string(requests_));
 }
 
 }  // namespace mbot_mapping

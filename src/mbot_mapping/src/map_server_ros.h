@@ -1,4 +1,5 @@
-// map_server: loads a map file and serves it (latched `map`, `map_metadata`, `static_map`).
+// map_server: loads a map file and serves it (latched `map`, `map_metadata`, `static_map`,
+// diagnostics).
 #pragma once
 
 #include <nav_msgs/GetMap.h>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "map_server_options.h"
+#include "mbot_common/ros/node_diagnostics.h"
 
 namespace mbot_mapping {
 
@@ -19,12 +21,16 @@ class MapServerNode {
 
  private:
   bool onGetMap(nav_msgs::GetMap::Request& req, nav_msgs::GetMap::Response& res);
+  /// diagnostics: OK, the file, its size and resolution, static_map requests answered.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
 
   ros::NodeHandle nh_, pnh_;
   MapServerNodeOptions opts_;
   nav_msgs::OccupancyGrid msg_;
   ros::Publisher map_pub_, meta_pub_;
   ros::ServiceServer service_;
+  mbot_common::NodeDiagnostics diagnostics_;
+  size_t requests_ = 0;
 };
 
 }  // namespace mbot_mapping

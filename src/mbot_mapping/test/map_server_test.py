@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """rostest for map_server: the latched map, map_metadata and static_map match the served file
-(the simulator's maze world, 342 x 342 at 0.01 m); a BotLab .map file is served with the right
+(the simulator's maze world, 342 x 342 at 0.01 m), and its diagnostics say so; a BotLab .map file is served with the right
 values; corrupt files, a rotated map and a missing ~map_file stop the node with an error naming the
 problem."""
 import os
@@ -11,6 +11,7 @@ import unittest
 import rospkg
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import MapMetaData, OccupancyGrid
 from nav_msgs.srv import GetMap
 
@@ -48,6 +49,18 @@ class MapServerTest(unittest.TestCase):
         res = rospy.ServiceProxy("static_map", GetMap)()
         self.assertEqual(res.map.data, msg.data)
         self.assertEqual(res.map.info.width, 342)
+        # diagnostics: OK, serving the file, with the request counted.
+        st = None
+        end = rospy.Time.now() + rospy.Duration(5.0)
+        while st is None and rospy.Time.now() < end:
+            a = rospy.wait_for_message("/diagnostics", DiagnosticArray, timeout=5.0)
+            st = next((x for x in a.status if x.name.endswith(": map")), None)
+        self.assertIsNotNone(st, "no map_server diagnostics")
+        self.assertEqual(st.level, DiagnosticStatus.OK)
+        self.assertIn("maze_world.yaml", st.message)
+        values = {kv.key: kv.value for kv in st.values}
+        self.assertEqual(values["size cells"], "342 x 342")
+        self.assertGreaterEqual(int(values["static_map requests"]), 1)
 
     def run_node(self, name, *params, timeout=20.0):
         cmd = ["rosrun", "mbot_mapping", "map_server", "__name:=" + name, "__ns:=/" + name] + list(params)
