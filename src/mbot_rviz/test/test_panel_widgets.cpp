@@ -272,10 +272,12 @@ TEST(Panel, ASlowCallDoesNotBlockTheGuiThread) {
   }, 10.0);
   const double call_s = seconds(start, Clock::now());
   EXPECT_TRUE(done) << text("last_call_label").toStdString();
+  // Bounds far from both cases (loaded CI machines): blocked, the click takes 2 s and the timer
+  // stops; running, the click takes microseconds and the loop turns every ~10 ms.
   EXPECT_GE(call_s, 1.8) << "the fake stop_robot takes 2 s: the test would not show a block";
-  EXPECT_LT(click_s, 0.5) << "the click waited for the call";
-  EXPECT_LT(longest_gap, 0.5) << "the event loop stalled while the call ran";
-  EXPECT_GE(ticks, static_cast<int>(0.5 * call_s / 0.02)) << "a 20 ms QTimer fired " << ticks << " times in " << call_s << " s";
+  EXPECT_LT(click_s, 1.0) << "the click waited for the call";
+  EXPECT_LT(longest_gap, 1.0) << "the event loop stalled while the call ran";
+  EXPECT_GE(ticks, static_cast<int>(0.25 * call_s / 0.02)) << "a 20 ms QTimer fired " << ticks << " times in " << call_s << " s";
 }
 
 TEST(Panel, GlobalLocalizationCallsTheService) {
