@@ -1,5 +1,6 @@
 #include "mbot_rviz/status_text.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -27,6 +28,14 @@ std::string baseName(const std::string& node_name) {
 
 namespace {
 std::string staleNote(double age_s) { return format(" [no update for %.0f s]", age_s); }
+
+bool sameWord(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+  }
+  return true;
+}
 }  // namespace
 
 std::string localizationStateWord(int state, const std::string& state_name) {
@@ -73,7 +82,8 @@ std::string explorationText(const ExplorationInput& in) {
   if (!in.have) return "no exploration status";
   std::string s = format("%s: %u frontiers, %.1f m^2 known", explorationStateWord(in.state).c_str(),
                          in.frontier_count, in.explored_area);
-  if (!in.reason.empty()) s += " (" + in.reason + ")";
+  // explore_node's reason while running is the state's name ("exploring"): not repeated
+  if (!in.reason.empty() && !sameWord(in.reason, explorationStateWord(in.state))) s += " (" + in.reason + ")";
   if (in.age_s > kStaleAfterS) s += staleNote(in.age_s);
   return s;
 }

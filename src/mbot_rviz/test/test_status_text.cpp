@@ -65,6 +65,11 @@ TEST(ExplorationText, States) {
   in.frontier_count = 5;
   in.explored_area = 12.345;
   EXPECT_EQ(explorationText(in), "exploring: 5 frontiers, 12.3 m^2 known");
+  in.reason = "exploring";  // explore_node's reason while running: not repeated
+  EXPECT_EQ(explorationText(in), "exploring: 5 frontiers, 12.3 m^2 known");
+  in.state = 4;
+  in.reason = "stopped by explore/stop";
+  EXPECT_EQ(explorationText(in), "idle: 5 frontiers, 12.3 m^2 known (stopped by explore/stop)");
   in.state = 3;
   in.reason = "no path home";
   EXPECT_EQ(explorationText(in), "FAILED: 5 frontiers, 12.3 m^2 known (no path home)");
