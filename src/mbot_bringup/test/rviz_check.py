@@ -4,8 +4,9 @@
 as ~screenshot) and checks that the map is drawn: the map's quad (rviz's "map" colour scheme:
 unknown cells blue-grey) is on the screen, and inside its bounding box there are free
 (light grey) and occupied (black) pixels in about the proportion of the map's own free and
-occupied cells, not a blank view, a black window or an error panel."""
-import subprocess
+occupied cells, not a blank view, a black window or an error panel. With ~panel_text (a list
+of regexes), tesseract OCR of the same screenshot must find each: the MBot panel (mbot_rviz)
+showing live values from the run, e.g. slam_node's mode."""
 import time
 import unittest
 
@@ -13,6 +14,8 @@ import numpy as np
 import rospy
 import rostest
 from nav_msgs.msg import OccupancyGrid
+
+from mbot_rviz import screen
 
 # rviz's "map" palette blended with alpha 0.9 over the background (48, 48, 48): free 0 -> 255,
 # occupied 100 -> 0, unknown -> (112, 137, 134) (rviz/default_plugin/map_display.cpp).
@@ -28,9 +31,8 @@ def near(img, colour, tol):
 
 
 def screenshot(display, path):
-    xwd = subprocess.run(["xwd", "-root", "-display", display], capture_output=True, timeout=30, check=True)
-    subprocess.run(["convert", "xwd:-", path], input=xwd.stdout, timeout=30, check=True)
     import cv2
+    screen.screenshot(display, path)
     return cv2.imread(path)[:, :, ::-1]  # RGB
 
 
@@ -75,6 +77,11 @@ class RvizCheck(unittest.TestCase):
         ratio_px, ratio_cells = free_px / float(occ_px), free_cells / float(max(occ_cells, 1))
         self.assertTrue(ratio_cells / 4.0 < ratio_px < ratio_cells * 4.0,
                         "free / occupied drawn %.1f, in the map %.1f: %s" % (ratio_px, ratio_cells, path))
+        expected = {p: p for p in rospy.get_param("~panel_text", [])}
+        if expected:
+            text = screen.ocr(path)
+            missing = screen.missing(text, expected)
+            self.assertFalse(missing, "the MBot panel in %s does not show %s; OCR read: %s" % (path, missing, text))
 
 
 if __name__ == "__main__":

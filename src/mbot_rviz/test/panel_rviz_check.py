@@ -26,6 +26,8 @@ from mbot_msgs.msg import ExplorationStatus, ForkliftState, LocalizationStatus
 from sensor_msgs.msg import BatteryState
 import yaml
 
+from mbot_rviz import screen
+
 # What the panel must show, as OCR reads it (lower case, spaces squeezed); each is a regex.
 EXPECTED = {
     "the stop button": r"stop robot",
@@ -48,26 +50,6 @@ def results_dir():
     d = os.path.join(rospkg.get_test_results_dir(), "mbot_rviz")
     os.makedirs(d, exist_ok=True)
     return d
-
-
-def screenshot(display, path):
-    xwd = subprocess.run(["xwd", "-root", "-display", display], capture_output=True, timeout=30, check=True)
-    subprocess.run(["convert", "xwd:-", path], input=xwd.stdout, timeout=30, check=True)
-
-
-def ocr(path):
-    """The screen's text, lower case, whitespace squeezed: tesseract on the upscaled grey image
-    (rviz's small font), automatic page segmentation; and on it thresholded and negated, sparse
-    text (light text on a dark button: STOP ROBOT)."""
-    texts = []
-    for name, extra, psm in (("ocr", [], "3"), ("ocr_negated", ["-threshold", "50%", "-negate"], "11")):
-        big = path[:-4] + "_%s.png" % name
-        subprocess.run(["convert", path, "-colorspace", "Gray", "-resize", "200%"] + extra + [big], timeout=30,
-                       check=True)
-        out = subprocess.run(["tesseract", big, "-", "--psm", psm], capture_output=True, text=True, timeout=60)
-        texts.append(out.stdout.lower())
-        os.remove(big)
-    return re.sub(r"\s+", " ", " | ".join(texts))
 
 
 class PanelInRviz(unittest.TestCase):
@@ -156,9 +138,9 @@ class PanelInRviz(unittest.TestCase):
             if re.search(LOAD_ERROR, self.rviz_output()):
                 break  # no need to wait for a panel that cannot appear
             time.sleep(2.0)
-            screenshot(self.display, self.shot)
-            text = ocr(self.shot)
-            missing = [what for what, pattern in EXPECTED.items() if not re.search(pattern, text)]
+            screen.screenshot(self.display, self.shot)
+            text = screen.ocr(self.shot)
+            missing = screen.missing(text, EXPECTED)
             if not missing:
                 break
         out = self.rviz_output()
