@@ -1,6 +1,5 @@
 #include "slam_ros.h"
 
-#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -61,8 +60,7 @@ SlamNode::SlamNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
   mode_srv_ = nh_.advertiseService("set_slam_mode", &SlamNode::onSetMode, this);
   publishMode();
   map_timer_ = nh_.createTimer(ros::Duration(1.0 / opts_.map_publish_rate), &SlamNode::publishMap, this);
-  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("diagnostics", 2);
-  diag_timer_ = nh_.createTimer(ros::Duration(1.0), &SlamNode::publishDiagnostics, this);
+  diagnostics_.start(nh_, "slam", "SLAM", this, &SlamNode::diagnostics);
   pending_timer_ = nh_.createTimer(ros::Duration(0.01), [this](const ros::TimerEvent&) { processPending(); });
   ROS_INFO("slam_node: mode %s, %s model, %d particles, refine %s", slamModeName(slam_opts_.mode),
            sensorModelTypeName(slam_opts_.filter.sensor.type), slam_opts_.filter.num_particles, slam_opts_.refine ? "on" : "off");
@@ -270,55 +268,42 @@ void SlamNode::publishMap(const ros::TimerEvent&) {
   }
 }
 
-void SlamNode::publishDiagnostics(const ros::TimerEvent&) {
-  diagnostic_msgs::DiagnosticStatus st;
-  st.name = ros::this_node::getName() + ": SLAM";
-  st.hardware_id = "slam";
-  auto add = [&](const std::string& k, const std::string& v) {
-    diagnostic_msgs::KeyValue kv;
-    kv.key = k;
-    kv.value = v;
-    st.values.push_back(kv);
-  };
-  diagnostic_msgs::DiagnosticArray a;
-  add("mode", slamModeName(slam_opts_.mode));
+void SlamNode::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  st.add("mode", slamModeName(slam_opts_.mode));
   if (slam_opts_.mode != SlamMode::kFull) {
     // The health describes full SLAM; localization_only reports the filter's status.
     if (slam_opts_.mode == SlamMode::kLocalizationOnly) {
       const LocalizationStatus s = slam_->filter().status();
-      st.level = s == LocalizationStatus::kLocalized ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
-      st.message = s == LocalizationStatus::kLocalized ? "localized" : std::string("not localized: ") + statusName(s);
-      add("status", statusName(s));
+      if (s == LocalizationStatus::kLocalized) {
+        st.summary(DiagnosticStatus::OK, "localized");
+      } else {
+        st.summaryf(DiagnosticStatus::WARN, "not localized: %s", statusName(s));
+      }
+      st.add("status", statusName(s));
     } else {
-      st.level = diagnostic_msgs::DiagnosticStatus::OK;
-      st.message = "mapping only";
+      st.summary(DiagnosticStatus::OK, "mapping only");
     }
-    add("scans", std::to_string(slam_->scans()));
-    a.header.stamp = ros::Time::now();
-    a.status.push_back(st);
-    diag_pub_.publish(a);
+    st.add("scans", std::to_string(slam_->scans()));
     return;
   }
   const SlamHealth h = slam_->health();
   const std::vector<std::string> doubts = h.doubts(slam_->options().filter.sensor.max_range);
-  st.level = doubts.empty() ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
-  st.message = doubts.empty() ? "ok" : doubts.front();
-  for (size_t i = 1; i < doubts.size(); ++i) st.message += "; " + doubts[i];
-  add("scans", std::to_string(h.scans));
-  add("scored scans", std::to_string(h.scored_scans));
-  add("weak scans", std::to_string(h.weak_scans));
-  add("weak share", std::to_string(h.weakShare()));
-  add("degenerate scans", std::to_string(h.degenerate_scans));
-  add("graph nodes", std::to_string(h.nodes));
-  add("loop closures accepted", std::to_string(h.loops_accepted));
-  add("loop closures undone", std::to_string(h.loops_rejected));
-  add("loop closures tried", std::to_string(h.loop_attempts));
-  add("normalized chi2", std::to_string(h.normalized_chi2));
-  add("map size m", std::to_string(h.map_width_m) + " x " + std::to_string(h.map_height_m));
-  add("sensor", slam_->sensorSummary());
-  a.header.stamp = ros::Time::now();
-  a.status.push_back(st);
-  diag_pub_.publish(a);
+  std::string message = doubts.empty() ? "ok" : doubts.front();
+  for (size_t i = 1; i < doubts.size(); ++i) message += "; " + doubts[i];
+  st.summary(doubts.empty() ? DiagnosticStatus::OK : DiagnosticStatus::WARN, message);
+  st.add("scans", std::to_string(h.scans));
+  st.add("scored scans", std::to_string(h.scored_scans));
+  st.add("weak scans", std::to_string(h.weak_scans));
+  st.add("weak share", std::to_string(h.weakShare()));
+  st.add("degenerate scans", std::to_string(h.degenerate_scans));
+  st.add("graph nodes", std::to_string(h.nodes));
+  st.add("loop closures accepted", std::to_string(h.loops_accepted));
+  st.add("loop closures undone", std::to_string(h.loops_rejected));
+  st.add("loop closures tried", std::to_string(h.loop_attempts));
+  st.add("normalized chi2", std::to_string(h.normalized_chi2));
+  st.add("map size m", std::to_string(h.map_width_m) + " x " + std::to_string(h.map_height_m));
+  st.add("sensor", slam_->sensorSummary());
 }
 
 bool SlamNode::onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {

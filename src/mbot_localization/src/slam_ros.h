@@ -15,6 +15,7 @@
 #include <string>
 
 #include "mbot_common/pose2d.h"
+#include "mbot_common/ros/node_diagnostics.h"
 #include "mbot_common/ros/scan_queue.h"
 #include "mbot_common/ros/tf_lookup.h"
 #include "mbot_localization/slam.h"
@@ -35,8 +36,9 @@ class SlamNode {
   void processPending();
   void processScan(const sensor_msgs::LaserScan& msg, const mbot_common::Pose2D& o0, const mbot_common::Pose2D& o1);
   void publishMap(const ros::TimerEvent&);
-  /// `diagnostics` at 1 Hz: the run's health (Slam::health), WARN with the doubts.
-  void publishDiagnostics(const ros::TimerEvent&);
+  /// diagnostics (1 Hz): the run's health (Slam::health), WARN with the doubts; in
+  /// localization_only the filter's status.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   bool onSave(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   /// set_slam_mode: a new Slam in the requested mode whose map frame is where the old one was.
   bool onSetMode(mbot_msgs::SetSlamMode::Request& req, mbot_msgs::SetSlamMode::Response& res);
@@ -58,9 +60,10 @@ class SlamNode {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber scan_sub_;
-  ros::Publisher map_pub_, pose_pub_, ellipse_pub_, graph_pub_, cloud_pub_, diag_pub_, mode_pub_, status_pub_;
+  ros::Publisher map_pub_, pose_pub_, ellipse_pub_, graph_pub_, cloud_pub_, mode_pub_, status_pub_;
   ros::ServiceServer save_srv_, mode_srv_;
-  ros::Timer map_timer_, pending_timer_, diag_timer_;
+  ros::Timer map_timer_, pending_timer_;
+  mbot_common::NodeDiagnostics diagnostics_;
   mbot_common::ScanQueue scans_{"slam_node", 20, 0.5};  ///< scans waiting for their odometry (wait: tf_timeout)
   mbot_common::ScanQueue::PoseAt odom_at_;  ///< odom -> base_link from tf, for scans_
   LaserMounts laser_mounts_;

@@ -41,7 +41,7 @@ class SlamBadInputTest(room.BadInputTest):
         rospy.Subscriber("pose", PoseWithCovarianceStamped, lambda m: self.poses.append(m), queue_size=100)
         rospy.Subscriber("map", OccupancyGrid, lambda m: self.maps.append(m), queue_size=5)
         self.diagnostics = []
-        rospy.Subscriber("diagnostics", DiagnosticArray, lambda m: self.diagnostics.append(m), queue_size=5)
+        rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: self.diagnostics.append(m), queue_size=20)
         self.t = 100.0
         self.x0 = 1.0
         self.t_drive0 = 100.0
@@ -74,10 +74,13 @@ class SlamBadInputTest(room.BadInputTest):
         since = self.t
         self.tick(40, "sick180")
         self.check_poses(since + 0.2)
-        # The health on `diagnostics` (published at 1 Hz of sim time: 0.05 s per tick).
+        # The health on /diagnostics (1 Hz of wall time): one report made after these scans.
         self.tick(24)
-        time.sleep(0.3)
-        statuses = [st for a in self.diagnostics for st in a.status if st.name.endswith(": SLAM")]
+        n = len(self.diagnostics)
+        end = time.time() + 3.0
+        while time.time() < end and not any(st.name.endswith(": SLAM") for a in self.diagnostics[n:] for st in a.status):
+            time.sleep(0.05)
+        statuses = [st for a in self.diagnostics[n:] for st in a.status if st.name.endswith(": SLAM")]
         self.assertTrue(statuses, "no SLAM status on diagnostics")
         last = statuses[-1]
         values = {kv.key: kv.value for kv in last.values}

@@ -109,16 +109,21 @@ class SlamModeCheck(unittest.TestCase):
         self.assertEqual(self.modes[-1], "full")
         switches = []
         t = self.wait_bag(15.0)
+        t_call = rospy.get_time()
         res = self.call("localization_only")
         self.assertTrue(res.success, res.message)
         self.assertIn("the map built so far", res.message)
         switches.append(t)
         self.wait_mode("localization_only")
-        w_switch = rospy.get_time()
         self.wait_bag(20.0)
         with self.lock:
-            frozen = [m for w, m in self.maps if w > w_switch + 0.1]
+            # The switch publishes the frozen map once; a map of full SLAM published just before
+            # it may still arrive after the call: left out when it differs and came at once.
+            frozen = [(w, m) for w, m in self.maps if w >= t_call]
             status = list(self.status)
+        if len(frozen) >= 2 and frozen[0][1].data != frozen[-1][1].data and frozen[0][0] < t_call + 0.3:
+            frozen = frozen[1:]
+        frozen = [m for _, m in frozen]
         self.assertGreaterEqual(len(frozen), 1, "no map after the switch")
         self.assertTrue(all(m.data == frozen[0].data for m in frozen), "the map changed in localization_only")
         self.assertTrue(status, "no localization_status in localization_only")
