@@ -1,6 +1,7 @@
 #include "mbot_localization/scan_matcher.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -11,6 +12,28 @@ namespace mbot_localization {
 
 using mbot_common::Pose2D;
 using mbot_common::wrapAngle;
+
+namespace {
+
+constexpr int kLogSteps = 4096;
+
+/// log(0.9 v + 0.1), the point log-likelihood of covariance(), for a score v in [0, 1] (clamped;
+/// NaN as 0) by linear interpolation in a table of kLogSteps steps: at most 81 h^2 / 8 = 6e-7
+/// off (the curvature is largest at v = 0), where std::log took an eighth of a SLAM run.
+double pointLogLikelihood(double v) {
+  static const std::array<double, kLogSteps + 1> table = [] {
+    std::array<double, kLogSteps + 1> t{};
+    for (int i = 0; i <= kLogSteps; ++i) t[static_cast<size_t>(i)] = std::log(0.9 * i / kLogSteps + 0.1);
+    return t;
+  }();
+  if (!(v > 0.0)) return table[0];
+  if (v >= 1.0) return table[kLogSteps];
+  const double f = v * kLogSteps;
+  const int i = static_cast<int>(f);
+  return table[static_cast<size_t>(i)] + (f - i) * (table[static_cast<size_t>(i) + 1] - table[static_cast<size_t>(i)]);
+}
+
+}  // namespace
 
 bool ScanMatcherOptions::valid(std::string* why) const {
   if (!(window_xy >= 0.0) || !(window_theta >= 0.0)) {
@@ -147,7 +170,7 @@ std::array<double, 9> ScanMatcher::covariance(const std::vector<std::pair<float,
         for (const auto& p : pts) {
           double v = 0.0;
           interpolate(fine_, x + c * p.first - s * p.second, y + s * p.first + c * p.second, &v);
-          l += std::log(0.9 * v + 0.1);
+          l += pointLogLikelihood(v);
         }
         l *= w;
         logl[(static_cast<size_t>(it) * n + iy) * n + ix] = l;
