@@ -110,7 +110,10 @@ bool CalibrateWheelsRos::sweepRun(int run, std::array<WheelCalibration, 2>* fit)
       const std::array<double, 2> duty{{dir * d, -dir * d}};
       Measurement m;
       if (!hold(duty, opts_.step_duration, &m)) return false;
-      ++step_;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++step_;
+      }
       for (int i = 0; i < 2; ++i) pts[i].push_back({duty[i], m.speed[i]});
       ROS_INFO("calibrate_wheels: [%3d/%3d] run %d/%d duty L %+.2f R %+.2f -> speed L %+7.3f R %+7.3f rad/s",
                step_, total_steps_, run + 1, opts_.runs, duty[0], duty[1], m.speed[0], m.speed[1]);
@@ -151,8 +154,27 @@ void CalibrateWheelsRos::printTable(const std::vector<RobotCalibration>& fits) c
   ROS_INFO_STREAM(t.str());
 }
 
+void CalibrateWheelsRos::setPhase(int level, const std::string& text) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  phase_level_ = level;
+  phase_ = text;
+}
+
+void CalibrateWheelsRos::diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  st.summary(static_cast<unsigned char>(phase_level_), phase_);
+  st.add("step", std::to_string(step_) + " of " + std::to_string(total_steps_));
+  st.add("output", output_);
+}
+
 bool CalibrateWheelsRos::run() {
-  if (!waitForData()) return false;
+  using diagnostic_msgs::DiagnosticStatus;
+  diagnostics_.start(nh_, "motors", "calibration", this, &CalibrateWheelsRos::diagnostics);
+  if (!waitForData()) {
+    setPhase(DiagnosticStatus::ERROR, "no wheel_state / imu or no motor_pwm_cmd subscriber");
+    return false;
+  }
+  setPhase(DiagnosticStatus::OK, "polarity test");
   const int n = static_cast<int>(std::floor(opts_.max_duty / opts_.duty_step + 1e-9));
   total_steps_ = opts_.runs * 2 * (n + 1);
   ROS_INFO("calibrate_wheels: polarity test, then %d runs of %d steps of %.2f s; output %s",
@@ -187,12 +209,14 @@ bool CalibrateWheelsRos::run() {
   std::vector<RobotCalibration> fits;
   for (int r = 0; ok && r < opts_.runs; ++r) {
     RobotCalibration f;
+    setPhase(DiagnosticStatus::OK, "sweep run " + std::to_string(r + 1) + " of " + std::to_string(opts_.runs));
     if (!sweepRun(r, &f)) { ok = false; break; }
     fits.push_back(f);
   }
   for (int i = 0; i < 5; ++i) { command({{0.0, 0.0}}); ros::WallDuration(0.01).sleep(); }
   if (!ok) {
     ROS_ERROR("calibrate_wheels: FAILED; nothing written");
+    setPhase(DiagnosticStatus::ERROR, "FAILED; nothing written (see the log)");
     return false;
   }
   printTable(fits);
@@ -215,6 +239,7 @@ bool CalibrateWheelsRos::run() {
   std::string why;
   if (!calibrationValid(out, &why)) {
     ROS_ERROR("calibrate_wheels: result is not a valid calibration (%s); nothing written", why.c_str());
+    setPhase(diagnostic_msgs::DiagnosticStatus::ERROR, "not a valid calibration: " + why);
     return false;
   }
   std::ostringstream comment;
@@ -236,6 +261,7 @@ bool CalibrateWheelsRos::run() {
     ROS_ERROR("calibrate_wheels: cannot rename %s to %s", tmp.c_str(), output_.c_str());
     return false;
   }
+  setPhase(diagnostic_msgs::DiagnosticStatus::OK, "done: wrote " + output_);
   ROS_INFO("calibrate_wheels: done. polarities motor [%d, %d] encoder [%d, %d]; wrote %s",
            out[0].motor_polarity, out[1].motor_polarity, out[0].encoder_polarity,
            out[1].encoder_polarity, output_.c_str());

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "calibrate_wheels_options.h"
+#include "mbot_common/ros/node_diagnostics.h"
 #include "mbot_firmware_bridge/wheel_calibration.h"
 #include "mbot_firmware_bridge/wheel_calibration_fit.h"
 
@@ -40,6 +41,10 @@ class CalibrateWheelsRos {
   bool sweepRun(int run, std::array<WheelCalibration, 2>* fit);
   bool waitForData();
   void printTable(const std::vector<RobotCalibration>& fits) const;
+  /// The phase the diagnostics report (any thread).
+  void setPhase(int level, const std::string& text);
+  /// diagnostics: the phase, step / total steps.
+  void diagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
@@ -56,6 +61,9 @@ class CalibrateWheelsRos {
   int64_t total_wheel_ = 0, total_imu_ = 0;
 
   int step_ = 0, total_steps_ = 0;
+  int phase_level_ = 0;
+  std::string phase_ = "waiting for wheel_state and imu";
+  mbot_common::NodeDiagnostics diagnostics_;
   ros::Publisher pwm_pub_;
   ros::Subscriber wheel_sub_, imu_sub_;
 };
